@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.22)
+project(viscache VERSION 0.1.0 LANGUAGES CXX)
+
+# Sources are listed, never globbed (STYLE.md).
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+
+option(VISCACHE_NATIVE "Optimise for this machine's CPU (-march=native); off keeps binaries portable" OFF)
+option(VISCACHE_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(VISCACHE_BUILD_BENCH "Build the Google Benchmark binary" ON)
+
+find_package(embree 3 REQUIRED)
+find_package(TBB REQUIRED)
+# Debian 12's OpenImageIOConfig.cmake references /usr/include/opencv4 and PyImath files that
+# its package does not install, so the imported target fails to generate; its pkg-config file
+# is correct, so OpenImageIO comes through pkg-config.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+find_package(assimp REQUIRED)
+find_package(nanoflann REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(Threads REQUIRED)
+
+add_compile_options(-Wall -Wextra)
+if(VISCACHE_NATIVE)
+    add_compile_options(-march=native)
+endif()
+
+add_subdirectory(src/viscache)
+add_subdirectory(apps/viscache)
+if(VISCACHE_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+endif()
+if(VISCACHE_BUILD_BENCH)
+    add_subdirectory(bench)
+endif()

@@ -1,0 +1,8 @@
+# The thin CLI: one file per subcommand.
+add_executable(viscache
+    main.cpp
+    render_command.cpp
+    diff_command.cpp
+    bench_command.cpp
+)
+target_link_libraries(viscache PRIVATE viscache_lib CLI11::CLI11)

@@ -1,0 +1,6 @@
+# Google Benchmark binary: rates (rays/s, lookups/s) as counters.
+find_package(benchmark REQUIRED)
+add_executable(viscache_bench
+    rays_bench.cpp
+)
+target_link_libraries(viscache_bench PRIVATE viscache_lib benchmark::benchmark_main)

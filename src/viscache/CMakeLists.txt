@@ -1,0 +1,39 @@
+# The library: all logic lives here; apps/ and tests/ link it.
+add_library(viscache_lib
+    # util
+    util/log.cpp
+    util/transform.cpp
+    util/distribution.cpp
+    # scene: parsing (tokenizer -> parser -> builder)
+    scene/tokenizer.cpp
+    scene/params.cpp
+    scene/parser.cpp
+    scene/scene_builder.cpp
+    scene/scene_loader.cpp
+    scene/ply.cpp
+    scene/mesh_import.cpp
+    scene/default_scenes.cpp
+    scene/scene.cpp
+    scene/camera.cpp
+    # scene: appearance
+    scene/image.cpp
+    scene/texture_factory.cpp
+    scene/microfacet.cpp
+    scene/material_factory.cpp
+    # scene: lights
+    scene/light_factory.cpp
+    scene/light_sampler.cpp
+    # accel
+    accel/embree_scene.cpp
+    # render
+    render/film.cpp
+    render/progressive.cpp
+    render/path_tracer.cpp
+    # analysis
+    analysis/image_metrics.cpp
+)
+target_include_directories(viscache_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(viscache_lib
+    PUBLIC fmt::fmt TBB::tbb nlohmann_json::nlohmann_json
+    PRIVATE embree PkgConfig::OIIO assimp::assimp nanoflann::nanoflann Threads::Threads)
+set_target_properties(viscache_lib PROPERTIES OUTPUT_NAME viscache)

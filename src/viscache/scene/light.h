@@ -1,0 +1,48 @@
+#pragma once
+// Light interface. All directions are world space; pdfs are per unit solid angle at the
+// receiving point.
+
+#include <optional>
+#include <string>
+
+#include "viscache/util/math.h"
+
+namespace viscache {
+
+/// Result of sampling incident light at a point.
+struct LightSample {
+    Vec3 wi;             ///< unit direction from the receiver towards the light
+    float distance = 0;  ///< to the sampled point (kInfinity for distant/infinite lights)
+    Color Li;            ///< incident radiance (for delta lights: intensity / distance^2 etc.)
+    float pdf = 0;       ///< solid-angle pdf (1 for delta lights)
+    bool delta = false;  ///< point, spot and distant lights: no MIS with BSDF sampling
+};
+
+/// A light source of the scene.
+class Light {
+public:
+    virtual ~Light() = default;
+    /// Called once after loading with the scene bounds (distant/infinite lights need them).
+    virtual void preprocess(Vec3 sceneMin, Vec3 sceneMax) { (void)sceneMin; (void)sceneMax; }
+    /// Samples a direction towards the light from `p`; `u` in [0,1)^2.
+    virtual std::optional<LightSample> sampleLi(Vec3 p, Vec2 u) const = 0;
+    /// Solid-angle pdf of sampleLi choosing `wi` from `p`, given that a ray from p along wi
+    /// hits this light at `lightP` with geometric normal `lightN` (area lights), or escapes
+    /// (infinite lights: lightP/lightN are ignored).
+    virtual float pdfLi(Vec3 p, Vec3 wi, Vec3 lightP, Vec3 lightN) const = 0;
+    /// Radiance arriving along a ray that escapes the scene in direction `dir` (infinite
+    /// lights only; zero for others).
+    virtual Color Le(Vec3 dir) const { (void)dir; return {}; }
+    /// Radiance emitted from an area light's surface towards `w` at a point with geometric
+    /// normal `n` (zero for non-area lights and for the back side of one-sided emitters).
+    virtual Color emitted(Vec3 n, Vec3 w) const { (void)n; (void)w; return {}; }
+    /// True for lights that light escaping rays (Le is meaningful).
+    virtual bool isInfinite() const { return false; }
+    /// True for point, spot and distant lights.
+    virtual bool isDelta() const = 0;
+    /// Approximate emitted power (for choosing lights proportionally); needs preprocess.
+    virtual float power() const = 0;
+    virtual std::string typeName() const = 0;
+};
+
+}  // namespace viscache

@@ -1,0 +1,44 @@
+#pragma once
+// Materials are BSDFs evaluated in the local shading frame (z = shading normal). They depend
+// on uv only (textures), so the visibility cache can shade a vertex from its texel payload.
+
+#include <optional>
+#include <string>
+
+#include "viscache/util/math.h"
+
+namespace viscache {
+
+/// One BSDF sample. `f` is the BSDF value (without the cosine); throughput is updated with
+/// f * |cos(wi)| / pdf. For delta lobes `specular` is true, pdf is the discrete probability of
+/// choosing that lobe, and f holds the delta's weight divided by |cos(wi)|.
+struct BsdfSample {
+    Vec3 wi;         ///< sampled incident direction, local frame
+    Color f;         ///< BSDF value
+    float pdf = 0;   ///< solid-angle pdf (or lobe probability for delta lobes)
+    bool specular = false;
+    /// Relative index of refraction crossed (1 for reflection), for Russian roulette.
+    float eta = 1.0f;
+};
+
+/// A surface's scattering. Directions are in the local shading frame; both wo and wi point
+/// away from the surface. All methods are thread-safe (const, no caches).
+class Material {
+public:
+    virtual ~Material() = default;
+    /// BSDF value f(wo, wi) without the cosine; zero for delta lobes.
+    virtual Color eval(Vec2 uv, Vec3 wo, Vec3 wi) const = 0;
+    /// Solid-angle pdf with which `sample` returns wi (non-delta part only).
+    virtual float pdf(Vec2 uv, Vec3 wo, Vec3 wi) const = 0;
+    /// Samples wi; `uLobe` chooses among lobes, `u` drives the lobe's warp.
+    virtual std::optional<BsdfSample> sample(Vec2 uv, Vec3 wo, float uLobe, Vec2 u) const = 0;
+    /// True if the BSDF has a non-delta part (next-event estimation is worthwhile).
+    virtual bool hasSmoothLobes() const = 0;
+    /// True if it transmits light (the shading normal must then not flip wo into the
+    /// upper hemisphere).
+    virtual bool isTransmissive() const { return false; }
+    /// Short type name for messages ("matte", "metal", ...).
+    virtual std::string typeName() const = 0;
+};
+
+}  // namespace viscache

@@ -1,0 +1,57 @@
+#pragma once
+// PCG32 random number generator (O'Neill 2014). Randomness is always explicit: every
+// consumer receives an Rng seeded from (user seed, pixel, pass), so renders are reproducible
+// whatever the thread schedule.
+
+#include <cstdint>
+
+#include "viscache/util/math.h"
+
+namespace viscache {
+
+/// Mixes several integers into one well-distributed 64-bit seed (splitmix64 finaliser).
+inline uint64_t hashSeed(uint64_t a, uint64_t b = 0, uint64_t c = 0) {
+    auto mix = [](uint64_t z) {
+        z += 0x9e3779b97f4a7c15ull;
+        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+        z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+        return z ^ (z >> 31);
+    };
+    return mix(a ^ mix(b ^ mix(c)));
+}
+
+/// PCG32 (XSH RR variant): small state, good statistics, fast.
+class Rng {
+public:
+    /// Seeds the generator; `stream` selects one of 2^63 independent sequences.
+    explicit Rng(uint64_t seed = 0x853c49e6748fea9bull, uint64_t stream = 0xda3e39cb94b95bdbull) {
+        m_state = 0;
+        m_inc = (stream << 1u) | 1u;
+        nextUint();
+        m_state += seed;
+        nextUint();
+    }
+
+    uint32_t nextUint() {
+        uint64_t old = m_state;
+        m_state = old * 6364136223846793005ull + m_inc;
+        uint32_t xorshifted = static_cast<uint32_t>(((old >> 18u) ^ old) >> 27u);
+        uint32_t rot = static_cast<uint32_t>(old >> 59u);
+        return (xorshifted >> rot) | (xorshifted << ((~rot + 1u) & 31));
+    }
+
+    /// Uniform float in [0, 1).
+    float nextFloat() {
+        return std::min(float(nextUint() >> 8) * 0x1p-24f, 0x1.fffffep-1f);
+    }
+    Vec2 next2D() {
+        float a = nextFloat();
+        return {a, nextFloat()};
+    }
+
+private:
+    uint64_t m_state;
+    uint64_t m_inc;
+};
+
+}  // namespace viscache

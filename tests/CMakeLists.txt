@@ -1,0 +1,46 @@
+# One GoogleTest binary mirroring src/. Tests whose suite or name contains "Slow" get the
+# CTest label "slow" (image comparisons, long convergence runs); the rest are "fast".
+find_package(GTest REQUIRED)
+
+add_executable(viscache_tests
+    support/scenes.cpp
+    # util
+    util/transform_test.cpp
+    util/distribution_test.cpp
+    # scene: parsing
+    scene/tokenizer_test.cpp
+    scene/parser_test.cpp
+    scene/ply_test.cpp
+    scene/scene_builder_test.cpp
+    scene/camera_test.cpp
+    # scene: appearance
+    scene/texture_test.cpp
+    scene/material_test.cpp
+    # scene: lights
+    scene/light_test.cpp
+    # accel
+    accel/embree_scene_test.cpp
+    # render
+    render/path_tracer_test.cpp
+    render/cornell_box_test.cpp
+    # analysis
+    analysis/image_metrics_test.cpp
+)
+target_link_libraries(viscache_tests PRIVATE viscache_lib GTest::gtest_main GTest::gmock)
+target_include_directories(viscache_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(viscache_tests PRIVATE
+    VISCACHE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+include(GoogleTest)
+gtest_discover_tests(viscache_tests TEST_FILTER "-*Slow*"
+    PROPERTIES LABELS fast ENVIRONMENT "VISCACHE_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+    DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(viscache_tests TEST_FILTER "*Slow*"
+    PROPERTIES LABELS slow ENVIRONMENT "VISCACHE_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+    DISCOVERY_TIMEOUT 60)
+
+# The CLI end to end: exit codes and messages of the real program.
+add_test(NAME cli_renders_default_scene
+    COMMAND $<TARGET_FILE:viscache> render --spp 4 --res 64x64 --quiet
+            --out ${CMAKE_CURRENT_BINARY_DIR}/cli_default.exr)
+set_tests_properties(cli_renders_default_scene PROPERTIES LABELS fast)

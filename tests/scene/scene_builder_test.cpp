@@ -1,0 +1,1 @@
+// placeholder: tests written by the module's owner
