@@ -15,8 +15,15 @@ struct SourceLocation {
     /// "file:line:column" (parts that are unknown are omitted).
     std::string toString() const {
         std::string s = file.empty() ? std::string("<input>") : file;
-        if (line > 0) s += ":" + std::to_string(line);
-        if (line > 0 && column > 0) s += ":" + std::to_string(column);
+        // Appended piecewise: `":" + std::to_string(n)` trips GCC 12's false -Wrestrict.
+        if (line > 0) {
+            s += ':';
+            s += std::to_string(line);
+        }
+        if (line > 0 && column > 0) {
+            s += ':';
+            s += std::to_string(column);
+        }
         return s;
     }
 };
