@@ -3,6 +3,7 @@ add_library(viscache_lib
     # util
     util/log.cpp
     util/transform.cpp
+    util/progress.cpp
     util/distribution.cpp
     # scene: parsing (tokenizer -> parser -> builder)
     scene/tokenizer.cpp

@@ -1,1 +1,70 @@
-// placeholder: implemented by its owner
+#include "viscache/render/progressive.h"
+
+#include <tbb/blocked_range2d.h>
+#include <tbb/parallel_for.h>
+
+#include <chrono>
+
+#include "viscache/util/error.h"
+#include "viscache/util/progress.h"
+
+namespace viscache {
+
+RenderStats renderProgressive(Integrator& integrator, Film& film,
+                              const ProgressiveSettings& settings,
+                              const std::atomic<bool>* stop) {
+    if (settings.maxPasses <= 0 && settings.timeLimit <= 0)
+        throw Error("progressive render needs a sample count or a time limit");
+    using Clock = std::chrono::steady_clock;
+    const auto start = Clock::now();
+    auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+
+    RenderStats stats;
+    std::atomic<uint64_t> nonFinite{0};
+    const int width = film.width(), height = film.height();
+    const int tile = std::max(1, settings.tileSize);
+    ProgressBar progress(integrator.name(), settings.maxPasses, settings.timeLimit,
+                         settings.showProgress);
+    double lastPassSeconds = 0.0;
+
+    for (int pass = 0; settings.maxPasses <= 0 || pass < settings.maxPasses; ++pass) {
+        if (stop && stop->load()) {
+            stats.interrupted = true;
+            break;
+        }
+        // Equal-time comparisons must not overrun: a pass predicted to end past the limit is
+        // not started (the first pass always runs, so there is an image).
+        if (settings.timeLimit > 0 && pass > 0 &&
+            elapsed() + lastPassSeconds > settings.timeLimit)
+            break;
+        const double passStart = elapsed();
+        integrator.beginPass(pass);
+        tbb::parallel_for(
+            tbb::blocked_range2d<int>(0, height, tile, 0, width, tile),
+            [&](const tbb::blocked_range2d<int>& r) {
+                for (int y = r.rows().begin(); y < r.rows().end(); ++y)
+                    for (int x = r.cols().begin(); x < r.cols().end(); ++x) {
+                        // Seeded per (seed, pixel, pass): independent of the thread schedule.
+                        Rng rng(hashSeed(settings.seed, uint64_t(y) * width + x, pass));
+                        Vec2 jitter = rng.next2D();
+                        Color c = integrator.samplePixel(float(x) + jitter.x,
+                                                         float(y) + jitter.y, rng);
+                        if (!c.isFinite()) {
+                            nonFinite.fetch_add(1, std::memory_order_relaxed);
+                            c = Color();
+                        }
+                        film.addSample(x, y, c);
+                    }
+            });
+        lastPassSeconds = elapsed() - passStart;
+        stats.passes = pass + 1;
+        double t = elapsed();
+        progress.update(stats.passes, t, double(stats.passes) * width * height / t, "samples");
+    }
+    progress.finish();
+    stats.seconds = elapsed();
+    stats.nonFinite = nonFinite.load();
+    return stats;
+}
+
+}  // namespace viscache

@@ -1,1 +1,37 @@
-// placeholder: implemented by its owner
+#include "viscache/scene/camera.h"
+
+#include <cmath>
+
+namespace viscache {
+
+PerspectiveCamera::PerspectiveCamera(const CameraDesc& desc, int width, int height)
+    : m_cameraToWorld(desc.cameraToWorld), m_width(width), m_height(height) {
+    // pbrt: the screen window is [-aspect, aspect] x [-1, 1] for landscape images and
+    // [-1, 1] x [-1/aspect, 1/aspect] for portrait ones, so fov applies to the shorter axis.
+    float aspect = float(width) / float(height);
+    float tanHalf = std::tan(0.5f * desc.fovDegrees * kPi / 180.0f);
+    m_screenX = (aspect >= 1.0f ? aspect : 1.0f) * tanHalf;
+    m_screenY = (aspect >= 1.0f ? 1.0f : 1.0f / aspect) * tanHalf;
+    m_position = m_cameraToWorld.applyPoint(Vec3(0, 0, 0));
+}
+
+Ray PerspectiveCamera::generateRay(float px, float py) const {
+    float sx = (2.0f * px / float(m_width) - 1.0f) * m_screenX;
+    float sy = (1.0f - 2.0f * py / float(m_height)) * m_screenY;
+    Ray ray;
+    ray.origin = m_position;
+    ray.dir = normalize(m_cameraToWorld.applyVector(Vec3(sx, sy, 1.0f)));
+    return ray;
+}
+
+bool PerspectiveCamera::project(Vec3 world, float* px, float* py) const {
+    Transform worldToCamera = m_cameraToWorld.inverse();
+    Vec3 c = worldToCamera.applyPoint(world);
+    if (c.z <= 0) return false;
+    float sx = c.x / c.z / m_screenX, sy = c.y / c.z / m_screenY;
+    *px = (sx + 1.0f) * 0.5f * float(m_width);
+    *py = (1.0f - sy) * 0.5f * float(m_height);
+    return true;
+}
+
+}  // namespace viscache

@@ -1,0 +1,73 @@
+#pragma once
+// The ray tracing kernel: the only part of viscache that talks to Embree (rtc* calls live in
+// embree_scene.cpp alone, as Mitsuba 3 does, so a move to Embree 4 touches one file).
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+
+#include "viscache/scene/camera.h"
+#include "viscache/scene/scene.h"
+
+namespace viscache {
+
+/// Everything an integrator needs from a closest hit.
+struct SurfaceHit {
+    float t = kInfinity;  ///< ray parameter of the hit
+    Vec3 p;               ///< position (from barycentrics, more precise than o + t d)
+    Vec3 ng;              ///< unit geometric normal, from the triangle winding (not flipped)
+    Vec3 ns;              ///< unit interpolated shading normal (= ng without vertex normals)
+    Vec2 uv;              ///< interpolated texture coordinates (pbrt's default without uvs)
+    uint32_t meshId = kInvalidId;
+    uint32_t primId = kInvalidId;      ///< triangle index within the mesh
+    uint32_t materialId = kInvalidId;  ///< Scene::materials index (kInvalidId: none)
+    uint32_t lightId = kInvalidId;     ///< Scene::lights index if the mesh emits
+};
+
+/// One Embree 3 scene holding every mesh of a Scene as native triangles (the fast kernels).
+class EmbreeScene {
+public:
+    /// Builds the BVH. `scene` must outlive this object (hits refer to its meshes).
+    explicit EmbreeScene(const Scene& scene);
+    ~EmbreeScene();
+    EmbreeScene(const EmbreeScene&) = delete;
+    EmbreeScene& operator=(const EmbreeScene&) = delete;
+
+    /// Closest hit along `ray` within (tMin, tMax); false if it escapes.
+    bool intersect(const Ray& ray, SurfaceHit* hit) const;
+    /// True if anything blocks the segment origin + t dir, t in (tMin, tMax).
+    bool occluded(const Ray& ray) const;
+
+    /// Closest hits of `count` rays traced together as a stream (`coherent`: rays share an
+    /// origin or direction, e.g. one paraboloid map; Embree then uses packet traversal).
+    /// found[i] tells whether rays[i] hit; hits[i] is filled only then.
+    void intersectStream(const Ray* rays, size_t count, SurfaceHit* hits, bool* found,
+                         bool coherent) const;
+    /// Only the hit distance of each ray (kInfinity if it escapes) and its primitive: the
+    /// cheapest query, used where the caller fills attributes lazily.
+    void intersectDistances(const Ray* rays, size_t count, float* t, uint32_t* meshId,
+                            uint32_t* primId, Vec2* barycentrics, bool coherent) const;
+
+    /// Completes a hit from its mesh, triangle and barycentrics (Embree's u, v).
+    void fillHit(uint32_t meshId, uint32_t primId, Vec2 barycentrics, float t,
+                 SurfaceHit* hit) const;
+
+    /// A distance small against the scene's size, for offsetting ray origins off surfaces.
+    float epsilon() const { return m_epsilon; }
+    /// Origin for a ray leaving the surface at `p` (normal `ng`) in direction `dir`.
+    Vec3 offsetOrigin(Vec3 p, Vec3 ng, Vec3 dir) const {
+        return p + ng * (dot(ng, dir) >= 0 ? m_epsilon : -m_epsilon);
+    }
+    const Scene& scene() const { return m_scene; }
+    Vec3 boundsMin() const { return m_lo; }
+    Vec3 boundsMax() const { return m_hi; }
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> m_impl;
+    const Scene& m_scene;
+    float m_epsilon = 1e-4f;
+    Vec3 m_lo, m_hi;
+};
+
+}  // namespace viscache

@@ -1,0 +1,36 @@
+#pragma once
+// The progressive driver: passes of one sample per pixel over tiles in parallel (oneTBB),
+// accumulated into a Film, until a sample count, a time limit or a stop request.
+
+#include <atomic>
+#include <cstdint>
+
+#include "viscache/render/film.h"
+#include "viscache/render/integrator.h"
+
+namespace viscache {
+
+/// When to stop and how to seed.
+struct ProgressiveSettings {
+    int maxPasses = 16;       ///< samples per pixel (0: no limit, then timeLimit must be set)
+    double timeLimit = 0.0;   ///< seconds (0: none); a pass that would overrun it is not begun
+    uint64_t seed = 0;        ///< the same seed gives the same image
+    int tileSize = 16;        ///< square tiles handed to worker threads
+    bool showProgress = true; ///< progress line on stderr (only drawn on a terminal)
+};
+
+/// What a render did.
+struct RenderStats {
+    int passes = 0;            ///< completed passes = samples per pixel
+    double seconds = 0.0;      ///< wall time of the passes
+    bool interrupted = false;  ///< stopped by a stop request (SIGINT/SIGTERM)
+    uint64_t nonFinite = 0;    ///< samples discarded because they were NaN or infinite
+};
+
+/// Renders passes into `film` (adding to what it holds). `stop` may be null; when it becomes
+/// true the driver finishes the current pass and returns.
+RenderStats renderProgressive(Integrator& integrator, Film& film,
+                              const ProgressiveSettings& settings,
+                              const std::atomic<bool>* stop = nullptr);
+
+}  // namespace viscache

@@ -1,0 +1,42 @@
+#pragma once
+// Pinhole perspective camera with pbrt's conventions.
+
+#include "viscache/scene/scene.h"
+#include "viscache/util/math.h"
+
+namespace viscache {
+
+/// A ray: origin, unit direction and the valid parametric interval.
+struct Ray {
+    Vec3 origin;
+    Vec3 dir;
+    float tMin = 0.0f;
+    float tMax = kInfinity;
+};
+
+/// pbrt-v3 "perspective" camera: the field of view spans the shorter image axis, raster y
+/// grows downwards, camera space is left-handed with +z forward.
+class PerspectiveCamera {
+public:
+    /// Camera for an image of `width` x `height` pixels (the film may be resized: the field of
+    /// view of the shorter axis stays the same, as in pbrt).
+    PerspectiveCamera(const CameraDesc& desc, int width, int height);
+
+    /// Primary ray through continuous raster position (px, py) in [0, width] x [0, height].
+    Ray generateRay(float px, float py) const;
+
+    /// Raster position of a world-space point, false if it is behind the camera.
+    bool project(Vec3 world, float* px, float* py) const;
+
+    int width() const { return m_width; }
+    int height() const { return m_height; }
+    Vec3 position() const { return m_position; }
+
+private:
+    Transform m_cameraToWorld;
+    int m_width, m_height;
+    float m_screenX, m_screenY;  // half extents of the screen window at z = 1
+    Vec3 m_position;
+};
+
+}  // namespace viscache
