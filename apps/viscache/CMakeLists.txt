@@ -1,6 +1,9 @@
 # The thin CLI: one file per subcommand.
 add_executable(viscache
     main.cpp
+    common_options.cpp
+    interrupt.cpp
+    scene_options.cpp
     render_command.cpp
     diff_command.cpp
     bench_command.cpp

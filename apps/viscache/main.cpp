@@ -1,1 +1,27 @@
-int main() { return 0; }
+// viscache: progressive visibility caching for fast indirect illumination.
+#include <cstdio>
+#include <exception>
+
+#include "commands.h"
+#include "viscache/util/error.h"
+
+int main(int argc, char** argv) {
+    CLI::App app{"viscache: a renderer that caches visibility for fast indirect illumination"};
+    app.require_subcommand(1);
+    int exitCode = 0;
+    viscache::cli::addRenderCommand(app, exitCode);
+    viscache::cli::addDiffCommand(app, exitCode);
+    viscache::cli::addBenchCommand(app, exitCode);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e);
+    } catch (const std::bad_alloc&) {
+        std::fprintf(stderr, "error: out of memory\n");
+        return 1;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "error: %s\n", e.what());
+        return 1;
+    }
+    return exitCode;
+}

@@ -1,1 +1,90 @@
-// placeholder: tests written by the module's owner
+#include "viscache/accel/embree_scene.h"
+
+#include <gtest/gtest.h>
+
+#include "viscache/scene/default_scenes.h"
+#include "viscache/util/rng.h"
+#include "viscache/util/sampling.h"
+
+namespace viscache {
+namespace {
+
+Scene unitQuadScene() {
+    Scene scene;
+    TriangleMesh quad;
+    quad.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+    quad.normals = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}, {0, 0, 1}};
+    quad.uvs = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+    quad.indices = {0, 1, 2, 0, 2, 3};
+    quad.materialId = 3;
+    scene.meshes.push_back(quad);
+    return scene;
+}
+
+TEST(EmbreeScene, ClosestHitReportsPositionNormalsAndUv) {
+    Scene scene = unitQuadScene();
+    EmbreeScene accel(scene);
+    SurfaceHit hit;
+    ASSERT_TRUE(accel.intersect(Ray{{0.25f, 0.75f, 2.0f}, {0, 0, -1}}, &hit));
+    EXPECT_NEAR(hit.t, 2.0f, 1e-6f);
+    EXPECT_NEAR(hit.p.x, 0.25f, 1e-6f);
+    EXPECT_NEAR(hit.p.y, 0.75f, 1e-6f);
+    EXPECT_NEAR(hit.uv.x, 0.25f, 1e-6f);  // uv equals xy on this quad
+    EXPECT_NEAR(hit.uv.y, 0.75f, 1e-6f);
+    EXPECT_NEAR(hit.ng.z, 1.0f, 1e-6f);
+    EXPECT_NEAR(hit.ns.z, 1.0f, 1e-6f);
+    EXPECT_EQ(hit.materialId, 3u);
+    EXPECT_EQ(hit.primId, 1u);  // the (0,2,3) triangle holds the upper-left half
+}
+
+TEST(EmbreeScene, MissAndOcclusionRespectTheInterval) {
+    Scene scene = unitQuadScene();
+    EmbreeScene accel(scene);
+    SurfaceHit hit;
+    EXPECT_FALSE(accel.intersect(Ray{{2, 2, 1}, {0, 0, -1}}, &hit));
+    EXPECT_TRUE(accel.occluded(Ray{{0.5f, 0.5f, 1}, {0, 0, -1}, 0.0f, 1.5f}));
+    EXPECT_FALSE(accel.occluded(Ray{{0.5f, 0.5f, 1}, {0, 0, -1}, 0.0f, 0.5f}));
+}
+
+// The stream entry point must answer exactly like single rays (Embree's exact reference).
+TEST(EmbreeScene, StreamAgreesWithSingleRays) {
+    Scene scene = makeCornellBox();
+    EmbreeScene accel(scene);
+    Rng rng(3);
+    std::vector<Ray> rays;
+    Vec3 origin(0.278f, 0.27f, 0.28f);  // inside the box
+    for (int i = 0; i < 1000; ++i) rays.push_back(Ray{origin, sampleUniformSphere(rng.next2D())});
+    for (bool coherent : {false, true}) {
+        std::vector<SurfaceHit> hits(rays.size());
+        std::unique_ptr<bool[]> found(new bool[rays.size()]);
+        accel.intersectStream(rays.data(), rays.size(), hits.data(), found.get(), coherent);
+        for (size_t i = 0; i < rays.size(); ++i) {
+            SurfaceHit single;
+            bool f = accel.intersect(rays[i], &single);
+            ASSERT_EQ(found[i], f);
+            if (!f) continue;
+            EXPECT_FLOAT_EQ(hits[i].t, single.t);
+            EXPECT_EQ(hits[i].meshId, single.meshId);
+            EXPECT_EQ(hits[i].primId, single.primId);
+        }
+    }
+}
+
+TEST(EmbreeScene, EveryRayFromInsideTheClosedBoxHits) {
+    Scene scene = makeCornellBox();
+    EmbreeScene accel(scene);
+    Rng rng(9);
+    // The published box has no front wall: rays towards -z (the camera) escape.
+    int hits = 0, towardsBack = 0;
+    for (int i = 0; i < 2000; ++i) {
+        Vec3 d = sampleUniformSphere(rng.next2D());
+        if (d.z < 0.2f) continue;
+        ++towardsBack;
+        SurfaceHit h;
+        hits += accel.intersect(Ray{{0.278f, 0.27f, 0.1f}, d}, &h);
+    }
+    EXPECT_EQ(hits, towardsBack);
+}
+
+}  // namespace
+}  // namespace viscache

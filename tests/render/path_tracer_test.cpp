@@ -1,1 +1,124 @@
-// placeholder: tests written by the module's owner
+#include "viscache/render/path_tracer.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "support/scene_factories.h"
+#include "viscache/render/progressive.h"
+#include "viscache/scene/default_scenes.h"
+
+namespace viscache {
+namespace {
+
+struct Estimate {
+    double mean = 0, standardError = 0;
+};
+
+/// Mean luminance-free (green channel) estimate over `n` camera samples and its standard error.
+Estimate estimate(const PathTracer& pt, const PerspectiveCamera& cam, int n, uint64_t seed) {
+    double sum = 0, sumSq = 0;
+    for (int i = 0; i < n; ++i) {
+        Rng rng(hashSeed(seed, uint64_t(i)));
+        Vec2 u = rng.next2D();
+        double v = pt.samplePixel(u.x * cam.width(), u.y * cam.height(), rng).g;
+        sum += v;
+        sumSq += v * v;
+    }
+    Estimate e;
+    e.mean = sum / n;
+    e.standardError = std::sqrt(std::max(0.0, sumSq / n - e.mean * e.mean) / n);
+    return e;
+}
+
+class FurnaceTest : public ::testing::TestWithParam<DirectLighting> {};
+
+// Inside a closed box whose walls all emit Le and reflect with albedo a, radiance along any
+// ray is Le * (1 + a + ... + a^D) for D bounces: each bounce adds one more reflection of the
+// uniform emission. Exercises NEE, BSDF sampling, their MIS weights and Russian roulette.
+TEST_P(FurnaceTest, MatchesTheGeometricSeries) {
+    const float albedo = 0.5f, Le = 1.0f;
+    Scene scene = test::makeFurnaceBox(albedo, Le);
+    EmbreeScene accel(scene);
+    PerspectiveCamera cam(scene.camera, 16, 16);
+    for (int depth : {0, 1, 5}) {
+        PathTracerSettings s;
+        s.maxDepth = depth;
+        s.direct = GetParam();
+        PathTracer pt(accel, cam, s);
+        double expected = 0;
+        for (int k = 0; k <= depth; ++k) expected += Le * std::pow(albedo, k);
+        Estimate e = estimate(pt, cam, 20000, 17);
+        // 5 standard errors, plus float round-off.
+        EXPECT_NEAR(e.mean, expected, 5 * e.standardError + 1e-4) << "max depth " << depth;
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(AllStrategies, FurnaceTest,
+                         ::testing::Values(DirectLighting::kMis, DirectLighting::kLightOnly,
+                                           DirectLighting::kBsdfOnly));
+
+Film render(const Scene& scene, const EmbreeScene& accel, DirectLighting direct, int spp,
+            uint64_t seed, int size) {
+    PerspectiveCamera cam(scene.camera, size, size);
+    PathTracerSettings s;
+    s.maxDepth = 5;
+    s.direct = direct;
+    PathTracer pt(accel, cam, s);
+    Film film(size, size);
+    ProgressiveSettings ps;
+    ps.maxPasses = spp;
+    ps.seed = seed;
+    ps.showProgress = false;
+    renderProgressive(pt, film, ps);
+    return film;
+}
+
+double rmseBetween(const Film& a, const Film& b) {
+    double s = 0;
+    for (int y = 0; y < a.height(); ++y)
+        for (int x = 0; x < a.width(); ++x)
+            for (int k = 0; k < 3; ++k) s += sqr(a.pixel(x, y)[k] - b.pixel(x, y)[k]);
+    return std::sqrt(s / (3.0 * a.width() * a.height()));
+}
+
+TEST(PathTracer, SameSeedGivesTheSameImage) {
+    Scene scene = makeCornellBox();
+    EmbreeScene accel(scene);
+    Film a = render(scene, accel, DirectLighting::kMis, 3, 5, 24);
+    Film b = render(scene, accel, DirectLighting::kMis, 3, 5, 24);
+    Film c = render(scene, accel, DirectLighting::kMis, 3, 6, 24);
+    EXPECT_EQ(rmseBetween(a, b), 0.0);
+    EXPECT_GT(rmseBetween(a, c), 0.0);
+}
+
+// With and without MIS (and with BSDF sampling alone) the estimators are unbiased for the
+// same integral: their difference is noise only, so it shrinks like 1/sqrt(spp).
+TEST(PathTracer, DirectLightingStrategiesConvergeToTheSameImage) {
+    Scene scene = makeCornellBox();
+    EmbreeScene accel(scene);
+    for (DirectLighting other : {DirectLighting::kLightOnly, DirectLighting::kBsdfOnly}) {
+        double d16 = rmseBetween(render(scene, accel, DirectLighting::kMis, 16, 1, 32),
+                                 render(scene, accel, other, 16, 2, 32));
+        double d256 = rmseBetween(render(scene, accel, DirectLighting::kMis, 256, 3, 32),
+                                  render(scene, accel, other, 256, 4, 32));
+        // Pure noise would give d256 = d16 / 4; a bias would keep d256 near d16.
+        EXPECT_LT(d256, 0.4 * d16) << "strategy " << int(other);
+    }
+}
+
+TEST(PathTracer, BuiltInCornellBoxHasTheRedWallOnTheLeft) {
+    Scene scene = makeCornellBox();
+    EmbreeScene accel(scene);
+    Film film = render(scene, accel, DirectLighting::kMis, 8, 1, 32);
+    Color left, right;
+    for (int y = 8; y < 24; ++y) {
+        left += film.pixel(1, y);
+        right += film.pixel(30, y);
+    }
+    EXPECT_GT(left.r, 2 * left.g);
+    EXPECT_GT(right.g, 2 * right.r);
+}
+
+}  // namespace
+}  // namespace viscache

@@ -1,0 +1,24 @@
+#pragma once
+// Subcommands of the `viscache` program; each registers itself on the CLI11 app and stores
+// its exit status in `exitCode` when it runs.
+
+#include <CLI/CLI.hpp>
+
+namespace viscache::cli {
+
+void addRenderCommand(CLI::App& app, int& exitCode);
+void addDiffCommand(CLI::App& app, int& exitCode);
+void addBenchCommand(CLI::App& app, int& exitCode);
+
+/// Options every scene-taking command shares.
+struct CommonOptions {
+    bool quiet = false;
+    bool ignoreMissing = false;
+    int threads = 0;  ///< 0: all cores
+};
+/// Adds --quiet, --ignore-missing and --threads to `cmd`.
+void addCommonOptions(CLI::App& cmd, CommonOptions& options);
+/// Applies --quiet and --threads (the returned object limits oneTBB while it lives).
+std::shared_ptr<void> applyCommonOptions(const CommonOptions& options);
+
+}  // namespace viscache::cli

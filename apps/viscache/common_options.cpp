@@ -1,0 +1,24 @@
+#include <tbb/global_control.h>
+
+#include "commands.h"
+#include "viscache/util/log.h"
+
+namespace viscache::cli {
+
+void addCommonOptions(CLI::App& cmd, CommonOptions& options) {
+    cmd.add_flag("--quiet,-q", options.quiet, "No progress or information output");
+    cmd.add_flag("--ignore-missing", options.ignoreMissing,
+                 "Warn about absent referenced files instead of failing: missing meshes are "
+                 "skipped, missing textures become constants");
+    cmd.add_option("--threads", options.threads, "Worker threads (default: all cores)")
+        ->check(CLI::NonNegativeNumber);
+}
+
+std::shared_ptr<void> applyCommonOptions(const CommonOptions& options) {
+    setQuiet(options.quiet);
+    if (options.threads <= 0) return nullptr;
+    return std::make_shared<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                 size_t(options.threads));
+}
+
+}  // namespace viscache::cli

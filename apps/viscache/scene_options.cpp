@@ -1,0 +1,38 @@
+#include "scene_options.h"
+
+#include <charconv>
+
+#include "viscache/scene/default_scenes.h"
+#include "viscache/scene/scene_loader.h"
+#include "viscache/util/error.h"
+#include "viscache/util/log.h"
+
+namespace viscache::cli {
+
+Scene loadSceneOrDefault(const std::string& path, const CommonOptions& options) {
+    if (path.empty()) return makeCornellBox();
+    LoadOptions load;
+    load.ignoreMissing = options.ignoreMissing;
+    return loadScene(path, load);
+}
+
+std::pair<int, int> resolveResolution(const std::string& res, const Scene& scene) {
+    if (res.empty()) return {scene.width, scene.height};
+    auto x = res.find_first_of("xX");
+    int w = 0, h = 0;
+    bool ok = x != std::string::npos;
+    if (ok) {
+        auto r1 = std::from_chars(res.data(), res.data() + x, w);
+        auto r2 = std::from_chars(res.data() + x + 1, res.data() + res.size(), h);
+        ok = r1.ec == std::errc() && r1.ptr == res.data() + x && r2.ec == std::errc() &&
+             r2.ptr == res.data() + res.size();
+    }
+    // 16384^2 pixels of film need 6 GiB: beyond that it is a typo, not a render.
+    constexpr int kMaxSide = 16384;
+    if (!ok || w <= 0 || h <= 0 || w > kMaxSide || h > kMaxSide)
+        throw Error("--res " + res + ": expected WIDTHxHEIGHT with sides from 1 to " +
+                    std::to_string(kMaxSide) + ", e.g. 640x360");
+    return {w, h};
+}
+
+}  // namespace viscache::cli

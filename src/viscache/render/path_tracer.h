@@ -1,0 +1,51 @@
+#pragma once
+// The reference integrator `path` (SPEC 8): unidirectional path tracing with next-event
+// estimation and multiple importance sampling, Russian roulette and the scene's max depth.
+
+#include <memory>
+#include <vector>
+
+#include "viscache/accel/embree_scene.h"
+#include "viscache/render/integrator.h"
+#include "viscache/scene/camera.h"
+#include "viscache/scene/light_sampler.h"
+
+namespace viscache {
+
+/// How direct light is gathered; all three converge to the same image (tests check it).
+enum class DirectLighting {
+    kMis,       ///< light sampling and BSDF sampling combined by the power heuristic (default)
+    kLightOnly, ///< light sampling; emission is counted only on camera and specular bounces
+    kBsdfOnly,  ///< BSDF sampling only (delta lights are then invisible)
+};
+
+/// Settings of the path tracer.
+struct PathTracerSettings {
+    int maxDepth = 5;  ///< bounces; 1 = direct light only (pbrt's maxdepth)
+    int rrDepth = 3;   ///< Russian roulette starts after this many bounces
+    DirectLighting direct = DirectLighting::kMis;
+};
+
+/// Reference path tracer over an Embree scene.
+class PathTracer : public Integrator {
+public:
+    /// `accel` (and its scene) and `camera` must outlive the integrator.
+    PathTracer(const EmbreeScene& accel, const PerspectiveCamera& camera,
+               const PathTracerSettings& settings);
+
+    Color samplePixel(float px, float py, Rng& rng) const override;
+    std::string name() const override { return "path"; }
+
+    /// Radiance along `ray` (a camera ray or any other starting ray).
+    Color radiance(const Ray& ray, Rng& rng) const;
+
+private:
+    const EmbreeScene& m_accel;
+    const Scene& m_scene;
+    const PerspectiveCamera& m_camera;
+    PathTracerSettings m_settings;
+    LightSampler m_lightSampler;
+    std::vector<const Light*> m_infiniteLights;
+};
+
+}  // namespace viscache
