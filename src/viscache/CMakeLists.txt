@@ -24,6 +24,11 @@ add_library(viscache_lib
     # scene: lights
     scene/light_factory.cpp
     scene/light_sampler.cpp
+    scene/lights/point_light.cpp
+    scene/lights/spot_light.cpp
+    scene/lights/distant_light.cpp
+    scene/lights/infinite_light.cpp
+    scene/lights/area_light.cpp
     # accel
     accel/embree_scene.cpp
     # render

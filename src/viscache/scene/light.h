@@ -2,6 +2,7 @@
 // Light interface. All directions are world space; pdfs are per unit solid angle at the
 // receiving point.
 
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -36,6 +37,14 @@ public:
     /// Radiance emitted from an area light's surface towards `w` at a point with geometric
     /// normal `n` (zero for non-area lights and for the back side of one-sided emitters).
     virtual Color emitted(Vec3 n, Vec3 w) const { (void)n; (void)w; return {}; }
+    /// emitted() for a hit on triangle `primId` of the light's mesh (SurfaceHit::primId), with
+    /// `ngUnflipped` the hit's unit geometric normal from the winding (SurfaceHit::ng) and `w`
+    /// pointing from the light towards the receiver. Area lights orient each triangle's
+    /// emitting side separately, which emitted() cannot know; integrators should call this.
+    virtual Color emittedAt(uint32_t primId, Vec3 ngUnflipped, Vec3 w) const {
+        (void)primId;
+        return emitted(ngUnflipped, w);
+    }
     /// True for lights that light escaping rays (Le is meaningful).
     virtual bool isInfinite() const { return false; }
     /// True for point, spot and distant lights.

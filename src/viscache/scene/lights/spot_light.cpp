@@ -1,0 +1,45 @@
+#include "viscache/scene/lights/spot_light.h"
+
+namespace viscache {
+
+namespace {
+float cosDegrees(float deg) { return std::cos(deg * (kPi / 180.0f)); }
+}  // namespace
+
+SpotLight::SpotLight(const Transform& spotToWorld, Color intensity, float coneAngleDeg,
+                     float coneDeltaDeg)
+    : m_worldToSpot(spotToWorld.inverse()),
+      m_position(spotToWorld.applyPoint(Vec3(0, 0, 0))),
+      m_intensity(intensity),
+      m_cosTotalWidth(cosDegrees(coneAngleDeg)),
+      m_cosFalloffStart(cosDegrees(coneAngleDeg - coneDeltaDeg)) {}
+
+float SpotLight::falloff(Vec3 w) const {
+    Vec3 wl = normalize(m_worldToSpot.applyVector(w));
+    float cosTheta = wl.z;
+    if (cosTheta < m_cosTotalWidth) return 0.0f;
+    if (cosTheta >= m_cosFalloffStart) return 1.0f;
+    float delta = (cosTheta - m_cosTotalWidth) / (m_cosFalloffStart - m_cosTotalWidth);
+    return (delta * delta) * (delta * delta);
+}
+
+std::optional<LightSample> SpotLight::sampleLi(Vec3 p, Vec2) const {
+    Vec3 d = m_position - p;
+    float dist2 = lengthSquared(d);
+    if (!(dist2 > 0)) return std::nullopt;
+    float dist = std::sqrt(dist2);
+    LightSample s;
+    s.wi = d / dist;
+    s.distance = dist;
+    s.Li = m_intensity * (falloff(-s.wi) / dist2);
+    s.pdf = 1.0f;
+    s.delta = true;
+    return s;
+}
+
+float SpotLight::power() const {
+    return m_intensity.luminance() * 2.0f * kPi *
+           (1.0f - 0.5f * (m_cosFalloffStart + m_cosTotalWidth));
+}
+
+}  // namespace viscache
