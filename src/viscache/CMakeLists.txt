@@ -12,6 +12,7 @@ add_library(viscache_lib
     scene/scene_builder.cpp
     scene/scene_loader.cpp
     scene/ply.cpp
+    scene/shapes.cpp
     scene/mesh_import.cpp
     scene/default_scenes.cpp
     scene/scene.cpp

@@ -299,8 +299,10 @@ std::vector<std::string> ParamSet::getStrings(const std::string& name) const {
 
 void ParamSet::warnUnused(const std::string& context) const {
     for (const Param& p : m_params)
-        if (!p.used)
+        if (!p.used) {
             warn("{}: unknown parameter '{}' for {}", p.location.toString(), p.name, context);
+            p.used = true;  // so a second call (factory, then builder) does not repeat it
+        }
 }
 
 }  // namespace viscache
