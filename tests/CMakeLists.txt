@@ -7,6 +7,7 @@ add_executable(viscache_tests
     # util
     util/transform_test.cpp
     util/distribution_test.cpp
+    util/sampling_test.cpp
     # scene: parsing
     scene/tokenizer_test.cpp
     scene/parser_test.cpp
@@ -18,6 +19,8 @@ add_executable(viscache_tests
     scene/material_test.cpp
     # scene: lights
     scene/light_test.cpp
+    scene/infinite_light_test.cpp
+    scene/light_sampler_test.cpp
     # accel
     accel/embree_scene_test.cpp
     # render

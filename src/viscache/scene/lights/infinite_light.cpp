@@ -49,7 +49,10 @@ void InfiniteLight::buildDistribution() {
             rows[size_t(y) * w + x] = 0.125f * at(x - 1, y) + 0.75f * at(x, y) + 0.125f * at(x + 1, y);
     std::vector<float> weights(lum.size());
     for (int y = 0; y < h; ++y) {
-        float sinTheta = std::sin(kPi * (float(y) + 0.5f) / float(h));
+        // The mean of sin(theta) over the row rather than its centre value: the row's exact
+        // solid angle, so the integral (and power()) of a constant map is exact at any size.
+        float theta0 = kPi * float(y) / float(h), theta1 = kPi * float(y + 1) / float(h);
+        float sinTheta = (std::cos(theta0) - std::cos(theta1)) / (theta1 - theta0);
         for (int x = 0; x < w; ++x) {
             auto r = [&](int yy) { return rows[size_t(clamp(yy, 0, h - 1)) * w + x]; };
             float f = 0.125f * r(y - 1) + 0.75f * r(y) + 0.125f * r(y + 1);

@@ -17,7 +17,7 @@ namespace viscache {
 /// theta = 0, i.e. light-space +z. Le is bilinear in the pixels (wrapping in s, clamped in t).
 ///
 /// Sampling: a map is importance-sampled by a Distribution2D over its pixels weighted by
-/// luminance * sin(theta), where each pixel's luminance is first filtered with the (1/8, 3/4,
+/// luminance * sin(theta) (sin averaged over the pixel's row), where each pixel's luminance is first filtered with the (1/8, 3/4,
 /// 1/8) kernel in both axes: that is the exact integral of the bilinear Le over the pixel, so
 /// every direction with Le > 0 has pdf > 0 (pbrt-v3's pixel-centred weights miss the
 /// bilinear bleed into black neighbours, a bias). A constant light is sampled uniformly over
