@@ -276,7 +276,7 @@ struct Source {
         bool fits;
         if constexpr (std::is_same_v<Reader, AsciiReader>) fits = reader.canHold(n, 1);
         else fits = reader.canHold(n, sizeOf(p.type));
-        if (!fits) throw error(fmt::format("list '{}' of {} items does not fit in the file", p.name, n));
+        if (!fits) throw error(fmt::format("list '{}' of {} items does not fit in the file (truncated or corrupt)", p.name, n));
         return n;
     }
 };
