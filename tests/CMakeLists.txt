@@ -15,6 +15,7 @@ add_executable(viscache_tests
     scene/scene_builder_test.cpp
     scene/camera_test.cpp
     # scene: appearance
+    scene/image_test.cpp
     scene/texture_test.cpp
     scene/material_test.cpp
     # scene: lights

@@ -19,6 +19,8 @@ add_library(viscache_lib
     scene/camera.cpp
     # scene: appearance
     scene/image.cpp
+    scene/image_cache.cpp
+    scene/textures.cpp
     scene/texture_factory.cpp
     scene/microfacet.cpp
     scene/material_factory.cpp

@@ -1,1 +1,219 @@
-// placeholder: tests written by the module's owner
+// Textures as uv functions: image maps (bilinear, v = 0 at the bottom, repeat, gamma),
+// checkerboards, constants, scale, missing files and the parameter helpers.
+#include <gtest/gtest.h>
+
+#include <OpenImageIO/imageio.h>
+
+#include <filesystem>
+
+#include "viscache/scene/texture_factory.h"
+#include "viscache/scene/textures.h"
+#include "viscache/util/log.h"
+
+namespace viscache {
+namespace {
+
+namespace fs = std::filesystem;
+
+Param param(const std::string& type, const std::string& name, std::vector<double> v) {
+    Param p;
+    p.type = type;
+    p.name = name;
+    p.numbers = std::move(v);
+    return p;
+}
+Param stringParam(const std::string& type, const std::string& name, const std::string& s) {
+    Param p;
+    p.type = type;
+    p.name = name;
+    p.strings = {s};
+    return p;
+}
+Param boolParam(const std::string& name, bool b) {
+    Param p;
+    p.type = "bool";
+    p.name = name;
+    p.bools = {b};
+    return p;
+}
+
+class TextureImageTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        m_dir = fs::temp_directory_path() /
+                ("viscache_texture_test_" + std::to_string(::getpid()) + "_" +
+                 ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::create_directories(m_dir);
+        // 2 x 2 EXR, row 0 (top) = red 1, green 2; row 1 (bottom) = blue 3, white 4.
+        std::vector<float> px = {1, 0, 0, 0, 2, 0, 0, 0, 3, 4, 4, 4};
+        auto out = OIIO::ImageOutput::create((m_dir / "t.exr").string());
+        OIIO::ImageSpec spec(2, 2, 3, OIIO::TypeDesc::FLOAT);
+        out->open((m_dir / "t.exr").string(), spec);
+        out->write_image(OIIO::TypeDesc::FLOAT, px.data());
+        out->close();
+        m_ctx.directory = m_dir.string();
+    }
+    void TearDown() override { fs::remove_all(m_dir); }
+
+    ColorTexturePtr imageMap(std::vector<Param> extra = {}) {
+        ParamSet ps;
+        ps.add(stringParam("string", "filename", "t.exr"));
+        for (auto& p : extra) ps.add(p);
+        return makeColorTexture("imagemap", ps, {}, m_ctx);
+    }
+    fs::path m_dir;
+    LoadContext m_ctx;
+};
+
+void expectColor(Color a, Color b, float tol = 1e-5f) {
+    EXPECT_NEAR(a.r, b.r, tol);
+    EXPECT_NEAR(a.g, b.g, tol);
+    EXPECT_NEAR(a.b, b.b, tol);
+}
+
+TEST_F(TextureImageTest, TexelCentresAndBottomRowAtVZero) {
+    auto t = imageMap();
+    // Texel centres: u = 0.25 / 0.75; v = 0.25 is the bottom row, v = 0.75 the top.
+    expectColor(t->eval(Vec2(0.25f, 0.75f)), Color(1, 0, 0));
+    expectColor(t->eval(Vec2(0.75f, 0.75f)), Color(0, 2, 0));
+    expectColor(t->eval(Vec2(0.25f, 0.25f)), Color(0, 0, 3));
+    expectColor(t->eval(Vec2(0.75f, 0.25f)), Color(4, 4, 4));
+}
+
+TEST_F(TextureImageTest, BilinearBetweenTexelsAndRepeatWrap) {
+    auto t = imageMap();
+    // Centre of the image: the mean of the four texels.
+    expectColor(t->eval(Vec2(0.5f, 0.5f)), Color(5, 6, 7) * 0.25f);
+    // Halfway between the two top texels.
+    expectColor(t->eval(Vec2(0.5f, 0.75f)), Color(0.5f, 1, 0));
+    // u = 0 lies between the last and first columns under repeat.
+    expectColor(t->eval(Vec2(0.0f, 0.75f)), Color(0.5f, 1, 0));
+    // Whole periods away: the same values.
+    expectColor(t->eval(Vec2(3.25f, -1.25f)), Color(1, 0, 0), 1e-4f);
+}
+
+TEST_F(TextureImageTest, ScaleInvertAndUvTransform) {
+    auto scaled = imageMap({param("float", "scale", {0.5}), param("float", "uscale", {0.5}),
+                            param("float", "udelta", {0.5})});
+    // u = 0.5 maps to s = 0.75: the right column.
+    expectColor(scaled->eval(Vec2(0.5f, 0.75f)), Color(0, 1, 0));
+    auto inverted = imageMap({boolParam("invert", true)});
+    expectColor(inverted->eval(Vec2(0.25f, 0.75f)), Color(0, 1, 1));
+    expectColor(inverted->eval(Vec2(0.75f, 0.25f)), Color(0, 0, 0));  // clamped at 0
+}
+
+TEST_F(TextureImageTest, FloatImageAveragesChannels) {
+    ParamSet ps;
+    ps.add(stringParam("string", "filename", "t.exr"));
+    auto t = makeFloatTexture("imagemap", ps, {}, m_ctx);
+    EXPECT_NEAR(t->eval(Vec2(0.75f, 0.25f)), 4.0f, 1e-5f);
+    EXPECT_NEAR(t->eval(Vec2(0.25f, 0.25f)), 1.0f, 1e-5f);
+}
+
+TEST_F(TextureImageTest, PngDefaultsToGammaDecode) {
+    std::string p = (m_dir / "g.png").string();
+    auto out = OIIO::ImageOutput::create(p);
+    OIIO::ImageSpec spec(1, 1, 3, OIIO::TypeDesc::UINT8);
+    std::vector<uint8_t> px = {128, 128, 128};
+    out->open(p, spec);
+    out->write_image(OIIO::TypeDesc::UINT8, px.data());
+    out->close();
+    ParamSet ps;
+    ps.add(stringParam("string", "filename", "g.png"));
+    EXPECT_NEAR(makeColorTexture("imagemap", ps, {}, m_ctx)->eval(Vec2(0.5f, 0.5f)).r, 0.21586f,
+                1e-4f);
+    ParamSet raw;
+    raw.add(stringParam("string", "filename", "g.png"));
+    raw.add(boolParam("gamma", false));
+    EXPECT_NEAR(makeColorTexture("imagemap", raw, {}, m_ctx)->eval(Vec2(0.5f, 0.5f)).r,
+                128 / 255.0f, 1e-5f);
+}
+
+TEST_F(TextureImageTest, MissingImageThrowsNamingTheFile) {
+    ParamSet ps;
+    ps.add(stringParam("string", "filename", "missing.tga"));
+    m_ctx.location = SourceLocation{"scene.pbrt", 12, 1};
+    try {
+        makeColorTexture("imagemap", ps, {}, m_ctx);
+        FAIL() << "no exception";
+    } catch (const MissingFileError& e) {
+        EXPECT_NE(e.path().find("missing.tga"), std::string::npos);
+        EXPECT_NE(std::string(e.what()).find("scene.pbrt:12"), std::string::npos) << e.what();
+    }
+}
+
+TEST_F(TextureImageTest, IgnoreMissingWarnsAndFallsBackToGrey) {
+    ParamSet ps;
+    ps.add(stringParam("string", "filename", "missing.tga"));
+    m_ctx.ignoreMissing = true;
+    int before = warningCount();
+    auto t = makeColorTexture("imagemap", ps, {}, m_ctx);
+    EXPECT_EQ(warningCount(), before + 1);
+    expectColor(t->eval(Vec2(0.3f, 0.9f)), Color(0.5f));
+}
+
+TEST(TextureChecker, AlternatesAndScales) {
+    ParamSet ps;
+    ps.add(param("rgb", "tex1", {1, 0, 0}));
+    ps.add(param("rgb", "tex2", {0, 0, 1}));
+    ps.add(param("float", "uscale", {4}));
+    ps.add(param("float", "vscale", {4}));
+    auto t = makeColorTexture("checkerboard", ps, {}, LoadContext{});
+    EXPECT_EQ(t->eval(Vec2(0.1f, 0.1f)), Color(1, 0, 0));   // cell (0, 0)
+    EXPECT_EQ(t->eval(Vec2(0.35f, 0.1f)), Color(0, 0, 1));  // cell (1, 0)
+    EXPECT_EQ(t->eval(Vec2(0.35f, 0.35f)), Color(1, 0, 0)); // cell (1, 1)
+    EXPECT_EQ(t->eval(Vec2(0.1f, 0.35f)), Color(0, 0, 1));  // cell (0, 1)
+    EXPECT_EQ(t->eval(Vec2(-0.1f, 0.1f)), Color(0, 0, 1));  // cell (-1, 0)
+}
+
+TEST(TextureBasic, ConstantScaleAndNamedLookup) {
+    NamedTextures named;
+    ParamSet c;
+    c.add(param("rgb", "value", {0.2, 0.4, 0.6}));
+    named.colors["c"] = makeColorTexture("constant", c, named, LoadContext{});
+    ParamSet f;
+    f.add(param("float", "value", {0.5}));
+    named.floats["f"] = makeFloatTexture("constant", f, named, LoadContext{});
+    ParamSet s;
+    s.add(stringParam("texture", "tex1", "c"));
+    s.add(param("rgb", "tex2", {2, 2, 2}));
+    auto scaled = makeColorTexture("scale", s, named, LoadContext{});
+    expectColor(scaled->eval(Vec2()), Color(0.4f, 0.8f, 1.2f));
+
+    ParamSet m;
+    m.add(stringParam("texture", "Kd", "c"));
+    m.add(stringParam("texture", "Ks", "f"));  // a float texture where a colour is expected
+    m.add(param("rgb", "Kr", {0.1, 0.2, 0.3}));
+    m.add(param("float", "sigma", {10}));
+    expectColor(getColorParam(m, "Kd", Color(), named)->eval(Vec2()), Color(0.2f, 0.4f, 0.6f));
+    expectColor(getColorParam(m, "Ks", Color(), named)->eval(Vec2()), Color(0.5f));
+    expectColor(getColorParam(m, "Kr", Color(), named)->eval(Vec2()), Color(0.1f, 0.2f, 0.3f));
+    expectColor(getColorParam(m, "Kt", Color(0.7f), named)->eval(Vec2()), Color(0.7f));
+    EXPECT_FLOAT_EQ(getFloatParam(m, "sigma", 0, named)->eval(Vec2()), 10);
+    EXPECT_FLOAT_EQ(getFloatParam(m, "absent", 3, named)->eval(Vec2()), 3);
+}
+
+TEST(TextureBasic, UnknownTextureNameIsAnErrorAtTheParameter) {
+    ParamSet m;
+    Param p = stringParam("texture", "Kd", "nosuch");
+    p.location = SourceLocation{"a.pbrt", 5, 9};
+    m.add(p);
+    try {
+        getColorParam(m, "Kd", Color(), {});
+        FAIL() << "no exception";
+    } catch (const Error& e) {
+        std::string msg = e.what();
+        EXPECT_NE(msg.find("a.pbrt:5:9"), std::string::npos) << msg;
+        EXPECT_NE(msg.find("nosuch"), std::string::npos) << msg;
+    }
+}
+
+TEST(TextureBasic, UnknownClassWarnsAndGivesAConstant) {
+    int before = warningCount();
+    auto t = makeColorTexture("wrinkled", ParamSet{}, {}, LoadContext{});
+    EXPECT_EQ(warningCount(), before + 1);
+    EXPECT_EQ(t->eval(Vec2(0.2f, 0.2f)), Color(0.5f));
+}
+
+}  // namespace
+}  // namespace viscache

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "viscache/util/error.h"
 #include "viscache/util/math.h"
 
 namespace viscache {
@@ -20,7 +21,8 @@ struct Image {
 
 /// Reads any image OpenImageIO can read (TGA, PNG, EXR, PFM, ...) as linear RGB.
 /// `srgbToLinear` decodes the sRGB transfer curve (pbrt's "gamma" for 8-bit files).
-/// Throws MissingFileError if the file is absent, Error if it cannot be decoded.
-Image loadImage(const std::string& path, bool srgbToLinear);
+/// Throws MissingFileError if the file is absent, Error (naming the file and OpenImageIO's
+/// message) if it cannot be decoded; `where` (default: unknown) prefixes both messages.
+Image loadImage(const std::string& path, bool srgbToLinear, const SourceLocation& where = {});
 
 }  // namespace viscache
