@@ -278,5 +278,57 @@ TEST(Parser, MissingIncludeIsMissingFileErrorAtTheDirective) {
     }
 }
 
+TEST(Parser, IncludeDepthIsBounded) {
+    fs::path dir = freshDir("deep");
+    for (int i = 0; i < kMaxIncludeDepth + 5; ++i)
+        writeFile(dir / fmt::format("f{}.pbrt", i), fmt::format("Include \"f{}.pbrt\"\n", i + 1));
+    Recorder r;
+    try {
+        parseFile((dir / "f0.pbrt").string(), r);
+        FAIL() << "unbounded include chain accepted";
+    } catch (const MissingFileError&) {
+        FAIL() << "the chain should stop at the depth limit before reaching its end";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("nested deeper than"), std::string::npos) << e.what();
+    }
+}
+
+TEST(Parser, ParamSetGettersValidateTypeAndCount) {
+    Recorder r = parse(
+        "Shape \"s\" \"float f\" [1 2] \"integer i\" 3 \"string s\" [\"a\" \"b\"] \"rgb c\" [1 2]\n"
+        "  \"spectrum odd\" [400 1 500] \"blackbody bb\" [2000 3] \"point p\" [1 2 3]\n");
+    const ParamSet& p = r.params.at(0);
+    auto msg = [](auto&& f) {
+        try {
+            f();
+        } catch (const Error& e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    EXPECT_EQ(msg([&] { p.getFloat("f", 0); }),
+              "t.pbrt:1:11: parameter 'f' expects 1 float value, got 2");
+    EXPECT_NE(msg([&] { p.getInt("f", 0); }).find("has type 'float', expected 'integer'"), std::string::npos);
+    EXPECT_FLOAT_EQ(p.getFloat("i", 0), 3.0f);  // an integer is a valid float
+    EXPECT_NE(msg([&] { p.getString("s", ""); }).find("expects 1 string value, got 2"), std::string::npos);
+    EXPECT_EQ(p.getStrings("s"), (std::vector<std::string>{"a", "b"}));
+    EXPECT_NE(msg([&] { p.getRGB("c", Color()); }).find("expects 3 rgb values, got 2"), std::string::npos);
+    EXPECT_NE(msg([&] { p.getRGB("odd", Color()); }).find("(wavelength, value) pairs"), std::string::npos);
+    Color bb = p.getRGB("bb", Color());
+    EXPECT_NEAR(bb.maxComponent(), 3.0f, 1e-4f);  // normalised, then scaled
+    EXPECT_NEAR(bb.r, 3.0f, 1e-4f);               // 2000 K is red
+    EXPECT_NE(msg([&] { p.getVector("p", Vec3()); }).find("expected 'vector'"), std::string::npos);
+    EXPECT_EQ(p.getPoint("p", Vec3()), Vec3(1, 2, 3));
+    EXPECT_FALSE(p.getTextureName("p").has_value());  // a constant, not a texture
+    EXPECT_FLOAT_EQ(p.getFloat("absent", 2.5f), 2.5f);
+    // Unused parameters warn once, however often warnUnused is called.
+    int before = warningCount();
+    p.warnUnused("Shape \"s\"");
+    int after = warningCount();
+    EXPECT_EQ(after - before, 3);  // f (bad count), c, odd were never read successfully
+    p.warnUnused("Shape \"s\"");
+    EXPECT_EQ(warningCount(), after);
+}
+
 }  // namespace
 }  // namespace viscache
