@@ -15,9 +15,12 @@ add_executable(viscache_tests
     scene/scene_builder_test.cpp
     scene/camera_test.cpp
     # scene: appearance
+    scene/bsdf_test_util.cpp
     scene/image_test.cpp
     scene/texture_test.cpp
+    scene/microfacet_test.cpp
     scene/material_test.cpp
+    scene/material_factory_test.cpp
     # scene: lights
     scene/light_test.cpp
     scene/infinite_light_test.cpp

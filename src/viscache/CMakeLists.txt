@@ -23,6 +23,15 @@ add_library(viscache_lib
     scene/textures.cpp
     scene/texture_factory.cpp
     scene/microfacet.cpp
+    scene/lobe_mix.cpp
+    scene/diffuse_bxdf.cpp
+    scene/microfacet_bxdf.cpp
+    scene/specular_bxdf.cpp
+    scene/dielectric_bxdf.cpp
+    scene/fresnel_blend_bxdf.cpp
+    scene/lobe_material.cpp
+    scene/materials.cpp
+    scene/mix_material.cpp
     scene/material_factory.cpp
     # scene: lights
     scene/light_factory.cpp

@@ -1,0 +1,47 @@
+#pragma once
+// One scattering lobe with fixed parameters (textures already evaluated), in the local
+// shading frame. Materials combine lobes with a LobeMix; lobes live on the stack.
+
+#include <optional>
+
+#include "viscache/scene/material.h"
+
+namespace viscache {
+
+/// A BSDF lobe. Non-delta lobes return only wi (and eta) from `sample`: the LobeMix fills f and
+/// pdf from eval/pdf of all lobes so that samples and evaluations agree exactly. Delta lobes
+/// return a complete BsdfSample (material.h's delta convention) and zero from eval/pdf.
+class Bxdf {
+public:
+    Bxdf(const Bxdf&) = default;
+    Bxdf& operator=(const Bxdf&) = default;
+
+    /// BSDF value without the cosine; zero for delta lobes.
+    virtual Color eval(Vec3 wo, Vec3 wi) const = 0;
+    /// Solid-angle density of `sample`; zero for delta lobes.
+    virtual float pdf(Vec3 wo, Vec3 wi) const = 0;
+    /// Samples wi; `uc` is a uniform number for a discrete choice inside the lobe.
+    virtual std::optional<BsdfSample> sample(Vec3 wo, float uc, Vec2 u) const = 0;
+    /// True if the lobe is a Dirac delta (mirror, smooth glass, pass-through).
+    virtual bool isDelta() const = 0;
+
+protected:
+    Bxdf() = default;
+    // Not virtual and trivial: lobes are placed in a LobeMix's buffer and never deleted
+    // through a base pointer.
+    ~Bxdf() = default;
+};
+
+/// Runs `f(wo, wi)` with both directions mirrored to wo's positive side: reflection lobes
+/// are written for wo.z > 0 and become two-sided this way (transmissive materials are hit
+/// from behind; opaque ones are cut to the upper hemisphere by the LobeMix).
+template <typename F>
+inline auto withUpperWo(Vec3 wo, Vec3 wi, F&& f) {
+    if (wo.z < 0) {
+        wo.z = -wo.z;
+        wi.z = -wi.z;
+    }
+    return f(wo, wi);
+}
+
+}  // namespace viscache

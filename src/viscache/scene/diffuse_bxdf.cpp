@@ -1,0 +1,69 @@
+#include "viscache/scene/diffuse_bxdf.h"
+
+#include "viscache/scene/shading_frame.h"
+
+namespace viscache {
+
+namespace {
+/// Cosine sample on wo's side of the surface.
+BsdfSample sampleCosineOnWoSide(Vec3 wo, Vec2 u) {
+    Vec3 wi = sampleCosineLobe(u);
+    if (wo.z < 0) wi.z = -wi.z;
+    BsdfSample s;
+    s.wi = wi;
+    return s;
+}
+}  // namespace
+
+Color LambertBxdf::eval(Vec3 wo, Vec3 wi) const {
+    return sameHemisphere(wo, wi) ? m_r * kInvPi : Color();
+}
+
+float LambertBxdf::pdf(Vec3 wo, Vec3 wi) const {
+    return sameHemisphere(wo, wi) ? cosineLobePdf(wi) : 0;
+}
+
+std::optional<BsdfSample> LambertBxdf::sample(Vec3 wo, float, Vec2 u) const {
+    if (wo.z == 0) return std::nullopt;
+    return sampleCosineOnWoSide(wo, u);
+}
+
+OrenNayarBxdf::OrenNayarBxdf(Color r, float sigmaDegrees) : m_r(r) {
+    float sigma = sigmaDegrees * kPi / 180;
+    float s2 = sigma * sigma;
+    m_a = 1 - s2 / (2 * (s2 + 0.33f));
+    m_b = 0.45f * s2 / (s2 + 0.09f);
+}
+
+Color OrenNayarBxdf::eval(Vec3 wo, Vec3 wi) const {
+    if (!sameHemisphere(wo, wi)) return {};
+    float cosI = std::abs(wi.z), cosO = std::abs(wo.z);
+    float sinI = safeSqrt(1 - cosI * cosI), sinO = safeSqrt(1 - cosO * cosO);
+    // cos(phi_i - phi_o) from the tangent-plane components, guarded at the pole.
+    float maxCos = 0;
+    if (sinI > 1e-4f && sinO > 1e-4f) {
+        float cosPhiI = wi.x / sinI, sinPhiI = wi.y / sinI;
+        float cosPhiO = wo.x / sinO, sinPhiO = wo.y / sinO;
+        maxCos = std::max(0.0f, cosPhiI * cosPhiO + sinPhiI * sinPhiO);
+    }
+    float sinAlpha, tanBeta;
+    if (cosI > cosO) {
+        sinAlpha = sinO;
+        tanBeta = sinI / cosI;
+    } else {
+        sinAlpha = sinI;
+        tanBeta = cosO > 0 ? sinO / cosO : 0;
+    }
+    return m_r * (kInvPi * (m_a + m_b * maxCos * sinAlpha * tanBeta));
+}
+
+float OrenNayarBxdf::pdf(Vec3 wo, Vec3 wi) const {
+    return sameHemisphere(wo, wi) ? cosineLobePdf(wi) : 0;
+}
+
+std::optional<BsdfSample> OrenNayarBxdf::sample(Vec3 wo, float, Vec2 u) const {
+    if (wo.z == 0) return std::nullopt;
+    return sampleCosineOnWoSide(wo, u);
+}
+
+}  // namespace viscache

@@ -1,0 +1,56 @@
+#include "viscache/scene/fresnel_blend_bxdf.h"
+
+#include "viscache/scene/fresnel.h"
+#include "viscache/scene/shading_frame.h"
+
+namespace viscache {
+
+Color FresnelBlendBxdf::eval(Vec3 wo, Vec3 wi) const {
+    if (!sameHemisphere(wo, wi)) return {};
+    return withUpperWo(wo, wi, [&](Vec3 o, Vec3 i) {
+        // Ashikhmin-Shirley's diffuse term: energy the coat does not reflect, with their
+        // normalisation 28 / (23 pi).
+        float fade = (1 - schlickWeight(0.5f * i.z)) * (1 - schlickWeight(0.5f * o.z));
+        Color diffuse = m_rd * (Color(1) - m_rs) * (28.0f / (23.0f * kPi) * fade);
+        Vec3 wm = o + i;
+        if (lengthSquared(wm) == 0) return diffuse;
+        wm = normalize(wm);
+        float cosIm = dot(i, wm);
+        Color schlick = m_rs + (Color(1) - m_rs) * schlickWeight(cosIm);
+        Color specular =
+            schlick * (m_distribution.d(wm) / (4 * std::abs(cosIm) * std::max(i.z, o.z)));
+        return diffuse + specular;
+    });
+}
+
+float FresnelBlendBxdf::pdf(Vec3 wo, Vec3 wi) const {
+    if (!sameHemisphere(wo, wi)) return 0;
+    return withUpperWo(wo, wi, [&](Vec3 o, Vec3 i) {
+        float p = cosineLobePdf(i);
+        Vec3 wm = o + i;
+        if (lengthSquared(wm) > 0) {
+            wm = normalize(wm);
+            float cosOm = dot(o, wm);
+            if (cosOm > 0) p += m_distribution.visibleD(o, wm) / (4 * cosOm);
+        }
+        return 0.5f * p;
+    });
+}
+
+std::optional<BsdfSample> FresnelBlendBxdf::sample(Vec3 wo, float uc, Vec2 u) const {
+    if (wo.z == 0) return std::nullopt;
+    Vec3 o = wo.z < 0 ? Vec3(wo.x, wo.y, -wo.z) : wo;
+    Vec3 wi;
+    if (uc < 0.5f) {
+        wi = sampleCosineLobe(u);
+    } else {
+        wi = reflect(o, m_distribution.sampleVisible(o, u));
+        if (wi.z <= 0) return std::nullopt;
+    }
+    if (wo.z < 0) wi.z = -wi.z;
+    BsdfSample s;
+    s.wi = wi;
+    return s;
+}
+
+}  // namespace viscache

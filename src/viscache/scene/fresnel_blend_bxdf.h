@@ -1,0 +1,26 @@
+#pragma once
+// pbrt-v3's FresnelBlend (Ashikhmin and Shirley 2000): a diffuse substrate under a glossy
+// coat, the "substrate" material.
+
+#include "viscache/scene/bxdf.h"
+#include "viscache/scene/microfacet.h"
+
+namespace viscache {
+
+/// Ashikhmin-Shirley BRDF with diffuse Rd, specular Rs (Schlick Fresnel) and a GGX
+/// distribution; sampled half by the cosine, half by visible normals. Two-sided.
+class FresnelBlendBxdf final : public Bxdf {
+public:
+    FresnelBlendBxdf(Color rd, Color rs, TrowbridgeReitz distribution)
+        : m_rd(rd), m_rs(rs), m_distribution(distribution) {}
+    Color eval(Vec3 wo, Vec3 wi) const override;
+    float pdf(Vec3 wo, Vec3 wi) const override;
+    std::optional<BsdfSample> sample(Vec3 wo, float uc, Vec2 u) const override;
+    bool isDelta() const override { return false; }
+
+private:
+    Color m_rd, m_rs;
+    TrowbridgeReitz m_distribution;
+};
+
+}  // namespace viscache

@@ -1,0 +1,51 @@
+#include "viscache/scene/lobe_mix.h"
+
+namespace viscache {
+
+Color LobeMix::eval(Vec3 wo, Vec3 wi) const {
+    if (rejects(wo, wi)) return {};
+    Color f;
+    for (int i = 0; i < m_count; ++i)
+        if (!m_lobes[i]->isDelta()) f += m_lobes[i]->eval(wo, wi);
+    return f;
+}
+
+float LobeMix::pdf(Vec3 wo, Vec3 wi) const {
+    if (rejects(wo, wi) || m_totalWeight <= 0) return 0;
+    float p = 0;
+    for (int i = 0; i < m_count; ++i)
+        if (!m_lobes[i]->isDelta()) p += m_weights[i] * m_lobes[i]->pdf(wo, wi);
+    return p / m_totalWeight;
+}
+
+std::optional<BsdfSample> LobeMix::sample(Vec3 wo, float uLobe, Vec2 u) const {
+    if (m_count == 0 || (m_opaque && wo.z <= 0)) return std::nullopt;
+    // Choose lobe i by inverting the discrete CDF; the position of uLobe inside the chosen
+    // interval is uniform again and drives the lobe's own discrete choice (glass R/T).
+    float target = uLobe * m_totalWeight;
+    int chosen = m_count - 1;
+    float start = 0;
+    for (int i = 0; i < m_count; ++i) {
+        if (target < start + m_weights[i] || i == m_count - 1) {
+            chosen = i;
+            break;
+        }
+        start += m_weights[i];
+    }
+    float uc = std::min((target - start) / m_weights[chosen], 0x1.fffffep-1f);
+    uc = std::max(uc, 0.0f);
+    std::optional<BsdfSample> s = m_lobes[chosen]->sample(wo, uc, u);
+    if (!s || rejects(wo, s->wi)) return std::nullopt;
+    if (s->specular) {
+        s->pdf *= m_weights[chosen] / m_totalWeight;
+        if (!(s->pdf > 0) || !s->f.isFinite()) return std::nullopt;
+        return s;
+    }
+    s->f = eval(wo, s->wi);
+    s->pdf = pdf(wo, s->wi);
+    if (!(s->pdf > 0) || !std::isfinite(s->pdf) || !s->f.isFinite() || s->f.isBlack())
+        return std::nullopt;
+    return s;
+}
+
+}  // namespace viscache

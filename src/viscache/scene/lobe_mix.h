@@ -1,0 +1,60 @@
+#pragma once
+// A weighted mixture of up to kMaxLobes lobes: the BSDF of one shading point. It makes eval,
+// pdf and sample consistent: eval sums every non-delta lobe, pdf is the selection-weighted
+// mixture of their densities, and a non-delta sample returns exactly that eval and pdf.
+
+#include <cstddef>
+#include <new>
+#include <optional>
+#include <type_traits>
+#include <utility>
+
+#include "viscache/scene/bxdf.h"
+
+namespace viscache {
+
+/// A stack-allocated set of lobes with selection weights.
+class LobeMix {
+public:
+    static constexpr int kMaxLobes = 5;
+
+    /// `opaque`: wo and wi must both be above the surface (wo.z, wi.z > 0), else zero.
+    explicit LobeMix(bool opaque) : m_opaque(opaque) {}
+    LobeMix(const LobeMix&) = delete;
+    LobeMix& operator=(const LobeMix&) = delete;
+
+    /// Adds a lobe of type T built from `args`, chosen by `sample` with probability
+    /// proportional to `weight` (an estimate of its albedo; lobes of weight <= 0 are dropped).
+    template <typename T, typename... Args>
+    void add(float weight, Args&&... args) {
+        static_assert(std::is_base_of_v<Bxdf, T> && std::is_trivially_destructible_v<T>);
+        static_assert(sizeof(T) <= kSlotBytes && alignof(T) <= alignof(std::max_align_t));
+        if (!(weight > 0) || m_count == kMaxLobes) return;
+        m_lobes[m_count] = new (m_storage + m_count * kSlotBytes) T(std::forward<Args>(args)...);
+        m_weights[m_count] = weight;
+        m_totalWeight += weight;
+        ++m_count;
+    }
+
+    int lobeCount() const { return m_count; }
+    /// Sum of the non-delta lobes' values.
+    Color eval(Vec3 wo, Vec3 wi) const;
+    /// Mixture density of the non-delta lobes (selection probability times lobe pdf).
+    float pdf(Vec3 wo, Vec3 wi) const;
+    /// Picks a lobe with `uLobe` (re-used, rescaled, for the lobe's own discrete choice) and
+    /// samples it; delta samples get their pdf multiplied by the selection probability.
+    std::optional<BsdfSample> sample(Vec3 wo, float uLobe, Vec2 u) const;
+
+private:
+    static constexpr size_t kSlotBytes = 96;
+    bool rejects(Vec3 wo, Vec3 wi) const { return m_opaque && (wo.z <= 0 || wi.z <= 0); }
+
+    alignas(std::max_align_t) std::byte m_storage[kMaxLobes * kSlotBytes];
+    const Bxdf* m_lobes[kMaxLobes] = {};
+    float m_weights[kMaxLobes] = {};
+    float m_totalWeight = 0;
+    int m_count = 0;
+    bool m_opaque;
+};
+
+}  // namespace viscache

@@ -1,0 +1,43 @@
+#include "viscache/scene/microfacet_bxdf.h"
+
+#include "viscache/scene/shading_frame.h"
+
+namespace viscache {
+
+Color MicrofacetReflectionBxdf::eval(Vec3 wo, Vec3 wi) const {
+    if (!sameHemisphere(wo, wi)) return {};
+    return withUpperWo(wo, wi, [&](Vec3 o, Vec3 i) {
+        Vec3 wm = o + i;
+        if (lengthSquared(wm) == 0) return Color();
+        wm = normalize(wm);
+        Color f = m_fresnel.eval(dot(i, wm));
+        return m_r * f * (m_distribution.d(wm) * m_distribution.g(o, i) / (4 * o.z * i.z));
+    });
+}
+
+float MicrofacetReflectionBxdf::pdf(Vec3 wo, Vec3 wi) const {
+    if (!sameHemisphere(wo, wi)) return 0;
+    return withUpperWo(wo, wi, [&](Vec3 o, Vec3 i) {
+        Vec3 wm = o + i;
+        if (lengthSquared(wm) == 0) return 0.0f;
+        wm = normalize(wm);
+        float cosOm = dot(o, wm);
+        if (cosOm <= 0) return 0.0f;
+        // Jacobian of the reflection map wm -> wi: 1 / (4 |wo . wm|).
+        return m_distribution.visibleD(o, wm) / (4 * cosOm);
+    });
+}
+
+std::optional<BsdfSample> MicrofacetReflectionBxdf::sample(Vec3 wo, float, Vec2 u) const {
+    if (wo.z == 0) return std::nullopt;
+    Vec3 o = wo.z < 0 ? Vec3(wo.x, wo.y, -wo.z) : wo;
+    Vec3 wm = m_distribution.sampleVisible(o, u);
+    Vec3 wi = reflect(o, wm);
+    if (wi.z <= 0) return std::nullopt;
+    if (wo.z < 0) wi.z = -wi.z;
+    BsdfSample s;
+    s.wi = wi;
+    return s;
+}
+
+}  // namespace viscache

@@ -1,0 +1,37 @@
+#pragma once
+// pbrt-v3's "mix" material: amount * first + (1 - amount) * second, per colour channel.
+
+#include <memory>
+
+#include "viscache/scene/material.h"
+#include "viscache/scene/texture.h"
+
+namespace viscache {
+
+/// Blend of two materials; sampling picks one with probability average(amount) and the
+/// result (f, pdf) is that of the whole blend, so eval, pdf and sample stay consistent.
+class MixMaterial final : public Material {
+public:
+    MixMaterial(std::shared_ptr<const Material> first, std::shared_ptr<const Material> second,
+                ColorTexturePtr amount)
+        : m_first(std::move(first)), m_second(std::move(second)), m_amount(std::move(amount)) {}
+    Color eval(Vec2 uv, Vec3 wo, Vec3 wi) const override;
+    float pdf(Vec2 uv, Vec3 wo, Vec3 wi) const override;
+    std::optional<BsdfSample> sample(Vec2 uv, Vec3 wo, float uLobe, Vec2 u) const override;
+    bool hasSmoothLobes() const override {
+        return m_first->hasSmoothLobes() || m_second->hasSmoothLobes();
+    }
+    bool isTransmissive() const override {
+        return m_first->isTransmissive() || m_second->isTransmissive();
+    }
+    std::string typeName() const override { return "mix"; }
+
+private:
+    /// Clamped amount at uv (the first material's colour weight).
+    Color amount(Vec2 uv) const;
+
+    std::shared_ptr<const Material> m_first, m_second;
+    ColorTexturePtr m_amount;
+};
+
+}  // namespace viscache
