@@ -11,6 +11,7 @@ add_library(viscache_lib
     scene/parser.cpp
     scene/scene_builder.cpp
     scene/scene_loader.cpp
+    scene/load_context.cpp
     scene/ply.cpp
     scene/shapes.cpp
     scene/mesh_import.cpp
@@ -49,6 +50,7 @@ add_library(viscache_lib
     render/path_tracer.cpp
     # analysis
     analysis/image_metrics.cpp
+    analysis/ray_workload.cpp
 )
 target_include_directories(viscache_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(viscache_lib

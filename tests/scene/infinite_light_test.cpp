@@ -295,7 +295,7 @@ TEST(LightInfiniteFactory, MissingMapThrowsNamingIt) {
         makeLight("infinite", ps, Transform(), ctx);
         FAIL() << "no exception";
     } catch (const MissingFileError& e) {
-        EXPECT_EQ(e.path(), "/nonexistent/scene/textures/no_such_sky.pfm");
+        EXPECT_EQ(e.path(), "textures/no_such_sky.pfm");  // as written in the scene
         EXPECT_NE(std::string(e.what()).find("no_such_sky.pfm"), std::string::npos);
     }
 }

@@ -526,23 +526,37 @@ TEST(SceneBuilder, CornellBox) {
     EXPECT_EQ(emissive, 1);
 }
 
-TEST(SceneBuilder, BedroomReportsItsFirstMissingFile) {
+TEST(SceneBuilder, BedroomNamesEveryMissingFileInOneError) {
     VISCACHE_REQUIRE_SCENE(path, "bedroom");
-    // README: these are the files absent from the shared bedroom.
+    // README: exactly these files are absent from the shared bedroom. All of them are named
+    // in one error, each with the line that references it, as written in the scene.
     try {
         loadScene(path);
         FAIL() << "bedroom loaded although files are missing";
     } catch (const MissingFileError& e) {
-        EXPECT_THAT(e.path(), testing::AnyOf(testing::EndsWith("models/Mesh019.ply"),
-                                             testing::EndsWith("textures/wood4.tga"),
-                                             testing::EndsWith("textures/panel-wood-3.tga")));
+        EXPECT_EQ(e.path(), "textures/wood4.tga");  // the first, in file order
+        EXPECT_THAT(e.what(), HasSubstr("3 referenced files not found"));
+        EXPECT_THAT(e.what(), HasSubstr("scene.pbrt:118:3: models/Mesh019.ply"));
+        EXPECT_THAT(e.what(), HasSubstr("scene.pbrt:10:2: textures/wood4.tga"));
+        EXPECT_THAT(e.what(), HasSubstr("scene.pbrt:11:2: textures/panel-wood-3.tga"));
+        EXPECT_THAT(e.what(), HasSubstr("--ignore-missing"));
     }
+}
+
+TEST(SceneBuilder, IgnoreMissingWarnsOncePerAbsentFile) {
+    VISCACHE_REQUIRE_SCENE(path, "bedroom");
+    LoadOptions options;
+    options.ignoreMissing = true;
+    int before = warningCount();
+    Scene s = loadScene(path, options);
+    EXPECT_EQ(warningCount() - before, 3);
+    EXPECT_GT(s.triangleCount(), 400000u);
 }
 
 TEST(SceneBuilder, BedroomMissingMeshIsNamed) {
     VISCACHE_REQUIRE_SCENE(path, "bedroom");
     // With the (also absent) wood textures replaced by constants, the missing carpet mesh is
-    // the first absent file, and the error must name it as the file writes it.
+    // the only absent file, and the error must name it as the file writes it.
     std::ifstream in(path);
     std::stringstream ss;
     ss << in.rdbuf();
@@ -554,8 +568,8 @@ TEST(SceneBuilder, BedroomMissingMeshIsNamed) {
         loadPbrtString(text, "bedroom.pbrt", dir);
         FAIL() << "bedroom loaded although models/Mesh019.ply is missing";
     } catch (const MissingFileError& e) {
-        EXPECT_THAT(e.what(), HasSubstr("models/Mesh019.ply"));
-        EXPECT_THAT(e.what(), HasSubstr("bedroom.pbrt:"));
+        EXPECT_EQ(e.path(), "models/Mesh019.ply");
+        EXPECT_THAT(e.what(), HasSubstr("bedroom.pbrt:118:3: referenced file not found: models/Mesh019.ply"));
     }
 }
 

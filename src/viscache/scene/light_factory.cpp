@@ -65,9 +65,7 @@ std::unique_ptr<Light> makeInfinite(const ParamSet& params, const Transform& lig
     SourceLocation where = ctx.location;
     if (const Param* p = params.find("mapname")) where = p->location;
     if (!std::filesystem::exists(path)) {
-        if (!ctx.ignoreMissing) throw MissingFileError(where, path);
-        warn("{}: environment map '{}' not found; using a constant infinite light",
-             where.toString(), path);
+        ctx.reportMissing(where, mapname, "the environment is a constant");
         return std::make_unique<InfiniteLight>(lightToWorld, L);
     }
     // Environment maps are radiance: PFM/EXR are linear and so are taken as they are.

@@ -40,8 +40,10 @@ Scene importMesh(const std::string& path, const LoadOptions& options) {
 
     Scene scene;
     scene.source = path;
-    LoadContext ctx{std::filesystem::path(path).parent_path().string(), options.ignoreMissing,
-                    SourceLocation{path, 0, 0}};
+    LoadContext ctx;
+    ctx.directory = std::filesystem::path(path).parent_path().string();
+    ctx.ignoreMissing = options.ignoreMissing;
+    ctx.location = SourceLocation{path, 0, 0};
     scene.materials.push_back(makeMaterial("matte", ParamSet{}, NamedTextures{}, ctx));
 
     for (unsigned m = 0; m < ai->mNumMeshes; ++m) {

@@ -33,7 +33,7 @@ Transform fromFileMatrix(const double m[16], const char* directive, const Direct
 SceneBuilder::SceneBuilder(const LoadOptions& options) : m_options(options) {}
 
 LoadContext SceneBuilder::context(const DirectiveSite& site) const {
-    return LoadContext{site.directory, m_options.ignoreMissing, site.location};
+    return LoadContext{site.directory, m_options.ignoreMissing, site.location, m_missing};
 }
 
 void SceneBuilder::requireWorld(const char* directive, const DirectiveSite& site) const {
@@ -234,6 +234,7 @@ void SceneBuilder::endOfInput(const DirectiveSite& site) {
         m_currentObject.reset();
     }
     warnUnclosed();
+    m_missing->throwIfAny();
 }
 
 void SceneBuilder::attributeBegin(const DirectiveSite& site) {
@@ -294,9 +295,19 @@ uint32_t SceneBuilder::currentMaterial() {
     return m_defaultMaterial;
 }
 
+std::shared_ptr<const Material> SceneBuilder::buildMaterial(const std::string& type,
+                                                           const ParamSet& params,
+                                                           const DirectiveSite& site) const {
+    // Only "mix" refers to other materials by name; build the lookup just for it.
+    NamedMaterials named;
+    if (type == "mix")
+        for (const auto& [name, id] : m_state.namedMaterials) named[name] = m_scene.materials[id];
+    return makeMaterial(type, params, m_state.textures, context(site), &named);
+}
+
 void SceneBuilder::material(const std::string& type, const ParamSet& params, const DirectiveSite& site) {
     requireWorld("Material", site);
-    m_state.materialId = addMaterial(makeMaterial(type, params, m_state.textures, context(site)));
+    m_state.materialId = addMaterial(buildMaterial(type, params, site));
     params.warnUnused(fmt::format("Material \"{}\"", type));
 }
 
@@ -309,8 +320,7 @@ void SceneBuilder::makeNamedMaterial(const std::string& name, const ParamSet& pa
     std::string type = params.getString("type", "");
     if (m_state.namedMaterials.count(name))
         warn("{}: named material '{}' redefined", site.location.toString(), name);
-    m_state.namedMaterials[name] =
-        addMaterial(makeMaterial(type, params, m_state.textures, context(site)));
+    m_state.namedMaterials[name] = addMaterial(buildMaterial(type, params, site));
     params.warnUnused(fmt::format("MakeNamedMaterial \"{}\"", name));
 }
 
@@ -369,9 +379,7 @@ void SceneBuilder::shape(const std::string& type, const ParamSet& params, const 
         std::string written = params.getString("filename", "");
         std::string path = context(site).resolve(written);
         if (!std::filesystem::exists(path)) {
-            if (!m_options.ignoreMissing) throw MissingFileError(site.location, written);
-            warn("{}: referenced file not found: {}; the shape is skipped",
-                 site.location.toString(), written);
+            context(site).reportMissing(site.location, written, "the shape is skipped");
             markAllUsed(params);
             return;
         }

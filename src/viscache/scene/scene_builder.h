@@ -4,6 +4,7 @@
 // shape, material, texture and light factories.
 
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -101,6 +102,9 @@ private:
     void requireOptions(const char* directive, const DirectiveSite& site) const;
     /// Applies a transform directive: `replace` for Transform, else post-multiplies the CTM.
     void applyTransform(const Transform& t, bool replace);
+    /// A material of `type` from a Material or MakeNamedMaterial directive.
+    std::shared_ptr<const Material> buildMaterial(const std::string& type, const ParamSet& params,
+                                                  const DirectiveSite& site) const;
     uint32_t addMaterial(std::shared_ptr<const Material> m);
     uint32_t currentMaterial();
     void popBlock(bool attribute, const DirectiveSite& site);
@@ -108,6 +112,8 @@ private:
     void addMesh(TriangleMesh mesh, const DirectiveSite& site);
 
     LoadOptions m_options;
+    /// Absent files, reported together when the input ends (unless ignoreMissing).
+    std::shared_ptr<MissingFiles> m_missing = std::make_shared<MissingFiles>();
     Scene m_scene;
     GraphicsState m_state;
     std::vector<Saved> m_stack;

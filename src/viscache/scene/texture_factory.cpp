@@ -102,9 +102,8 @@ std::shared_ptr<const Texture<T>> makeImageMap(const ParamSet& params, const Loa
 
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) {
-        if (!ctx.ignoreMissing) throw MissingFileError(ctx.location, path);
-        warn("{}: image texture file not found: {}; using constant 0.5", ctx.location.toString(),
-             path);
+        ctx.reportMissing(ctx.location, params.getString("filename", ""),
+                          "the texture is a constant 0.5");
         return std::make_shared<ConstantTexture<T>>(TextureKind<T>::grey(0.5f));
     }
     return std::make_shared<ImageTexture<T>>(loadImageShared(path, gamma, ctx.location), mapping,

@@ -41,6 +41,11 @@ class MissingFileError : public Error {
 public:
     MissingFileError(const SourceLocation& where, const std::string& path)
         : Error(where, "referenced file not found: " + path), m_path(path) {}
+    /// With a complete message of its own, locations included (several absent files
+    /// reported together).
+    MissingFileError(const std::string& path, const std::string& message)
+        : Error(message), m_path(path) {}
+    /// The absent file (the first one, when several are reported together).
     const std::string& path() const { return m_path; }
 
 private:
