@@ -1,13 +1,14 @@
 #include "viscache/scene/diffuse_bxdf.h"
 
 #include "viscache/scene/shading_frame.h"
+#include "viscache/util/sampling.h"
 
 namespace viscache {
 
 namespace {
 /// Cosine sample on wo's side of the surface.
 BsdfSample sampleCosineOnWoSide(Vec3 wo, Vec2 u) {
-    Vec3 wi = sampleCosineLobe(u);
+    Vec3 wi = sampleCosineHemisphere(u);
     if (wo.z < 0) wi.z = -wi.z;
     BsdfSample s;
     s.wi = wi;
@@ -20,7 +21,7 @@ Color LambertBxdf::eval(Vec3 wo, Vec3 wi) const {
 }
 
 float LambertBxdf::pdf(Vec3 wo, Vec3 wi) const {
-    return sameHemisphere(wo, wi) ? cosineLobePdf(wi) : 0;
+    return sameHemisphere(wo, wi) ? cosineHemispherePdf(absCosTheta(wi)) : 0;
 }
 
 std::optional<BsdfSample> LambertBxdf::sample(Vec3 wo, float, Vec2 u) const {
@@ -58,7 +59,7 @@ Color OrenNayarBxdf::eval(Vec3 wo, Vec3 wi) const {
 }
 
 float OrenNayarBxdf::pdf(Vec3 wo, Vec3 wi) const {
-    return sameHemisphere(wo, wi) ? cosineLobePdf(wi) : 0;
+    return sameHemisphere(wo, wi) ? cosineHemispherePdf(absCosTheta(wi)) : 0;
 }
 
 std::optional<BsdfSample> OrenNayarBxdf::sample(Vec3 wo, float, Vec2 u) const {

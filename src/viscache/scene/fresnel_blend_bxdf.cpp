@@ -2,6 +2,7 @@
 
 #include "viscache/scene/fresnel.h"
 #include "viscache/scene/shading_frame.h"
+#include "viscache/util/sampling.h"
 
 namespace viscache {
 
@@ -26,7 +27,7 @@ Color FresnelBlendBxdf::eval(Vec3 wo, Vec3 wi) const {
 float FresnelBlendBxdf::pdf(Vec3 wo, Vec3 wi) const {
     if (!sameHemisphere(wo, wi)) return 0;
     return withUpperWo(wo, wi, [&](Vec3 o, Vec3 i) {
-        float p = cosineLobePdf(i);
+        float p = cosineHemispherePdf(i.z);
         Vec3 wm = o + i;
         if (lengthSquared(wm) > 0) {
             wm = normalize(wm);
@@ -42,7 +43,7 @@ std::optional<BsdfSample> FresnelBlendBxdf::sample(Vec3 wo, float uc, Vec2 u) co
     Vec3 o = wo.z < 0 ? Vec3(wo.x, wo.y, -wo.z) : wo;
     Vec3 wi;
     if (uc < 0.5f) {
-        wi = sampleCosineLobe(u);
+        wi = sampleCosineHemisphere(u);
     } else {
         wi = reflect(o, m_distribution.sampleVisible(o, u));
         if (wi.z <= 0) return std::nullopt;

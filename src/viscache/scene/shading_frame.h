@@ -1,6 +1,6 @@
 #pragma once
 // Direction geometry in the local shading frame (z = shading normal) shared by the BSDF lobes:
-// reflection, refraction and cosine-weighted hemisphere sampling.
+// reflection and refraction. Cosine-weighted sampling is util/sampling.h's.
 
 #include <optional>
 
@@ -37,25 +37,5 @@ inline std::optional<Refraction> refract(Vec3 wo, Vec3 n, float eta) {
     float cosT = safeSqrt(1 - sin2T);
     return Refraction{-wo / eta + n * (cosI / eta - cosT), eta};
 }
-
-/// Cosine-weighted direction on the upper hemisphere (Shirley-Chiu concentric disc, lifted).
-inline Vec3 sampleCosineLobe(Vec2 u) {
-    float ox = 2 * u.x - 1, oy = 2 * u.y - 1;
-    float r = 0, phi = 0;
-    if (ox != 0 || oy != 0) {
-        if (std::abs(ox) > std::abs(oy)) {
-            r = ox;
-            phi = (kPi / 4) * (oy / ox);
-        } else {
-            r = oy;
-            phi = kPi / 2 - (kPi / 4) * (ox / oy);
-        }
-    }
-    float x = r * std::cos(phi), y = r * std::sin(phi);
-    return {x, y, safeSqrt(1 - x * x - y * y)};
-}
-
-/// Solid-angle pdf of sampleCosineLobe (for either hemisphere, by |cos|).
-inline float cosineLobePdf(Vec3 w) { return absCosTheta(w) * kInvPi; }
 
 }  // namespace viscache
