@@ -5,6 +5,7 @@ find_package(GTest REQUIRED)
 add_executable(viscache_tests
     support/scenes.cpp
     support/scene_factories.cpp
+    support/temp_files.cpp
     # util
     util/transform_test.cpp
     util/distribution_test.cpp

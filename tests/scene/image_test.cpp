@@ -1,11 +1,10 @@
 // Image loading through OpenImageIO: channel handling, sRGB decode, PFM orientation, errors.
 #include <gtest/gtest.h>
 
-#include <OpenImageIO/imageio.h>
-
 #include <filesystem>
 #include <fstream>
 
+#include "support/temp_files.h"
 #include "viscache/scene/image.h"
 #include "viscache/scene/image_cache.h"
 
@@ -14,35 +13,18 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// A fresh directory under the system temp folder, removed at the end of the test.
+/// A fresh directory for each test, removed at its end.
 class ImageTest : public ::testing::Test {
 protected:
-    void SetUp() override {
-        m_dir = fs::temp_directory_path() /
-                ("viscache_image_test_" + std::to_string(::getpid()) + "_" +
-                 ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::create_directories(m_dir);
-    }
+    void SetUp() override { m_dir = test::freshTempDirForCurrentTest(); }
     void TearDown() override { fs::remove_all(m_dir); }
     std::string path(const std::string& name) const { return (m_dir / name).string(); }
     fs::path m_dir;
 };
 
-/// Writes `values` (w * h * nc, row 0 = top) with OIIO in the format given by the extension.
-template <typename T>
-void writeImage(const std::string& path, int w, int h, int nc, const std::vector<T>& values,
-                OIIO::TypeDesc type) {
-    auto out = OIIO::ImageOutput::create(path);
-    ASSERT_TRUE(out) << OIIO::geterror();
-    OIIO::ImageSpec spec(w, h, nc, type);
-    ASSERT_TRUE(out->open(path, spec)) << out->geterror();
-    ASSERT_TRUE(out->write_image(type, values.data())) << out->geterror();
-    out->close();
-}
-
 TEST_F(ImageTest, ReadsRgbExrExactly) {
     std::vector<float> v = {0.1f, 0.2f, 0.3f, 1.5f, 2.5f, 3.5f};
-    writeImage(path("a.exr"), 2, 1, 3, v, OIIO::TypeDesc::FLOAT);
+    test::writeRawImage(path("a.exr"), 2, 1, 3, v);
     Image img = loadImage(path("a.exr"), false);
     ASSERT_EQ(img.width, 2);
     ASSERT_EQ(img.height, 1);
@@ -51,18 +33,17 @@ TEST_F(ImageTest, ReadsRgbExrExactly) {
 }
 
 TEST_F(ImageTest, GreyBecomesRgbAndAlphaIsDropped) {
-    writeImage(path("g.png"), 1, 2, 1, std::vector<uint8_t>{255, 0}, OIIO::TypeDesc::UINT8);
+    test::writeRawImage(path("g.png"), 1, 2, 1, std::vector<uint8_t>{255, 0});
     Image g = loadImage(path("g.png"), false);
     EXPECT_EQ(g.at(0, 0), Color(1.0f));
     EXPECT_EQ(g.at(0, 1), Color(0.0f));
-    writeImage(path("a.png"), 1, 1, 4, std::vector<uint8_t>{255, 0, 255, 10},
-               OIIO::TypeDesc::UINT8);
+    test::writeRawImage(path("a.png"), 1, 1, 4, std::vector<uint8_t>{255, 0, 255, 10});
     Image a = loadImage(path("a.png"), false);
     EXPECT_EQ(a.at(0, 0), Color(1, 0, 1));
 }
 
 TEST_F(ImageTest, SrgbDecode) {
-    writeImage(path("s.png"), 1, 1, 3, std::vector<uint8_t>{128, 255, 10}, OIIO::TypeDesc::UINT8);
+    test::writeRawImage(path("s.png"), 1, 1, 3, std::vector<uint8_t>{128, 255, 10});
     Image raw = loadImage(path("s.png"), false);
     Image lin = loadImage(path("s.png"), true);
     EXPECT_NEAR(raw.at(0, 0).r, 128 / 255.0f, 1e-6f);
@@ -121,7 +102,7 @@ TEST_F(ImageTest, DirectoryOrGarbageThrowsErrorNamingTheFile) {
 }
 
 TEST_F(ImageTest, SharedLoadsReturnOneImage) {
-    writeImage(path("c.exr"), 1, 1, 3, std::vector<float>{1, 2, 3}, OIIO::TypeDesc::FLOAT);
+    test::writeRawImage(path("c.exr"), 1, 1, 3, std::vector<float>{1, 2, 3});
     auto a = loadImageShared(path("c.exr"), false);
     auto b = loadImageShared(path("c.exr"), false);
     auto c = loadImageShared(path("c.exr"), true);

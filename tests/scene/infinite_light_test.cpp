@@ -1,12 +1,12 @@
 // The infinite (environment) light: mapping, importance sampling, integrals, and its files.
 #include <gtest/gtest.h>
-#include <OpenImageIO/imageio.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 
 #include "support/scenes.h"
+#include "support/temp_files.h"
 #include "viscache/scene/image.h"
 #include "viscache/scene/light_factory.h"
 #include "viscache/scene/lights/infinite_light.h"
@@ -17,15 +17,7 @@
 namespace viscache {
 namespace {
 
-Image makeImage(int w, int h, const std::function<Color(int, int)>& f) {
-    Image img;
-    img.width = w;
-    img.height = h;
-    img.pixels.resize(size_t(w) * h);
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) img.at(x, y) = f(x, y);
-    return img;
-}
+using test::makeImage;
 
 /// A smooth sky-like gradient with a small bright "sun" and a black band: high dynamic range
 /// and zeros, the cases importance sampling must get right.
@@ -228,27 +220,10 @@ Param numbers(const std::string& type, const std::string& name, std::vector<doub
     return p;
 }
 
-std::string tempDir() {
-    std::string dir = testing::TempDir() + "viscache_lights";
-    std::filesystem::create_directories(dir);
-    return dir;
-}
-
-void writeExr(const std::string& path, const Image& img) {
-    std::vector<float> data;
-    for (const Color& c : img.pixels) data.insert(data.end(), {c.r, c.g, c.b});
-    auto out = OIIO::ImageOutput::create(path);
-    ASSERT_TRUE(out) << OIIO::geterror();
-    OIIO::ImageSpec spec(img.width, img.height, 3, OIIO::TypeDesc::FLOAT);
-    ASSERT_TRUE(out->open(path, spec)) << out->geterror();
-    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, data.data())) << out->geterror();
-    out->close();
-}
-
 TEST(LightInfiniteFactory, MapFromExrFile) {
-    std::string dir = tempDir();
+    std::string dir = test::freshTempDirForCurrentTest().string();
     Image img = makeImage(16, 8, [](int x, int y) { return Color(y == 0 ? 8.0f : 1.0f, 0.5f, float(x)); });
-    writeExr(dir + "/sky.exr", img);
+    test::writeRgbImage(dir + "/sky.exr", img);
     ParamSet ps;
     ps.add(stringParam("mapname", "sky.exr"));
     ps.add(numbers("rgb", "L", {0.5, 0.5, 0.5}));
@@ -267,7 +242,7 @@ TEST(LightInfiniteFactory, MapFromExrFile) {
 TEST(LightInfiniteFactory, HandWrittenPfmKeepsTopRowAtPlusZ) {
     // PFM stores rows bottom to top; written here byte by byte so the check does not rely on
     // the library that reads it. The top row (written last) is bright.
-    std::string path = tempDir() + "/rows.pfm";
+    std::string path = (test::freshTempDirForCurrentTest() / "rows.pfm").string();
     const int w = 4, h = 3;
     {
         std::ofstream f(path, std::ios::binary);

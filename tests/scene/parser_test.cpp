@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "support/temp_files.h"
 #include "viscache/scene/parser.h"
 #include "viscache/util/log.h"
 
@@ -106,18 +107,6 @@ std::string errorOf(const std::string& text) {
         return e.what();
     }
     return "";
-}
-
-void writeFile(const fs::path& p, const std::string& text) {
-    fs::create_directories(p.parent_path());
-    std::ofstream(p) << text;
-}
-
-fs::path freshDir(const std::string& name) {
-    fs::path d = fs::path(testing::TempDir()) / ("viscache_parser_" + name);
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
 }
 
 TEST(Parser, DirectivesArriveInOrderWithArgumentsAndLocations) {
@@ -223,10 +212,10 @@ TEST(Parser, UnknownDirectiveWarnsAndSkipsItsArguments) {
 }
 
 TEST(Parser, IncludeResolvesAgainstTheIncludingFile) {
-    fs::path dir = freshDir("include");
-    writeFile(dir / "main.pbrt", "WorldBegin\nInclude \"parts/a.pbrt\"\nWorldEnd\n");
-    writeFile(dir / "parts" / "a.pbrt", "Translate 1 0 0\nInclude \"deeper/b.pbrt\"\n");
-    writeFile(dir / "parts" / "deeper" / "b.pbrt", "\n  Scale 2 2 2\n");
+    fs::path dir = test::freshTempDir("parser_include");
+    test::writeTextFile(dir / "main.pbrt", "WorldBegin\nInclude \"parts/a.pbrt\"\nWorldEnd\n");
+    test::writeTextFile(dir / "parts" / "a.pbrt", "Translate 1 0 0\nInclude \"deeper/b.pbrt\"\n");
+    test::writeTextFile(dir / "parts" / "deeper" / "b.pbrt", "\n  Scale 2 2 2\n");
     Recorder r;
     parseFile((dir / "main.pbrt").string(), r);
     ASSERT_EQ(r.calls.size(), 5u);
@@ -239,17 +228,17 @@ TEST(Parser, IncludeResolvesAgainstTheIncludingFile) {
 }
 
 TEST(Parser, IncludeFromStringUsesTheGivenDirectory) {
-    fs::path dir = freshDir("include_string");
-    writeFile(dir / "inc.pbrt", "Identity\n");
+    fs::path dir = test::freshTempDir("parser_include_string");
+    test::writeTextFile(dir / "inc.pbrt", "Identity\n");
     Recorder r = parse("Include \"inc.pbrt\"", dir.string());
     ASSERT_EQ(r.calls.size(), 2u);
     EXPECT_EQ(r.calls[0], "Identity @" + (dir / "inc.pbrt").string() + ":1:1");
 }
 
 TEST(Parser, RecursiveIncludeIsAnError) {
-    fs::path dir = freshDir("recursive");
-    writeFile(dir / "a.pbrt", "Identity\nInclude \"b.pbrt\"\n");
-    writeFile(dir / "b.pbrt", "\nInclude \"a.pbrt\"\n");
+    fs::path dir = test::freshTempDir("parser_recursive");
+    test::writeTextFile(dir / "a.pbrt", "Identity\nInclude \"b.pbrt\"\n");
+    test::writeTextFile(dir / "b.pbrt", "\nInclude \"a.pbrt\"\n");
     Recorder r;
     try {
         parseFile((dir / "a.pbrt").string(), r);
@@ -262,15 +251,15 @@ TEST(Parser, RecursiveIncludeIsAnError) {
 }
 
 TEST(Parser, SelfIncludeIsAnError) {
-    fs::path dir = freshDir("self");
-    writeFile(dir / "self.pbrt", "Include \"./self.pbrt\"\n");
+    fs::path dir = test::freshTempDir("parser_self");
+    test::writeTextFile(dir / "self.pbrt", "Include \"./self.pbrt\"\n");
     Recorder r;
     EXPECT_THROW(parseFile((dir / "self.pbrt").string(), r), Error);
 }
 
 TEST(Parser, MissingIncludeIsMissingFileErrorAtTheDirective) {
     try {
-        parse("WorldBegin\n Include \"nowhere/x.pbrt\"", freshDir("missing").string());
+        parse("WorldBegin\n Include \"nowhere/x.pbrt\"", test::freshTempDir("parser_missing").string());
         FAIL() << "missing include accepted";
     } catch (const MissingFileError& e) {
         EXPECT_EQ(e.path(), "nowhere/x.pbrt");
@@ -279,9 +268,9 @@ TEST(Parser, MissingIncludeIsMissingFileErrorAtTheDirective) {
 }
 
 TEST(Parser, IncludeDepthIsBounded) {
-    fs::path dir = freshDir("deep");
+    fs::path dir = test::freshTempDir("parser_deep");
     for (int i = 0; i < kMaxIncludeDepth + 5; ++i)
-        writeFile(dir / fmt::format("f{}.pbrt", i), fmt::format("Include \"f{}.pbrt\"\n", i + 1));
+        test::writeTextFile(dir / fmt::format("f{}.pbrt", i), fmt::format("Include \"f{}.pbrt\"\n", i + 1));
     Recorder r;
     try {
         parseFile((dir / "f0.pbrt").string(), r);

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "support/scenes.h"
+#include "support/temp_files.h"
 #include "viscache/scene/scene_loader.h"
 #include "viscache/util/error.h"
 #include "viscache/util/log.h"
@@ -39,18 +40,6 @@ void expectNear(Vec3 a, Vec3 b, float tol = 1e-5f) {
     EXPECT_NEAR(a.x, b.x, tol);
     EXPECT_NEAR(a.y, b.y, tol);
     EXPECT_NEAR(a.z, b.z, tol);
-}
-
-fs::path freshDir(const std::string& name) {
-    fs::path d = fs::path(testing::TempDir()) / ("viscache_builder_" + name);
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-}
-
-void writeFile(const fs::path& p, const std::string& text) {
-    fs::create_directories(p.parent_path());
-    std::ofstream(p, std::ios::binary) << text;
 }
 
 const char* kTriangle =
@@ -425,8 +414,8 @@ const char* kPlyQuad =
     "0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n";
 
 TEST(SceneBuilder, PlyMeshIsRelativeToTheSceneAndTransformed) {
-    fs::path dir = freshDir("ply");
-    writeFile(dir / "models" / "quad.ply", kPlyQuad);
+    fs::path dir = test::freshTempDir("builder_ply");
+    test::writeTextFile(dir / "models" / "quad.ply", kPlyQuad);
     Scene s = load(world("Translate 0 0 -2\nShape \"plymesh\" \"string filename\" \"models/quad.ply\"\n"),
                    dir.string());
     ASSERT_EQ(s.meshes.size(), 1u);
@@ -436,9 +425,9 @@ TEST(SceneBuilder, PlyMeshIsRelativeToTheSceneAndTransformed) {
 }
 
 TEST(SceneBuilder, BrokenPlyIsAnErrorNamingDirectiveAndFile) {
-    fs::path dir = freshDir("broken_ply");
+    fs::path dir = test::freshTempDir("builder_broken_ply");
     std::string broken(kPlyQuad);
-    writeFile(dir / "b.ply", broken.substr(0, broken.size() - 5));
+    test::writeTextFile(dir / "b.ply", broken.substr(0, broken.size() - 5));
     EXPECT_THAT(errorOf(world("Shape \"plymesh\" \"string filename\" \"b.ply\"\n"), dir.string()),
                 testing::AllOf(HasSubstr("t.pbrt:2:1"), HasSubstr("b.ply"), HasSubstr("element 'face'")));
 }
@@ -446,7 +435,7 @@ TEST(SceneBuilder, BrokenPlyIsAnErrorNamingDirectiveAndFile) {
 TEST(SceneBuilder, MissingPlyIsAnErrorUnlessIgnored) {
     std::string text = world(std::string(kTriangle) +
                              "AttributeBegin\n  Shape \"plymesh\" \"string filename\" \"models/gone.ply\"\nAttributeEnd\n");
-    std::string dir = freshDir("missing_ply").string();
+    std::string dir = test::freshTempDir("builder_missing_ply").string();
     try {
         load(text, dir);
         FAIL() << "missing plymesh accepted";
@@ -465,12 +454,12 @@ TEST(SceneBuilder, MissingPlyIsAnErrorUnlessIgnored) {
 }
 
 TEST(SceneBuilder, LoadSceneFollowsIncludesAndTheirDirectories) {
-    fs::path dir = freshDir("include");
-    writeFile(dir / "scene.pbrt",
+    fs::path dir = test::freshTempDir("builder_include");
+    test::writeTextFile(dir / "scene.pbrt",
               "Film \"image\" \"integer xresolution\" 64 \"integer yresolution\" 32\n"
               "WorldBegin\nInclude \"geometry/part.pbrt\"\nWorldEnd\n");
-    writeFile(dir / "geometry" / "part.pbrt", "Shape \"plymesh\" \"string filename\" \"quad.ply\"\n");
-    writeFile(dir / "geometry" / "quad.ply", kPlyQuad);
+    test::writeTextFile(dir / "geometry" / "part.pbrt", "Shape \"plymesh\" \"string filename\" \"quad.ply\"\n");
+    test::writeTextFile(dir / "geometry" / "quad.ply", kPlyQuad);
     Scene s = loadScene((dir / "scene.pbrt").string());
     EXPECT_EQ(s.width, 64);
     EXPECT_EQ(s.triangleCount(), 2u);
@@ -478,12 +467,12 @@ TEST(SceneBuilder, LoadSceneFollowsIncludesAndTheirDirectories) {
 }
 
 TEST(SceneBuilder, LoadSceneOfMissingFileIsMissingFileError) {
-    EXPECT_THROW(loadScene((freshDir("nofile") / "scene.pbrt").string()), MissingFileError);
+    EXPECT_THROW(loadScene((test::freshTempDir("builder_nofile") / "scene.pbrt").string()), MissingFileError);
 }
 
 TEST(SceneBuilder, BareMeshFilesGetCameraMaterialAndFraming) {
-    fs::path dir = freshDir("bare");
-    writeFile(dir / "quad.ply", kPlyQuad);
+    fs::path dir = test::freshTempDir("builder_bare");
+    test::writeTextFile(dir / "quad.ply", kPlyQuad);
     Scene s = loadScene((dir / "quad.ply").string());
     ASSERT_EQ(s.triangleCount(), 2u);
     EXPECT_EQ(s.materials.size(), 1u);

@@ -2,10 +2,9 @@
 // checkerboards, constants, scale, missing files and the parameter helpers.
 #include <gtest/gtest.h>
 
-#include <OpenImageIO/imageio.h>
-
 #include <filesystem>
 
+#include "support/temp_files.h"
 #include "viscache/scene/texture_factory.h"
 #include "viscache/scene/textures.h"
 #include "viscache/util/log.h"
@@ -40,17 +39,11 @@ Param boolParam(const std::string& name, bool b) {
 class TextureImageTest : public ::testing::Test {
 protected:
     void SetUp() override {
-        m_dir = fs::temp_directory_path() /
-                ("viscache_texture_test_" + std::to_string(::getpid()) + "_" +
-                 ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::create_directories(m_dir);
+        m_dir = test::freshTempDirForCurrentTest();
         // 2 x 2 EXR, row 0 (top) = red 1, green 2; row 1 (bottom) = blue 3, white 4.
-        std::vector<float> px = {1, 0, 0, 0, 2, 0, 0, 0, 3, 4, 4, 4};
-        auto out = OIIO::ImageOutput::create((m_dir / "t.exr").string());
-        OIIO::ImageSpec spec(2, 2, 3, OIIO::TypeDesc::FLOAT);
-        out->open((m_dir / "t.exr").string(), spec);
-        out->write_image(OIIO::TypeDesc::FLOAT, px.data());
-        out->close();
+        const Color px[4] = {Color(1, 0, 0), Color(0, 2, 0), Color(0, 0, 3), Color(4)};
+        test::writeRgbImage((m_dir / "t.exr").string(),
+                            test::makeImage(2, 2, [&](int x, int y) { return px[2 * y + x]; }));
         m_ctx.directory = m_dir.string();
     }
     void TearDown() override { fs::remove_all(m_dir); }
@@ -112,12 +105,8 @@ TEST_F(TextureImageTest, FloatImageAveragesChannels) {
 
 TEST_F(TextureImageTest, PngDefaultsToGammaDecode) {
     std::string p = (m_dir / "g.png").string();
-    auto out = OIIO::ImageOutput::create(p);
-    OIIO::ImageSpec spec(1, 1, 3, OIIO::TypeDesc::UINT8);
-    std::vector<uint8_t> px = {128, 128, 128};
-    out->open(p, spec);
-    out->write_image(OIIO::TypeDesc::UINT8, px.data());
-    out->close();
+    // Written raw: writeImage would sRGB-encode, and the test needs the stored byte 128.
+    test::writeRawImage(p, 1, 1, 3, std::vector<uint8_t>{128, 128, 128});
     ParamSet ps;
     ps.add(stringParam("string", "filename", "g.png"));
     EXPECT_NEAR(makeColorTexture("imagemap", ps, {}, m_ctx)->eval(Vec2(0.5f, 0.5f)).r, 0.21586f,
