@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "support/chi_square.h"
 #include "viscache/util/rng.h"
 
 namespace viscache::test {
@@ -102,28 +103,11 @@ double chiSquarePValue(const Material& m, Vec2 uv, Vec3 wo, int nz, int nphi, in
             double area = 4 * kPi / (double(nz) * nphi);
             expected[size_t(i) * nphi + j] = sum / (sub * sub) * area * samples;
         }
-    double chi2 = 0, pooledO = 0, pooledE = 0;
-    int dof = 0;
-    for (size_t b = 0; b < observed.size(); ++b) {
-        if (expected[b] < 5) {
-            pooledO += observed[b];
-            pooledE += expected[b];
-            continue;
-        }
-        chi2 += (observed[b] - expected[b]) * (observed[b] - expected[b]) / expected[b];
-        ++dof;
-    }
-    if (pooledE >= 5) {
-        chi2 += (pooledO - pooledE) * (pooledO - pooledE) / pooledE;
-        ++dof;
-    } else if (pooledO > 20) {
-        return 0;  // many samples where the pdf says (almost) none can land
-    }
-    if (dof < 2) return 1;
-    // Wilson-Hilferty: (chi2/k)^(1/3) is close to normal with mean 1 - 2/(9k), var 2/(9k).
-    double k = dof - 1;
-    double zscore = (std::cbrt(chi2 / k) - (1 - 2 / (9 * k))) / std::sqrt(2 / (9 * k));
-    return 0.5 * std::erfc(zscore / std::sqrt(2.0));
+    ChiSquareResult r = chiSquare(observed, expected);
+    // The midpoint rule can miss a sliver of the pdf's support, so a few samples in bins it
+    // calls impossible are tolerated; many mean the sampler leaves the pdf's support.
+    if (r.impossible > 20) return 0;
+    return r.pValue;
 }
 
 }  // namespace viscache::test

@@ -31,9 +31,10 @@ struct SampleStats {
 };
 SampleStats sampleStats(const Material& m, Vec2 uv, Vec3 wo, int n, uint64_t seed = 7);
 
-/// p-value of Pearson's chi-square test of m.sample's directions against m.pdf on a
-/// (cos theta, phi) grid of the sphere (non-delta samples only); bins expected below 5 are
-/// pooled. Returns 1 when there is nothing to test.
+/// p-value of Pearson's chi-square test (support/chi_square.h) of m.sample's directions against
+/// m.pdf on a (cos theta, phi) grid of the sphere (non-delta samples only); bins expected
+/// below 5 are pooled. Returns 1 when there is nothing to test, 0 when more than 20 samples
+/// land where the pdf is 0.
 double chiSquarePValue(const Material& m, Vec2 uv, Vec3 wo, int nz = 20, int nphi = 40,
                        int samples = 400000, uint64_t seed = 11);
 
