@@ -5,6 +5,7 @@ find_package(GTest REQUIRED)
 add_executable(viscache_tests
     support/scenes.cpp
     support/scene_factories.cpp
+    support/bsdf_test_util.cpp
     support/temp_files.cpp
     # util
     util/transform_test.cpp
@@ -17,7 +18,6 @@ add_executable(viscache_tests
     scene/scene_builder_test.cpp
     scene/camera_test.cpp
     # scene: appearance
-    scene/bsdf_test_util.cpp
     scene/image_test.cpp
     scene/texture_test.cpp
     scene/microfacet_test.cpp

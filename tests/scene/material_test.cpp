@@ -4,7 +4,7 @@
 
 #include <memory>
 
-#include "scene/bsdf_test_util.h"
+#include "support/bsdf_test_util.h"
 #include "viscache/scene/fresnel.h"
 #include "viscache/scene/materials.h"
 #include "viscache/scene/textures.h"

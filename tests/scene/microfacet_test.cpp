@@ -2,7 +2,7 @@
 // Smith's G1 against its definition (the projected area of visible microfacets).
 #include <gtest/gtest.h>
 
-#include "scene/bsdf_test_util.h"
+#include "support/bsdf_test_util.h"
 #include "viscache/scene/microfacet.h"
 #include "viscache/util/rng.h"
 

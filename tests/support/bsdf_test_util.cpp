@@ -1,4 +1,4 @@
-#include "scene/bsdf_test_util.h"
+#include "support/bsdf_test_util.h"
 
 #include <cmath>
 
