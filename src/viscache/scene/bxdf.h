@@ -44,4 +44,18 @@ inline auto withUpperWo(Vec3 wo, Vec3 wi, F&& f) {
     return f(wo, wi);
 }
 
+/// The sampling counterpart of withUpperWo for non-delta reflection lobes: `f(o)` samples a
+/// direction on the upper side for wo mirrored to z > 0 (nullopt: no sample); the result is
+/// mirrored back to wo's side. No sample for grazing wo (z = 0: no side to reflect to).
+template <typename F>
+inline std::optional<BsdfSample> sampleWithUpperWo(Vec3 wo, F&& f) {
+    if (wo.z == 0) return std::nullopt;
+    std::optional<Vec3> wi = f(Vec3(wo.x, wo.y, std::abs(wo.z)));
+    if (!wi) return std::nullopt;
+    if (wo.z < 0) wi->z = -wi->z;
+    BsdfSample s;
+    s.wi = *wi;
+    return s;
+}
+
 }  // namespace viscache

@@ -7,12 +7,8 @@ namespace viscache {
 
 namespace {
 /// Cosine sample on wo's side of the surface.
-BsdfSample sampleCosineOnWoSide(Vec3 wo, Vec2 u) {
-    Vec3 wi = sampleCosineHemisphere(u);
-    if (wo.z < 0) wi.z = -wi.z;
-    BsdfSample s;
-    s.wi = wi;
-    return s;
+std::optional<BsdfSample> sampleCosineOnWoSide(Vec3 wo, Vec2 u) {
+    return sampleWithUpperWo(wo, [&](Vec3) { return std::optional(sampleCosineHemisphere(u)); });
 }
 }  // namespace
 
@@ -25,7 +21,6 @@ float LambertBxdf::pdf(Vec3 wo, Vec3 wi) const {
 }
 
 std::optional<BsdfSample> LambertBxdf::sample(Vec3 wo, float, Vec2 u) const {
-    if (wo.z == 0) return std::nullopt;
     return sampleCosineOnWoSide(wo, u);
 }
 
@@ -63,7 +58,6 @@ float OrenNayarBxdf::pdf(Vec3 wo, Vec3 wi) const {
 }
 
 std::optional<BsdfSample> OrenNayarBxdf::sample(Vec3 wo, float, Vec2 u) const {
-    if (wo.z == 0) return std::nullopt;
     return sampleCosineOnWoSide(wo, u);
 }
 

@@ -39,19 +39,12 @@ float FresnelBlendBxdf::pdf(Vec3 wo, Vec3 wi) const {
 }
 
 std::optional<BsdfSample> FresnelBlendBxdf::sample(Vec3 wo, float uc, Vec2 u) const {
-    if (wo.z == 0) return std::nullopt;
-    Vec3 o = wo.z < 0 ? Vec3(wo.x, wo.y, -wo.z) : wo;
-    Vec3 wi;
-    if (uc < 0.5f) {
-        wi = sampleCosineHemisphere(u);
-    } else {
-        wi = reflect(o, m_distribution.sampleVisible(o, u));
+    return sampleWithUpperWo(wo, [&](Vec3 o) -> std::optional<Vec3> {
+        if (uc < 0.5f) return sampleCosineHemisphere(u);
+        Vec3 wi = reflect(o, m_distribution.sampleVisible(o, u));
         if (wi.z <= 0) return std::nullopt;
-    }
-    if (wo.z < 0) wi.z = -wi.z;
-    BsdfSample s;
-    s.wi = wi;
-    return s;
+        return wi;
+    });
 }
 
 }  // namespace viscache

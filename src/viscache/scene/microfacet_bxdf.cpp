@@ -29,15 +29,11 @@ float MicrofacetReflectionBxdf::pdf(Vec3 wo, Vec3 wi) const {
 }
 
 std::optional<BsdfSample> MicrofacetReflectionBxdf::sample(Vec3 wo, float, Vec2 u) const {
-    if (wo.z == 0) return std::nullopt;
-    Vec3 o = wo.z < 0 ? Vec3(wo.x, wo.y, -wo.z) : wo;
-    Vec3 wm = m_distribution.sampleVisible(o, u);
-    Vec3 wi = reflect(o, wm);
-    if (wi.z <= 0) return std::nullopt;
-    if (wo.z < 0) wi.z = -wi.z;
-    BsdfSample s;
-    s.wi = wi;
-    return s;
+    return sampleWithUpperWo(wo, [&](Vec3 o) -> std::optional<Vec3> {
+        Vec3 wi = reflect(o, m_distribution.sampleVisible(o, u));
+        if (wi.z <= 0) return std::nullopt;
+        return wi;
+    });
 }
 
 }  // namespace viscache
