@@ -1,5 +1,6 @@
 #include "viscache/scene/lights/area_light.h"
 
+#include "viscache/scene/lights/light_common.h"
 #include "viscache/util/sampling.h"
 
 namespace viscache {
@@ -64,18 +65,13 @@ std::optional<LightSample> AreaLight::sampleLi(Vec3 p, Vec2 u) const {
     const Triangle& t = m_triangles[i];
     Vec2 b = sampleUniformTriangle(Vec2(uTri, u.y));
     Vec3 x = t.p0 * b.x + t.p1 * b.y + t.p2 * (1.0f - b.x - b.y);
-    Vec3 d = x - p;
-    float dist2 = lengthSquared(d);
-    if (!(dist2 > 0)) return std::nullopt;
-    float dist = std::sqrt(dist2);
-    LightSample s;
-    s.wi = d / dist;
-    s.distance = dist;
-    float cosLight = dot(t.n, -s.wi);
+    std::optional<LightSample> s = detail::sampleTowards(p, x);
+    if (!s) return std::nullopt;
+    float cosLight = dot(t.n, -s->wi);
     if (cosLight == 0) return std::nullopt;  // grazing: the solid-angle pdf is infinite
-    s.pdf = dist2 / (std::abs(cosLight) * m_area);
-    s.Li = emitsTowards(t.n, -s.wi) ? m_L : Color();
-    s.delta = false;
+    s->pdf = s->distance * s->distance / (std::abs(cosLight) * m_area);
+    s->Li = emitsTowards(t.n, -s->wi) ? m_L : Color();
+    s->delta = false;
     return s;
 }
 

@@ -1,6 +1,10 @@
 #pragma once
-// Small pieces shared by the light types: parameter conventions and scene extent.
+// Small pieces shared by the light types: parameter conventions, scene extent and the
+// connection from a receiver to a point on a light.
 
+#include <optional>
+
+#include "viscache/scene/light.h"
 #include "viscache/scene/params.h"
 #include "viscache/util/math.h"
 
@@ -20,6 +24,20 @@ inline float boundingSphereRadius(Vec3 lo, Vec3 hi) {
     Vec3 centre = (lo + hi) * 0.5f;
     float r = distance(centre, hi);
     return std::isfinite(r) ? r : 0.0f;
+}
+
+/// A LightSample with wi and distance set for the segment from receiver `p` to light point
+/// `x` (Li, pdf and delta left to the caller); nullopt when they coincide, where the
+/// 1/distance^2 of point lights and the solid-angle pdf of area lights are infinite.
+inline std::optional<LightSample> sampleTowards(Vec3 p, Vec3 x) {
+    Vec3 d = x - p;
+    float dist2 = lengthSquared(d);
+    if (!(dist2 > 0)) return std::nullopt;
+    float dist = std::sqrt(dist2);
+    LightSample s;
+    s.wi = d / dist;
+    s.distance = dist;
+    return s;
 }
 
 }  // namespace viscache::detail

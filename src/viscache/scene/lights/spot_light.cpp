@@ -1,5 +1,7 @@
 #include "viscache/scene/lights/spot_light.h"
 
+#include "viscache/scene/lights/light_common.h"
+
 namespace viscache {
 
 namespace {
@@ -24,16 +26,11 @@ float SpotLight::falloff(Vec3 w) const {
 }
 
 std::optional<LightSample> SpotLight::sampleLi(Vec3 p, Vec2) const {
-    Vec3 d = m_position - p;
-    float dist2 = lengthSquared(d);
-    if (!(dist2 > 0)) return std::nullopt;
-    float dist = std::sqrt(dist2);
-    LightSample s;
-    s.wi = d / dist;
-    s.distance = dist;
-    s.Li = m_intensity * (falloff(-s.wi) / dist2);
-    s.pdf = 1.0f;
-    s.delta = true;
+    std::optional<LightSample> s = detail::sampleTowards(p, m_position);
+    if (!s) return std::nullopt;
+    s->Li = m_intensity * (falloff(-s->wi) / (s->distance * s->distance));
+    s->pdf = 1.0f;
+    s->delta = true;
     return s;
 }
 
