@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "support/params.h"
 #include "support/scenes.h"
 #include "support/temp_files.h"
 #include "viscache/scene/image.h"
@@ -17,7 +18,9 @@
 namespace viscache {
 namespace {
 
+using test::numberParam;
 using test::makeImage;
+using test::stringParam;
 
 /// A smooth sky-like gradient with a small bright "sun" and a black band: high dynamic range
 /// and zeros, the cases importance sampling must get right.
@@ -204,30 +207,14 @@ TEST(LightInfinite, PowerIsPiR2TimesAverage) {
     EXPECT_NEAR(bright.power(), 2 * dim.power(), 1e-4f * dim.power());
 }
 
-Param stringParam(const std::string& name, const std::string& value) {
-    Param p;
-    p.type = "string";
-    p.name = name;
-    p.strings = {value};
-    return p;
-}
-
-Param numbers(const std::string& type, const std::string& name, std::vector<double> v) {
-    Param p;
-    p.type = type;
-    p.name = name;
-    p.numbers = std::move(v);
-    return p;
-}
-
 TEST(LightInfiniteFactory, MapFromExrFile) {
     std::string dir = test::freshTempDirForCurrentTest().string();
     Image img = makeImage(16, 8, [](int x, int y) { return Color(y == 0 ? 8.0f : 1.0f, 0.5f, float(x)); });
     test::writeRgbImage(dir + "/sky.exr", img);
     ParamSet ps;
-    ps.add(stringParam("mapname", "sky.exr"));
-    ps.add(numbers("rgb", "L", {0.5, 0.5, 0.5}));
-    ps.add(numbers("integer", "samples", {8}));
+    ps.add(stringParam("string", "mapname", "sky.exr"));
+    ps.add(numberParam("rgb", "L", {0.5, 0.5, 0.5}));
+    ps.add(numberParam("integer", "samples", {8}));
     LoadContext ctx;
     ctx.directory = dir;
     auto light = makeLight("infinite", ps, Transform(), ctx);
@@ -254,7 +241,7 @@ TEST(LightInfiniteFactory, HandWrittenPfmKeepsTopRowAtPlusZ) {
         }
     }
     ParamSet ps;
-    ps.add(stringParam("mapname", path));
+    ps.add(stringParam("string", "mapname", path));
     auto light = makeLight("infinite", ps, Transform(), LoadContext{});
     ASSERT_TRUE(light);
     EXPECT_NEAR(light->Le(Vec3(0, 0, 1)).g, 9.0f, 1e-4f);
@@ -263,7 +250,7 @@ TEST(LightInfiniteFactory, HandWrittenPfmKeepsTopRowAtPlusZ) {
 
 TEST(LightInfiniteFactory, MissingMapThrowsNamingIt) {
     ParamSet ps;
-    ps.add(stringParam("mapname", "textures/no_such_sky.pfm"));
+    ps.add(stringParam("string", "mapname", "textures/no_such_sky.pfm"));
     LoadContext ctx;
     ctx.directory = "/nonexistent/scene";
     try {
@@ -277,8 +264,8 @@ TEST(LightInfiniteFactory, MissingMapThrowsNamingIt) {
 
 TEST(LightInfiniteFactory, MissingMapWithIgnoreMissingWarnsAndUsesConstant) {
     ParamSet ps;
-    ps.add(stringParam("mapname", "no_such_sky.exr"));
-    ps.add(numbers("rgb", "L", {1, 2, 3}));
+    ps.add(stringParam("string", "mapname", "no_such_sky.exr"));
+    ps.add(numberParam("rgb", "L", {1, 2, 3}));
     LoadContext ctx;
     ctx.ignoreMissing = true;
     int before = warningCount();

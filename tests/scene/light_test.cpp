@@ -1,6 +1,7 @@
 // Point, spot, distant and area lights, and the factory's parameter handling.
 #include <gtest/gtest.h>
 
+#include "support/params.h"
 #include "viscache/scene/light_factory.h"
 #include "viscache/scene/lights/area_light.h"
 #include "viscache/scene/lights/distant_light.h"
@@ -12,13 +13,7 @@
 namespace viscache {
 namespace {
 
-Param numbers(const std::string& type, const std::string& name, std::vector<double> v) {
-    Param p;
-    p.type = type;
-    p.name = name;
-    p.numbers = std::move(v);
-    return p;
-}
+using test::numberParam;
 
 void expectNear(Vec3 a, Vec3 b, float tol = 1e-5f) {
     EXPECT_NEAR(a.x, b.x, tol);
@@ -28,9 +23,9 @@ void expectNear(Vec3 a, Vec3 b, float tol = 1e-5f) {
 
 TEST(LightPoint, InverseSquareAndTransform) {
     ParamSet ps;
-    ps.add(numbers("rgb", "I", {2, 4, 6}));
-    ps.add(numbers("float", "scale", {0.5}));
-    ps.add(numbers("point", "from", {1, 0, 0}));
+    ps.add(numberParam("rgb", "I", {2, 4, 6}));
+    ps.add(numberParam("float", "scale", {0.5}));
+    ps.add(numberParam("point", "from", {1, 0, 0}));
     auto light = makeLight("point", ps, Transform::translate(Vec3(0, 2, 0)), LoadContext{});
     ASSERT_TRUE(light);
     EXPECT_TRUE(light->isDelta());
@@ -49,7 +44,7 @@ TEST(LightPoint, InverseSquareAndTransform) {
 
 TEST(LightPoint, RgbScaleOfPbrtV3) {
     ParamSet ps;
-    ps.add(numbers("rgb", "scale", {1, 2, 3}));
+    ps.add(numberParam("rgb", "scale", {1, 2, 3}));
     auto light = makeLight("point", ps, Transform(), LoadContext{});
     auto s = light->sampleLi(Vec3(0, 0, 2), Vec2());
     ASSERT_TRUE(s);
@@ -59,10 +54,10 @@ TEST(LightPoint, RgbScaleOfPbrtV3) {
 
 TEST(LightSpot, ConeAndPbrtV3Falloff) {
     ParamSet ps;
-    ps.add(numbers("point", "from", {0, 0, 0}));
-    ps.add(numbers("point", "to", {0, -1, 0}));
-    ps.add(numbers("float", "coneangle", {30}));
-    ps.add(numbers("float", "conedelta", {10}));
+    ps.add(numberParam("point", "from", {0, 0, 0}));
+    ps.add(numberParam("point", "to", {0, -1, 0}));
+    ps.add(numberParam("float", "coneangle", {30}));
+    ps.add(numberParam("float", "conedelta", {10}));
     auto light = makeLight("spot", ps, Transform::translate(Vec3(0, 5, 0)), LoadContext{});
     ASSERT_TRUE(light);
     EXPECT_TRUE(light->isDelta());
@@ -87,9 +82,9 @@ TEST(LightSpot, ConeAndPbrtV3Falloff) {
 
 TEST(LightDistant, DirectionFromMinusToAndPower) {
     ParamSet ps;
-    ps.add(numbers("rgb", "L", {10, 10, 10}));
-    ps.add(numbers("point", "from", {0, 0, 0}));
-    ps.add(numbers("point", "to", {0, 0, -2}));
+    ps.add(numberParam("rgb", "L", {10, 10, 10}));
+    ps.add(numberParam("point", "from", {0, 0, 0}));
+    ps.add(numberParam("point", "to", {0, 0, -2}));
     // Rotate +z onto +y: the light should come from +y.
     auto light = makeLight("distant", ps, Transform::rotate(-90, Vec3(1, 0, 0)), LoadContext{});
     ASSERT_TRUE(light);

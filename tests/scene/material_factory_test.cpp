@@ -1,26 +1,16 @@
 // makeMaterial: pbrt-v3 types, defaults, parameter aliases and warnings.
 #include <gtest/gtest.h>
 
+#include "support/params.h"
 #include "viscache/scene/material_factory.h"
 #include "viscache/util/log.h"
 
 namespace viscache {
 namespace {
 
-Param param(const std::string& type, const std::string& name, std::vector<double> v) {
-    Param p;
-    p.type = type;
-    p.name = name;
-    p.numbers = std::move(v);
-    return p;
-}
-Param stringParam(const std::string& type, const std::string& name, const std::string& s) {
-    Param p;
-    p.type = type;
-    p.name = name;
-    p.strings = {s};
-    return p;
-}
+using test::numberParam;
+using test::stringParam;
+
 
 const Vec3 kUp(0, 0, 1);
 
@@ -43,7 +33,7 @@ TEST(MaterialFactory, DefaultIsGreyMatte) {
 
 TEST(MaterialFactory, MatteKdFromParameter) {
     ParamSet ps;
-    ps.add(param("rgb", "Kd", {0.1, 0.2, 0.3}));
+    ps.add(numberParam("rgb", "Kd", {0.1, 0.2, 0.3}));
     auto m = makeMaterial("matte", ps, {}, LoadContext{});
     Color f = m->eval(Vec2(), kUp, kUp);
     EXPECT_NEAR(f.b, 0.3f * kInvPi, 1e-6f);
@@ -55,7 +45,7 @@ TEST(MaterialFactory, UnknownTypeWarnsAndGivesGreyMatte) {
     LoadContext ctx;
     ctx.location = SourceLocation{"s.pbrt", 4, 1};
     ParamSet ps;
-    ps.add(param("float", "whatever", {1}));
+    ps.add(numberParam("float", "whatever", {1}));
     int before = warningCount();
     auto m = makeMaterial("disney", ps, {}, ctx);
     EXPECT_EQ(warningCount(), before + 1);
@@ -66,7 +56,7 @@ TEST(MaterialFactory, UnknownTypeWarnsAndGivesGreyMatte) {
 
 TEST(MaterialFactory, GlassIndexAliasAndRoughness) {
     ParamSet smooth;
-    smooth.add(param("float", "index", {1.33}));
+    smooth.add(numberParam("float", "index", {1.33}));
     auto g = makeMaterial("glass", smooth, {}, LoadContext{});
     EXPECT_TRUE(g->isTransmissive());
     EXPECT_FALSE(g->hasSmoothLobes());
@@ -74,8 +64,8 @@ TEST(MaterialFactory, GlassIndexAliasAndRoughness) {
     ASSERT_TRUE(t);
     EXPECT_NEAR(t->eta, 1.33f, 1e-6f);
     ParamSet r2;
-    r2.add(param("float", "uroughness", {0.1}));
-    r2.add(param("float", "vroughness", {0.1}));
+    r2.add(numberParam("float", "uroughness", {0.1}));
+    r2.add(numberParam("float", "vroughness", {0.1}));
     EXPECT_TRUE(makeMaterial("glass", r2, {}, LoadContext{})->hasSmoothLobes());
 }
 
@@ -90,15 +80,15 @@ TEST(MaterialFactory, MetalSmoothWithoutRemapIsStillGlossy) {
     EXPECT_TRUE(makeMaterial("metal", ps, {}, LoadContext{})->hasSmoothLobes());
     ParamSet zero;
     zero.add(remap);
-    zero.add(param("float", "roughness", {0}));
+    zero.add(numberParam("float", "roughness", {0}));
     EXPECT_FALSE(makeMaterial("metal", zero, {}, LoadContext{})->hasSmoothLobes());
 }
 
 TEST(MaterialFactory, UberOpacityMakesItTransmissive) {
     ParamSet ps;
-    ps.add(param("rgb", "Kd", {1, 1, 1}));
-    ps.add(param("rgb", "Ks", {0, 0, 0}));
-    ps.add(param("rgb", "opacity", {0.531049, 0.531049, 0.531049}));
+    ps.add(numberParam("rgb", "Kd", {1, 1, 1}));
+    ps.add(numberParam("rgb", "Ks", {0, 0, 0}));
+    ps.add(numberParam("rgb", "opacity", {0.531049, 0.531049, 0.531049}));
     auto m = makeMaterial("uber", ps, {}, LoadContext{});
     EXPECT_TRUE(m->isTransmissive());
     EXPECT_FALSE(makeMaterial("uber", ParamSet{}, {}, LoadContext{})->isTransmissive());
@@ -118,15 +108,15 @@ TEST(MaterialFactory, BumpmapWarnsOnceAndIsMarkedUsed) {
 TEST(MaterialFactory, MixBlendsNamedMaterials) {
     NamedMaterials materials;
     ParamSet white;
-    white.add(param("rgb", "Kd", {1, 1, 1}));
+    white.add(numberParam("rgb", "Kd", {1, 1, 1}));
     materials["white"] = makeMaterial("matte", white, {}, LoadContext{});
     ParamSet black;
-    black.add(param("rgb", "Kd", {0, 0, 0}));
+    black.add(numberParam("rgb", "Kd", {0, 0, 0}));
     materials["black"] = makeMaterial("matte", black, {}, LoadContext{});
     ParamSet mix;
     mix.add(stringParam("string", "namedmaterial1", "white"));
     mix.add(stringParam("string", "namedmaterial2", "black"));
-    mix.add(param("rgb", "amount", {0.25, 0.25, 0.25}));
+    mix.add(numberParam("rgb", "amount", {0.25, 0.25, 0.25}));
     auto m = makeMaterial("mix", mix, {}, LoadContext{}, &materials);
     ASSERT_TRUE(m);
     EXPECT_NEAR(m->eval(Vec2(), kUp, kUp).r, 0.25f * kInvPi, 1e-6f);

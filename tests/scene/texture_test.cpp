@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "support/params.h"
 #include "support/temp_files.h"
 #include "viscache/scene/texture_factory.h"
 #include "viscache/scene/textures.h"
@@ -12,29 +13,12 @@
 namespace viscache {
 namespace {
 
+using test::numberParam;
+using test::stringParam;
+using test::boolParam;
+
 namespace fs = std::filesystem;
 
-Param param(const std::string& type, const std::string& name, std::vector<double> v) {
-    Param p;
-    p.type = type;
-    p.name = name;
-    p.numbers = std::move(v);
-    return p;
-}
-Param stringParam(const std::string& type, const std::string& name, const std::string& s) {
-    Param p;
-    p.type = type;
-    p.name = name;
-    p.strings = {s};
-    return p;
-}
-Param boolParam(const std::string& name, bool b) {
-    Param p;
-    p.type = "bool";
-    p.name = name;
-    p.bools = {b};
-    return p;
-}
 
 class TextureImageTest : public ::testing::Test {
 protected:
@@ -86,8 +70,8 @@ TEST_F(TextureImageTest, BilinearBetweenTexelsAndRepeatWrap) {
 }
 
 TEST_F(TextureImageTest, ScaleInvertAndUvTransform) {
-    auto scaled = imageMap({param("float", "scale", {0.5}), param("float", "uscale", {0.5}),
-                            param("float", "udelta", {0.5})});
+    auto scaled = imageMap({numberParam("float", "scale", {0.5}), numberParam("float", "uscale", {0.5}),
+                            numberParam("float", "udelta", {0.5})});
     // u = 0.5 maps to s = 0.75: the right column.
     expectColor(scaled->eval(Vec2(0.5f, 0.75f)), Color(0, 1, 0));
     auto inverted = imageMap({boolParam("invert", true)});
@@ -143,10 +127,10 @@ TEST_F(TextureImageTest, IgnoreMissingWarnsAndFallsBackToGrey) {
 
 TEST(TextureChecker, AlternatesAndScales) {
     ParamSet ps;
-    ps.add(param("rgb", "tex1", {1, 0, 0}));
-    ps.add(param("rgb", "tex2", {0, 0, 1}));
-    ps.add(param("float", "uscale", {4}));
-    ps.add(param("float", "vscale", {4}));
+    ps.add(numberParam("rgb", "tex1", {1, 0, 0}));
+    ps.add(numberParam("rgb", "tex2", {0, 0, 1}));
+    ps.add(numberParam("float", "uscale", {4}));
+    ps.add(numberParam("float", "vscale", {4}));
     auto t = makeColorTexture("checkerboard", ps, {}, LoadContext{});
     EXPECT_EQ(t->eval(Vec2(0.1f, 0.1f)), Color(1, 0, 0));   // cell (0, 0)
     EXPECT_EQ(t->eval(Vec2(0.35f, 0.1f)), Color(0, 0, 1));  // cell (1, 0)
@@ -158,22 +142,22 @@ TEST(TextureChecker, AlternatesAndScales) {
 TEST(TextureBasic, ConstantScaleAndNamedLookup) {
     NamedTextures named;
     ParamSet c;
-    c.add(param("rgb", "value", {0.2, 0.4, 0.6}));
+    c.add(numberParam("rgb", "value", {0.2, 0.4, 0.6}));
     named.colors["c"] = makeColorTexture("constant", c, named, LoadContext{});
     ParamSet f;
-    f.add(param("float", "value", {0.5}));
+    f.add(numberParam("float", "value", {0.5}));
     named.floats["f"] = makeFloatTexture("constant", f, named, LoadContext{});
     ParamSet s;
     s.add(stringParam("texture", "tex1", "c"));
-    s.add(param("rgb", "tex2", {2, 2, 2}));
+    s.add(numberParam("rgb", "tex2", {2, 2, 2}));
     auto scaled = makeColorTexture("scale", s, named, LoadContext{});
     expectColor(scaled->eval(Vec2()), Color(0.4f, 0.8f, 1.2f));
 
     ParamSet m;
     m.add(stringParam("texture", "Kd", "c"));
     m.add(stringParam("texture", "Ks", "f"));  // a float texture where a colour is expected
-    m.add(param("rgb", "Kr", {0.1, 0.2, 0.3}));
-    m.add(param("float", "sigma", {10}));
+    m.add(numberParam("rgb", "Kr", {0.1, 0.2, 0.3}));
+    m.add(numberParam("float", "sigma", {10}));
     expectColor(getColorParam(m, "Kd", Color(), named)->eval(Vec2()), Color(0.2f, 0.4f, 0.6f));
     expectColor(getColorParam(m, "Ks", Color(), named)->eval(Vec2()), Color(0.5f));
     expectColor(getColorParam(m, "Kr", Color(), named)->eval(Vec2()), Color(0.1f, 0.2f, 0.3f));
