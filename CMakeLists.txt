@@ -22,6 +22,8 @@ find_package(TBB REQUIRED)
 # is correct, so OpenImageIO comes through pkg-config.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+# Imath (half floats of the cache's maps) comes with OpenImageIO; same reason for pkg-config.
+pkg_check_modules(IMATH REQUIRED IMPORTED_TARGET Imath)
 find_package(assimp REQUIRED)
 find_package(nanoflann REQUIRED)
 find_package(CLI11 REQUIRED)

@@ -8,6 +8,7 @@ packages=(
     libembree-dev          # Embree 3: ray tracing
     libtbb-dev             # oneTBB: parallelism
     libopenimageio-dev openimageio-tools  # EXR/PNG/TGA/PFM I/O, idiff
+    libimath-dev           # half floats (the cache stores distances as halves)
     libassimp-dev          # OBJ/PLY/glTF meshes
     libnanoflann-dev       # kd-trees
     libcli11-dev nlohmann-json3-dev libfmt-dev

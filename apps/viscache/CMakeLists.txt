@@ -7,5 +7,8 @@ add_executable(viscache
     render_command.cpp
     diff_command.cpp
     bench_command.cpp
+    bench_cache_command.cpp
+    cache_options.cpp
+    json_report.cpp
 )
 target_link_libraries(viscache PRIVATE viscache_lib CLI11::CLI11)

@@ -4,11 +4,11 @@
 
 #include <algorithm>
 #include <chrono>
-#include <fstream>
 
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "json_report.h"
 #include "scene_options.h"
 #include "viscache/accel/embree_scene.h"
 #include "viscache/analysis/ray_workload.h"
@@ -27,22 +27,6 @@ struct BenchRaysOptions {
     uint64_t seed = 1;
     CommonOptions common;
 };
-
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-void writeJson(const nlohmann::json& j, const std::string& path) {
-    if (path.empty() || path == "-") {
-        fmt::print("{}\n", j.dump(2));
-        return;
-    }
-    std::ofstream f(path);
-    if (!(f << j.dump(2) << "\n")) throw Error(path + ": cannot write the JSON report");
-    info("wrote {}", path);
-}
 
 int runBenchRays(const BenchRaysOptions& o) {
     auto threads = applyCommonOptions(o.common);
@@ -86,7 +70,7 @@ int runBenchRays(const BenchRaysOptions& o) {
         {"workload", "cosine-distributed secondary rays from camera-path vertices (bounces 1-3), "
                      "closest hit with attributes"},
     };
-    writeJson(j, o.json);
+    writeJsonReport(j, o.json);
     return 0;
 }
 
@@ -110,6 +94,8 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
     rays->add_option("--seed", o->seed, "Seed of the workload");
     addCommonOptions(*rays, o->common);
     rays->callback([o, &exitCode] { exitCode = runBenchRays(*o); });
+
+    addBenchCacheCommands(*bench, exitCode);
 }
 
 }  // namespace viscache::cli

@@ -9,6 +9,9 @@ namespace viscache::cli {
 void addRenderCommand(CLI::App& app, int& exitCode);
 void addDiffCommand(CLI::App& app, int& exitCode);
 void addBenchCommand(CLI::App& app, int& exitCode);
+/// `bench refine` and `bench visibility`, under the `bench` group.
+void addBenchCacheCommands(CLI::App& bench, int& exitCode);
+void addCacheCommand(CLI::App& app, int& exitCode);
 
 /// Options every scene-taking command shares.
 struct CommonOptions {

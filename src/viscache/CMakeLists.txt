@@ -44,6 +44,17 @@ add_library(viscache_lib
     scene/lights/area_light.cpp
     # accel
     accel/embree_scene.cpp
+    # cache: the visibility cache (SPEC 2-6)
+    cache/map_layout.cpp
+    cache/visibility_cache.cpp
+    cache/record_index.cpp
+    cache/map_renderer.cpp
+    cache/neighbours.cpp
+    cache/correlation.cpp
+    cache/importance.cpp
+    cache/placement.cpp
+    cache/refinement.cpp
+    cache/query.cpp
     # render
     render/film.cpp
     render/progressive.cpp
@@ -54,6 +65,6 @@ add_library(viscache_lib
 )
 target_include_directories(viscache_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(viscache_lib
-    PUBLIC fmt::fmt TBB::tbb nlohmann_json::nlohmann_json
+    PUBLIC fmt::fmt TBB::tbb nlohmann_json::nlohmann_json PkgConfig::IMATH
     PRIVATE embree PkgConfig::OIIO assimp::assimp nanoflann::nanoflann Threads::Threads)
 set_target_properties(viscache_lib PROPERTIES OUTPUT_NAME viscache)

@@ -1,0 +1,218 @@
+// `viscache bench refine` and `viscache bench visibility`: the visibility cache measured.
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <chrono>
+
+#include "cache_options.h"
+#include "commands.h"
+#include "json_report.h"
+#include "scene_options.h"
+#include "viscache/accel/embree_scene.h"
+#include "viscache/analysis/ray_workload.h"
+#include "viscache/cache/query.h"
+#include "viscache/cache/refinement.h"
+#include "viscache/util/error.h"
+#include "viscache/util/log.h"
+#include "viscache/util/progress.h"
+
+namespace viscache::cli {
+
+namespace {
+
+struct BenchCacheOptions {
+    std::string scene;
+    std::string json;
+    int steps = 500;
+    size_t pairs = 100000;
+    uint64_t seed = 1;
+    CacheOptions cache;
+    CommonOptions common;
+};
+
+/// Utility is gathered like a renderer would between frames: camera paths credit the
+/// records they would use, and older statistics decay.
+constexpr int kStepsPerFrame = 10;
+constexpr int kUtilityPathsPerFrame = 4096;
+constexpr float kUtilityDecay = 0.5f;
+
+nlohmann::json phasesJson(const std::vector<StepTimings>& t) {
+    auto med = [&](double StepTimings::*field) {
+        std::vector<double> v;
+        for (const StepTimings& s : t) v.push_back(s.*field);
+        return median(v);
+    };
+    return {{"find_records_i_j", med(&StepTimings::findRecords)},
+            {"place_record_k", med(&StepTimings::placeRecord)},
+            {"update_kd_tree", med(&StepTimings::updateIndex)},
+            {"mark_old_neighbours", med(&StepTimings::markNeighbours)},
+            {"find_new_neighbours", med(&StepTimings::findNeighbours)},
+            {"render_paraboloid", med(&StepTimings::renderMap)},
+            {"compute_correlation", med(&StepTimings::correlation)}};
+}
+
+int runBenchRefine(const BenchCacheOptions& o) {
+    auto threads = applyCommonOptions(o.common);
+    Scene scene = loadSceneOrDefault(o.scene, o.common);
+    EmbreeScene accel(scene);
+    PerspectiveCamera camera(scene.camera, scene.width, scene.height);
+    CacheConfig config = cacheConfig(o.cache);
+    VisibilityCache cache(config);
+    CacheRefiner refiner(accel, cache, o.seed);
+
+    auto t0 = std::chrono::steady_clock::now();
+    BuildTimings build = refiner.build(camera);
+    double buildSeconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    info("built {} records in {:.2f} s", cache.size(), buildSeconds);
+
+    std::vector<StepTimings> timings;
+    std::vector<double> stepMs;
+    nlohmann::json variance = nlohmann::json::array();
+    int failed = 0;
+    double utilitySeconds = 0;
+    ProgressBar progress("refine", o.steps, 0, true);
+    auto t1 = std::chrono::steady_clock::now();
+    for (int s = 0; s < o.steps; ++s) {
+        if (s % kStepsPerFrame == 0) {
+            auto tu = std::chrono::steady_clock::now();
+            cache.decayUtility(kUtilityDecay);
+            gatherCameraUtility(accel, camera, cache, kUtilityPathsPerFrame, 1, 3,
+                                hashSeed(o.seed, uint64_t(s)));
+            utilitySeconds +=
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - tu).count();
+        }
+        StepResult r = refiner.step();
+        if (s % 50 == 0) variance.push_back({{"step", s}, {"gamma_variance", r.importance.variance}});
+        if (!r.placed) ++failed;
+        timings.push_back(r.timings);
+        stepMs.push_back(r.timings.total());
+        double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+        progress.update(s + 1, elapsed, (s + 1) / elapsed, "steps");
+    }
+    progress.finish();
+    ImportanceSummary last = updateImportance(cache);
+    variance.push_back({{"step", o.steps}, {"gamma_variance", last.variance}});
+
+    nlohmann::json j = {
+        {"bench", "refine"},
+        {"scene", scene.source},
+        {"records", cache.size()},
+        {"capacity", cache.capacity()},
+        {"map_resolution", config.mapResolution},
+        {"alpha", config.alpha},
+        {"threads", tbb::this_task_arena::max_concurrency()},
+        {"build_s", buildSeconds},
+        {"build_phases_s", {{"distribute", build.distribute}, {"render_maps", build.renderMaps},
+                            {"link", build.link}, {"correlation", build.correlation}}},
+        {"steps", o.steps},
+        {"failed_placements", failed},
+        {"step_ms_median", median(stepMs)},
+        {"step_ms_p95", quantile(stepMs, 0.95)},
+        {"phases_ms", phasesJson(timings)},
+        {"gamma_variance", variance},
+        {"bytes", cache.bytes()},
+        {"bytes_per_record", VisibilityCache::bytesPerRecord(config.mapResolution)},
+        {"utility_gathering_s", utilitySeconds},
+        {"utility", fmt::format("every {} steps: decay x{}, then {} camera paths credit 1/depth",
+                                kStepsPerFrame, kUtilityDecay, kUtilityPathsPerFrame)},
+    };
+    writeJsonReport(j, o.json);
+    return 0;
+}
+
+int runBenchVisibility(const BenchCacheOptions& o) {
+    auto threads = applyCommonOptions(o.common);
+    Scene scene = loadSceneOrDefault(o.scene, o.common);
+    EmbreeScene accel(scene);
+    PerspectiveCamera camera(scene.camera, scene.width, scene.height);
+    CacheConfig config = cacheConfig(o.cache);
+    VisibilityCache cache(config);
+    CacheRefiner refiner(accel, cache, o.seed);
+    refiner.build(camera);
+
+    // Endpoint pairs: vertices of independent camera paths that face each other.
+    std::vector<PathVertex> vertices =
+        makeCameraPathVertices(accel, camera, 4 * o.pairs, hashSeed(o.seed, 0x9a1));
+    std::vector<std::pair<uint32_t, uint32_t>> pairs;
+    Rng rng(hashSeed(o.seed, 0xfa1));
+    for (size_t tries = 0; pairs.size() < o.pairs && tries < 100 * o.pairs; ++tries) {
+        uint32_t a = rng.nextUint() % vertices.size(), b = rng.nextUint() % vertices.size();
+        Vec3 ab = vertices[b].p - vertices[a].p;
+        if (lengthSquared(ab) < sqr(4.0f * accel.epsilon())) continue;
+        if (dot(vertices[a].n, ab) > 0 && dot(vertices[b].n, -ab) > 0) pairs.emplace_back(a, b);
+    }
+    if (pairs.empty()) throw Error("bench visibility: no facing surface pairs found");
+
+    std::vector<int8_t> exact(pairs.size()), cached(pairs.size());
+    tbb::parallel_for(size_t(0), pairs.size(), [&](size_t i) {
+        const PathVertex& a = vertices[pairs[i].first];
+        const PathVertex& b = vertices[pairs[i].second];
+        Vec3 from = accel.offsetOrigin(a.p, a.n, b.p - a.p);
+        Vec3 to = accel.offsetOrigin(b.p, b.n, a.p - b.p);
+        Vec3 d = to - from;
+        float len = length(d);
+        exact[i] = !accel.occluded(Ray{from, d / len, 0.0f, len});
+        // The cache covers endpoint b (as a VPL would be); its records look towards a.
+        CachedVisibility v = cachedVisibility(cache, b.p, b.n, a.p);
+        cached[i] = v.visibility < 0 ? -1 : int8_t(v.visibility >= 0.5f);
+    });
+    size_t agree = 0, falseOccluded = 0, falseVisible = 0, uncovered = 0, visible = 0;
+    for (size_t i = 0; i < pairs.size(); ++i) {
+        visible += exact[i];
+        int c = cached[i] < 0 ? 1 : cached[i];  // uncovered: assumed visible
+        uncovered += cached[i] < 0;
+        agree += c == exact[i];
+        falseOccluded += exact[i] && !c;
+        falseVisible += !exact[i] && c;
+    }
+    const double n = double(pairs.size());
+    nlohmann::json j = {
+        {"bench", "visibility"},
+        {"scene", scene.source},
+        {"records", cache.size()},
+        {"map_resolution", config.mapResolution},
+        {"pairs", pairs.size()},
+        {"exact_visible_fraction", visible / n},
+        {"agreement", agree / n},
+        {"false_occluded", falseOccluded / n},
+        {"false_visible", falseVisible / n},
+        {"uncovered", uncovered / n},
+        {"query", "3 highest-w records near endpoint b look towards a; w-weighted mean >= 0.5 "
+                  "is visible; uncovered pairs count as visible"},
+    };
+    writeJsonReport(j, o.json);
+    return 0;
+}
+
+void addSceneAndCacheOptions(CLI::App& cmd, BenchCacheOptions& o) {
+    cmd.add_option("scene", o.scene, "Scene file (default: the built-in Cornell box)");
+    cmd.add_option("--json", o.json, "Write the report here (default: standard output)");
+    cmd.add_option("--seed", o.seed, "Seed");
+    addCacheOptions(cmd, o.cache);
+    addCommonOptions(cmd, o.common);
+}
+
+}  // namespace
+
+void addBenchCacheCommands(CLI::App& bench, int& exitCode) {
+    auto r = std::make_shared<BenchCacheOptions>();
+    CLI::App* refine = bench.add_subcommand(
+        "refine", "Initial build and refinement steps of the visibility cache, timed by phase");
+    addSceneAndCacheOptions(*refine, *r);
+    refine->add_option("--steps", r->steps, "Refinement steps")
+        ->check(CLI::Range(0, 10000000))
+        ->capture_default_str();
+    refine->callback([r, &exitCode] { exitCode = runBenchRefine(*r); });
+
+    auto v = std::make_shared<BenchCacheOptions>();
+    CLI::App* vis = bench.add_subcommand(
+        "visibility", "Agreement of cached visibility with exact Embree rays on surface pairs");
+    addSceneAndCacheOptions(*vis, *v);
+    vis->add_option("--pairs", v->pairs, "Number of surface point pairs")
+        ->check(CLI::Range(size_t(1), size_t(100000000)))
+        ->capture_default_str();
+    vis->callback([v, &exitCode] { exitCode = runBenchVisibility(*v); });
+}
+
+}  // namespace viscache::cli

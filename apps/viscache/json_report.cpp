@@ -1,0 +1,32 @@
+#include "json_report.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <fstream>
+
+#include "viscache/util/error.h"
+#include "viscache/util/log.h"
+
+namespace viscache::cli {
+
+void writeJsonReport(const nlohmann::json& report, const std::string& path) {
+    if (path.empty() || path == "-") {
+        fmt::print("{}\n", report.dump(2));
+        return;
+    }
+    std::ofstream f(path);
+    if (!(f << report.dump(2) << "\n")) throw Error(path + ": cannot write the JSON report");
+    info("wrote {}", path);
+}
+
+double quantile(std::vector<double> v, double p) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    double pos = std::clamp(p, 0.0, 1.0) * double(v.size() - 1);
+    size_t lo = size_t(pos);
+    size_t hi = std::min(lo + 1, v.size() - 1);
+    return v[lo] + (pos - double(lo)) * (v[hi] - v[lo]);
+}
+
+}  // namespace viscache::cli

@@ -1,0 +1,18 @@
+#pragma once
+// Writing measurement reports and the statistics they need.
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+namespace viscache::cli {
+
+/// Writes `report` to `path` (standard output for "" or "-"); Error if it cannot.
+void writeJsonReport(const nlohmann::json& report, const std::string& path);
+
+/// The p-quantile (0..1) of `values` with linear interpolation (0 for an empty list).
+double quantile(std::vector<double> values, double p);
+inline double median(std::vector<double> values) { return quantile(std::move(values), 0.5); }
+
+}  // namespace viscache::cli

@@ -1,0 +1,33 @@
+#pragma once
+// Visibility correlation rho of SPEC 5 (paper 3.2): how often a record and its neighbours see
+// the same surface points.
+
+#include <cstdint>
+#include <vector>
+
+#include "viscache/cache/visibility_cache.h"
+
+namespace viscache {
+
+/// Fraction of the agreement tolerance tau relative to the distance |x - p| (SPEC 5).
+inline constexpr float kCorrelationTolerance = 0.05f;
+
+/// Estimates rho with a fixed set of stratified hemisphere directions.
+class CorrelationEstimator {
+public:
+    /// `directions` = D (rounded down to a square number of strata).
+    explicit CorrelationEstimator(int directions = 1024);
+
+    /// Fraction of the directions of record `a` along which record `b` sees the same point.
+    float agreement(const VisibilityCache& cache, uint32_t a, uint32_t b) const;
+    /// rho of record `slot`: the mean agreement with its live neighbours (0 without any: an
+    /// isolated record stands for a poorly covered region).
+    float correlation(const VisibilityCache& cache, uint32_t slot) const;
+
+    size_t directionCount() const { return m_directions.size(); }
+
+private:
+    std::vector<Vec3> m_directions;  // local, uniform over the hemisphere, stratified
+};
+
+}  // namespace viscache

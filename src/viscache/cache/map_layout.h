@@ -1,0 +1,51 @@
+#pragma once
+// Which texels of an R x R paraboloid map are stored: only those whose centre lies in the
+// unit disc (about 79%), packed row by row, with the rows' extents kept for O(1) indexing.
+
+#include <cstdint>
+#include <vector>
+
+#include "viscache/cache/paraboloid.h"
+
+namespace viscache {
+
+/// Packed layout of the disc texels of an R x R paraboloid map.
+class MapLayout {
+public:
+    explicit MapLayout(int resolution = 128);
+
+    int resolution() const { return m_resolution; }
+    /// Number of stored texels per map.
+    uint32_t texelCount() const { return m_texelCount; }
+    /// Packed index of texel (ix, iy), or -1 if it lies outside the disc.
+    int32_t index(int ix, int iy) const {
+        const Row& r = m_rows[iy];
+        return ix >= r.begin && ix < r.end ? int32_t(r.offset + uint32_t(ix - r.begin)) : -1;
+    }
+    /// Packed index of the texel holding local direction d (d.z >= 0), or -1.
+    int32_t indexOf(Vec3 d) const {
+        int ix, iy;
+        paraboloid::texelOf(d, m_resolution, &ix, &iy);
+        return index(ix, iy);
+    }
+    /// The texel (ix, iy) stored at packed index i, in the order maps are rendered.
+    void texel(uint32_t i, int* ix, int* iy) const {
+        *ix = m_texels[i] & 0xffff;
+        *iy = m_texels[i] >> 16;
+    }
+    /// Packed indices in 4x4 tiles, so consecutive rays of a map are coherent for Embree.
+    const std::vector<uint32_t>& renderOrder() const { return m_renderOrder; }
+
+private:
+    struct Row {
+        int begin = 0, end = 0;  // texels [begin, end) of the row are in the disc
+        uint32_t offset = 0;     // packed index of texel `begin`
+    };
+    int m_resolution;
+    uint32_t m_texelCount = 0;
+    std::vector<Row> m_rows;
+    std::vector<uint32_t> m_texels;  // packed index -> (iy << 16) | ix
+    std::vector<uint32_t> m_renderOrder;
+};
+
+}  // namespace viscache

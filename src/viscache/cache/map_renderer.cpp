@@ -1,0 +1,77 @@
+#include "viscache/cache/map_renderer.h"
+
+#include <tbb/parallel_for.h>
+
+#include "viscache/util/error.h"
+
+namespace viscache {
+
+namespace {
+constexpr size_t kRayChunk = 256;
+}
+
+MapRenderer::MapRenderer(const EmbreeScene& accel, VisibilityCache& cache)
+    : m_accel(accel), m_cache(cache), m_order(cache.layout().renderOrder()),
+      m_offset(4.0f * accel.epsilon()) {
+    const Scene& scene = accel.scene();
+    if (scene.meshes.size() >= 0xffff || scene.materials.size() >= 0xffff)
+        throw Error("the visibility cache supports scenes of up to 65534 meshes and materials; "
+                    "this one has " + std::to_string(scene.meshes.size()) + " meshes and " +
+                    std::to_string(scene.materials.size()) + " materials");
+    const int R = cache.layout().resolution();
+    m_localDirections.reserve(m_order.size());
+    for (uint32_t i : m_order) {
+        int ix, iy;
+        cache.layout().texel(i, &ix, &iy);
+        m_localDirections.push_back(paraboloid::toDirection(paraboloid::texelCentre(ix, iy, R)));
+    }
+}
+
+void MapRenderer::renderRange(uint32_t slot, size_t begin, size_t end) const {
+    const Record& r = m_cache.record(slot);
+    const Vec3 origin = r.p + r.n * m_offset;
+    Ray rays[kRayChunk];
+    float t[kRayChunk];
+    uint32_t mesh[kRayChunk], prim[kRayChunk];
+    Vec2 bary[kRayChunk];
+    TexelDistance* distances = m_cache.distances(slot);
+    TexelPayload* payload = m_cache.payload(slot);
+    for (size_t b = begin; b < end; b += kRayChunk) {
+        const size_t n = std::min(kRayChunk, end - b);
+        for (size_t i = 0; i < n; ++i) rays[i] = Ray{origin, r.frame.toWorld(m_localDirections[b + i])};
+        m_accel.intersectDistances(rays, n, t, mesh, prim, bary, /*coherent=*/true);
+        for (size_t i = 0; i < n; ++i) {
+            const uint32_t texel = m_order[b + i];
+            TexelPayload& out = payload[texel];
+            if (mesh[i] == kInvalidId) {
+                distances[texel] = TexelDistance(kInfinity);
+                out = TexelPayload{};
+                continue;
+            }
+            SurfaceHit hit;
+            m_accel.fillHit(mesh[i], prim[i], bary[i], t[i], &hit);
+            // Distances are measured from the record's point, not the offset origin.
+            distances[texel] = TexelDistance(t[i] + m_offset * m_localDirections[b + i].z);
+            encodeOctahedral(hit.ns, out.normal);
+            out.material = hit.materialId == kInvalidId ? uint16_t(0xffff) : uint16_t(hit.materialId);
+            out.mesh = uint16_t(mesh[i]);
+            out.u = Imath::half(hit.uv.x);
+            out.v = Imath::half(hit.uv.y);
+        }
+    }
+}
+
+void MapRenderer::render(uint32_t slot) const {
+    const size_t count = m_order.size();
+    const size_t grain = 1024;
+    tbb::parallel_for(size_t(0), (count + grain - 1) / grain, [&](size_t c) {
+        renderRange(slot, c * grain, std::min(count, (c + 1) * grain));
+    });
+}
+
+void MapRenderer::renderAll(const std::vector<uint32_t>& slots) const {
+    tbb::parallel_for(size_t(0), slots.size(),
+                      [&](size_t i) { renderRange(slots[i], 0, m_order.size()); });
+}
+
+}  // namespace viscache

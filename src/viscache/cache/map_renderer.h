@@ -1,0 +1,36 @@
+#pragma once
+// Fills records' paraboloid maps by casting one ray per disc texel through Embree's stream
+// interface (SPEC 3): coherent rays from one origin, in 4x4 texel tiles.
+
+#include <cstdint>
+#include <vector>
+
+#include "viscache/accel/embree_scene.h"
+#include "viscache/cache/visibility_cache.h"
+
+namespace viscache {
+
+/// Renders maps of one cache against one scene.
+class MapRenderer {
+public:
+    /// Throws Error if the scene has more meshes or materials than a texel can name (65535).
+    MapRenderer(const EmbreeScene& accel, VisibilityCache& cache);
+
+    /// Renders the map of record `slot`, in parallel over its texels.
+    void render(uint32_t slot) const;
+    /// Renders the maps of many records, in parallel over records.
+    void renderAll(const std::vector<uint32_t>& slots) const;
+    /// Offset of map ray origins along the record normal.
+    float originOffset() const { return m_offset; }
+
+private:
+    void renderRange(uint32_t slot, size_t begin, size_t end) const;
+
+    const EmbreeScene& m_accel;
+    VisibilityCache& m_cache;
+    std::vector<uint32_t> m_order;       // packed texel indices in render order
+    std::vector<Vec3> m_localDirections;  // per entry of m_order
+    float m_offset;
+};
+
+}  // namespace viscache

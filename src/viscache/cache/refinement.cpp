@@ -1,0 +1,130 @@
+#include "viscache/cache/refinement.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <chrono>
+
+#include "viscache/cache/neighbours.h"
+
+namespace viscache {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+}
+
+}  // namespace
+
+CacheRefiner::CacheRefiner(const EmbreeScene& accel, VisibilityCache& cache, uint64_t seed,
+                           const PlacementSettings& placement)
+    : m_accel(accel), m_cache(cache), m_renderer(accel, cache),
+      m_correlation(cache.config().correlationDirections), m_placement(placement),
+      m_rng(hashSeed(seed, 0x4ef1)) {}
+
+BuildTimings CacheRefiner::build(const PerspectiveCamera& camera, uint32_t count) {
+    BuildTimings t;
+    auto t0 = Clock::now();
+    InitialDistributionSettings settings;
+    settings.count = count;
+    settings.seed = hashSeed(m_rng.nextUint());
+    distributeInitialRecords(m_accel, camera, m_cache, settings);
+    t.distribute = msSince(t0) * 1e-3;
+    t0 = Clock::now();
+    m_renderer.renderAll(m_cache.liveSlots());
+    t.renderMaps = msSince(t0) * 1e-3;
+    t0 = Clock::now();
+    m_cache.updateScale();
+    std::vector<uint32_t> slots = m_cache.liveSlots();
+    tbb::parallel_for(size_t(0), slots.size(), [&](size_t i) { linkNeighbours(m_cache, slots[i]); });
+    t.link = msSince(t0) * 1e-3;
+    t0 = Clock::now();
+    tbb::parallel_for(size_t(0), slots.size(), [&](size_t i) {
+        m_cache.record(slots[i]).rho = m_correlation.correlation(m_cache, slots[i]);
+    });
+    t.correlation = msSince(t0) * 1e-3;
+    return t;
+}
+
+void CacheRefiner::relinkAll() {
+    m_cache.updateScale();
+    std::vector<uint32_t> slots = m_cache.liveSlots();
+    tbb::parallel_for(size_t(0), slots.size(), [&](size_t i) { linkNeighbours(m_cache, slots[i]); });
+    tbb::parallel_for(size_t(0), slots.size(), [&](size_t i) {
+        m_cache.record(slots[i]).rho = m_correlation.correlation(m_cache, slots[i]);
+    });
+}
+
+StepResult CacheRefiner::step() {
+    StepResult result;
+    StepTimings& t = result.timings;
+    if (m_cache.size() == 0) return result;
+
+    auto t0 = Clock::now();
+    result.importance = updateImportance(m_cache);
+    const uint32_t j = result.importance.highest;
+    const bool full = m_cache.full();
+    const uint32_t i = full ? result.importance.lowest : kInvalidId;
+    t.findRecords = msSince(t0);
+
+    t0 = Clock::now();
+    std::optional<RecordCandidate> candidate = placeNear(m_accel, m_cache, j, m_rng, m_placement);
+    t.placeRecord = msSince(t0);
+    if (!candidate) return result;  // nothing reachable near j: leave the cache as it is
+
+    // Records that linked to i must find new neighbours, as must i's own neighbours.
+    t0 = Clock::now();
+    std::vector<uint32_t> update;
+    if (i != kInvalidId) {
+        for (uint32_t s = 0; s < m_cache.capacity(); ++s) {
+            const Record& r = m_cache.record(s);
+            if (!r.alive || s == i) continue;
+            if (std::find(r.neighbours.begin(), r.neighbours.end(), i) != r.neighbours.end())
+                update.push_back(s);
+        }
+        for (uint32_t n : m_cache.record(i).neighbours)
+            if (n != kInvalidId && n != i && m_cache.alive(n)) update.push_back(n);
+    }
+    t.markNeighbours = msSince(t0);
+
+    t0 = Clock::now();
+    if (i != kInvalidId) {
+        m_cache.removeRecord(i);
+        result.removed = i;
+    }
+    const uint32_t k = m_cache.addRecord(candidate->p, candidate->n);
+    result.added = k;
+    result.placed = true;
+    t.updateIndex = msSince(t0);
+
+    t0 = Clock::now();
+    m_renderer.render(k);
+    t.renderMap = msSince(t0);
+
+    t0 = Clock::now();
+    if (++m_stepsSinceScale >= kScaleInterval) {
+        m_cache.updateScale();
+        m_stepsSinceScale = 0;
+    }
+    linkNeighbours(m_cache, k);
+    update.push_back(k);
+    for (uint32_t n : m_cache.record(k).neighbours)
+        if (n != kInvalidId) update.push_back(n);
+    std::sort(update.begin(), update.end());
+    update.erase(std::unique(update.begin(), update.end()), update.end());
+    for (uint32_t s : update)
+        if (s != k) linkNeighbours(m_cache, s);
+    t.findNeighbours = msSince(t0);
+
+    t0 = Clock::now();
+    tbb::parallel_for(size_t(0), update.size(), [&](size_t u) {
+        m_cache.record(update[u]).rho = m_correlation.correlation(m_cache, update[u]);
+    });
+    t.correlation = msSince(t0);
+    result.updated = uint32_t(update.size());
+    return result;
+}
+
+}  // namespace viscache
