@@ -57,10 +57,10 @@ int runBenchRefine(const BenchCacheOptions& o) {
     EmbreeScene accel(scene);
     PerspectiveCamera camera(scene.camera, scene.width, scene.height);
     CacheConfig config = cacheConfig(o.cache);
+    // The build time includes allocating the cache's storage.
+    auto t0 = std::chrono::steady_clock::now();
     VisibilityCache cache(config);
     CacheRefiner refiner(accel, cache, o.seed);
-
-    auto t0 = std::chrono::steady_clock::now();
     BuildTimings build = refiner.build(camera);
     double buildSeconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -108,22 +108,32 @@ void EmbreeScene::fillHit(uint32_t meshId, uint32_t primId, Vec2 bary, float t,
     Vec3 ng = cross(p1 - p0, p2 - p0);
     float len = length(ng);
     hit->ng = len > 0 ? ng / len : Vec3(0, 0, 1);
-    hit->ns = hit->ng;
-    if (!mesh.normals.empty()) {
-        Vec3 n = mesh.normals[i0] * b0 + mesh.normals[i1] * b1 + mesh.normals[i2] * b2;
-        float nl = length(n);
-        if (nl > 0 && std::isfinite(nl)) hit->ns = n / nl;
-    }
-    if (!mesh.uvs.empty()) {
-        hit->uv = mesh.uvs[i0] * b0 + mesh.uvs[i1] * b1 + mesh.uvs[i2] * b2;
-    } else {
-        // pbrt's default parameterisation of a triangle without uvs.
-        hit->uv = Vec2(0, 0) * b0 + Vec2(1, 0) * b1 + Vec2(1, 1) * b2;
-    }
+    shadingAt(meshId, primId, bary, &hit->ns, &hit->uv);
     hit->meshId = meshId;
     hit->primId = primId;
     hit->materialId = mesh.materialId;
     hit->lightId = mesh.lightId;
+}
+
+void EmbreeScene::shadingAt(uint32_t meshId, uint32_t primId, Vec2 bary, Vec3* ns,
+                            Vec2* uv) const {
+    const TriangleMesh& mesh = m_scene.meshes[meshId];
+    const uint32_t* idx = &mesh.indices[3 * size_t(primId)];
+    float b1 = bary.x, b2 = bary.y, b0 = 1.0f - b1 - b2;
+    Vec3 n;
+    if (!mesh.normals.empty())
+        n = mesh.normals[idx[0]] * b0 + mesh.normals[idx[1]] * b1 + mesh.normals[idx[2]] * b2;
+    float len = length(n);
+    if (!(len > 0.0f) || !std::isfinite(len)) {
+        const Vec3 &p0 = mesh.positions[idx[0]], &p1 = mesh.positions[idx[1]],
+                   &p2 = mesh.positions[idx[2]];
+        n = cross(p1 - p0, p2 - p0);
+        len = length(n);
+    }
+    *ns = len > 0.0f ? n / len : Vec3(0, 0, 1);
+    // pbrt's default parameterisation of a triangle without uvs: (0,0), (1,0), (1,1).
+    *uv = mesh.uvs.empty() ? Vec2(b1 + b2, b2)
+                           : mesh.uvs[idx[0]] * b0 + mesh.uvs[idx[1]] * b1 + mesh.uvs[idx[2]] * b2;
 }
 
 bool EmbreeScene::intersect(const Ray& ray, SurfaceHit* hit) const {

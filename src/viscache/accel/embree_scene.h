@@ -52,6 +52,10 @@ public:
     void fillHit(uint32_t meshId, uint32_t primId, Vec2 barycentrics, float t,
                  SurfaceHit* hit) const;
 
+    /// The shading attributes alone (unit shading normal and uv) of a hit: what a cache
+    /// texel stores, without the position and geometric normal fillHit also computes.
+    void shadingAt(uint32_t meshId, uint32_t primId, Vec2 barycentrics, Vec3* ns, Vec2* uv) const;
+
     /// A distance small against the scene's size, for offsetting ray origins off surfaces.
     float epsilon() const { return m_epsilon; }
     /// Origin for a ray leaving the surface at `p` (normal `ng`) in direction `dir`.

@@ -2,11 +2,13 @@
 
 #include <cmath>
 
+#include "viscache/util/error.h"
 #include "viscache/util/rng.h"
 
 namespace viscache {
 
-CorrelationEstimator::CorrelationEstimator(int directions) {
+CorrelationEstimator::CorrelationEstimator(const MapLayout& layout, int directions)
+    : m_resolution(layout.resolution()) {
     int side = std::max(1, int(std::sqrt(double(directions))));
     Rng rng(0xc0331a7e);
     m_directions.reserve(size_t(side) * side);
@@ -17,22 +19,22 @@ CorrelationEstimator::CorrelationEstimator(int directions) {
             float phi = 2.0f * kPi * (float(j) + rng.nextFloat()) / float(side);
             float s = safeSqrt(1.0f - z * z);
             m_directions.emplace_back(s * std::cos(phi), s * std::sin(phi), z);
+            m_texels.push_back(uint32_t(layout.indexOf(m_directions.back())));
         }
 }
 
 float CorrelationEstimator::agreement(const VisibilityCache& cache, uint32_t a, uint32_t b) const {
     const Record& ra = cache.record(a);
     const Record& rb = cache.record(b);
-    // "Fixed per record": the shared strata are rotated about the normal by an angle
-    // derived from the record, so neighbouring records do not probe identical directions.
-    float angle = float(hashSeed(ra.serial) >> 40) * (2.0f * kPi / float(1 << 24));
-    float c = std::cos(angle), s = std::sin(angle);
-    const float footprint = 4.0f / float(cache.layout().resolution());
+    const MapLayout& layout = cache.layout();
+    if (m_texels.size() != m_directions.size() || m_resolution != layout.resolution())
+        throw Error("CorrelationEstimator used with a cache of another map resolution");
+    const TexelDistance* mapA = cache.distances(a);
+    const float footprint = 4.0f / float(layout.resolution());
     int agree = 0;
-    for (const Vec3& local : m_directions) {
-        Vec3 d = ra.frame.toWorld(Vec3(c * local.x - s * local.y, s * local.x + c * local.y, local.z));
-        float t = cache.distanceAlong(a, d);
-        if (t < 0.0f) continue;
+    for (size_t k = 0; k < m_directions.size(); ++k) {
+        float t = float(mapA[m_texels[k]]);
+        Vec3 d = ra.frame.toWorld(m_directions[k]);
         if (std::isinf(t)) {
             // x is at infinity along d: b agrees if it also sees nothing that way.
             agree += std::isinf(cache.distanceAlong(b, d));

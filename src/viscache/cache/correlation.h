@@ -12,11 +12,12 @@ namespace viscache {
 /// Fraction of the agreement tolerance tau relative to the distance |x - p| (SPEC 5).
 inline constexpr float kCorrelationTolerance = 0.05f;
 
-/// Estimates rho with a fixed set of stratified hemisphere directions.
+/// Estimates rho with a fixed set of stratified hemisphere directions, the same in every
+/// record's local frame (so each direction's texel is computed once).
 class CorrelationEstimator {
 public:
-    /// `directions` = D (rounded down to a square number of strata).
-    explicit CorrelationEstimator(int directions = 1024);
+    /// `directions` = D (rounded down to a square number of strata), for maps of `layout`.
+    explicit CorrelationEstimator(const MapLayout& layout, int directions = 1024);
 
     /// Fraction of the directions of record `a` along which record `b` sees the same point.
     float agreement(const VisibilityCache& cache, uint32_t a, uint32_t b) const;
@@ -28,6 +29,8 @@ public:
 
 private:
     std::vector<Vec3> m_directions;  // local, uniform over the hemisphere, stratified
+    std::vector<uint32_t> m_texels;  // packed texel of each direction
+    int m_resolution;
 };
 
 }  // namespace viscache

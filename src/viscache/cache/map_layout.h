@@ -22,11 +22,15 @@ public:
         const Row& r = m_rows[iy];
         return ix >= r.begin && ix < r.end ? int32_t(r.offset + uint32_t(ix - r.begin)) : -1;
     }
-    /// Packed index of the texel holding local direction d (d.z >= 0), or -1.
+    /// Packed index of the texel holding local direction d (d.z >= 0). Directions just
+    /// inside the rim whose texel centre lies outside the disc get the nearest stored texel
+    /// of the same row, so every captured direction has a texel.
     int32_t indexOf(Vec3 d) const {
         int ix, iy;
         paraboloid::texelOf(d, m_resolution, &ix, &iy);
-        return index(ix, iy);
+        const Row& r = m_rows[iy];
+        if (r.end <= r.begin) return -1;
+        return int32_t(r.offset + uint32_t(clamp(ix, r.begin, r.end - 1) - r.begin));
     }
     /// The texel (ix, iy) stored at packed index i, in the order maps are rendered.
     void texel(uint32_t i, int* ix, int* iy) const {

@@ -36,6 +36,7 @@ void MapRenderer::renderRange(uint32_t slot, size_t begin, size_t end) const {
     Vec2 bary[kRayChunk];
     TexelDistance* distances = m_cache.distances(slot);
     TexelPayload* payload = m_cache.payload(slot);
+    const Scene& scene = m_accel.scene();
     for (size_t b = begin; b < end; b += kRayChunk) {
         const size_t n = std::min(kRayChunk, end - b);
         for (size_t i = 0; i < n; ++i) rays[i] = Ray{origin, r.frame.toWorld(m_localDirections[b + i])};
@@ -45,18 +46,22 @@ void MapRenderer::renderRange(uint32_t slot, size_t begin, size_t end) const {
             TexelPayload& out = payload[texel];
             if (mesh[i] == kInvalidId) {
                 distances[texel] = TexelDistance(kInfinity);
-                out = TexelPayload{};
+                out.normal[0] = out.normal[1] = 0;
+                out.material = out.mesh = kNoTexelId;
+                out.u = out.v = Imath::half(0.0f);
                 continue;
             }
-            SurfaceHit hit;
-            m_accel.fillHit(mesh[i], prim[i], bary[i], t[i], &hit);
+            Vec3 ns;
+            Vec2 uv;
+            m_accel.shadingAt(mesh[i], prim[i], bary[i], &ns, &uv);
             // Distances are measured from the record's point, not the offset origin.
             distances[texel] = TexelDistance(t[i] + m_offset * m_localDirections[b + i].z);
-            encodeOctahedral(hit.ns, out.normal);
-            out.material = hit.materialId == kInvalidId ? uint16_t(0xffff) : uint16_t(hit.materialId);
+            encodeOctahedral(ns, out.normal);
+            uint32_t material = scene.meshes[mesh[i]].materialId;
+            out.material = material == kInvalidId ? kNoTexelId : uint16_t(material);
             out.mesh = uint16_t(mesh[i]);
-            out.u = Imath::half(hit.uv.x);
-            out.v = Imath::half(hit.uv.y);
+            out.u = Imath::half(uv.x);
+            out.v = Imath::half(uv.y);
         }
     }
 }

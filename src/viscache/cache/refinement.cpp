@@ -16,12 +16,44 @@ double msSince(Clock::time_point t) {
     return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
 }
 
+/// Interleaves the bits of a 10-bit integer with two zeros between each.
+uint32_t spreadBits(uint32_t v) {
+    v = (v | (v << 16)) & 0x030000ff;
+    v = (v | (v << 8)) & 0x0300f00f;
+    v = (v | (v << 4)) & 0x030c30c3;
+    v = (v | (v << 2)) & 0x09249249;
+    return v;
+}
+
+/// `slots` in Morton order of their records' positions: consecutive maps are then rendered
+/// from nearby points and touch the same BVH nodes, which stay in the caches.
+std::vector<uint32_t> spatiallySorted(const VisibilityCache& cache, std::vector<uint32_t> slots) {
+    Vec3 lo(kInfinity, kInfinity, kInfinity), hi = -lo;
+    for (uint32_t s : slots) {
+        lo = min(lo, cache.record(s).p);
+        hi = max(hi, cache.record(s).p);
+    }
+    Vec3 extent = max(hi - lo, Vec3(1e-6f, 1e-6f, 1e-6f));
+    std::vector<std::pair<uint32_t, uint32_t>> keyed;
+    keyed.reserve(slots.size());
+    for (uint32_t s : slots) {
+        Vec3 q = (cache.record(s).p - lo) * Vec3(1023.0f / extent.x, 1023.0f / extent.y,
+                                                  1023.0f / extent.z);
+        uint32_t code = spreadBits(uint32_t(q.x)) | (spreadBits(uint32_t(q.y)) << 1) |
+                        (spreadBits(uint32_t(q.z)) << 2);
+        keyed.emplace_back(code, s);
+    }
+    std::sort(keyed.begin(), keyed.end());
+    for (size_t i = 0; i < keyed.size(); ++i) slots[i] = keyed[i].second;
+    return slots;
+}
+
 }  // namespace
 
 CacheRefiner::CacheRefiner(const EmbreeScene& accel, VisibilityCache& cache, uint64_t seed,
                            const PlacementSettings& placement)
     : m_accel(accel), m_cache(cache), m_renderer(accel, cache),
-      m_correlation(cache.config().correlationDirections), m_placement(placement),
+      m_correlation(cache.layout(), cache.config().correlationDirections), m_placement(placement),
       m_rng(hashSeed(seed, 0x4ef1)) {}
 
 BuildTimings CacheRefiner::build(const PerspectiveCamera& camera, uint32_t count) {
@@ -33,11 +65,11 @@ BuildTimings CacheRefiner::build(const PerspectiveCamera& camera, uint32_t count
     distributeInitialRecords(m_accel, camera, m_cache, settings);
     t.distribute = msSince(t0) * 1e-3;
     t0 = Clock::now();
-    m_renderer.renderAll(m_cache.liveSlots());
+    const std::vector<uint32_t> slots = spatiallySorted(m_cache, m_cache.liveSlots());
+    m_renderer.renderAll(slots);
     t.renderMaps = msSince(t0) * 1e-3;
     t0 = Clock::now();
     m_cache.updateScale();
-    std::vector<uint32_t> slots = m_cache.liveSlots();
     tbb::parallel_for(size_t(0), slots.size(), [&](size_t i) { linkNeighbours(m_cache, slots[i]); });
     t.link = msSince(t0) * 1e-3;
     t0 = Clock::now();
@@ -50,7 +82,7 @@ BuildTimings CacheRefiner::build(const PerspectiveCamera& camera, uint32_t count
 
 void CacheRefiner::relinkAll() {
     m_cache.updateScale();
-    std::vector<uint32_t> slots = m_cache.liveSlots();
+    const std::vector<uint32_t> slots = spatiallySorted(m_cache, m_cache.liveSlots());
     tbb::parallel_for(size_t(0), slots.size(), [&](size_t i) { linkNeighbours(m_cache, slots[i]); });
     tbb::parallel_for(size_t(0), slots.size(), [&](size_t i) {
         m_cache.record(slots[i]).rho = m_correlation.correlation(m_cache, slots[i]);

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 
 #include "viscache/util/math.h"
 
@@ -17,13 +18,18 @@ using TexelDistance = Imath::half;
 
 /// Shading normal (octahedral, 2 x 16 bit), material, surface (mesh) and uv (2 x half):
 /// 12 bytes. Mesh and material ids are limited to 65535 (checked when the cache is built).
+/// Trivially constructible, so a cache's storage is not written before its maps are.
 struct TexelPayload {
-    uint16_t normal[2] = {0, 0};
-    uint16_t material = 0xffff;  ///< Scene::materials index; 0xffff: none (escape)
-    uint16_t mesh = 0xffff;      ///< Scene::meshes index (emission, light id)
+    uint16_t normal[2];
+    uint16_t material;  ///< Scene::materials index; kNoTexelId: none (the ray escaped)
+    uint16_t mesh;      ///< Scene::meshes index (emission, light id); kNoTexelId: none
     Imath::half u, v;
 };
 static_assert(sizeof(TexelPayload) == 12);
+static_assert(std::is_trivially_default_constructible_v<TexelPayload>);
+
+/// Material or mesh id of a texel whose ray escaped.
+inline constexpr uint16_t kNoTexelId = 0xffff;
 
 /// Octahedral encoding of a unit vector into two 16-bit values (Cigolle et al. 2014).
 inline void encodeOctahedral(Vec3 n, uint16_t out[2]) {
@@ -35,8 +41,8 @@ inline void encodeOctahedral(Vec3 n, uint16_t out[2]) {
         x = ox;
         y = oy;
     }
-    out[0] = uint16_t(std::lround(clamp(x * 0.5f + 0.5f, 0.0f, 1.0f) * 65535.0f));
-    out[1] = uint16_t(std::lround(clamp(y * 0.5f + 0.5f, 0.0f, 1.0f) * 65535.0f));
+    out[0] = uint16_t(clamp(x * 0.5f + 0.5f, 0.0f, 1.0f) * 65535.0f + 0.5f);
+    out[1] = uint16_t(clamp(y * 0.5f + 0.5f, 0.0f, 1.0f) * 65535.0f + 0.5f);
 }
 
 /// Inverse of encodeOctahedral (unit length).

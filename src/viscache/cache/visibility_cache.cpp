@@ -11,8 +11,9 @@ VisibilityCache::VisibilityCache(const CacheConfig& config)
       m_index(size_t(config.capacity) * 64 + 1024) {
     if (config.capacity == 0) throw Error("the visibility cache needs a capacity of at least 1");
     m_records.resize(config.capacity);
-    m_distances.resize(size_t(config.capacity) * m_texels);
-    m_payload.resize(size_t(config.capacity) * m_texels);
+    // Uninitialised: pages are touched for the first time when maps are rendered.
+    m_distances = LargeArray<TexelDistance>(size_t(config.capacity) * m_texels);
+    m_payload = LargeArray<TexelPayload>(size_t(config.capacity) * m_texels);
     m_utility.reset(new std::atomic<float>[config.capacity]);
     for (uint32_t i = 0; i < config.capacity; ++i) m_utility[i] = 0.0f;
     m_freeSlots.reserve(config.capacity);

@@ -12,6 +12,7 @@
 #include "viscache/cache/record.h"
 #include "viscache/cache/record_index.h"
 #include "viscache/cache/texel.h"
+#include "viscache/util/large_array.h"
 
 namespace viscache {
 
@@ -54,6 +55,7 @@ public:
     /// Slots of all live records, ascending.
     std::vector<uint32_t> liveSlots() const;
 
+    /// The maps' storage is not initialised: a slot's map is valid once it was rendered.
     TexelDistance* distances(uint32_t slot) { return &m_distances[size_t(slot) * m_texels]; }
     const TexelDistance* distances(uint32_t slot) const {
         return &m_distances[size_t(slot) * m_texels];
@@ -99,8 +101,8 @@ private:
     MapLayout m_layout;
     uint32_t m_texels;
     std::vector<Record> m_records;
-    std::vector<TexelDistance> m_distances;
-    std::vector<TexelPayload> m_payload;
+    LargeArray<TexelDistance> m_distances;  // capacity x texels, left uninitialised
+    LargeArray<TexelPayload> m_payload;
     std::unique_ptr<std::atomic<float>[]> m_utility;
     std::vector<uint32_t> m_freeSlots;
     RecordIndex m_index;
