@@ -7,6 +7,7 @@
 #include "cache_options.h"
 #include "commands.h"
 #include "json_report.h"
+#include "refine_loop.h"
 #include "scene_options.h"
 #include "viscache/accel/embree_scene.h"
 #include "viscache/analysis/ray_workload.h"
@@ -14,7 +15,6 @@
 #include "viscache/cache/refinement.h"
 #include "viscache/util/error.h"
 #include "viscache/util/log.h"
-#include "viscache/util/progress.h"
 
 namespace viscache::cli {
 
@@ -29,12 +29,6 @@ struct BenchCacheOptions {
     CacheOptions cache;
     CommonOptions common;
 };
-
-/// Utility is gathered like a renderer would between frames: camera paths credit the
-/// records they would use, and older statistics decay.
-constexpr int kStepsPerFrame = 10;
-constexpr int kUtilityPathsPerFrame = 4096;
-constexpr float kUtilityDecay = 0.5f;
 
 nlohmann::json phasesJson(const std::vector<StepTimings>& t) {
     auto med = [&](double StepTimings::*field) {
@@ -66,31 +60,16 @@ int runBenchRefine(const BenchCacheOptions& o) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     info("built {} records in {:.2f} s", cache.size(), buildSeconds);
 
-    std::vector<StepTimings> timings;
+    // Utility is gathered like a renderer would between frames (refine_loop.h).
+    RefineLoopResult loop = runRefinementLoop(accel, camera, cache, refiner, o.steps, o.seed);
+    const std::vector<StepTimings>& timings = loop.timings;
     std::vector<double> stepMs;
+    for (const StepTimings& t : timings) stepMs.push_back(t.total());
     nlohmann::json variance = nlohmann::json::array();
-    int failed = 0;
-    double utilitySeconds = 0;
-    ProgressBar progress("refine", o.steps, 0, true);
-    auto t1 = std::chrono::steady_clock::now();
-    for (int s = 0; s < o.steps; ++s) {
-        if (s % kStepsPerFrame == 0) {
-            auto tu = std::chrono::steady_clock::now();
-            cache.decayUtility(kUtilityDecay);
-            gatherCameraUtility(accel, camera, cache, kUtilityPathsPerFrame, 1, 3,
-                                hashSeed(o.seed, uint64_t(s)));
-            utilitySeconds +=
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - tu).count();
-        }
-        StepResult r = refiner.step();
-        if (s % 50 == 0) variance.push_back({{"step", s}, {"gamma_variance", r.importance.variance}});
-        if (!r.placed) ++failed;
-        timings.push_back(r.timings);
-        stepMs.push_back(r.timings.total());
-        double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
-        progress.update(s + 1, elapsed, (s + 1) / elapsed, "steps");
-    }
-    progress.finish();
+    for (int s = 0; s < o.steps; s += 50)
+        variance.push_back({{"step", s}, {"gamma_variance", loop.gammaVariance[size_t(s)]}});
+    const int failed = loop.failedPlacements;
+    const double utilitySeconds = loop.utilitySeconds;
     ImportanceSummary last = updateImportance(cache);
     variance.push_back({{"step", o.steps}, {"gamma_variance", last.variance}});
 
@@ -154,7 +133,7 @@ int runBenchVisibility(const BenchCacheOptions& o) {
         float len = length(d);
         exact[i] = !accel.occluded(Ray{from, d / len, 0.0f, len});
         // The cache covers endpoint b (as a VPL would be); its records look towards a.
-        CachedVisibility v = cachedVisibility(cache, b.p, b.n, a.p);
+        CachedVisibility v = cachedVisibility(cache, b.p, b.n, a.p, a.n);
         cached[i] = v.visibility < 0 ? -1 : int8_t(v.visibility >= 0.5f);
     });
     size_t agree = 0, falseOccluded = 0, falseVisible = 0, uncovered = 0, visible = 0;

@@ -30,6 +30,7 @@ float CorrelationEstimator::agreement(const VisibilityCache& cache, uint32_t a, 
     if (m_texels.size() != m_directions.size() || m_resolution != layout.resolution())
         throw Error("CorrelationEstimator used with a cache of another map resolution");
     const TexelDistance* mapA = cache.distances(a);
+    const TexelPayload* payloadA = cache.payload(a);
     const float footprint = 4.0f / float(layout.resolution());
     int agree = 0;
     for (size_t k = 0; k < m_directions.size(); ++k) {
@@ -44,6 +45,10 @@ float CorrelationEstimator::agreement(const VisibilityCache& cache, uint32_t a, 
         Vec3 toX = x - rb.p;
         float lenB = length(toX);
         if (!(lenB > 0.0f)) continue;
+        // b must be in front of the face a sees at x: the two faces of a wall thinner than
+        // tau are different surfaces, though their points lie within tau of each other.
+        Vec3 nx = faceForward(decodeOctahedral(payloadA[m_texels[k]].normal), -d);
+        if (dot(nx, toX) >= 0.0f) continue;
         Vec3 dB = toX / lenB;
         float tB = cache.distanceAlong(b, dB);
         if (tB < 0.0f || std::isinf(tB)) continue;  // not captured, or b sees past x

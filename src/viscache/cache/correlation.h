@@ -13,7 +13,9 @@ namespace viscache {
 inline constexpr float kCorrelationTolerance = 0.05f;
 
 /// Estimates rho with a fixed set of stratified hemisphere directions, the same in every
-/// record's local frame (so each direction's texel is computed once).
+/// record's local frame (so each direction's texel is computed once). A direction of a
+/// agrees when b sees the point x that a sees (|x - x'| < tau, SPEC 5) from the same side of
+/// the surface at x (checked with the texel's stored normal), or when both see nothing.
 class CorrelationEstimator {
 public:
     /// `directions` = D (rounded down to a square number of strata), for maps of `layout`.

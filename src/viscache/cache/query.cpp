@@ -1,36 +1,68 @@
 #include "viscache/cache/query.h"
 
+#include <cmath>
+
 #include "viscache/cache/neighbours.h"
 
 namespace viscache {
 
-int recordSees(const VisibilityCache& cache, uint32_t slot, Vec3 target) {
+float recordSees(const VisibilityCache& cache, uint32_t slot, Vec3 target, Vec3 targetN) {
     const Record& r = cache.record(slot);
     Vec3 offset = target - r.p;
     float dist = length(offset);
-    if (!(dist > 0.0f)) return 1;
+    if (!(dist > 0.0f)) return 1.0f;
     Vec3 dir = offset / dist;
     Vec3 local = r.frame.toLocal(dir);
-    if (local.z < 0.0f) return -1;
-    int32_t texel = cache.layout().indexOf(local);
-    if (texel < 0) return -1;
-    float t = float(cache.distances(slot)[texel]);
+    if (local.z < 0.0f) return -1.0f;
+
+    const MapLayout& layout = cache.layout();
+    const int R = layout.resolution();
     Vec2 uv = paraboloid::fromDirection(local);
-    float bias = kDepthBias + kRimDepthBias * (uv.x * uv.x + uv.y * uv.y);
-    return t >= dist * (1.0f - bias) ? 1 : 0;
+    float r2 = uv.x * uv.x + uv.y * uv.y;
+    // Angular width of one texel here: |d omega / du dv| = 4 / (1 + r^2)^2, so one texel of
+    // side 2/R spans 4 / (R (1 + r^2)) radians.
+    float texelAngle = 4.0f / (float(R) * (1.0f + r2));
+    float slope = kMaxSlope;
+    if (lengthSquared(targetN) > 0.0f) {
+        float c = std::abs(dot(targetN, dir));
+        slope = c > 0.0f ? std::min(kMaxSlope, safeSqrt(1.0f - c * c) / c) : kMaxSlope;
+    }
+    float threshold = dist * (1.0f - kDepthBias) - dist * texelAngle * slope;
+
+    // Bilinear weights over the 2x2 texels whose centres surround the direction.
+    float fx = (uv.x + 1.0f) * 0.5f * float(R) - 0.5f, fy = (uv.y + 1.0f) * 0.5f * float(R) - 0.5f;
+    int x0 = int(std::floor(fx)), y0 = int(std::floor(fy));
+    float tx = fx - float(x0), ty = fy - float(y0);
+    const TexelDistance* map = cache.distances(slot);
+    float visible = 0.0f, total = 0.0f;
+    for (int dy = 0; dy < 2; ++dy)
+        for (int dx = 0; dx < 2; ++dx) {
+            int ix = x0 + dx, iy = y0 + dy;
+            if (ix < 0 || iy < 0 || ix >= R || iy >= R) continue;
+            int32_t texel = layout.index(ix, iy);
+            if (texel < 0) continue;
+            float w = (dx ? tx : 1.0f - tx) * (dy ? ty : 1.0f - ty);
+            total += w;
+            visible += float(map[texel]) >= threshold ? w : 0.0f;
+        }
+    if (total <= 0.0f) {  // at the very rim: the nearest stored texel alone
+        int32_t texel = layout.indexOf(local);
+        return texel < 0 ? -1.0f : float(float(map[texel]) >= threshold);
+    }
+    return visible / total;
 }
 
 CachedVisibility cachedVisibility(const VisibilityCache& cache, Vec3 covered, Vec3 coveredN,
-                                  Vec3 other) {
+                                  Vec3 other, Vec3 otherN) {
     uint32_t slots[3];
     float weights[3];
     size_t k = weightedNearest(cache, covered, coveredN, 3, slots, weights);
     CachedVisibility result;
     float sum = 0.0f, total = 0.0f;
     for (size_t i = 0; i < k; ++i) {
-        int sees = recordSees(cache, slots[i], other);
-        if (sees < 0) continue;
-        sum += weights[i] * float(sees);
+        float sees = recordSees(cache, slots[i], other, otherN);
+        if (sees < 0.0f) continue;
+        sum += weights[i] * sees;
         total += weights[i];
         ++result.records;
     }

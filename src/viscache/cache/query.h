@@ -8,15 +8,19 @@
 
 namespace viscache {
 
-/// Depth comparison tolerance, relative to the distance: a constant part for the half-float
-/// distances and texel quantisation, and a part growing towards the map's rim, where texels
-/// see surfaces at grazing angles (a shadow map's slope bias).
-inline constexpr float kDepthBias = 0.02f;
-inline constexpr float kRimDepthBias = 0.06f;
+/// Depth comparison tolerance relative to the distance, for half-float distances and
+/// surfaces seen head-on; the slope part below dominates elsewhere.
+inline constexpr float kDepthBias = 0.01f;
+/// Largest slope factor tan(theta) used for the slope-scaled part of the tolerance.
+inline constexpr float kMaxSlope = 4.0f;
 
-/// Whether record `slot` sees `target`: 1 visible, 0 occluded, -1 if its map does not
-/// capture the direction.
-int recordSees(const VisibilityCache& cache, uint32_t slot, Vec3 target);
+/// How visible `target` (with unit normal `targetN`, or a zero vector when unknown) is from
+/// record `slot`, in [0, 1]: a shadow-map test with percentage-closer filtering over the
+/// 2x2 texels around the direction and a slope-scaled depth bias (one texel's angular
+/// footprint times tan of the angle at the target, which grows towards the map's rim where
+/// texels see surfaces at grazing angles). Negative if the map does not capture the
+/// direction.
+float recordSees(const VisibilityCache& cache, uint32_t slot, Vec3 target, Vec3 targetN = {});
 
 /// Records used by one query and how they answered.
 struct CachedVisibility {
@@ -25,10 +29,10 @@ struct CachedVisibility {
 };
 
 /// Visibility between `covered` (a point with normal `coveredN` near which the cache has
-/// records: a VPL, or a path vertex) and `other`: the w-weighted average over the 3 records
-/// with the highest w to `covered`; a record whose map does not capture the direction
-/// weighs 0.
+/// records: a VPL, or a path vertex) and `other` (normal `otherN`, zero if unknown): the
+/// w-weighted average over the 3 records with the highest w to `covered`; a record whose
+/// map does not capture the direction weighs 0.
 CachedVisibility cachedVisibility(const VisibilityCache& cache, Vec3 covered, Vec3 coveredN,
-                                  Vec3 other);
+                                  Vec3 other, Vec3 otherN = {});
 
 }  // namespace viscache

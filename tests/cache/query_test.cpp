@@ -1,0 +1,90 @@
+#include "viscache/cache/query.h"
+
+#include <gtest/gtest.h>
+
+#include "support/scene_factories.h"
+#include "viscache/accel/embree_scene.h"
+#include "viscache/cache/map_renderer.h"
+#include "viscache/cache/refinement.h"
+#include "viscache/scene/default_scenes.h"
+#include "viscache/util/rng.h"
+#include "viscache/util/sampling.h"
+
+namespace viscache {
+namespace {
+
+TEST(CacheQuery, RecordSeesWhatAnExactRayFromItSees) {
+    // A record on the floor under a small box: targets on the ceiling are hidden exactly
+    // where the exact ray from the record's position is blocked.
+    Scene scene = test::makeBoxScene({{Vec3(-5, -0.1f, -5), Vec3(5, 0, 5)},
+                                      {Vec3(-5, 3, -5), Vec3(5, 3.1f, 5)},
+                                      {Vec3(-0.5f, 1, -0.5f), Vec3(0.5f, 1.2f, 0.5f)}},
+                                     Vec3(0, 1, 4), Vec3(0, 0, 0));
+    EmbreeScene accel(scene);
+    CacheConfig config;
+    config.capacity = 1;
+    config.mapResolution = 128;
+    VisibilityCache cache(config);
+    uint32_t r = cache.addRecord(Vec3(0, 0, 0), Vec3(0, 1, 0));
+    MapRenderer(accel, cache).render(r);
+    Rng rng(2);
+    int agree = 0, n = 0;
+    for (int i = 0; i < 2000; ++i) {
+        Vec3 target(rng.nextFloat() * 8 - 4, 3.0f, rng.nextFloat() * 8 - 4);
+        Vec3 origin(0, 0, 0);
+        Vec3 d = target - origin;
+        float len = length(d);
+        bool exact = !accel.occluded(Ray{origin + Vec3(0, 1e-4f, 0), d / len, 0.0f, len * 0.999f});
+        float sees = recordSees(cache, r, target, Vec3(0, -1, 0));
+        ASSERT_GE(sees, 0.0f);
+        agree += (sees >= 0.5f) == exact;
+        ++n;
+    }
+    // Only targets whose ray passes within a texel of the box's silhouette may differ.
+    EXPECT_GT(double(agree) / n, 0.98);
+}
+
+TEST(CacheQuery, DirectionsBelowTheRecordAreNotCaptured) {
+    Scene scene = makeCornellBox();
+    EmbreeScene accel(scene);
+    CacheConfig config;
+    config.capacity = 1;
+    config.mapResolution = 32;
+    VisibilityCache cache(config);
+    uint32_t r = cache.addRecord(Vec3(0.3f, 0.0f, 0.3f), Vec3(0, 1, 0));
+    MapRenderer(accel, cache).render(r);
+    EXPECT_LT(recordSees(cache, r, Vec3(0.3f, -1.0f, 0.3f)), 0.0f);
+    EXPECT_GE(recordSees(cache, r, Vec3(0.3f, 0.5f, 0.3f)), 0.0f);
+}
+
+TEST(CacheQuery, AgreesWithExactRaysBetweenSurfacePointsOfTheCornellBox) {
+    Scene scene = makeCornellBox();
+    EmbreeScene accel(scene);
+    PerspectiveCamera camera(scene.camera, 64, 64);
+    CacheConfig config;
+    config.capacity = 400;
+    config.mapResolution = 64;
+    VisibilityCache cache(config);
+    CacheRefiner(accel, cache, 7).build(camera);
+    Rng rng(8);
+    int agree = 0, n = 0;
+    while (n < 3000) {
+        Ray ra = camera.generateRay(rng.nextFloat() * 64, rng.nextFloat() * 64);
+        Ray rb = camera.generateRay(rng.nextFloat() * 64, rng.nextFloat() * 64);
+        SurfaceHit a, b;
+        if (!accel.intersect(ra, &a) || !accel.intersect(rb, &b)) continue;
+        Vec3 na = faceForward(a.ng, -ra.dir), nb = faceForward(b.ng, -rb.dir);
+        Vec3 ab = b.p - a.p;
+        if (!(dot(na, ab) > 0 && dot(nb, -ab) > 0)) continue;
+        Vec3 from = accel.offsetOrigin(a.p, na, ab), to = accel.offsetOrigin(b.p, nb, -ab);
+        float len = distance(from, to);
+        bool exact = !accel.occluded(Ray{from, (to - from) / len, 0.0f, len});
+        CachedVisibility v = cachedVisibility(cache, b.p, nb, a.p, na);
+        agree += ((v.visibility < 0 ? 1.0f : v.visibility) >= 0.5f) == exact;
+        ++n;
+    }
+    EXPECT_GT(double(agree) / n, 0.9);
+}
+
+}  // namespace
+}  // namespace viscache
