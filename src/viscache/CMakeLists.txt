@@ -55,6 +55,8 @@ add_library(viscache_lib
     cache/placement.cpp
     cache/refinement.cpp
     cache/query.cpp
+    cache/scene_fingerprint.cpp
+    cache/persistence.cpp
     # render
     render/film.cpp
     render/progressive.cpp
