@@ -29,6 +29,8 @@ add_executable(viscache_tests
     scene/light_sampler_test.cpp
     # accel
     accel/embree_scene_test.cpp
+    # cache
+    cache/persistence_test.cpp
     # render
     render/path_tracer_test.cpp
     render/cornell_box_test.cpp
@@ -53,3 +55,22 @@ add_test(NAME cli_renders_default_scene
     COMMAND $<TARGET_FILE:viscache> render --spp 4 --res 64x64 --quiet
             --out ${CMAKE_CURRENT_BINARY_DIR}/cli_default.exr)
 set_tests_properties(cli_renders_default_scene PROPERTIES LABELS fast)
+
+# Cache files end to end: build the built-in Cornell box's cache, then inspect and draw it.
+add_test(NAME cli_cache_build_inspect_visualize
+    COMMAND sh -c "set -e
+        \"$0\" cache build --records 100 --map-res 32 --steps 20 --quiet --out \"$1/cli_cache.vcache\"
+        \"$0\" cache inspect --json \"$1/cli_cache.vcache\" > \"$1/cli_cache.json\"
+        grep -q '\"capacity\": 100' \"$1/cli_cache.json\"
+        grep -q '\"map_resolution\": 32' \"$1/cli_cache.json\"
+        grep -q '\"records\": [1-9]' \"$1/cli_cache.json\"
+        \"$0\" cache visualize --cache \"$1/cli_cache.vcache\" --res 64x48 --quiet --out \"$1/cli_cache.png\"
+        test -s \"$1/cli_cache.png\""
+        $<TARGET_FILE:viscache> ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli_cache_build_inspect_visualize PROPERTIES LABELS fast)
+# A file that is not a cache: one clear line and exit status 1, not a crash.
+add_test(NAME cli_cache_inspect_refuses_other_files
+    COMMAND sh -c "out=$(\"$0\" cache inspect \"$1\" 2>&1); status=$?; echo \"$out\"
+        test $status -eq 1 && echo \"$out\" | grep -q 'CMakeLists.txt: not a viscache cache file'"
+        $<TARGET_FILE:viscache> ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt)
+set_tests_properties(cli_cache_inspect_refuses_other_files PROPERTIES LABELS fast)
