@@ -30,6 +30,11 @@ add_executable(viscache_tests
     # accel
     accel/embree_scene_test.cpp
     # cache
+    cache/paraboloid_test.cpp
+    cache/neighbours_test.cpp
+    cache/correlation_test.cpp
+    cache/refinement_test.cpp
+    cache/query_test.cpp
     cache/persistence_test.cpp
     # render
     render/path_tracer_test.cpp
