@@ -79,3 +79,11 @@ add_test(NAME cli_cache_inspect_refuses_other_files
         test $status -eq 1 && echo \"$out\" | grep -q 'CMakeLists.txt: not a viscache cache file'"
         $<TARGET_FILE:viscache> ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt)
 set_tests_properties(cli_cache_inspect_refuses_other_files PROPERTIES LABELS fast)
+# Ctrl-C during a render: the image so far is written with its sample count, exit status 130.
+add_test(NAME cli_interrupted_render_saves_its_image
+    COMMAND sh -c "rm -f \"$1/cli_interrupted.exr\"
+        \"$0\" render --spp 1000000 --res 64x64 --quiet --out \"$1/cli_interrupted.exr\" &
+        pid=$!; sleep 1; kill -INT $pid; wait $pid; status=$?
+        test $status -eq 130 && test -s \"$1/cli_interrupted.exr\" && test -s \"$1/cli_interrupted.png\""
+        $<TARGET_FILE:viscache> ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli_interrupted_render_saves_its_image PROPERTIES LABELS fast)

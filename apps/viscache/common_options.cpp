@@ -11,7 +11,7 @@ void addCommonOptions(CLI::App& cmd, CommonOptions& options) {
                  "Warn about absent referenced files instead of failing: missing meshes are "
                  "skipped, missing textures become constants");
     cmd.add_option("--threads", options.threads, "Worker threads (default: all cores)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(CLI::Range(0, 4096));
 }
 
 std::shared_ptr<void> applyCommonOptions(const CommonOptions& options) {

@@ -66,7 +66,7 @@ void addDiffCommand(CLI::App& app, int& exitCode) {
     cmd->add_option("reference", o->reference, "Reference image")->required()->check(CLI::ExistingFile);
     cmd->add_flag("--json", o->json, "Print the metrics as JSON");
     cmd->add_option("--clamp", o->clampAt, "Clamp both images to [0, V] first (0: no clamping)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(CLI::Range(0.0f, 1e30f));
     cmd->callback([o, &exitCode] { exitCode = runDiff(*o); });
 }
 

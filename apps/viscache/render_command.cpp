@@ -128,13 +128,13 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
     cmd->add_option("scene", o->scene, "pbrt-v3 scene or mesh file (OBJ, PLY, glTF)");
     cmd->add_option("--integrator", o->integrator, "Integrator: path")->capture_default_str();
     auto* spp = cmd->add_option("--spp", o->spp, "Samples per pixel (default: the scene's)")
-                    ->check(CLI::PositiveNumber);
+                    ->check(CLI::Range(1, 1 << 24));
     cmd->add_option("--time", o->time, "Render for this many seconds instead of a sample count")
-        ->check(CLI::PositiveNumber)
+        ->check(CLI::Range(1e-3, 1e7))
         ->excludes(spp);
     cmd->add_option("--res", o->res, "Image size WxH (keeps the field of view)");
     cmd->add_option("--max-depth", o->maxDepth, "Maximum number of bounces (default: the scene's)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(CLI::Range(0, 100000));
     cmd->add_option("--seed", o->seed, "Random seed: the same seed gives the same image");
     cmd->add_option("--out,-o", o->out, "Output image (.exr; a .png is written beside it)")
         ->capture_default_str();
