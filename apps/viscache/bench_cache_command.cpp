@@ -47,9 +47,10 @@ nlohmann::json phasesJson(const std::vector<StepTimings>& t) {
 
 int runBenchRefine(const BenchCacheOptions& o) {
     auto threads = applyCommonOptions(o.common);
-    Scene scene = loadSceneOrDefault(o.scene, o.common);
-    EmbreeScene accel(scene);
-    PerspectiveCamera camera(scene.camera, scene.width, scene.height);
+    auto setup = openScene(o.scene, o.common);
+    const Scene& scene = setup->scene;
+    const EmbreeScene& accel = *setup->accel;
+    const PerspectiveCamera& camera = *setup->camera;
     CacheConfig config = cacheConfig(o.cache);
     // The build time includes allocating the cache's storage.
     auto t0 = std::chrono::steady_clock::now();
@@ -102,9 +103,10 @@ int runBenchRefine(const BenchCacheOptions& o) {
 
 int runBenchVisibility(const BenchCacheOptions& o) {
     auto threads = applyCommonOptions(o.common);
-    Scene scene = loadSceneOrDefault(o.scene, o.common);
-    EmbreeScene accel(scene);
-    PerspectiveCamera camera(scene.camera, scene.width, scene.height);
+    auto setup = openScene(o.scene, o.common);
+    const Scene& scene = setup->scene;
+    const EmbreeScene& accel = *setup->accel;
+    const PerspectiveCamera& camera = *setup->camera;
     CacheConfig config = cacheConfig(o.cache);
     VisibilityCache cache(config);
     CacheRefiner refiner(accel, cache, o.seed);

@@ -30,10 +30,10 @@ struct BenchRaysOptions {
 
 int runBenchRays(const BenchRaysOptions& o) {
     auto threads = applyCommonOptions(o.common);
-    Scene scene = loadSceneOrDefault(o.scene, o.common);
-    EmbreeScene accel(scene);
-    auto [width, height] = resolveResolution("", scene);
-    PerspectiveCamera camera(scene.camera, width, height);
+    auto setup = openScene(o.scene, o.common);
+    const Scene& scene = setup->scene;
+    const EmbreeScene& accel = *setup->accel;
+    const PerspectiveCamera& camera = *setup->camera;
     RayWorkload workload = makeDiffuseSecondaryRays(accel, camera, o.rays, o.seed);
     const size_t n = workload.rays.size();
     if (n == 0) throw Error("bench rays: no camera ray hits the scene");

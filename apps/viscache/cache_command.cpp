@@ -56,11 +56,11 @@ struct CacheVisualizeOptions {
 
 int runCacheBuild(const CacheBuildOptions& o) {
     auto threads = applyCommonOptions(o.common);
-    const auto t0 = Clock::now();
-    Scene scene = loadSceneOrDefault(o.scene, o.common);
-    EmbreeScene accel(scene);
-    PerspectiveCamera camera(scene.camera, scene.width, scene.height);
-    const double loadSeconds = secondsSince(t0);
+    auto setup = openScene(o.scene, o.common);
+    const Scene& scene = setup->scene;
+    const EmbreeScene& accel = *setup->accel;
+    const PerspectiveCamera& camera = *setup->camera;
+    const double loadSeconds = setup->loadSeconds + setup->buildSeconds;
 
     const auto t1 = Clock::now();
     VisibilityCache cache(cacheConfig(o.cache));
@@ -159,12 +159,13 @@ Color importanceRamp(float t) {
 
 int runCacheVisualize(const CacheVisualizeOptions& o) {
     auto threads = applyCommonOptions(o.common);
-    Scene scene = loadSceneOrDefault(o.scene, o.common);
+    auto setup = openScene(o.scene, o.common, o.res);
+    const Scene& scene = setup->scene;
+    const EmbreeScene& accel = *setup->accel;
+    const PerspectiveCamera& camera = *setup->camera;
+    const int width = camera.width(), height = camera.height();
     std::unique_ptr<VisibilityCache> cache = loadCache(o.cache, scene);
     if (cache->size() == 0) throw Error(o.cache + ": the cache holds no records to visualise");
-    EmbreeScene accel(scene);
-    auto [width, height] = resolveResolution(o.res, scene);
-    PerspectiveCamera camera(scene.camera, width, height);
 
     // Gamma as refinement would see it now (the saved value is as of the last step).
     updateImportance(*cache);

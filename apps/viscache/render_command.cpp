@@ -1,5 +1,4 @@
 // `viscache render`: progressive rendering of a scene to EXR + PNG.
-#include <chrono>
 #include <filesystem>
 #include <fstream>
 
@@ -47,17 +46,13 @@ int runRender(const RenderOptions& o) {
         throw Error("--integrator " + o.integrator + ": unknown integrator (available: path)");
     auto [exrPath, pngPath] = outputPaths(o.out);
 
-    using Clock = std::chrono::steady_clock;
-    auto t0 = Clock::now();
-    Scene scene = loadSceneOrDefault(o.scene, o.common);
-    auto t1 = Clock::now();
-    EmbreeScene accel(scene);
-    auto t2 = Clock::now();
-    auto [width, height] = resolveResolution(o.res, scene);
-    PerspectiveCamera camera(scene.camera, width, height);
+    auto setup = openScene(o.scene, o.common, o.res);
+    const Scene& scene = setup->scene;
+    const PerspectiveCamera& camera = *setup->camera;
+    const int width = camera.width(), height = camera.height();
     PathTracerSettings settings;
     settings.maxDepth = o.maxDepth >= 0 ? o.maxDepth : scene.maxDepth;
-    PathTracer integrator(accel, camera, settings);
+    PathTracer integrator(*setup->accel, camera, settings);
 
     ProgressiveSettings progressive;
     progressive.maxPasses = o.spp > 0 ? o.spp : (o.time > 0 ? 0 : scene.pixelSamples);
@@ -97,8 +92,8 @@ int runRender(const RenderOptions& o) {
             {"height", height},
             {"spp", stats.passes},
             {"render_s", stats.seconds},
-            {"load_s", std::chrono::duration<double>(t1 - t0).count()},
-            {"bvh_build_s", std::chrono::duration<double>(t2 - t1).count()},
+            {"load_s", setup->loadSeconds},
+            {"bvh_build_s", setup->buildSeconds},
             {"triangles", scene.triangleCount()},
             {"lights", scene.lights.size()},
             {"max_depth", settings.maxDepth},

@@ -1,6 +1,7 @@
 #include "scene_options.h"
 
 #include <charconv>
+#include <chrono>
 
 #include "viscache/scene/default_scenes.h"
 #include "viscache/scene/scene_loader.h"
@@ -33,6 +34,22 @@ std::pair<int, int> resolveResolution(const std::string& res, const Scene& scene
         throw Error("--res " + res + ": expected WIDTHxHEIGHT with sides from 1 to " +
                     std::to_string(kMaxSide) + ", e.g. 640x360");
     return {w, h};
+}
+
+std::unique_ptr<SceneSetup> openScene(const std::string& path, const CommonOptions& options,
+                                      const std::string& res) {
+    using Clock = std::chrono::steady_clock;
+    auto setup = std::make_unique<SceneSetup>();
+    auto t0 = Clock::now();
+    setup->scene = loadSceneOrDefault(path, options);
+    auto t1 = Clock::now();
+    setup->accel = std::make_unique<EmbreeScene>(setup->scene);
+    auto t2 = Clock::now();
+    auto [width, height] = resolveResolution(res, setup->scene);
+    setup->camera = std::make_unique<PerspectiveCamera>(setup->scene.camera, width, height);
+    setup->loadSeconds = std::chrono::duration<double>(t1 - t0).count();
+    setup->buildSeconds = std::chrono::duration<double>(t2 - t1).count();
+    return setup;
 }
 
 }  // namespace viscache::cli

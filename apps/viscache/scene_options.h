@@ -1,10 +1,13 @@
 #pragma once
 // Scene loading shared by the subcommands.
 
+#include <memory>
 #include <string>
 #include <utility>
 
 #include "commands.h"
+#include "viscache/accel/embree_scene.h"
+#include "viscache/scene/camera.h"
 #include "viscache/scene/scene.h"
 
 namespace viscache::cli {
@@ -14,5 +17,19 @@ Scene loadSceneOrDefault(const std::string& path, const CommonOptions& options);
 
 /// Parses "WxH" (empty: the scene's own resolution); an Error names the bad value.
 std::pair<int, int> resolveResolution(const std::string& res, const Scene& scene);
+
+/// A loaded scene with its BVH and camera: what every scene-taking command starts from.
+struct SceneSetup {
+    Scene scene;
+    std::unique_ptr<EmbreeScene> accel;  ///< refers to `scene`: the setup does not move
+    std::unique_ptr<PerspectiveCamera> camera;
+    double loadSeconds = 0;   ///< parsing and reading meshes and textures
+    double buildSeconds = 0;  ///< the BVH
+};
+
+/// Loads `path` (the built-in Cornell box when empty), builds the BVH and the camera at
+/// resolution `res` ("WxH"; empty: the scene's own).
+std::unique_ptr<SceneSetup> openScene(const std::string& path, const CommonOptions& options,
+                                      const std::string& res = "");
 
 }  // namespace viscache::cli
