@@ -2,6 +2,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <chrono>
 
 #include "cache_options.h"
@@ -125,7 +126,7 @@ int runBenchVisibility(const BenchCacheOptions& o) {
     }
     if (pairs.empty()) throw Error("bench visibility: no facing surface pairs found");
 
-    std::vector<int8_t> exact(pairs.size()), cached(pairs.size());
+    std::vector<int8_t> exact(pairs.size());
     tbb::parallel_for(size_t(0), pairs.size(), [&](size_t i) {
         const PathVertex& a = vertices[pairs[i].first];
         const PathVertex& b = vertices[pairs[i].second];
@@ -134,20 +135,38 @@ int runBenchVisibility(const BenchCacheOptions& o) {
         Vec3 d = to - from;
         float len = length(d);
         exact[i] = !accel.occluded(Ray{from, d / len, 0.0f, len});
-        // The cache covers endpoint b (as a VPL would be); its records look towards a.
-        CachedVisibility v = cachedVisibility(cache, b.p, b.n, a.p, a.n);
-        cached[i] = v.visibility < 0 ? -1 : int8_t(v.visibility >= 0.5f);
     });
-    size_t agree = 0, falseOccluded = 0, falseVisible = 0, uncovered = 0, visible = 0;
-    for (size_t i = 0; i < pairs.size(); ++i) {
-        visible += exact[i];
-        int c = cached[i] < 0 ? 1 : cached[i];  // uncovered: assumed visible
-        uncovered += cached[i] < 0;
-        agree += c == exact[i];
-        falseOccluded += exact[i] && !c;
-        falseVisible += !exact[i] && c;
-    }
     const double n = double(pairs.size());
+    const size_t visible = size_t(std::count(exact.begin(), exact.end(), int8_t(1)));
+
+    // One query form against the exact answers; a visibility of at least 0.5 counts as
+    // visible, and a pair no record captures counts as visible.
+    auto evaluate = [&](bool bothEnds) {
+        std::vector<float> answer(pairs.size());
+        auto t0 = std::chrono::steady_clock::now();
+        tbb::parallel_for(size_t(0), pairs.size(), [&](size_t i) {
+            const PathVertex& a = vertices[pairs[i].first];
+            const PathVertex& b = vertices[pairs[i].second];
+            answer[i] = bothEnds ? cachedVisibilityBothEnds(cache, a.p, a.n, b.p, b.n).visibility
+                                 : cachedVisibility(cache, b.p, b.n, a.p, a.n).visibility;
+        });
+        double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        size_t agree = 0, falseOccluded = 0, falseVisible = 0, uncovered = 0;
+        for (size_t i = 0; i < pairs.size(); ++i) {
+            uncovered += answer[i] < 0.0f;
+            bool c = answer[i] < 0.0f || answer[i] >= 0.5f;
+            agree += c == bool(exact[i]);
+            falseOccluded += exact[i] && !c;
+            falseVisible += !exact[i] && c;
+        }
+        return nlohmann::json{{"agreement", agree / n},
+                              {"false_occluded", falseOccluded / n},
+                              {"false_visible", falseVisible / n},
+                              {"uncovered", uncovered / n},
+                              {"mqueries_s", n / seconds * 1e-6}};
+    };
+    nlohmann::json both = evaluate(true);
+    nlohmann::json oneEnd = evaluate(false);
     nlohmann::json j = {
         {"bench", "visibility"},
         {"scene", scene.source},
@@ -155,12 +174,15 @@ int runBenchVisibility(const BenchCacheOptions& o) {
         {"map_resolution", config.mapResolution},
         {"pairs", pairs.size()},
         {"exact_visible_fraction", visible / n},
-        {"agreement", agree / n},
-        {"false_occluded", falseOccluded / n},
-        {"false_visible", falseVisible / n},
-        {"uncovered", uncovered / n},
-        {"query", "3 highest-w records near endpoint b look towards a; w-weighted mean >= 0.5 "
-                  "is visible; uncovered pairs count as visible"},
+        {"agreement", both["agreement"]},
+        {"false_occluded", both["false_occluded"]},
+        {"false_visible", both["false_visible"]},
+        {"uncovered", both["uncovered"]},
+        {"both_ends", both},
+        {"one_end", oneEnd},
+        {"query", "both_ends (the top-level keys): the mean of the answers of the 3 highest-w "
+                  "records near each endpoint; one_end: those near endpoint b only, as for a "
+                  "VPL; visibility >= 0.5 is visible; uncovered pairs count as visible"},
     };
     writeJsonReport(j, o.json);
     return 0;

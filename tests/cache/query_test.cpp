@@ -67,7 +67,7 @@ TEST(CacheQuery, AgreesWithExactRaysBetweenSurfacePointsOfTheCornellBox) {
     VisibilityCache cache(config);
     CacheRefiner(accel, cache, 7).build(camera);
     Rng rng(8);
-    int agree = 0, n = 0;
+    int agree = 0, agreeBoth = 0, n = 0;
     while (n < 3000) {
         Ray ra = camera.generateRay(rng.nextFloat() * 64, rng.nextFloat() * 64);
         Ray rb = camera.generateRay(rng.nextFloat() * 64, rng.nextFloat() * 64);
@@ -81,9 +81,15 @@ TEST(CacheQuery, AgreesWithExactRaysBetweenSurfacePointsOfTheCornellBox) {
         bool exact = !accel.occluded(Ray{from, (to - from) / len, 0.0f, len});
         CachedVisibility v = cachedVisibility(cache, b.p, nb, a.p, na);
         agree += ((v.visibility < 0 ? 1.0f : v.visibility) >= 0.5f) == exact;
+        CachedVisibility both = cachedVisibilityBothEnds(cache, a.p, na, b.p, nb);
+        agreeBoth += ((both.visibility < 0 ? 1.0f : both.visibility) >= 0.5f) == exact;
+        // Visibility is symmetric, and so is the two-ended query.
+        EXPECT_EQ(both.visibility, cachedVisibilityBothEnds(cache, b.p, nb, a.p, na).visibility);
         ++n;
     }
     EXPECT_GT(double(agree) / n, 0.9);
+    EXPECT_GT(double(agreeBoth) / n, 0.9);
+    EXPECT_GE(agreeBoth, agree - n / 100);  // averaging both ends does not lose accuracy
 }
 
 }  // namespace

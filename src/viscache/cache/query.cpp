@@ -70,4 +70,13 @@ CachedVisibility cachedVisibility(const VisibilityCache& cache, Vec3 covered, Ve
     return result;
 }
 
+CachedVisibility cachedVisibilityBothEnds(const VisibilityCache& cache, Vec3 a, Vec3 aN, Vec3 b,
+                                          Vec3 bN) {
+    CachedVisibility fromB = cachedVisibility(cache, b, bN, a, aN);
+    CachedVisibility fromA = cachedVisibility(cache, a, aN, b, bN);
+    if (fromA.visibility < 0.0f) return fromB;
+    if (fromB.visibility < 0.0f) return fromA;
+    return {0.5f * (fromA.visibility + fromB.visibility), fromA.records + fromB.records};
+}
+
 }  // namespace viscache
