@@ -36,6 +36,7 @@ add_executable(viscache_tests
     cache/refinement_test.cpp
     cache/query_test.cpp
     cache/persistence_test.cpp
+    cache/path_extension_test.cpp
     # render
     render/path_tracer_test.cpp
     render/cornell_box_test.cpp

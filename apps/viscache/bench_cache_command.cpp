@@ -12,7 +12,9 @@
 #include "scene_options.h"
 #include "viscache/accel/embree_scene.h"
 #include "viscache/analysis/ray_workload.h"
+#include "viscache/cache/path_extension.h"
 #include "viscache/cache/query.h"
+#include "viscache/cache/record_grid.h"
 #include "viscache/cache/refinement.h"
 #include "viscache/util/error.h"
 #include "viscache/util/log.h"
@@ -25,7 +27,8 @@ struct BenchCacheOptions {
     std::string scene;
     std::string json;
     int steps = 500;
-    size_t pairs = 100000;
+    size_t pairs = 100000;  ///< surface pairs (visibility) or path vertices (throughput)
+    int repetitions = 5;
     uint64_t seed = 1;
     CacheOptions cache;
     CommonOptions common;
@@ -188,6 +191,96 @@ int runBenchVisibility(const BenchCacheOptions& o) {
     return 0;
 }
 
+/// Median seconds of `repetitions` timed runs of `work` (after one untimed warm-up run).
+template <typename Work>
+double medianSeconds(int repetitions, Work&& work) {
+    std::vector<double> seconds;
+    for (int rep = 0; rep <= repetitions; ++rep) {
+        auto t0 = std::chrono::steady_clock::now();
+        work();
+        double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        if (rep > 0) seconds.push_back(s);
+    }
+    return median(seconds);
+}
+
+int runBenchThroughput(const BenchCacheOptions& o) {
+    auto threads = applyCommonOptions(o.common);
+    auto setup = openScene(o.scene, o.common);
+    const EmbreeScene& accel = *setup->accel;
+    CacheConfig config = cacheConfig(o.cache);
+    VisibilityCache cache(config);
+    CacheRefiner(accel, cache, o.seed).build(*setup->camera);
+    RecordGrid grid(cache);
+    PathExtender extender(accel, cache, grid);
+
+    // The same real path vertices and sampled directions for every method.
+    std::vector<PathVertex> vertices =
+        makeCameraPathVertices(accel, *setup->camera, o.pairs, hashSeed(o.seed, 0x7e1));
+    const size_t n = vertices.size();
+    if (n == 0) throw Error("bench throughput: no camera ray hits the scene");
+    std::vector<uint8_t> embreeHit(n), snapHit(n), marchHit(n);
+    std::vector<Vec3> embreeP(n), snapP(n);
+
+    // Embree: closest hit with the attributes an integrator needs (position, shading normal,
+    // material, uv), as EmbreeScene::intersect always computes them.
+    double embree = medianSeconds(o.repetitions, [&] {
+        tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 1024), [&](const auto& r) {
+            for (size_t i = r.begin(); i < r.end(); ++i) {
+                const PathVertex& v = vertices[i];
+                SurfaceHit hit;
+                embreeHit[i] = accel.intersect(Ray{accel.offsetOrigin(v.p, v.n, v.next), v.next}, &hit);
+                embreeP[i] = hit.p;
+            }
+        });
+    });
+    auto cached = [&](LookupMode mode, std::vector<uint8_t>& found, std::vector<Vec3>* where) {
+        return medianSeconds(o.repetitions, [&] {
+            tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 1024), [&](const auto& r) {
+                for (size_t i = r.begin(); i < r.end(); ++i) {
+                    const PathVertex& v = vertices[i];
+                    CachedHit hit;
+                    // Record choice from a per-vertex hash: no RNG state in the timed loop.
+                    float u = float(hashSeed(i) >> 40) * 0x1p-24f;
+                    found[i] = extender.extend(v.p, v.n, v.next, u, mode, &hit);
+                    if (where) (*where)[i] = hit.p;
+                }
+            });
+        });
+    };
+    double snap = cached(LookupMode::kSnap, snapHit, &snapP);
+    double march = cached(LookupMode::kMarch, marchHit, nullptr);
+
+    // How close snapped vertices land to the exact ones (information, not a speed figure).
+    size_t bothHit = 0, within = 0;
+    for (size_t i = 0; i < n; ++i)
+        if (embreeHit[i] && snapHit[i]) {
+            ++bothHit;
+            within += distance(embreeP[i], snapP[i]) < 0.05f * distance(vertices[i].p, embreeP[i]) + 1e-3f;
+        }
+    const double mr = double(n) * 1e-6;
+    nlohmann::json j = {
+        {"bench", "throughput"},
+        {"scene", setup->scene.source},
+        {"records", cache.size()},
+        {"map_resolution", config.mapResolution},
+        {"vertices", n},
+        {"repetitions", o.repetitions},
+        {"threads", tbb::this_task_arena::max_concurrency()},
+        {"embree_mrays_s", mr / embree},
+        {"cache_snap_mrays_s", mr / snap},
+        {"cache_march_mrays_s", mr / march},
+        {"ratio_snap", embree / snap},
+        {"ratio_march", embree / march},
+        {"grid_cells", grid.cellCount()},
+        {"snap_within_5_percent_of_exact", bothHit ? double(within) / double(bothHit) : 0.0},
+        {"workload", "camera-path vertices (bounces 1-3) and their cosine-sampled directions; "
+                     "every method returns position, shading normal, material and uv"},
+    };
+    writeJsonReport(j, o.json);
+    return 0;
+}
+
 void addSceneAndCacheOptions(CLI::App& cmd, BenchCacheOptions& o) {
     cmd.add_option("scene", o.scene, "Scene file (default: the built-in Cornell box)");
     cmd.add_option("--json", o.json, "Write the report here (default: standard output)");
@@ -216,6 +309,19 @@ void addBenchCacheCommands(CLI::App& bench, int& exitCode) {
         ->check(CLI::Range(size_t(1), size_t(100000000)))
         ->capture_default_str();
     vis->callback([v, &exitCode] { exitCode = runBenchVisibility(*v); });
+
+    auto t = std::make_shared<BenchCacheOptions>();
+    t->pairs = 1 << 20;
+    CLI::App* tp = bench.add_subcommand(
+        "throughput", "Path extension by the cache (snap, march) against Embree rays, same work");
+    addSceneAndCacheOptions(*tp, *t);
+    tp->add_option("--vertices", t->pairs, "Path vertices (with their directions) in the workload")
+        ->check(CLI::Range(size_t(1), size_t(1) << 28))
+        ->capture_default_str();
+    tp->add_option("--repetitions", t->repetitions, "Timed repetitions (medians are reported)")
+        ->check(CLI::Range(1, 1000))
+        ->capture_default_str();
+    tp->callback([t, &exitCode] { exitCode = runBenchThroughput(*t); });
 }
 
 }  // namespace viscache::cli

@@ -55,6 +55,8 @@ add_library(viscache_lib
     cache/placement.cpp
     cache/refinement.cpp
     cache/query.cpp
+    cache/record_grid.cpp
+    cache/path_extension.cpp
     cache/scene_fingerprint.cpp
     cache/persistence.cpp
     # render

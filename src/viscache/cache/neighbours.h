@@ -17,13 +17,17 @@ inline constexpr float kOrientationExponent = 4.0f;
 /// opposite orientations. `scale` is s (VisibilityCache::scale()).
 float neighbourWeight(Vec3 p, Vec3 n, Vec3 pOther, Vec3 nOther, float scale);
 
+/// Weight of a record for a query point (p, n): w, except that a record at p itself (where w
+/// is 0 by definition, for linking) is the best possible stand-in: its orientation factor.
+float queryWeight(Vec3 p, Vec3 n, Vec3 recordP, Vec3 recordN, float scale);
+
 /// Recomputes the K neighbour links of record `slot`: the K highest positive weights among
 /// its config().neighbourCandidates spatially nearest live records.
 void linkNeighbours(VisibilityCache& cache, uint32_t slot);
 
-/// Up to `k` live records with the highest weight w for a query point (p, n), highest first.
-/// Returns how many were found (records with w = 0 are never returned).
+/// Up to `k` live records with the highest queryWeight for a point (p, n), highest first,
+/// leaving out `exclude`. Returns how many were found (weight 0 is never returned).
 size_t weightedNearest(const VisibilityCache& cache, Vec3 p, Vec3 n, size_t k, uint32_t* slots,
-                       float* weights);
+                       float* weights, uint32_t exclude = kInvalidId);
 
 }  // namespace viscache

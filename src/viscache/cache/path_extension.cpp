@@ -1,0 +1,111 @@
+#include "viscache/cache/path_extension.h"
+
+#include <cmath>
+
+namespace viscache {
+
+PathExtender::PathExtender(const EmbreeScene& accel, const VisibilityCache& cache,
+                           const RecordGrid& grid)
+    : m_accel(accel), m_cache(cache), m_grid(grid) {
+    float diagonal = length(accel.boundsMax() - accel.boundsMin());
+    m_marchMin = std::max(1e-4f * diagonal, 4.0f * accel.epsilon());
+    m_marchMax = diagonal;
+}
+
+void PathExtender::fromTexel(uint32_t record, int32_t texel, Vec3 p, CachedHit* hit) const {
+    const TexelPayload& t = m_cache.payload(record)[texel];
+    hit->p = p;
+    hit->ns = decodeOctahedral(t.normal);
+    hit->uv = Vec2(float(t.u), float(t.v));
+    hit->materialId = t.material == kNoTexelId ? kInvalidId : t.material;
+    hit->meshId = t.mesh == kNoTexelId ? kInvalidId : t.mesh;
+    hit->record = record;
+}
+
+bool PathExtender::snap(uint32_t record, Vec3 dir, CachedHit* hit) const {
+    int32_t texel = m_cache.texelOf(record, dir);
+    float t = float(m_cache.distances(record)[texel]);
+    if (std::isinf(t)) return false;
+    fromTexel(record, texel, m_cache.record(record).p + dir * t, hit);
+    return true;
+}
+
+bool PathExtender::march(uint32_t record, Vec3 x, Vec3 dir, CachedHit* hit) const {
+    const Record& r = m_cache.record(record);
+    // A sample s of the ray is "behind" the height field when the record sees a surface
+    // nearer than s along the direction towards s; the first such sample brackets the hit.
+    auto behind = [&](float t, int32_t* texel, float* depth) {
+        Vec3 s = x + dir * t;
+        Vec3 toS = s - r.p;
+        float dist = length(toS);
+        if (!(dist > 0.0f)) return false;
+        *texel = m_cache.texelOf(record, toS / dist);
+        if (*texel < 0) return false;  // below the record's horizon: no information
+        *depth = float(m_cache.distances(record)[*texel]);
+        return *depth <= dist;
+    };
+    const float ratio = std::pow(m_marchMax / m_marchMin, 1.0f / float(kMarchSteps - 1));
+    float tPrev = 0.0f, t = m_marchMin;
+    int32_t texel = -1;
+    float depth = 0.0f;
+    for (int k = 0; k < kMarchSteps; ++k, tPrev = t, t *= ratio) {
+        if (!behind(t, &texel, &depth)) continue;
+        // Bisect between the last sample in front and the first one behind.
+        float lo = tPrev, hi = t;
+        for (int i = 0; i < 6; ++i) {
+            float mid = 0.5f * (lo + hi);
+            int32_t te;
+            float de;
+            if (behind(mid, &te, &de)) {
+                hi = mid;
+                texel = te;
+                depth = de;
+            } else {
+                lo = mid;
+            }
+        }
+        Vec3 s = x + dir * hi;
+        Vec3 toS = normalize(s - r.p);
+        fromTexel(record, texel, r.p + toS * depth, hit);
+        return true;
+    }
+    return false;
+}
+
+bool PathExtender::exact(Vec3 x, Vec3 n, Vec3 dir, CachedHit* hit) const {
+    SurfaceHit h;
+    if (!m_accel.intersect(Ray{m_accel.offsetOrigin(x, n, dir), dir}, &h)) return false;
+    hit->p = h.p;
+    hit->ns = h.ns;
+    hit->uv = h.uv;
+    hit->materialId = h.materialId;
+    hit->meshId = h.meshId;
+    hit->record = kInvalidId;
+    return true;
+}
+
+bool PathExtender::extend(Vec3 x, Vec3 n, Vec3 dir, float u, LookupMode mode,
+                          CachedHit* hit) const {
+    if (mode == LookupMode::kOracle) return exact(x, n, dir, hit);
+    uint32_t slots[3];
+    float weights[3];
+    size_t k = m_grid.weightedNearest(m_cache, x, n, 3, slots, weights);
+    // Only records whose hemisphere holds dir can answer; pick among them by w.
+    float total = 0.0f;
+    for (size_t i = 0; i < k; ++i) {
+        if (dot(m_cache.record(slots[i]).n, dir) < 0.0f) weights[i] = 0.0f;
+        total += weights[i];
+    }
+    if (!(total > 0.0f)) return exact(x, n, dir, hit);
+    float pick = u * total;
+    uint32_t record = slots[0];
+    for (size_t i = 0; i < k; ++i) {
+        if (weights[i] <= 0.0f) continue;
+        record = slots[i];
+        if (pick < weights[i]) break;
+        pick -= weights[i];
+    }
+    return mode == LookupMode::kSnap ? snap(record, dir, hit) : march(record, x, dir, hit);
+}
+
+}  // namespace viscache

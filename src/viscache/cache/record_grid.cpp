@@ -1,0 +1,99 @@
+#include "viscache/cache/record_grid.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+
+#include "viscache/cache/neighbours.h"
+
+namespace viscache {
+
+namespace {
+
+const Vec3 kBinNormals[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+// At most this many cells per axis: a degenerate scale must not allocate without bound.
+constexpr int kMaxCellsPerAxis = 256;
+
+}  // namespace
+
+RecordGrid::RecordGrid(const VisibilityCache& cache, float cellScale) {
+    Vec3 lo(kInfinity, kInfinity, kInfinity), hi = -lo;
+    for (uint32_t s : cache.liveSlots()) {
+        lo = min(lo, cache.record(s).p);
+        hi = max(hi, cache.record(s).p);
+    }
+    if (lo.x > hi.x) lo = hi = Vec3();
+    Vec3 extent = hi - lo;
+    float largest = std::max({extent.x, extent.y, extent.z, 1e-6f});
+    m_cell = std::max(cellScale * cache.scale(), largest / float(kMaxCellsPerAxis));
+    m_invCell = 1.0f / m_cell;
+    m_lo = lo;
+    for (int a = 0; a < 3; ++a) m_dims[a] = std::max(1, int(extent[a] * m_invCell) + 1);
+    m_lists.resize(size_t(m_dims[0]) * m_dims[1] * m_dims[2] * 6);
+    tbb::parallel_for(0, m_dims[2], [&](int z) {
+        for (int y = 0; y < m_dims[1]; ++y)
+            for (int x = 0; x < m_dims[0]; ++x) fillCell(cache, x, y, z);
+    });
+}
+
+void RecordGrid::fillCell(const VisibilityCache& cache, int x, int y, int z) {
+    Vec3 centre = m_lo + Vec3(float(x) + 0.5f, float(y) + 0.5f, float(z) + 0.5f) * m_cell;
+    size_t cell = (size_t(z) * m_dims[1] + y) * m_dims[0] + x;
+    // Candidates for any point of the cell: the spatially nearest records to its centre,
+    // ranked by w for each bin's normal; records out of a cell's reach rank low anyway.
+    uint32_t near[RecordIndex::kMaxQuery];
+    size_t found = cache.nearest(centre, 32, near);
+    for (int bin = 0; bin < 6; ++bin) {
+        std::array<uint32_t, kGridCandidates>& list = m_lists[cell * 6 + bin];
+        list.fill(kInvalidId);
+        std::pair<float, uint32_t> ranked[RecordIndex::kMaxQuery];
+        size_t n = 0;
+        for (size_t i = 0; i < found; ++i) {
+            const Record& r = cache.record(near[i]);
+            // Orientation alone decides whether a record can serve normals of this bin; the
+            // spatial factor uses the distance to the cell centre.
+            float orientation = std::max(0.0f, dot(r.n, kBinNormals[bin]));
+            if (orientation <= 0.2f) continue;
+            float d = distance(r.p, centre);
+            ranked[n++] = {orientation / (1.0f + d / cache.scale()), near[i]};
+        }
+        std::sort(ranked, ranked + n, [](const auto& a, const auto& b) { return a.first > b.first; });
+        for (size_t i = 0; i < std::min<size_t>(n, kGridCandidates); ++i) list[i] = ranked[i].second;
+    }
+}
+
+void RecordGrid::updateAround(const VisibilityCache& cache, Vec3 p) {
+    int cx = int((p.x - m_lo.x) * m_invCell), cy = int((p.y - m_lo.y) * m_invCell),
+        cz = int((p.z - m_lo.z) * m_invCell);
+    for (int z = std::max(0, cz - 1); z <= std::min(m_dims[2] - 1, cz + 1); ++z)
+        for (int y = std::max(0, cy - 1); y <= std::min(m_dims[1] - 1, cy + 1); ++y)
+            for (int x = std::max(0, cx - 1); x <= std::min(m_dims[0] - 1, cx + 1); ++x)
+                fillCell(cache, x, y, z);
+}
+
+size_t RecordGrid::weightedNearest(const VisibilityCache& cache, Vec3 p, Vec3 n, size_t k,
+                                   uint32_t* slots, float* weights) const {
+    size_t count = 0;
+    for (uint32_t s : candidates(p, n)) {
+        if (s == kInvalidId) break;
+        if (!cache.alive(s)) continue;
+        const Record& r = cache.record(s);
+        float w = queryWeight(p, n, r.p, r.n, cache.scale());
+        if (!(w > 0.0f)) continue;
+        size_t pos = count < k ? count++ : k;
+        if (pos == k) {
+            if (w <= weights[k - 1]) continue;
+            pos = k - 1;
+        }
+        while (pos > 0 && weights[pos - 1] < w) {
+            weights[pos] = weights[pos - 1];
+            slots[pos] = slots[pos - 1];
+            --pos;
+        }
+        weights[pos] = w;
+        slots[pos] = s;
+    }
+    return count;
+}
+
+}  // namespace viscache

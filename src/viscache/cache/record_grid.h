@@ -1,0 +1,62 @@
+#pragma once
+// Constant-time candidate lookup for "the records with the highest w near a point" in the
+// renderer's inner loop, where a k-d tree query (microseconds) would cost more than the Embree
+// ray the cache replaces. A uniform grid over the records' bounds keeps, per cell and per
+// normal direction (the 6 axis directions), the records with the highest w at the cell centre;
+// a query evaluates w exactly for that short list only.
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "viscache/cache/visibility_cache.h"
+
+namespace viscache {
+
+/// Candidates kept per cell and normal bin.
+inline constexpr int kGridCandidates = 8;
+
+/// Grid of precomputed record candidates; rebuilt or updated after the cache changes.
+class RecordGrid {
+public:
+    /// Builds the grid over the live records of `cache`, with cells of about `cellScale` times
+    /// the cache's scale s.
+    explicit RecordGrid(const VisibilityCache& cache, float cellScale = 2.0f);
+
+    /// Recomputes the candidate lists of the cells around `p` (call for every record added or
+    /// removed by a refinement step).
+    void updateAround(const VisibilityCache& cache, Vec3 p);
+
+    /// Up to kGridCandidates record slots for a query at p with normal n (kInvalidId-padded).
+    const std::array<uint32_t, kGridCandidates>& candidates(Vec3 p, Vec3 n) const {
+        return m_lists[cellOf(p) * 6 + normalBin(n)];
+    }
+
+    /// Up to `k` (<= kGridCandidates) candidates with the highest w at (p, n), highest first.
+    size_t weightedNearest(const VisibilityCache& cache, Vec3 p, Vec3 n, size_t k,
+                           uint32_t* slots, float* weights) const;
+
+    size_t cellCount() const { return m_lists.size() / 6; }
+
+private:
+    static int normalBin(Vec3 n) {
+        float ax = std::abs(n.x), ay = std::abs(n.y), az = std::abs(n.z);
+        if (ax >= ay && ax >= az) return n.x >= 0 ? 0 : 1;
+        if (ay >= az) return n.y >= 0 ? 2 : 3;
+        return n.z >= 0 ? 4 : 5;
+    }
+    size_t cellOf(Vec3 p) const {
+        int x = clamp(int((p.x - m_lo.x) * m_invCell), 0, m_dims[0] - 1);
+        int y = clamp(int((p.y - m_lo.y) * m_invCell), 0, m_dims[1] - 1);
+        int z = clamp(int((p.z - m_lo.z) * m_invCell), 0, m_dims[2] - 1);
+        return (size_t(z) * m_dims[1] + y) * m_dims[0] + x;
+    }
+    void fillCell(const VisibilityCache& cache, int x, int y, int z);
+
+    Vec3 m_lo;
+    float m_cell = 1.0f, m_invCell = 1.0f;
+    int m_dims[3] = {1, 1, 1};
+    std::vector<std::array<uint32_t, kGridCandidates>> m_lists;
+};
+
+}  // namespace viscache

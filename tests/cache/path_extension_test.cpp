@@ -1,0 +1,94 @@
+#include "viscache/cache/path_extension.h"
+
+#include <gtest/gtest.h>
+
+#include "support/scene_factories.h"
+#include "viscache/cache/map_renderer.h"
+#include "viscache/util/rng.h"
+#include "viscache/util/sampling.h"
+
+namespace viscache {
+namespace {
+
+// A room with a box on its floor; one record on the floor at the origin.
+struct RoomWithRecord {
+    Scene scene = test::makeBoxScene({{Vec3(-3, -0.1f, -3), Vec3(3, 0, 3)},
+                                      {Vec3(-3, 2.5f, -3), Vec3(3, 2.6f, 3)},
+                                      {Vec3(-3.1f, 0, -3), Vec3(-3, 2.5f, 3)},
+                                      {Vec3(3, 0, -3), Vec3(3.1f, 2.5f, 3)},
+                                      {Vec3(-3, 0, -3.1f), Vec3(3, 2.5f, -3)},
+                                      {Vec3(-3, 0, 3), Vec3(3, 2.5f, 3.1f)},
+                                      {Vec3(0.5f, 0, -0.5f), Vec3(1.5f, 0.8f, 0.5f)}},
+                                     Vec3(0, 1, 2.5f), Vec3(0, 0, 0));
+    EmbreeScene accel{scene};
+    VisibilityCache cache{config()};
+    uint32_t record;
+    std::unique_ptr<RecordGrid> grid;
+
+    RoomWithRecord() {
+        record = cache.addRecord(Vec3(0, 0, 0), Vec3(0, 1, 0));
+        MapRenderer(accel, cache).render(record);
+        cache.setScale(1.0f);
+        grid = std::make_unique<RecordGrid>(cache);
+    }
+    static CacheConfig config() {
+        CacheConfig c;
+        c.capacity = 1;
+        c.mapResolution = 128;
+        return c;
+    }
+};
+
+// From the record's own position, a snapped vertex is the exact hit up to the texel's
+// quantisation of the direction.
+TEST(PathExtension, SnapAtTheRecordFindsTheExactHit) {
+    RoomWithRecord room;
+    PathExtender extender(room.accel, room.cache, *room.grid);
+    Rng rng(3);
+    int close = 0, n = 0;
+    for (int i = 0; i < 2000; ++i) {
+        Vec3 dir = Frame::fromNormal(Vec3(0, 1, 0)).toWorld(sampleCosineHemisphere(rng.next2D()));
+        CachedHit snapped, exact;
+        bool s = extender.extend(Vec3(0, 0, 0), Vec3(0, 1, 0), dir, 0.5f, LookupMode::kSnap, &snapped);
+        bool e = extender.extend(Vec3(0, 0, 0), Vec3(0, 1, 0), dir, 0.5f, LookupMode::kOracle, &exact);
+        ASSERT_EQ(s, e);  // the room is closed: both always hit
+        ASSERT_NE(snapped.record, kInvalidId);
+        float d = distance(Vec3(0, 0, 0), exact.p);
+        // A texel spans at most 4 / R radians: the snapped point is within a few texels.
+        close += distance(snapped.p, exact.p) < 0.1f * d;
+        EXPECT_EQ(snapped.materialId, exact.materialId);
+        ++n;
+    }
+    EXPECT_GT(double(close) / n, 0.97);
+}
+
+// Away from the record, marching the true ray through its height field finds the hit the
+// ray makes, where snapping (the record's own view along d) is off by the parallax.
+TEST(PathExtension, MarchCorrectsTheParallaxOfSnap) {
+    RoomWithRecord room;
+    PathExtender extender(room.accel, room.cache, *room.grid);
+    Rng rng(4);
+    const Vec3 x(0.3f, 0.0f, 0.2f);
+    double marchError = 0, snapError = 0;
+    int marchClose = 0, n = 0;
+    for (int i = 0; i < 2000; ++i) {
+        Vec3 dir = Frame::fromNormal(Vec3(0, 1, 0)).toWorld(sampleCosineHemisphere(rng.next2D()));
+        CachedHit marched, snapped, exact;
+        ASSERT_TRUE(extender.extend(x, Vec3(0, 1, 0), dir, 0.5f, LookupMode::kOracle, &exact));
+        bool m = extender.extend(x, Vec3(0, 1, 0), dir, 0.5f, LookupMode::kMarch, &marched);
+        extender.extend(x, Vec3(0, 1, 0), dir, 0.5f, LookupMode::kSnap, &snapped);
+        float d = distance(x, exact.p);
+        if (m) {
+            marchError += distance(marched.p, exact.p) / d;
+            marchClose += distance(marched.p, exact.p) < 0.1f * d;
+        }
+        snapError += distance(snapped.p, exact.p) / d;
+        ++n;
+    }
+    // Rays the record cannot see (behind the box) may miss; most are found, and closer.
+    EXPECT_GT(double(marchClose) / n, 0.85);
+    EXPECT_LT(marchError, snapError);
+}
+
+}  // namespace
+}  // namespace viscache
