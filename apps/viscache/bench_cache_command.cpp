@@ -248,7 +248,23 @@ int runBenchThroughput(const BenchCacheOptions& o) {
             });
         });
     };
-    double snap = cached(LookupMode::kSnap, snapHit, &snapP);
+    // Snap in batches, as the integrator will issue them (see PathExtender::snapBatch).
+    std::vector<PathExtender::Query> queries(n);
+    for (size_t i = 0; i < n; ++i)
+        queries[i] = {vertices[i].p, vertices[i].n, vertices[i].next,
+                      float(hashSeed(i) >> 40) * 0x1p-24f};
+    std::vector<CachedHit> snapHits(n);
+    std::unique_ptr<bool[]> snapFound(new bool[n]);
+    double snap = medianSeconds(o.repetitions, [&] {
+        tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 4096), [&](const auto& r) {
+            extender.snapBatch(&queries[r.begin()], r.size(), &snapHits[r.begin()],
+                               &snapFound[r.begin()]);
+        });
+    });
+    for (size_t i = 0; i < n; ++i) {
+        snapHit[i] = snapFound[i];
+        snapP[i] = snapHits[i].p;
+    }
     double march = cached(LookupMode::kMarch, marchHit, nullptr);
 
     // How close snapped vertices land to the exact ones (information, not a speed figure).

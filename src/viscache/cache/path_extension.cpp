@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "viscache/util/frame.h"
+
 namespace viscache {
 
 PathExtender::PathExtender(const EmbreeScene& accel, const VisibilityCache& cache,
@@ -22,11 +24,10 @@ void PathExtender::fromTexel(uint32_t record, int32_t texel, Vec3 p, CachedHit* 
     hit->record = record;
 }
 
-bool PathExtender::snap(uint32_t record, Vec3 dir, CachedHit* hit) const {
-    int32_t texel = m_cache.texelOf(record, dir);
-    float t = float(m_cache.distances(record)[texel]);
+bool PathExtender::snapPicked(const Pick& pick, Vec3 dir, CachedHit* hit) const {
+    float t = float(m_cache.distances(pick.record)[pick.texel]);
     if (std::isinf(t)) return false;
-    fromTexel(record, texel, m_cache.record(record).p + dir * t, hit);
+    fromTexel(pick.record, pick.texel, pick.p + dir * t, hit);
     return true;
 }
 
@@ -84,28 +85,65 @@ bool PathExtender::exact(Vec3 x, Vec3 n, Vec3 dir, CachedHit* hit) const {
     return true;
 }
 
-bool PathExtender::extend(Vec3 x, Vec3 n, Vec3 dir, float u, LookupMode mode,
-                          CachedHit* hit) const {
-    if (mode == LookupMode::kOracle) return exact(x, n, dir, hit);
+PathExtender::Pick PathExtender::pick(Vec3 x, Vec3 n, Vec3 dir, float u) const {
     uint32_t slots[3];
     float weights[3];
-    size_t k = m_grid.weightedNearest(m_cache, x, n, 3, slots, weights);
+    Vec3 positions[3], normals[3];
+    size_t k = m_grid.weightedNearest(m_cache, x, n, 3, slots, weights, positions, normals);
     // Only records whose hemisphere holds dir can answer; pick among them by w.
     float total = 0.0f;
     for (size_t i = 0; i < k; ++i) {
-        if (dot(m_cache.record(slots[i]).n, dir) < 0.0f) weights[i] = 0.0f;
+        if (dot(normals[i], dir) < 0.0f) weights[i] = 0.0f;
         total += weights[i];
     }
-    if (!(total > 0.0f)) return exact(x, n, dir, hit);
-    float pick = u * total;
-    uint32_t record = slots[0];
+    Pick result;
+    if (!(total > 0.0f)) return result;
+    float remaining = u * total;
+    size_t chosen = 0;
     for (size_t i = 0; i < k; ++i) {
         if (weights[i] <= 0.0f) continue;
-        record = slots[i];
-        if (pick < weights[i]) break;
-        pick -= weights[i];
+        chosen = i;
+        if (remaining < weights[i]) break;
+        remaining -= weights[i];
     }
-    return mode == LookupMode::kSnap ? snap(record, dir, hit) : march(record, x, dir, hit);
+    result.record = slots[chosen];
+    result.p = positions[chosen];
+    // The frame follows from the normal (Frame::fromNormal is what records store).
+    Vec3 local = Frame::fromNormal(normals[chosen]).toLocal(dir);
+    result.texel = m_cache.layout().indexOf(Vec3(local.x, local.y, std::max(local.z, 0.0f)));
+    return result;
+}
+
+bool PathExtender::extend(Vec3 x, Vec3 n, Vec3 dir, float u, LookupMode mode,
+                          CachedHit* hit) const {
+    if (mode == LookupMode::kOracle) return exact(x, n, dir, hit);
+    Pick p = pick(x, n, dir, u);
+    if (p.record == kInvalidId || p.texel < 0) return exact(x, n, dir, hit);
+    return mode == LookupMode::kSnap ? snapPicked(p, dir, hit) : march(p.record, x, dir, hit);
+}
+
+void PathExtender::snapBatch(const Query* queries, size_t count, CachedHit* hits,
+                             bool* found) const {
+    constexpr size_t kBatch = 16;
+    Pick picks[kBatch];
+    for (size_t begin = 0; begin < count; begin += kBatch) {
+        const size_t n = std::min(kBatch, count - begin);
+        for (size_t i = 0; i < n; ++i) {
+            const Query& q = queries[begin + i];
+            picks[i] = pick(q.x, q.n, q.dir, q.u);
+            if (picks[i].record != kInvalidId && picks[i].texel >= 0) {
+                __builtin_prefetch(&m_cache.distances(picks[i].record)[picks[i].texel]);
+                __builtin_prefetch(&m_cache.payload(picks[i].record)[picks[i].texel]);
+            }
+        }
+        for (size_t i = 0; i < n; ++i) {
+            const Query& q = queries[begin + i];
+            if (picks[i].record == kInvalidId || picks[i].texel < 0)
+                found[begin + i] = exact(q.x, q.n, q.dir, &hits[begin + i]);
+            else
+                found[begin + i] = snapPicked(picks[i], q.dir, &hits[begin + i]);
+        }
+    }
 }
 
 }  // namespace viscache

@@ -39,11 +39,28 @@ public:
     /// near x captures `dir`.
     bool extend(Vec3 x, Vec3 n, Vec3 dir, float u, LookupMode mode, CachedHit* hit) const;
 
+    /// One path extension of a batch.
+    struct Query {
+        Vec3 x, n, dir;
+        float u;
+    };
+    /// Snaps `count` queries at once. Lookups are split in two passes, choosing records and
+    /// prefetching their texels first, so the random reads of many queries overlap instead
+    /// of waiting for memory one at a time. found[i] is false where query i escapes.
+    void snapBatch(const Query* queries, size_t count, CachedHit* hits, bool* found) const;
+
     /// Steps of the march along the ray (geometric in t) before the bisection.
     static constexpr int kMarchSteps = 48;
 
 private:
-    bool snap(uint32_t record, Vec3 dir, CachedHit* hit) const;
+    /// The record picked for a query and the texel of its map along the query's direction.
+    struct Pick {
+        uint32_t record = kInvalidId;  // kInvalidId: no record captures the direction
+        int32_t texel = -1;
+        Vec3 p;  // the record's position
+    };
+    Pick pick(Vec3 x, Vec3 n, Vec3 dir, float u) const;
+    bool snapPicked(const Pick& pick, Vec3 dir, CachedHit* hit) const;
     bool march(uint32_t record, Vec3 x, Vec3 dir, CachedHit* hit) const;
     bool exact(Vec3 x, Vec3 n, Vec3 dir, CachedHit* hit) const;
     void fromTexel(uint32_t record, int32_t texel, Vec3 p, CachedHit* hit) const;

@@ -3,6 +3,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "viscache/cache/neighbours.h"
 
@@ -27,6 +28,7 @@ RecordGrid::RecordGrid(const VisibilityCache& cache, float cellScale) {
     float largest = std::max({extent.x, extent.y, extent.z, 1e-6f});
     m_cell = std::max(cellScale * cache.scale(), largest / float(kMaxCellsPerAxis));
     m_invCell = 1.0f / m_cell;
+    m_scale = cache.scale();
     m_lo = lo;
     for (int a = 0; a < 3; ++a) m_dims[a] = std::max(1, int(extent[a] * m_invCell) + 1);
     m_lists.resize(size_t(m_dims[0]) * m_dims[1] * m_dims[2] * 6);
@@ -44,8 +46,8 @@ void RecordGrid::fillCell(const VisibilityCache& cache, int x, int y, int z) {
     uint32_t near[RecordIndex::kMaxQuery];
     size_t found = cache.nearest(centre, 32, near);
     for (int bin = 0; bin < 6; ++bin) {
-        std::array<uint32_t, kGridCandidates>& list = m_lists[cell * 6 + bin];
-        list.fill(kInvalidId);
+        CandidateList& list = m_lists[cell * 6 + bin];
+        list.count = 0;
         std::pair<float, uint32_t> ranked[RecordIndex::kMaxQuery];
         size_t n = 0;
         for (size_t i = 0; i < found; ++i) {
@@ -58,7 +60,13 @@ void RecordGrid::fillCell(const VisibilityCache& cache, int x, int y, int z) {
             ranked[n++] = {orientation / (1.0f + d / cache.scale()), near[i]};
         }
         std::sort(ranked, ranked + n, [](const auto& a, const auto& b) { return a.first > b.first; });
-        for (size_t i = 0; i < std::min<size_t>(n, kGridCandidates); ++i) list[i] = ranked[i].second;
+        for (size_t i = 0; i < std::min<size_t>(n, kGridCandidates); ++i) {
+            const Record& r = cache.record(ranked[i].second);
+            list.slot[i] = ranked[i].second;
+            list.px[i] = r.p.x, list.py[i] = r.p.y, list.pz[i] = r.p.z;
+            list.nx[i] = r.n.x, list.ny[i] = r.n.y, list.nz[i] = r.n.z;
+            list.count = uint32_t(i + 1);
+        }
     }
 }
 
@@ -72,26 +80,52 @@ void RecordGrid::updateAround(const VisibilityCache& cache, Vec3 p) {
 }
 
 size_t RecordGrid::weightedNearest(const VisibilityCache& cache, Vec3 p, Vec3 n, size_t k,
-                                   uint32_t* slots, float* weights) const {
+                                   uint32_t* slots, float* weights, Vec3* positions,
+                                   Vec3* normals) const {
+    (void)cache;
+    const CandidateList& list = candidates(p, n);
+    // w (SPEC 4) for all candidates at once, branch-free so the compiler vectorises it.
+    float w[kGridCandidates];
+    const float invScale = 1.0f / m_scale;
+    for (int i = 0; i < kGridCandidates; ++i) {
+        float dx = list.px[i] - p.x, dy = list.py[i] - p.y, dz = list.pz[i] - p.z;
+        float d2 = dx * dx + dy * dy + dz * dz;
+        float d = std::sqrt(d2);
+        float c = std::max(0.0f, list.nx[i] * n.x + list.ny[i] * n.y + list.nz[i] * n.z);
+        float c2 = c * c;
+        float orientation = c2 * c2;
+        static_assert(kOrientationExponent == 4, "the vectorised w assumes the exponent 4");
+        float spatial = 1.0f / (1.0f + d * invScale);
+        float along = std::abs(n.x * dx + n.y * dy + n.z * dz) / std::max(d, 1e-30f);
+        float offset = 1.0f - std::min(1.0f, along);
+        // A query at the record itself: the record's orientation alone (queryWeight).
+        bool coincident = d2 <= 1e-12f * m_scale * m_scale;
+        w[i] = coincident ? orientation : orientation * spatial * offset;
+        if (uint32_t(i) >= list.count) w[i] = 0.0f;
+    }
     size_t count = 0;
-    for (uint32_t s : candidates(p, n)) {
-        if (s == kInvalidId) break;
-        if (!cache.alive(s)) continue;
-        const Record& r = cache.record(s);
-        float w = queryWeight(p, n, r.p, r.n, cache.scale());
-        if (!(w > 0.0f)) continue;
+    int index[kGridCandidates];
+    for (int i = 0; i < kGridCandidates; ++i) {
+        float wi = w[i];
+        if (!(wi > 0.0f)) continue;
         size_t pos = count < k ? count++ : k;
         if (pos == k) {
-            if (w <= weights[k - 1]) continue;
+            if (wi <= weights[k - 1]) continue;
             pos = k - 1;
         }
-        while (pos > 0 && weights[pos - 1] < w) {
+        while (pos > 0 && weights[pos - 1] < wi) {
             weights[pos] = weights[pos - 1];
-            slots[pos] = slots[pos - 1];
+            index[pos] = index[pos - 1];
             --pos;
         }
-        weights[pos] = w;
-        slots[pos] = s;
+        weights[pos] = wi;
+        index[pos] = i;
+    }
+    for (size_t j = 0; j < count; ++j) {
+        const int i = index[j];
+        slots[j] = list.slot[i];
+        if (positions) positions[j] = Vec3(list.px[i], list.py[i], list.pz[i]);
+        if (normals) normals[j] = Vec3(list.nx[i], list.ny[i], list.nz[i]);
     }
     return count;
 }

@@ -16,7 +16,18 @@ namespace viscache {
 /// Candidates kept per cell and normal bin.
 inline constexpr int kGridCandidates = 8;
 
-/// Grid of precomputed record candidates; rebuilt or updated after the cache changes.
+/// The candidates of one cell and normal bin, with their positions and normals copied in
+/// (structure of arrays): ranking them reads one contiguous block instead of eight records.
+struct CandidateList {
+    uint32_t slot[kGridCandidates];
+    float px[kGridCandidates], py[kGridCandidates], pz[kGridCandidates];
+    float nx[kGridCandidates], ny[kGridCandidates], nz[kGridCandidates];
+    uint32_t count = 0;
+};
+
+/// Grid of precomputed record candidates. It copies record positions, so it must be rebuilt
+/// (or updated around every record that moved) after the cache changes and before it is
+/// queried again; the renderer rebuilds it between passes.
 class RecordGrid {
 public:
     /// Builds the grid over the live records of `cache`, with cells of about `cellScale` times
@@ -27,14 +38,17 @@ public:
     /// removed by a refinement step).
     void updateAround(const VisibilityCache& cache, Vec3 p);
 
-    /// Up to kGridCandidates record slots for a query at p with normal n (kInvalidId-padded).
-    const std::array<uint32_t, kGridCandidates>& candidates(Vec3 p, Vec3 n) const {
+    /// The candidates for a query at p with normal n.
+    const CandidateList& candidates(Vec3 p, Vec3 n) const {
         return m_lists[cellOf(p) * 6 + normalBin(n)];
     }
 
-    /// Up to `k` (<= kGridCandidates) candidates with the highest w at (p, n), highest first.
+    /// Up to `k` (<= kGridCandidates) candidates with the highest w at (p, n), highest first:
+    /// their slots, weights and (optional) the records' positions and normals as the grid
+    /// holds them, so callers need not touch the records.
     size_t weightedNearest(const VisibilityCache& cache, Vec3 p, Vec3 n, size_t k,
-                           uint32_t* slots, float* weights) const;
+                           uint32_t* slots, float* weights, Vec3* positions = nullptr,
+                           Vec3* normals = nullptr) const;
 
     size_t cellCount() const { return m_lists.size() / 6; }
 
@@ -56,7 +70,8 @@ private:
     Vec3 m_lo;
     float m_cell = 1.0f, m_invCell = 1.0f;
     int m_dims[3] = {1, 1, 1};
-    std::vector<std::array<uint32_t, kGridCandidates>> m_lists;
+    std::vector<CandidateList> m_lists;
+    float m_scale = 1.0f;
 };
 
 }  // namespace viscache
