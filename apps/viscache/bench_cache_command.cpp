@@ -56,9 +56,11 @@ int runBenchRefine(const BenchCacheOptions& o) {
     const EmbreeScene& accel = *setup->accel;
     const PerspectiveCamera& camera = *setup->camera;
     CacheConfig config = cacheConfig(o.cache);
-    // The build time includes allocating the cache's storage.
+    // The build time includes allocating (and backing) the cache's storage.
     auto t0 = std::chrono::steady_clock::now();
     VisibilityCache cache(config);
+    double allocateSeconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     CacheRefiner refiner(accel, cache, o.seed);
     BuildTimings build = refiner.build(camera);
     double buildSeconds =
@@ -87,7 +89,7 @@ int runBenchRefine(const BenchCacheOptions& o) {
         {"alpha", config.alpha},
         {"threads", tbb::this_task_arena::max_concurrency()},
         {"build_s", buildSeconds},
-        {"build_phases_s", {{"distribute", build.distribute}, {"render_maps", build.renderMaps},
+        {"build_phases_s", {{"allocate", allocateSeconds}, {"distribute", build.distribute}, {"render_maps", build.renderMaps},
                             {"link", build.link}, {"correlation", build.correlation}}},
         {"steps", o.steps},
         {"failed_placements", failed},

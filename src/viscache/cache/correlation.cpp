@@ -47,7 +47,7 @@ float CorrelationEstimator::agreement(const VisibilityCache& cache, uint32_t a, 
         if (!(lenB > 0.0f)) continue;
         // b must be in front of the face a sees at x: the two faces of a wall thinner than
         // tau are different surfaces, though their points lie within tau of each other.
-        Vec3 nx = faceForward(decodeOctahedral(payloadA[m_texels[k]].normal), -d);
+        Vec3 nx = faceForward(decodeOctahedralDirection(payloadA[m_texels[k]].normal), -d);
         if (dot(nx, toX) >= 0.0f) continue;
         Vec3 dB = toX / lenB;
         float tB = cache.distanceAlong(b, dB);

@@ -45,6 +45,18 @@ inline void encodeOctahedral(Vec3 n, uint16_t out[2]) {
     out[1] = uint16_t(clamp(y * 0.5f + 0.5f, 0.0f, 1.0f) * 65535.0f + 0.5f);
 }
 
+/// Inverse of encodeOctahedral, not normalised: enough wherever only the side of the surface
+/// matters (the sign of a dot product), and cheaper.
+inline Vec3 decodeOctahedralDirection(const uint16_t in[2]) {
+    float x = float(in[0]) / 65535.0f * 2.0f - 1.0f, y = float(in[1]) / 65535.0f * 2.0f - 1.0f;
+    Vec3 n(x, y, 1.0f - std::abs(x) - std::abs(y));
+    if (n.z < 0) {
+        n.x = (1.0f - std::abs(y)) * (x >= 0 ? 1.0f : -1.0f);
+        n.y = (1.0f - std::abs(x)) * (y >= 0 ? 1.0f : -1.0f);
+    }
+    return n;
+}
+
 /// Inverse of encodeOctahedral (unit length).
 inline Vec3 decodeOctahedral(const uint16_t in[2]) {
     float x = float(in[0]) / 65535.0f * 2.0f - 1.0f, y = float(in[1]) / 65535.0f * 2.0f - 1.0f;

@@ -1,5 +1,7 @@
 #include "viscache/cache/visibility_cache.h"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 
 #include "viscache/util/error.h"
@@ -14,6 +16,9 @@ VisibilityCache::VisibilityCache(const CacheConfig& config)
     // Uninitialised: pages are touched for the first time when maps are rendered.
     m_distances = LargeArray<TexelDistance>(size_t(config.capacity) * m_texels);
     m_payload = LargeArray<TexelPayload>(size_t(config.capacity) * m_texels);
+    auto parallel = [](size_t n, auto&& f) { tbb::parallel_for(size_t(0), n, f); };
+    m_distances.touch(parallel);
+    m_payload.touch(parallel);
     m_utility.reset(new std::atomic<float>[config.capacity]);
     for (uint32_t i = 0; i < config.capacity; ++i) m_utility[i] = 0.0f;
     m_freeSlots.reserve(config.capacity);

@@ -6,6 +6,7 @@
 #include <sys/mman.h>
 
 #include <cstdlib>
+#include <algorithm>
 #include <cstring>
 #include <new>
 #include <type_traits>
@@ -30,6 +31,20 @@ public:
         madvise(m_data, bytes, MADV_HUGEPAGE);
     }
     ~LargeArray() { std::free(m_data); }
+
+    /// Writes one byte per 4 KiB page, so the kernel backs the array now (in parallel when
+    /// `parallelFor` runs its chunks on several threads) rather than in the first loop
+    /// that fills it.
+    template <typename ParallelFor>
+    void touch(ParallelFor&& parallelFor) {
+        const size_t bytes = m_count * sizeof(T);
+        auto* base = reinterpret_cast<unsigned char*>(m_data);
+        const size_t chunks = (bytes + kHugePage - 1) / kHugePage;
+        parallelFor(chunks, [=](size_t c) {
+            for (size_t off = c * kHugePage; off < std::min(bytes, (c + 1) * kHugePage); off += 4096)
+                base[off] = 0;
+        });
+    }
     LargeArray(LargeArray&& o) noexcept : m_data(o.m_data), m_count(o.m_count) {
         o.m_data = nullptr;
         o.m_count = 0;
