@@ -32,6 +32,8 @@ find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
 
 add_compile_options(-Wall -Wextra)
+# Math functions need not set errno (nothing reads it): lets sqrt and friends vectorise.
+add_compile_options(-fno-math-errno)
 if(VISCACHE_NATIVE)
     add_compile_options(-march=native)
 endif()

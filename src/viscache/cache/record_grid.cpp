@@ -47,7 +47,13 @@ void RecordGrid::fillCell(const VisibilityCache& cache, int x, int y, int z) {
     size_t found = cache.nearest(centre, 32, near);
     for (int bin = 0; bin < 6; ++bin) {
         CandidateList& list = m_lists[cell * 6 + bin];
-        list.count = 0;
+        // Unused entries get a zero normal: their w is 0 without a branch in the query.
+        list = CandidateList{};
+        for (int i = 0; i < kGridCandidates; ++i) {
+            list.slot[i] = kInvalidId;
+            list.px[i] = list.py[i] = list.pz[i] = 0.0f;
+            list.nx[i] = list.ny[i] = list.nz[i] = 0.0f;
+        }
         std::pair<float, uint32_t> ranked[RecordIndex::kMaxQuery];
         size_t n = 0;
         for (size_t i = 0; i < found; ++i) {
@@ -101,7 +107,6 @@ size_t RecordGrid::weightedNearest(const VisibilityCache& cache, Vec3 p, Vec3 n,
         // A query at the record itself: the record's orientation alone (queryWeight).
         bool coincident = d2 <= 1e-12f * m_scale * m_scale;
         w[i] = coincident ? orientation : orientation * spatial * offset;
-        if (uint32_t(i) >= list.count) w[i] = 0.0f;
     }
     size_t count = 0;
     int index[kGridCandidates];
