@@ -40,6 +40,7 @@ add_executable(viscache_tests
     # render
     render/path_tracer_test.cpp
     render/cornell_box_test.cpp
+    render/cache_path_test.cpp
     # analysis
     analysis/image_metrics_test.cpp
 )

@@ -1,14 +1,18 @@
 // `viscache render`: progressive rendering of a scene to EXR + PNG.
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "cache_options.h"
 #include "interrupt.h"
 #include "scene_options.h"
 #include "viscache/accel/embree_scene.h"
 #include "viscache/render/film.h"
+#include "viscache/cache/persistence.h"
+#include "viscache/render/cache_path_tracer.h"
 #include "viscache/render/path_tracer.h"
 #include "viscache/render/progressive.h"
 #include "viscache/util/error.h"
@@ -29,7 +33,21 @@ struct RenderOptions {
     std::string out = "viscache.exr";
     std::string stats;
     CommonOptions common;
+    // cache-path
+    int cacheFromBounce = 2;
+    std::string lookup = "snap";
+    std::string cacheShadowRays = "on";
+    int refineSteps = 16;
+    std::string cacheFile, saveCache;
+    CacheOptions cache;
 };
+
+LookupMode parseLookup(const std::string& s) {
+    if (s == "snap") return LookupMode::kSnap;
+    if (s == "march") return LookupMode::kMarch;
+    if (s == "oracle") return LookupMode::kOracle;
+    throw Error("--lookup " + s + ": expected snap, march or oracle");
+}
 
 /// The EXR and PNG paths for --out (whichever it names, the other goes beside it).
 std::pair<std::string, std::string> outputPaths(const std::string& out) {
@@ -42,8 +60,9 @@ std::pair<std::string, std::string> outputPaths(const std::string& out) {
 
 int runRender(const RenderOptions& o) {
     auto threads = applyCommonOptions(o.common);
-    if (o.integrator != "path")
-        throw Error("--integrator " + o.integrator + ": unknown integrator (available: path)");
+    if (o.integrator != "path" && o.integrator != "cache-path")
+        throw Error("--integrator " + o.integrator +
+                    ": unknown integrator (available: path, cache-path)");
     auto [exrPath, pngPath] = outputPaths(o.out);
 
     auto setup = openScene(o.scene, o.common, o.res);
@@ -52,7 +71,31 @@ int runRender(const RenderOptions& o) {
     const int width = camera.width(), height = camera.height();
     PathTracerSettings settings;
     settings.maxDepth = o.maxDepth >= 0 ? o.maxDepth : scene.maxDepth;
-    PathTracer integrator(*setup->accel, camera, settings);
+    // cache-path: the cache is loaded or built from the scene camera before rendering.
+    std::unique_ptr<VisibilityCache> cache;
+    double cacheSeconds = 0;
+    std::unique_ptr<Integrator> integratorPtr;
+    if (o.integrator == "cache-path") {
+        auto t0 = std::chrono::steady_clock::now();
+        if (!o.cacheFile.empty()) {
+            cache = loadCache(o.cacheFile, scene);
+        } else {
+            cache = std::make_unique<VisibilityCache>(cacheConfig(o.cache));
+            CacheRefiner(*setup->accel, *cache, o.seed).build(camera);
+        }
+        cacheSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        CachePathSettings cs;
+        cs.path = settings;
+        cs.backend.fromBounce = o.cacheFromBounce;
+        cs.backend.lookup = parseLookup(o.lookup);
+        cs.backend.shadowRays = o.cacheShadowRays == "on";
+        cs.refineSteps = o.refineSteps;
+        integratorPtr = std::make_unique<CachePathTracer>(*setup->accel, camera, *cache, cs, o.seed);
+        info("cache: {} records ({} bytes) in {:.2f} s", cache->size(), cache->bytes(), cacheSeconds);
+    } else {
+        integratorPtr = std::make_unique<PathTracer>(*setup->accel, camera, settings);
+    }
+    Integrator& integrator = *integratorPtr;
 
     ProgressiveSettings progressive;
     progressive.maxPasses = o.spp > 0 ? o.spp : (o.time > 0 ? 0 : scene.pixelSamples);
@@ -75,6 +118,7 @@ int runRender(const RenderOptions& o) {
         {"viscache:max_depth", std::to_string(settings.maxDepth)},
         {"viscache:interrupted", stats.interrupted ? "true" : "false"},
     };
+    if (cache && !o.saveCache.empty()) saveCache(*cache, scene, o.saveCache);
     Image image = film.toImage();
     writeImage(image, exrPath, meta);
     writeImage(image, pngPath);
@@ -104,6 +148,7 @@ int runRender(const RenderOptions& o) {
              stats.seconds > 0 ? double(stats.passes) * width * height / stats.seconds * 1e-6 : 0.0},
             {"warnings", warningCount()},
             {"output", exrPath},
+            {"cache_s", cacheSeconds},
         };
         std::ofstream f(o.stats);
         if (!(f << j.dump(2) << "\n")) throw Error(o.stats + ": cannot write the statistics file");
@@ -121,7 +166,8 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
     auto o = std::make_shared<RenderOptions>();
     CLI::App* cmd = app.add_subcommand("render", "Render a scene (default: the built-in Cornell box)");
     cmd->add_option("scene", o->scene, "pbrt-v3 scene or mesh file (OBJ, PLY, glTF)");
-    cmd->add_option("--integrator", o->integrator, "Integrator: path")->capture_default_str();
+    cmd->add_option("--integrator", o->integrator, "Integrator: path or cache-path")
+        ->capture_default_str();
     auto* spp = cmd->add_option("--spp", o->spp, "Samples per pixel (default: the scene's)")
                     ->check(CLI::Range(1, 1 << 24));
     cmd->add_option("--time", o->time, "Render for this many seconds instead of a sample count")
@@ -135,6 +181,23 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
         ->capture_default_str();
     cmd->add_option("--stats", o->stats, "Write render statistics as JSON to this file");
     addCommonOptions(*cmd, o->common);
+    cmd->add_option("--cache-from-bounce", o->cacheFromBounce,
+                    "cache-path: path extensions from this bounce on use the cache")
+        ->check(CLI::Range(1, 2))
+        ->capture_default_str();
+    cmd->add_option("--lookup", o->lookup, "cache-path: snap, march or oracle (exact rays)")
+        ->check(CLI::IsMember({"snap", "march", "oracle"}))
+        ->capture_default_str();
+    cmd->add_option("--cache-shadow-rays", o->cacheShadowRays,
+                    "cache-path: light samples of cached vertices use the cache")
+        ->check(CLI::IsMember({"on", "off"}))
+        ->capture_default_str();
+    cmd->add_option("--refine-steps", o->refineSteps, "cache-path: refinement steps between passes")
+        ->check(CLI::Range(0, 1000000))
+        ->capture_default_str();
+    cmd->add_option("--cache", o->cacheFile, "cache-path: start from this saved cache");
+    cmd->add_option("--save-cache", o->saveCache, "cache-path: save the refined cache here");
+    addCacheOptions(*cmd, o->cache);
     cmd->callback([o, &exitCode] { exitCode = runRender(*o); });
 }
 

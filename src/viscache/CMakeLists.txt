@@ -63,6 +63,9 @@ add_library(viscache_lib
     render/film.cpp
     render/progressive.cpp
     render/path_tracer.cpp
+    render/visibility.cpp
+    render/cache_backend.cpp
+    render/cache_path_tracer.cpp
     # analysis
     analysis/image_metrics.cpp
     analysis/ray_workload.cpp

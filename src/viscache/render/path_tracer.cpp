@@ -6,9 +6,10 @@
 namespace viscache {
 
 PathTracer::PathTracer(const EmbreeScene& accel, const PerspectiveCamera& camera,
-                       const PathTracerSettings& settings)
+                       const PathTracerSettings& settings, const VisibilityBackend* backend)
     : m_accel(accel), m_scene(accel.scene()), m_camera(camera), m_settings(settings),
-      m_lightSampler(accel.scene().lights) {
+      m_lightSampler(accel.scene().lights), m_exact(accel),
+      m_backend(backend ? backend : &m_exact) {
     for (const auto& light : m_scene.lights)
         if (light->isInfinite()) m_infiniteLights.push_back(light.get());
 }
@@ -25,6 +26,7 @@ Color PathTracer::radiance(const Ray& cameraRay, Rng& rng) const {
     bool specularBounce = true;  // the camera ray counts as "specular": emission taken fully
     float bsdfPdf = 0.0f;        // solid-angle pdf of the direction that produced `ray`
     Vec3 prevP = ray.origin;
+    Vec3 prevNg;  // geometric normal at prevP on the side the path left (zero: the camera)
     float etaScale = 1.0f;
     int surfacePasses = 0;
 
@@ -38,7 +40,8 @@ Color PathTracer::radiance(const Ray& cameraRay, Rng& rng) const {
 
     for (int depth = 0;;) {
         SurfaceHit hit;
-        if (!m_accel.intersect(ray, &hit)) {
+        if (!m_backend->nextVertex(prevP, prevNg, ray.dir, depth, specularBounce && depth > 0,
+                                   rng.nextFloat(), &hit)) {
             for (const Light* light : m_infiniteLights) {
                 Color Le = light->Le(ray.dir);
                 if (Le.isBlack()) continue;
@@ -51,7 +54,9 @@ Color PathTracer::radiance(const Ray& cameraRay, Rng& rng) const {
         Vec3 wo = -ray.dir;
         if (hit.lightId != kInvalidId) {
             const Light* light = m_scene.lights[hit.lightId].get();
-            Color Le = light->emittedAt(hit.primId, hit.ng, wo);
+            // Cached vertices do not know their triangle: the light's common orientation.
+            Color Le = hit.primId != kInvalidId ? light->emittedAt(hit.primId, hit.ng, wo)
+                                                : light->emitted(hit.ng, wo);
             if (!Le.isBlack()) {
                 float lightPdf = specularBounce ? 0.0f : light->pdfLi(prevP, ray.dir, hit.p, hit.ng);
                 L += beta * Le * emissionWeight(light, lightPdf);
@@ -64,7 +69,8 @@ Color PathTracer::radiance(const Ray& cameraRay, Rng& rng) const {
         if (!material) {
             // An interface without a surface ("none"): continue straight on, no bounce.
             if (++surfacePasses > 64) break;
-            ray = Ray{m_accel.offsetOrigin(hit.p, hit.ng, ray.dir), ray.dir};
+            prevP = hit.p;
+            prevNg = faceForward(hit.ng, ray.dir);
             continue;
         }
 
@@ -93,16 +99,15 @@ Color PathTracer::radiance(const Ray& cameraRay, Rng& rng) const {
                     Color f = consistent ? material->eval(hit.uv, woLocal, wiLocal) *
                                                std::abs(wiLocal.z)
                                          : Color();
-                    if (!f.isBlack()) {
-                        Ray shadow{m_accel.offsetOrigin(hit.p, ng, ls->wi), ls->wi, 0.0f,
-                                   ls->distance * (1.0f - 1e-4f) - m_accel.epsilon()};
-                        if (!m_accel.occluded(shadow)) {
-                            float w = 1.0f;
-                            if (!ls->delta && useMis)
-                                w = powerHeuristic(1, ls->pdf * lightPmf, 1,
-                                                   material->pdf(hit.uv, woLocal, wiLocal));
-                            L += beta * f * ls->Li * (w / (ls->pdf * lightPmf));
-                        }
+                    float visible = f.isBlack() ? 0.0f
+                                                : m_backend->lightVisibility(hit.p, ng, depth,
+                                                                             ls->wi, ls->distance);
+                    if (visible > 0.0f) {
+                        float w = 1.0f;
+                        if (!ls->delta && useMis)
+                            w = powerHeuristic(1, ls->pdf * lightPmf, 1,
+                                               material->pdf(hit.uv, woLocal, wiLocal));
+                        L += beta * f * ls->Li * (visible * w / (ls->pdf * lightPmf));
                     }
                 }
             }
@@ -119,7 +124,8 @@ Color PathTracer::radiance(const Ray& cameraRay, Rng& rng) const {
         bsdfPdf = bs->pdf;
         if (bs->eta != 1.0f) etaScale *= sqr(bs->eta);
         prevP = hit.p;
-        ray = Ray{m_accel.offsetOrigin(hit.p, ng, wi), wi};
+        prevNg = ng;
+        ray.dir = wi;
         ++depth;
 
         // Russian roulette on the throughput without the radiance scaling of refraction

@@ -7,6 +7,7 @@
 
 #include "viscache/accel/embree_scene.h"
 #include "viscache/render/integrator.h"
+#include "viscache/render/visibility.h"
 #include "viscache/scene/camera.h"
 #include "viscache/scene/light_sampler.h"
 
@@ -29,9 +30,10 @@ struct PathTracerSettings {
 /// Reference path tracer over an Embree scene.
 class PathTracer : public Integrator {
 public:
-    /// `accel` (and its scene) and `camera` must outlive the integrator.
+    /// `accel` (and its scene) and `camera` must outlive the integrator. `backend` answers
+    /// path extensions and shadow tests (null: exact Embree rays); it must outlive it too.
     PathTracer(const EmbreeScene& accel, const PerspectiveCamera& camera,
-               const PathTracerSettings& settings);
+               const PathTracerSettings& settings, const VisibilityBackend* backend = nullptr);
 
     Color samplePixel(float px, float py, Rng& rng) const override;
     std::string name() const override { return "path"; }
@@ -45,6 +47,8 @@ private:
     const PerspectiveCamera& m_camera;
     PathTracerSettings m_settings;
     LightSampler m_lightSampler;
+    ExactVisibility m_exact;
+    const VisibilityBackend* m_backend;
     std::vector<const Light*> m_infiniteLights;
 };
 

@@ -1,0 +1,39 @@
+#pragma once
+// The cached visibility backend of `cache-path` (SPEC 7, paper 4.2): from bounce b on, path
+// extensions and shadow tests are answered by the visibility cache instead of the BVH.
+
+#include "viscache/cache/path_extension.h"
+#include "viscache/cache/record_grid.h"
+#include "viscache/render/visibility.h"
+
+namespace viscache {
+
+/// Settings of the cached backend.
+struct CacheBackendSettings {
+    int fromBounce = 2;                   ///< extensions with this many bounces or more use the cache
+    LookupMode lookup = LookupMode::kSnap;  ///< kOracle: every cache lookup is an exact ray
+    bool shadowRays = true;               ///< light samples of cached vertices use the cache too
+};
+
+/// Path extension and light visibility through the cache, with utility accounting.
+class CacheBackend : public VisibilityBackend {
+public:
+    /// All references must outlive the backend; the grid must be current (rebuild it after
+    /// the cache changes).
+    CacheBackend(const EmbreeScene& accel, VisibilityCache& cache, const RecordGrid& grid,
+                     const CacheBackendSettings& settings);
+
+    bool nextVertex(Vec3 p, Vec3 ng, Vec3 dir, int bounce, bool specular, float u,
+                    SurfaceHit* hit) const override;
+    float lightVisibility(Vec3 p, Vec3 ng, int bounce, Vec3 wi, float distance) const override;
+
+private:
+    const EmbreeScene& m_accel;
+    VisibilityCache& m_cache;
+    PathExtender m_extender;
+    ExactVisibility m_exact;
+    CacheBackendSettings m_settings;
+    float m_farAway;  // stands in for the position of distant and infinite lights
+};
+
+}  // namespace viscache

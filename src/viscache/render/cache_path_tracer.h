@@ -1,0 +1,48 @@
+#pragma once
+// `cache-path` (SPEC 8): the path tracer over the cached backend, refining the cache between
+// progressive passes (paper 4.2).
+
+#include <memory>
+
+#include "viscache/cache/refinement.h"
+#include "viscache/render/cache_backend.h"
+#include "viscache/render/path_tracer.h"
+
+namespace viscache {
+
+/// Settings of cache-path beyond the path tracer's.
+struct CachePathSettings {
+    PathTracerSettings path;
+    CacheBackendSettings backend;
+    int refineSteps = 16;        ///< refinement steps between passes
+    float utilityDecay = 0.5f;   ///< utility is multiplied by this after each pass's steps
+};
+
+/// Path tracing whose extensions from bounce b on come from the visibility cache.
+class CachePathTracer : public Integrator {
+public:
+    /// `cache` is used and refined in place; it, `accel` and `camera` must outlive this.
+    CachePathTracer(const EmbreeScene& accel, const PerspectiveCamera& camera,
+                    VisibilityCache& cache, const CachePathSettings& settings, uint64_t seed);
+
+    /// Runs the refinement steps (from the second pass on) and refreshes the lookup grid.
+    void beginPass(int pass) override;
+    Color samplePixel(float px, float py, Rng& rng) const override {
+        return m_tracer.samplePixel(px, py, rng);
+    }
+    std::string name() const override { return "cache-path"; }
+
+    /// Seconds spent refining so far (to keep it a small share of the render).
+    double refineSeconds() const { return m_refineSeconds; }
+
+private:
+    VisibilityCache& m_cache;
+    CachePathSettings m_settings;
+    CacheRefiner m_refiner;
+    RecordGrid m_grid;
+    CacheBackend m_backend;
+    PathTracer m_tracer;
+    double m_refineSeconds = 0;
+};
+
+}  // namespace viscache

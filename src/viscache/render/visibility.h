@@ -1,0 +1,36 @@
+#pragma once
+// How an integrator finds the next path vertex and tests light samples: one interface with an
+// exact backend (Embree rays) and a cached one (the visibility cache, SPEC 7).
+
+#include "viscache/accel/embree_scene.h"
+
+namespace viscache {
+
+/// Answers the two geometric queries of a path tracer.
+class VisibilityBackend {
+public:
+    virtual ~VisibilityBackend() = default;
+    /// The vertex seen from point p (geometric normal ng facing the side the path leaves on;
+    /// zero for the camera) along unit `dir`, after `bounce` bounces (0: the camera ray).
+    /// `specular`: the direction was sampled from a delta lobe. `u` in [0,1) drives any
+    /// random choice. False when the path escapes.
+    virtual bool nextVertex(Vec3 p, Vec3 ng, Vec3 dir, int bounce, bool specular, float u,
+                            SurfaceHit* hit) const = 0;
+    /// Visibility in [0, 1] of a light sample seen from p (normal ng) in direction wi at
+    /// `distance` (kInfinity for distant and infinite lights).
+    virtual float lightVisibility(Vec3 p, Vec3 ng, int bounce, Vec3 wi, float distance) const = 0;
+};
+
+/// Exact answers from Embree.
+class ExactVisibility : public VisibilityBackend {
+public:
+    explicit ExactVisibility(const EmbreeScene& accel) : m_accel(accel) {}
+    bool nextVertex(Vec3 p, Vec3 ng, Vec3 dir, int bounce, bool specular, float u,
+                    SurfaceHit* hit) const override;
+    float lightVisibility(Vec3 p, Vec3 ng, int bounce, Vec3 wi, float distance) const override;
+
+private:
+    const EmbreeScene& m_accel;
+};
+
+}  // namespace viscache

@@ -1,0 +1,91 @@
+// The path tracer over the cached backend (SPEC 7-8): oracle mode must converge to `path`.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "viscache/cache/refinement.h"
+#include "viscache/render/cache_backend.h"
+#include "viscache/render/path_tracer.h"
+#include "viscache/render/progressive.h"
+#include "viscache/scene/default_scenes.h"
+
+namespace viscache {
+namespace {
+
+struct CornellWithCache {
+    Scene scene = makeCornellBox();
+    EmbreeScene accel{scene};
+    PerspectiveCamera camera{scene.camera, 32, 32};
+    VisibilityCache cache{config()};
+    std::unique_ptr<RecordGrid> grid;
+
+    CornellWithCache() {
+        CacheRefiner(accel, cache, 2).build(camera);
+        grid = std::make_unique<RecordGrid>(cache);
+    }
+    static CacheConfig config() {
+        CacheConfig c;
+        c.capacity = 300;
+        c.mapResolution = 64;
+        return c;
+    }
+    Film render(const VisibilityBackend* backend, int spp, uint64_t seed) {
+        PathTracerSettings s;
+        s.maxDepth = 5;
+        PathTracer pt(accel, camera, s, backend);
+        Film film(camera.width(), camera.height());
+        ProgressiveSettings ps;
+        ps.maxPasses = spp;
+        ps.seed = seed;
+        ps.showProgress = false;
+        renderProgressive(pt, film, ps);
+        return film;
+    }
+};
+
+double rmseBetween(const Film& a, const Film& b) {
+    double s = 0;
+    for (int y = 0; y < a.height(); ++y)
+        for (int x = 0; x < a.width(); ++x)
+            for (int k = 0; k < 3; ++k) s += sqr(a.pixel(x, y)[k] - b.pixel(x, y)[k]);
+    return std::sqrt(s / (3.0 * a.width() * a.height()));
+}
+
+Color meanOf(const Film& f) {
+    Color m;
+    for (int y = 0; y < f.height(); ++y)
+        for (int x = 0; x < f.width(); ++x) m += f.pixel(x, y);
+    return m / float(f.width() * f.height());
+}
+
+// Oracle mode replaces every cache lookup by an exact ray, all else unchanged: its difference
+// from `path` must be noise, shrinking like 1/sqrt(spp), not a bias that stays.
+TEST(CachePath, OracleConvergesToPath) {
+    CornellWithCache c;
+    CacheBackendSettings settings;
+    settings.fromBounce = 1;
+    settings.lookup = LookupMode::kOracle;
+    CacheBackend oracle(c.accel, c.cache, *c.grid, settings);
+    double d16 = rmseBetween(c.render(&oracle, 16, 1), c.render(nullptr, 16, 2));
+    double d256 = rmseBetween(c.render(&oracle, 256, 3), c.render(nullptr, 256, 4));
+    EXPECT_LT(d256, 0.4 * d16) << "d16 " << d16 << " d256 " << d256;
+}
+
+// Snapping is biased (the record sees the scene from a slightly different point), but the
+// image stays close to the reference and every record that answered gains utility.
+TEST(CachePath, SnapStaysCloseToPathAndCountsUtility) {
+    CornellWithCache c;
+    CacheBackendSettings settings;
+    settings.fromBounce = 1;
+    CacheBackend snap(c.accel, c.cache, *c.grid, settings);
+    Film cached = c.render(&snap, 64, 5);
+    Film exact = c.render(nullptr, 64, 6);
+    Color a = meanOf(cached), b = meanOf(exact);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(a[k], b[k], 0.15f * b[k]) << "channel " << k;
+    float utility = 0.0f;
+    for (uint32_t s : c.cache.liveSlots()) utility += c.cache.utility(s);
+    EXPECT_GT(utility, 0.0f);
+}
+
+}  // namespace
+}  // namespace viscache
