@@ -7,7 +7,7 @@ namespace viscache {
 
 PathTracer::PathTracer(const EmbreeScene& accel, const PerspectiveCamera& camera,
                        const PathTracerSettings& settings, const VisibilityBackend* backend)
-    : m_accel(accel), m_scene(accel.scene()), m_camera(camera), m_settings(settings),
+    : m_scene(accel.scene()), m_camera(camera), m_settings(settings),
       m_lightSampler(accel.scene().lights), m_exact(accel),
       m_backend(backend ? backend : &m_exact) {
     for (const auto& light : m_scene.lights)

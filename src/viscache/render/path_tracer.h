@@ -42,7 +42,6 @@ public:
     Color radiance(const Ray& ray, Rng& rng) const;
 
 private:
-    const EmbreeScene& m_accel;
     const Scene& m_scene;
     const PerspectiveCamera& m_camera;
     PathTracerSettings m_settings;
