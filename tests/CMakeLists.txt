@@ -5,6 +5,7 @@ find_package(GTest REQUIRED)
 add_executable(viscache_tests
     support/scenes.cpp
     support/scene_factories.cpp
+    support/film_helpers.cpp
     support/bsdf_test_util.cpp
     support/temp_files.cpp
     # util

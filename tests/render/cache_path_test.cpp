@@ -3,10 +3,10 @@
 
 #include <cmath>
 
+#include "support/film_helpers.h"
 #include "viscache/cache/refinement.h"
 #include "viscache/render/cache_backend.h"
 #include "viscache/render/path_tracer.h"
-#include "viscache/render/progressive.h"
 #include "viscache/scene/default_scenes.h"
 
 namespace viscache {
@@ -33,30 +33,12 @@ struct CornellWithCache {
         PathTracerSettings s;
         s.maxDepth = 5;
         PathTracer pt(accel, camera, s, backend);
-        Film film(camera.width(), camera.height());
-        ProgressiveSettings ps;
-        ps.maxPasses = spp;
-        ps.seed = seed;
-        ps.showProgress = false;
-        renderProgressive(pt, film, ps);
-        return film;
+        return test::renderPasses(pt, camera.width(), camera.height(), spp, seed);
     }
 };
 
-double rmseBetween(const Film& a, const Film& b) {
-    double s = 0;
-    for (int y = 0; y < a.height(); ++y)
-        for (int x = 0; x < a.width(); ++x)
-            for (int k = 0; k < 3; ++k) s += sqr(a.pixel(x, y)[k] - b.pixel(x, y)[k]);
-    return std::sqrt(s / (3.0 * a.width() * a.height()));
-}
-
-Color meanOf(const Film& f) {
-    Color m;
-    for (int y = 0; y < f.height(); ++y)
-        for (int x = 0; x < f.width(); ++x) m += f.pixel(x, y);
-    return m / float(f.width() * f.height());
-}
+using test::meanOf;
+using test::rmseBetween;
 
 // Oracle mode replaces every cache lookup by an exact ray, all else unchanged: its difference
 // from `path` must be noise, shrinking like 1/sqrt(spp), not a bias that stays.

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "support/film_helpers.h"
 #include "support/scene_factories.h"
 #include "viscache/render/progressive.h"
 #include "viscache/scene/default_scenes.h"
@@ -65,22 +66,10 @@ Film render(const Scene& scene, const EmbreeScene& accel, DirectLighting direct,
     s.maxDepth = 5;
     s.direct = direct;
     PathTracer pt(accel, cam, s);
-    Film film(size, size);
-    ProgressiveSettings ps;
-    ps.maxPasses = spp;
-    ps.seed = seed;
-    ps.showProgress = false;
-    renderProgressive(pt, film, ps);
-    return film;
+    return test::renderPasses(pt, size, size, spp, seed);
 }
 
-double rmseBetween(const Film& a, const Film& b) {
-    double s = 0;
-    for (int y = 0; y < a.height(); ++y)
-        for (int x = 0; x < a.width(); ++x)
-            for (int k = 0; k < 3; ++k) s += sqr(a.pixel(x, y)[k] - b.pixel(x, y)[k]);
-    return std::sqrt(s / (3.0 * a.width() * a.height()));
-}
+using test::rmseBetween;
 
 TEST(PathTracer, SameSeedGivesTheSameImage) {
     Scene scene = makeCornellBox();
