@@ -37,7 +37,7 @@ struct RenderOptions {
     int cacheFromBounce = 2;
     std::string lookup = "snap";
     std::string cacheShadowRays = "on";
-    int refineSteps = 16;
+    int refineSteps = -1;
     std::string cacheFile, saveCache;
     CacheOptions cache;
 };
@@ -75,6 +75,7 @@ int runRender(const RenderOptions& o) {
     std::unique_ptr<VisibilityCache> cache;
     double cacheSeconds = 0;
     std::unique_ptr<Integrator> integratorPtr;
+    const CachePathTracer* cachePath = nullptr;
     if (o.integrator == "cache-path") {
         auto t0 = std::chrono::steady_clock::now();
         if (!o.cacheFile.empty()) {
@@ -90,7 +91,9 @@ int runRender(const RenderOptions& o) {
         cs.backend.lookup = parseLookup(o.lookup);
         cs.backend.shadowRays = o.cacheShadowRays == "on";
         cs.refineSteps = o.refineSteps;
-        integratorPtr = std::make_unique<CachePathTracer>(*setup->accel, camera, *cache, cs, o.seed);
+        auto tracer = std::make_unique<CachePathTracer>(*setup->accel, camera, *cache, cs, o.seed);
+        cachePath = tracer.get();
+        integratorPtr = std::move(tracer);
         info("cache: {} records ({} bytes) in {:.2f} s", cache->size(), cache->bytes(), cacheSeconds);
     } else {
         integratorPtr = std::make_unique<PathTracer>(*setup->accel, camera, settings);
@@ -149,6 +152,7 @@ int runRender(const RenderOptions& o) {
             {"warnings", warningCount()},
             {"output", exrPath},
             {"cache_s", cacheSeconds},
+            {"refine_s", cachePath ? cachePath->refineSeconds() : 0.0},
         };
         std::ofstream f(o.stats);
         if (!(f << j.dump(2) << "\n")) throw Error(o.stats + ": cannot write the statistics file");
@@ -192,9 +196,9 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
                     "cache-path: light samples of cached vertices use the cache")
         ->check(CLI::IsMember({"on", "off"}))
         ->capture_default_str();
-    cmd->add_option("--refine-steps", o->refineSteps, "cache-path: refinement steps between passes")
-        ->check(CLI::Range(0, 1000000))
-        ->capture_default_str();
+    cmd->add_option("--refine-steps", o->refineSteps,
+                    "cache-path: refinement steps between passes (default: about 10% of the time)")
+        ->check(CLI::Range(0, 1000000));
     cmd->add_option("--cache", o->cacheFile, "cache-path: start from this saved cache");
     cmd->add_option("--save-cache", o->saveCache, "cache-path: save the refined cache here");
     addCacheOptions(*cmd, o->cache);

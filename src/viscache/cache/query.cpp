@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "viscache/cache/neighbours.h"
+#include "viscache/cache/record_grid.h"
 
 namespace viscache {
 
@@ -22,7 +23,9 @@ float recordSees(const VisibilityCache& cache, uint32_t slot, Vec3 target, Vec3 
     // Angular width of one texel here: |d omega / du dv| = 4 / (1 + r^2)^2, so one texel of
     // side 2/R spans 4 / (R (1 + r^2)) radians.
     float texelAngle = 4.0f / (float(R) * (1.0f + r2));
-    float slope = kMaxSlope;
+    // Without the target's normal (a light sample, say) assume 45 degrees: the largest slope
+    // would make anything within an eighth of the distance in front of the target transparent.
+    float slope = 1.0f;
     if (lengthSquared(targetN) > 0.0f) {
         float c = std::abs(dot(targetN, dir));
         slope = c > 0.0f ? std::min(kMaxSlope, safeSqrt(1.0f - c * c) / c) : kMaxSlope;
@@ -53,10 +56,11 @@ float recordSees(const VisibilityCache& cache, uint32_t slot, Vec3 target, Vec3 
 }
 
 CachedVisibility cachedVisibility(const VisibilityCache& cache, Vec3 covered, Vec3 coveredN,
-                                  Vec3 other, Vec3 otherN) {
+                                  Vec3 other, Vec3 otherN, const RecordGrid* grid) {
     uint32_t slots[3];
     float weights[3];
-    size_t k = weightedNearest(cache, covered, coveredN, 3, slots, weights);
+    size_t k = grid ? grid->weightedNearest(cache, covered, coveredN, 3, slots, weights)
+                    : weightedNearest(cache, covered, coveredN, 3, slots, weights);
     CachedVisibility result;
     float sum = 0.0f, total = 0.0f;
     for (size_t i = 0; i < k; ++i) {

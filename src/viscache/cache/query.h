@@ -8,13 +8,16 @@
 
 namespace viscache {
 
+class RecordGrid;
+
 /// Depth comparison tolerance relative to the distance, for half-float distances and
 /// surfaces seen head-on; the slope part below dominates elsewhere.
 inline constexpr float kDepthBias = 0.01f;
 /// Largest slope factor tan(theta) used for the slope-scaled part of the tolerance.
 inline constexpr float kMaxSlope = 4.0f;
 
-/// How visible `target` (with unit normal `targetN`, or a zero vector when unknown) is from
+/// How visible `target` (with unit normal `targetN`, or a zero vector when unknown: then
+/// the slope is taken as 1) is from
 /// record `slot`, in [0, 1]: a shadow-map test with percentage-closer filtering over the
 /// 2x2 texels around the direction and a slope-scaled depth bias (one texel's angular
 /// footprint times tan of the angle at the target, which grows towards the map's rim where
@@ -32,8 +35,9 @@ struct CachedVisibility {
 /// records: a VPL, or a path vertex) and `other` (normal `otherN`, zero if unknown): the
 /// w-weighted average over the 3 records with the highest w to `covered`; a record whose
 /// map does not capture the direction weighs 0.
+/// `grid` (optional) finds the records in constant time; without it the k-d tree is asked.
 CachedVisibility cachedVisibility(const VisibilityCache& cache, Vec3 covered, Vec3 coveredN,
-                                  Vec3 other, Vec3 otherN = {});
+                                  Vec3 other, Vec3 otherN = {}, const RecordGrid* grid = nullptr);
 
 /// Visibility between two points that both lie where the cache has records (path vertices,
 /// or a VPL and a camera-visible shading point): the mean of cachedVisibility answered from

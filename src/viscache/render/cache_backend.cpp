@@ -6,7 +6,7 @@ namespace viscache {
 
 CacheBackend::CacheBackend(const EmbreeScene& accel, VisibilityCache& cache,
                                    const RecordGrid& grid, const CacheBackendSettings& settings)
-    : m_accel(accel), m_cache(cache), m_extender(accel, cache, grid), m_exact(accel),
+    : m_accel(accel), m_cache(cache), m_grid(grid), m_extender(accel, cache, grid), m_exact(accel),
       m_settings(settings), m_farAway(4.0f * length(accel.boundsMax() - accel.boundsMin())) {}
 
 bool CacheBackend::nextVertex(Vec3 p, Vec3 ng, Vec3 dir, int bounce, bool specular, float u,
@@ -37,7 +37,7 @@ float CacheBackend::lightVisibility(Vec3 p, Vec3 ng, int bounce, Vec3 wi,
         m_settings.lookup == LookupMode::kOracle)
         return m_exact.lightVisibility(p, ng, bounce, wi, distance);
     Vec3 target = p + wi * std::min(distance, m_farAway);
-    CachedVisibility answer = cachedVisibility(m_cache, p, ng, target);
+    CachedVisibility answer = cachedVisibility(m_cache, p, ng, target, {}, &m_grid);
     if (answer.visibility < 0.0f) return m_exact.lightVisibility(p, ng, bounce, wi, distance);
     return answer.visibility;
 }

@@ -30,6 +30,7 @@ public:
 private:
     const EmbreeScene& m_accel;
     VisibilityCache& m_cache;
+    const RecordGrid& m_grid;
     PathExtender m_extender;
     ExactVisibility m_exact;
     CacheBackendSettings m_settings;

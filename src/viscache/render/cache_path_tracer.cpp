@@ -1,5 +1,6 @@
 #include "viscache/render/cache_path_tracer.h"
 
+#include <algorithm>
 #include <chrono>
 
 namespace viscache {
@@ -12,13 +13,22 @@ CachePathTracer::CachePathTracer(const EmbreeScene& accel, const PerspectiveCame
       m_tracer(accel, camera, settings.path, &m_backend) {}
 
 void CachePathTracer::beginPass(int pass) {
-    if (pass == 0 || m_settings.refineSteps <= 0) return;
-    auto t0 = std::chrono::steady_clock::now();
-    // Refine with what the last passes credited, then let older statistics fade (SPEC 5).
-    for (int s = 0; s < m_settings.refineSteps; ++s) m_refiner.step();
-    m_cache.decayUtility(m_settings.utilityDecay);
-    m_grid = RecordGrid(m_cache);  // records moved: the grid copies their positions
-    m_refineSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    using Clock = std::chrono::steady_clock;
+    const auto t0 = Clock::now();
+    const double passSeconds = std::chrono::duration<double>(t0 - m_passStart).count();
+    if (pass > 0 && m_settings.refineSteps != 0) {
+        int steps = m_settings.refineSteps;
+        if (steps < 0)
+            steps = std::clamp(int(kRefineShare * passSeconds / m_stepSeconds), 1, 256);
+        // Refine with what the last passes credited, then let older statistics fade (SPEC 5).
+        for (int s = 0; s < steps; ++s) m_refiner.step();
+        const double stepsDone = std::chrono::duration<double>(Clock::now() - t0).count();
+        m_stepSeconds = 0.5 * m_stepSeconds + 0.5 * stepsDone / steps;
+        m_cache.decayUtility(m_settings.utilityDecay);
+        m_grid = RecordGrid(m_cache);  // records moved: the grid copies their positions
+        m_refineSeconds += std::chrono::duration<double>(Clock::now() - t0).count();
+    }
+    m_passStart = Clock::now();
 }
 
 }  // namespace viscache

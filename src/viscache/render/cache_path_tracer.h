@@ -2,6 +2,7 @@
 // `cache-path` (SPEC 8): the path tracer over the cached backend, refining the cache between
 // progressive passes (paper 4.2).
 
+#include <chrono>
 #include <memory>
 
 #include "viscache/cache/refinement.h"
@@ -14,13 +15,18 @@ namespace viscache {
 struct CachePathSettings {
     PathTracerSettings path;
     CacheBackendSettings backend;
-    int refineSteps = 16;        ///< refinement steps between passes
+    /// Refinement steps between passes; negative: as many as keep refinement at about
+    /// kRefineShare of the render time (measured from the previous pass and steps).
+    int refineSteps = -1;
     float utilityDecay = 0.5f;   ///< utility is multiplied by this after each pass's steps
 };
 
 /// Path tracing whose extensions from bounce b on come from the visibility cache.
 class CachePathTracer : public Integrator {
 public:
+    /// Share of the render time that automatic refinement aims at.
+    static constexpr double kRefineShare = 0.1;
+
     /// `cache` is used and refined in place; it, `accel` and `camera` must outlive this.
     CachePathTracer(const EmbreeScene& accel, const PerspectiveCamera& camera,
                     VisibilityCache& cache, const CachePathSettings& settings, uint64_t seed);
@@ -43,6 +49,8 @@ private:
     CacheBackend m_backend;
     PathTracer m_tracer;
     double m_refineSeconds = 0;
+    double m_stepSeconds = 2e-3;  // running estimate of one step's time
+    std::chrono::steady_clock::time_point m_passStart;
 };
 
 }  // namespace viscache
