@@ -90,3 +90,11 @@ add_test(NAME cli_interrupted_render_saves_its_image
         test $status -eq 130 && test -s \"$1/cli_interrupted.exr\" && test -s \"$1/cli_interrupted.png\""
         $<TARGET_FILE:viscache> ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(cli_interrupted_render_saves_its_image PROPERTIES LABELS fast)
+# compare: three methods at equal time, their images and a JSON report.
+add_test(NAME cli_compare_writes_every_method
+    COMMAND sh -c "set -e; rm -rf \"$1/cli_compare\"
+        \"$0\" compare --time 0.5 --res 32x32 --records 100 --map-res 32 --quiet --out-dir \"$1/cli_compare\" --json \"$1/cli_compare.json\"
+        for f in path cache-path-b1 cache-path-b2; do test -s \"$1/cli_compare/$f.exr\"; grep -q \"\\\"$f\\\"\" \"$1/cli_compare.json\"; done
+        test -s \"$1/cli_compare/compare.png\""
+        $<TARGET_FILE:viscache> ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli_compare_writes_every_method PROPERTIES LABELS fast)

@@ -8,6 +8,7 @@ add_executable(viscache
     diff_command.cpp
     bench_command.cpp
     bench_cache_command.cpp
+    compare_command.cpp
     cache_command.cpp
     refine_loop.cpp
     cache_options.cpp

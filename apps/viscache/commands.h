@@ -12,6 +12,7 @@ void addBenchCommand(CLI::App& app, int& exitCode);
 /// `bench refine` and `bench visibility`, under the `bench` group.
 void addBenchCacheCommands(CLI::App& bench, int& exitCode);
 void addCacheCommand(CLI::App& app, int& exitCode);
+void addCompareCommand(CLI::App& app, int& exitCode);
 
 /// Options every scene-taking command shares.
 struct CommonOptions {

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
     viscache::cli::addRenderCommand(app, exitCode);
     viscache::cli::addDiffCommand(app, exitCode);
     viscache::cli::addBenchCommand(app, exitCode);
+    viscache::cli::addCompareCommand(app, exitCode);
     viscache::cli::addCacheCommand(app, exitCode);
     try {
         app.parse(argc, argv);

@@ -1,0 +1,170 @@
+// `viscache compare`: path and cache-path (from bounce 1 and 2) at equal wall time.
+#include <tbb/task_arena.h>
+
+#include <chrono>
+#include <filesystem>
+
+#include "cache_options.h"
+#include "commands.h"
+#include "interrupt.h"
+#include "json_report.h"
+#include "scene_options.h"
+#include "viscache/analysis/image_metrics.h"
+#include "viscache/render/cache_path_tracer.h"
+#include "viscache/render/film.h"
+#include "viscache/render/progressive.h"
+#include "viscache/util/error.h"
+#include "viscache/util/log.h"
+
+namespace viscache::cli {
+
+namespace {
+
+struct CompareOptions {
+    std::string scene;
+    double time = 30.0;
+    std::string res;
+    std::string reference;
+    std::string outDir = "compare";
+    std::string json;
+    int maxDepth = -1;
+    uint64_t seed = 0;
+    CacheOptions cache;
+    CommonOptions common;
+};
+
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point t) {
+    return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+/// A false-colour-free error view: |a - b| / (b + 0.1), shown as grey (clamped at 1).
+Image errorImage(const Image& a, const Image& reference) {
+    Image out = a;
+    for (size_t i = 0; i < a.pixels.size(); ++i) {
+        float e = 0.0f;
+        for (int k = 0; k < 3; ++k)
+            e += std::abs(a.pixels[i][k] - reference.pixels[i][k]) / (reference.pixels[i][k] + 0.1f);
+        out.pixels[i] = Color(std::min(1.0f, e / 3.0f));
+    }
+    return out;
+}
+
+/// Images side by side (all the same size), in one row, or two rows when `below` is given.
+Image sideBySide(const std::vector<Image>& top, const std::vector<Image>& below) {
+    Image out;
+    const int w = top[0].width, h = top[0].height;
+    out.width = w * int(top.size());
+    out.height = below.empty() ? h : 2 * h;
+    out.pixels.assign(size_t(out.width) * out.height, Color());
+    for (size_t i = 0; i < top.size(); ++i)
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                out.at(int(i) * w + x, y) = top[i].at(x, y);
+                if (!below.empty()) out.at(int(i) * w + x, h + y) = below[i].at(x, y);
+            }
+    return out;
+}
+
+int runCompare(const CompareOptions& o) {
+    auto threads = applyCommonOptions(o.common);
+    auto setup = openScene(o.scene, o.common, o.res);
+    const PerspectiveCamera& camera = *setup->camera;
+    std::filesystem::create_directories(o.outDir);
+    std::optional<Image> reference;
+    if (!o.reference.empty()) reference = loadImage(o.reference, false);
+    const std::atomic<bool>& stop = installInterruptHandlers();
+
+    PathTracerSettings pathSettings;
+    pathSettings.maxDepth = o.maxDepth >= 0 ? o.maxDepth : setup->scene.maxDepth;
+    struct Run {
+        std::string name;
+        int fromBounce;  // 0: path
+    };
+    const Run runs[] = {{"path", 0}, {"cache-path-b1", 1}, {"cache-path-b2", 2}};
+    nlohmann::json results = nlohmann::json::object();
+    std::vector<Image> images, errors;
+    double pathRelMse = 0;
+    for (const Run& run : runs) {
+        // Everything a method needs before its first pass counts towards its time.
+        const auto t0 = Clock::now();
+        std::unique_ptr<VisibilityCache> cache;
+        std::unique_ptr<Integrator> integrator;
+        if (run.fromBounce == 0) {
+            integrator = std::make_unique<PathTracer>(*setup->accel, camera, pathSettings);
+        } else {
+            cache = std::make_unique<VisibilityCache>(cacheConfig(o.cache));
+            CacheRefiner(*setup->accel, *cache, o.seed).build(camera);
+            CachePathSettings cs;
+            cs.path = pathSettings;
+            cs.backend.fromBounce = run.fromBounce;
+            integrator = std::make_unique<CachePathTracer>(*setup->accel, camera, *cache, cs, o.seed);
+        }
+        const double setupSeconds = secondsSince(t0);
+        ProgressiveSettings ps;
+        ps.maxPasses = 0;
+        ps.timeLimit = std::max(1e-3, o.time - setupSeconds);
+        ps.seed = o.seed;
+        Film film(camera.width(), camera.height());
+        RenderStats stats = renderProgressive(*integrator, film, ps, &stop);
+        Image image = film.toImage();
+        writeImage(image, o.outDir + "/" + run.name + ".exr",
+                   {{"viscache:integrator", run.name}, {"viscache:spp", std::to_string(stats.passes)}});
+        nlohmann::json r = {{"spp", stats.passes},
+                            {"render_s", stats.seconds},
+                            {"setup_s", setupSeconds},
+                            {"total_s", setupSeconds + stats.seconds}};
+        if (reference) {
+            ImageErrors e = compareImages(image, *reference);
+            r["relmse"] = e.relMse;
+            r["rmse"] = e.rmse;
+            if (run.fromBounce == 0) pathRelMse = e.relMse;
+            else if (pathRelMse > 0) r["relmse_ratio_to_path"] = e.relMse / pathRelMse;
+            errors.push_back(errorImage(image, image.width == reference->width
+                                                    ? *reference
+                                                    : boxDownsample(*reference,
+                                                                    reference->width / image.width)));
+        }
+        info("{}: {} spp in {:.2f} s (+{:.2f} s before the first pass)", run.name, stats.passes,
+             stats.seconds, setupSeconds);
+        results[run.name] = r;
+        images.push_back(std::move(image));
+        if (stats.interrupted) break;
+    }
+    writeImage(sideBySide(images, errors), o.outDir + "/compare.png");
+    nlohmann::json j = {{"bench", "compare"},
+                        {"scene", setup->scene.source},
+                        {"time_s", o.time},
+                        {"width", camera.width()},
+                        {"height", camera.height()},
+                        {"threads", tbb::this_task_arena::max_concurrency()},
+                        {"reference", o.reference},
+                        {"results", results}};
+    writeJsonReport(j, o.json);
+    return stop.load() ? kInterruptedExitCode : 0;
+}
+
+}  // namespace
+
+void addCompareCommand(CLI::App& app, int& exitCode) {
+    auto o = std::make_shared<CompareOptions>();
+    CLI::App* cmd = app.add_subcommand(
+        "compare", "path and cache-path (from bounce 1 and 2) at equal wall time, against a reference");
+    cmd->add_option("scene", o->scene, "Scene file (default: the built-in Cornell box)");
+    cmd->add_option("--time", o->time, "Wall time of each method in seconds (cache build included)")
+        ->check(CLI::Range(0.01, 1e6))
+        ->capture_default_str();
+    cmd->add_option("--res", o->res, "Image size WxH");
+    cmd->add_option("--reference", o->reference, "Converged image to measure relMSE against")
+        ->check(CLI::ExistingFile);
+    cmd->add_option("--out-dir", o->outDir, "Folder for the images")->capture_default_str();
+    cmd->add_option("--json", o->json, "Write the report here (default: standard output)");
+    cmd->add_option("--max-depth", o->maxDepth, "Maximum bounces (default: the scene's)")
+        ->check(CLI::Range(0, 100000));
+    cmd->add_option("--seed", o->seed, "Random seed");
+    addCacheOptions(*cmd, o->cache);
+    addCommonOptions(*cmd, o->common);
+    cmd->callback([o, &exitCode] { exitCode = runCompare(*o); });
+}
+
+}  // namespace viscache::cli
