@@ -18,6 +18,7 @@ add_executable(viscache_tests
     scene/ply_test.cpp
     scene/scene_builder_test.cpp
     scene/camera_test.cpp
+    scene/camera_path_test.cpp
     # scene: appearance
     scene/image_test.cpp
     scene/texture_test.cpp

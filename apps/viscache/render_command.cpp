@@ -15,6 +15,7 @@
 #include "viscache/render/cache_path_tracer.h"
 #include "viscache/render/path_tracer.h"
 #include "viscache/render/progressive.h"
+#include "viscache/scene/camera_path.h"
 #include "viscache/util/error.h"
 #include "viscache/util/log.h"
 
@@ -39,6 +40,7 @@ struct RenderOptions {
     std::string cacheShadowRays = "on";
     int refineSteps = -1;
     std::string cacheFile, saveCache;
+    std::string cameraPath;
     CacheOptions cache;
 };
 
@@ -108,6 +110,19 @@ int runRender(const RenderOptions& o) {
          scene.triangleCount(), scene.lights.size(), width, height, settings.maxDepth,
          o.time > 0 ? fmt::format("{} s", o.time) : fmt::format("{} spp", progressive.maxPasses));
 
+    // A camera path moves the camera between passes; each move restarts the accumulation.
+    if (!o.cameraPath.empty()) {
+        std::vector<CameraKeyframe> path = loadCameraPath(o.cameraPath);
+        PerspectiveCamera* movable = setup->camera.get();
+        progressive.beforePass = [path, movable, width, height, current = -1](int pass,
+                                                                             Film& f) mutable {
+            int k = keyframeAt(path, pass);
+            if (k < 0 || k == current) return;
+            *movable = PerspectiveCamera(path[size_t(k)].camera(), width, height);
+            f.clear();
+            current = k;
+        };
+    }
     const std::atomic<bool>& stop = installInterruptHandlers();
     Film film(width, height);
     RenderStats stats = renderProgressive(integrator, film, progressive, &stop);
@@ -115,7 +130,8 @@ int runRender(const RenderOptions& o) {
     ImageMetadata meta = {
         {"viscache:integrator", integrator.name()},
         {"viscache:scene", scene.source},
-        {"viscache:spp", std::to_string(stats.passes)},
+        {"viscache:spp", std::to_string(film.samplesPerPixel())},
+        {"viscache:passes", std::to_string(stats.passes)},
         {"viscache:render_time_s", fmt::format("{:.3f}", stats.seconds)},
         {"viscache:seed", std::to_string(o.seed)},
         {"viscache:max_depth", std::to_string(settings.maxDepth)},
@@ -137,7 +153,8 @@ int runRender(const RenderOptions& o) {
             {"integrator", integrator.name()},
             {"width", width},
             {"height", height},
-            {"spp", stats.passes},
+            {"spp", film.samplesPerPixel()},
+            {"passes", stats.passes},
             {"render_s", stats.seconds},
             {"load_s", setup->loadSeconds},
             {"bvh_build_s", setup->buildSeconds},
@@ -199,6 +216,10 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
     cmd->add_option("--refine-steps", o->refineSteps,
                     "cache-path: refinement steps between passes (default: about 10% of the time)")
         ->check(CLI::Range(0, 1000000));
+    cmd->add_option("--camera-path", o->cameraPath,
+                    "Keyframes (pass eye look-at up fov per line, see docs/camera_path.md) that "
+                    "move the camera between passes")
+        ->check(CLI::ExistingFile);
     cmd->add_option("--cache", o->cacheFile, "cache-path: start from this saved cache");
     cmd->add_option("--save-cache", o->saveCache, "cache-path: save the refined cache here");
     addCacheOptions(*cmd, o->cache);

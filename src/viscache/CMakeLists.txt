@@ -18,6 +18,7 @@ add_library(viscache_lib
     scene/default_scenes.cpp
     scene/scene.cpp
     scene/camera.cpp
+    scene/camera_path.cpp
     # scene: appearance
     scene/image.cpp
     scene/image_cache.cpp

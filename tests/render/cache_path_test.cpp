@@ -6,6 +6,7 @@
 #include "support/film_helpers.h"
 #include "viscache/cache/refinement.h"
 #include "viscache/render/cache_backend.h"
+#include "viscache/render/cache_path_tracer.h"
 #include "viscache/render/path_tracer.h"
 #include "viscache/scene/default_scenes.h"
 
@@ -67,6 +68,54 @@ TEST(CachePath, SnapStaysCloseToPathAndCountsUtility) {
     float utility = 0.0f;
     for (uint32_t s : c.cache.liveSlots()) utility += c.cache.utility(s);
     EXPECT_GT(utility, 0.0f);
+}
+
+}  // namespace
+}  // namespace viscache
+
+namespace viscache {
+namespace {
+
+/// Share of the cache's utility held by records on the red-wall side of the built-in box.
+float redSideShare(const VisibilityCache& cache) {
+    float red = 0.0f, total = 0.0f;
+    for (uint32_t s : cache.liveSlots()) {
+        total += cache.utility(s);
+        if (cache.record(s).p.x > 0.278f) red += cache.utility(s);
+    }
+    return total > 0.0f ? red / total : 0.5f;
+}
+
+// SPEC 5: utility follows what the renderer uses, so when the camera turns from the red wall
+// to the green one, the records on the green side become the useful ones.
+TEST(CachePath, MovedCameraShiftsUtilityToTheNewlySeenRegion) {
+    Scene scene = makeCornellBox();
+    EmbreeScene accel(scene);
+    CacheConfig config;
+    config.capacity = 300;
+    config.mapResolution = 32;
+    VisibilityCache cache(config);
+    CacheRefiner(accel, cache, 9).build(PerspectiveCamera(scene.camera, 32, 32));
+
+    auto view = [&](Vec3 target) {
+        CameraDesc d;
+        d.cameraToWorld =
+            Transform::lookAt(Vec3(0.278f, 0.27f, 0.25f), target, Vec3(0, 1, 0)).inverse();
+        d.fovDegrees = 40.0f;
+        return PerspectiveCamera(d, 24, 24);
+    };
+    PerspectiveCamera camera = view(Vec3(0.556f, 0.27f, 0.3f));  // the red wall
+    CachePathSettings settings;
+    settings.backend.fromBounce = 1;
+    settings.refineSteps = 1;  // keeps the per-pass decay of utility running
+    CachePathTracer tracer(accel, camera, cache, settings, 1);
+    test::renderPasses(tracer, 24, 24, 8, 1);
+    float before = redSideShare(cache);
+    camera = view(Vec3(0.0f, 0.27f, 0.3f));  // the green wall
+    test::renderPasses(tracer, 24, 24, 16, 2);
+    float after = redSideShare(cache);
+    EXPECT_GT(before, 0.6f);
+    EXPECT_LT(after, 0.4f) << "before " << before;
 }
 
 }  // namespace

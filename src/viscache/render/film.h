@@ -32,6 +32,8 @@ public:
     Color pixel(int x, int y) const;
     /// The current estimate as an image.
     Image toImage() const;
+    /// Samples per pixel accumulated since the last clear (every pass gives each pixel one).
+    uint32_t samplesPerPixel() const { return m_count.empty() ? 0 : m_count[0]; }
     /// Forgets every sample (a moved camera restarts accumulation).
     void clear();
 

@@ -38,6 +38,7 @@ RenderStats renderProgressive(Integrator& integrator, Film& film,
             elapsed() + lastPassSeconds > settings.timeLimit)
             break;
         const double passStart = elapsed();
+        if (settings.beforePass) settings.beforePass(pass, film);
         integrator.beginPass(pass);
         tbb::parallel_for(
             tbb::blocked_range2d<int>(0, height, tile, 0, width, tile),

@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 
 #include "viscache/render/film.h"
 #include "viscache/render/integrator.h"
@@ -17,6 +18,9 @@ struct ProgressiveSettings {
     uint64_t seed = 0;        ///< the same seed gives the same image
     int tileSize = 16;        ///< square tiles handed to worker threads
     bool showProgress = true; ///< progress line on stderr (only drawn on a terminal)
+    /// Called before each pass, before the integrator's beginPass (a moving camera restarts
+    /// the film here). May be empty.
+    std::function<void(int pass, Film& film)> beforePass;
 };
 
 /// What a render did.
