@@ -89,7 +89,9 @@ PathExtender::Pick PathExtender::pick(Vec3 x, Vec3 n, Vec3 dir, float u) const {
     uint32_t slots[3];
     float weights[3];
     Vec3 positions[3], normals[3];
-    size_t k = m_grid.weightedNearest(m_cache, x, n, 3, slots, weights, positions, normals);
+    uint32_t serials[3];
+    size_t k = m_grid.weightedNearest(m_cache, x, n, 3, slots, weights, positions, normals,
+                                      serials);
     // Only records whose hemisphere holds dir can answer; pick among them by w.
     float total = 0.0f;
     for (size_t i = 0; i < k; ++i) {
@@ -106,6 +108,8 @@ PathExtender::Pick PathExtender::pick(Vec3 x, Vec3 n, Vec3 dir, float u) const {
         if (remaining < weights[i]) break;
         remaining -= weights[i];
     }
+    // A slot reused since the grid copied it would answer from another place.
+    if (!RecordGrid::candidateIsCurrent(m_cache, slots[chosen], serials[chosen])) return result;
     result.record = slots[chosen];
     result.p = positions[chosen];
     // The frame follows from the normal (Frame::fromNormal is what records store).

@@ -57,13 +57,15 @@ float recordSees(const VisibilityCache& cache, uint32_t slot, Vec3 target, Vec3 
 
 CachedVisibility cachedVisibility(const VisibilityCache& cache, Vec3 covered, Vec3 coveredN,
                                   Vec3 other, Vec3 otherN, const RecordGrid* grid) {
-    uint32_t slots[3];
+    uint32_t slots[3], serials[3];
     float weights[3];
-    size_t k = grid ? grid->weightedNearest(cache, covered, coveredN, 3, slots, weights)
+    size_t k = grid ? grid->weightedNearest(cache, covered, coveredN, 3, slots, weights, nullptr,
+                                            nullptr, serials)
                     : weightedNearest(cache, covered, coveredN, 3, slots, weights);
     CachedVisibility result;
     float sum = 0.0f, total = 0.0f;
     for (size_t i = 0; i < k; ++i) {
+        if (grid && !RecordGrid::candidateIsCurrent(cache, slots[i], serials[i])) continue;
         float sees = recordSees(cache, slots[i], other, otherN);
         if (sees < 0.0f) continue;
         sum += weights[i] * sees;

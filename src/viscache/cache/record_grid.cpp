@@ -51,6 +51,7 @@ void RecordGrid::fillCell(const VisibilityCache& cache, int x, int y, int z) {
         list = CandidateList{};
         for (int i = 0; i < kGridCandidates; ++i) {
             list.slot[i] = kInvalidId;
+            list.serial[i] = 0;
             list.px[i] = list.py[i] = list.pz[i] = 0.0f;
             list.nx[i] = list.ny[i] = list.nz[i] = 0.0f;
         }
@@ -69,6 +70,7 @@ void RecordGrid::fillCell(const VisibilityCache& cache, int x, int y, int z) {
         for (size_t i = 0; i < std::min<size_t>(n, kGridCandidates); ++i) {
             const Record& r = cache.record(ranked[i].second);
             list.slot[i] = ranked[i].second;
+            list.serial[i] = r.serial;
             list.px[i] = r.p.x, list.py[i] = r.p.y, list.pz[i] = r.p.z;
             list.nx[i] = r.n.x, list.ny[i] = r.n.y, list.nz[i] = r.n.z;
             list.count = uint32_t(i + 1);
@@ -76,18 +78,19 @@ void RecordGrid::fillCell(const VisibilityCache& cache, int x, int y, int z) {
     }
 }
 
-void RecordGrid::updateAround(const VisibilityCache& cache, Vec3 p) {
-    int cx = int((p.x - m_lo.x) * m_invCell), cy = int((p.y - m_lo.y) * m_invCell),
-        cz = int((p.z - m_lo.z) * m_invCell);
-    for (int z = std::max(0, cz - 1); z <= std::min(m_dims[2] - 1, cz + 1); ++z)
-        for (int y = std::max(0, cy - 1); y <= std::min(m_dims[1] - 1, cy + 1); ++y)
-            for (int x = std::max(0, cx - 1); x <= std::min(m_dims[0] - 1, cx + 1); ++x)
+void RecordGrid::updateAround(const VisibilityCache& cache, Vec3 p, int radius) {
+    int cx = clamp(int((p.x - m_lo.x) * m_invCell), 0, m_dims[0] - 1);
+    int cy = clamp(int((p.y - m_lo.y) * m_invCell), 0, m_dims[1] - 1);
+    int cz = clamp(int((p.z - m_lo.z) * m_invCell), 0, m_dims[2] - 1);
+    for (int z = std::max(0, cz - radius); z <= std::min(m_dims[2] - 1, cz + radius); ++z)
+        for (int y = std::max(0, cy - radius); y <= std::min(m_dims[1] - 1, cy + radius); ++y)
+            for (int x = std::max(0, cx - radius); x <= std::min(m_dims[0] - 1, cx + radius); ++x)
                 fillCell(cache, x, y, z);
 }
 
 size_t RecordGrid::weightedNearest(const VisibilityCache& cache, Vec3 p, Vec3 n, size_t k,
                                    uint32_t* slots, float* weights, Vec3* positions,
-                                   Vec3* normals) const {
+                                   Vec3* normals, uint32_t* serials) const {
     (void)cache;
     const CandidateList& list = candidates(p, n);
     // w (SPEC 4) for all candidates at once, branch-free so the compiler vectorises it.
@@ -131,6 +134,7 @@ size_t RecordGrid::weightedNearest(const VisibilityCache& cache, Vec3 p, Vec3 n,
         slots[j] = list.slot[i];
         if (positions) positions[j] = Vec3(list.px[i], list.py[i], list.pz[i]);
         if (normals) normals[j] = Vec3(list.nx[i], list.ny[i], list.nz[i]);
+        if (serials) serials[j] = list.serial[i];
     }
     return count;
 }

@@ -14,29 +14,35 @@
 namespace viscache {
 
 /// Candidates kept per cell and normal bin.
-inline constexpr int kGridCandidates = 8;
+inline constexpr int kGridCandidates = 4;
 
 /// The candidates of one cell and normal bin, with their positions and normals copied in
 /// (structure of arrays): ranking them reads one contiguous block instead of eight records.
 struct CandidateList {
     uint32_t slot[kGridCandidates];
+    uint32_t serial[kGridCandidates];  ///< Record::serial when copied: detects a reused slot
     float px[kGridCandidates], py[kGridCandidates], pz[kGridCandidates];
     float nx[kGridCandidates], ny[kGridCandidates], nz[kGridCandidates];
     uint32_t count = 0;
 };
 
-/// Grid of precomputed record candidates. It copies record positions, so it must be rebuilt
-/// (or updated around every record that moved) after the cache changes and before it is
-/// queried again; the renderer rebuilds it between passes.
+/// Grid of precomputed record candidates. It copies record positions: after the cache
+/// changes, update the cells around every record removed or added (updateAround) or rebuild
+/// it. A list may still name a slot that was reused farther away; callers compare the
+/// serial the list holds with the record's (candidateIsCurrent).
 class RecordGrid {
 public:
     /// Builds the grid over the live records of `cache`, with cells of about `cellScale` times
     /// the cache's scale s.
-    explicit RecordGrid(const VisibilityCache& cache, float cellScale = 2.0f);
+    explicit RecordGrid(const VisibilityCache& cache, float cellScale = 1.0f);
 
-    /// Recomputes the candidate lists of the cells around `p` (call for every record added or
-    /// removed by a refinement step).
-    void updateAround(const VisibilityCache& cache, Vec3 p);
+    /// Recomputes the candidate lists of the cells within `radius` cells of `p` (call for
+    /// every record added or removed by a refinement step).
+    void updateAround(const VisibilityCache& cache, Vec3 p, int radius = 2);
+    /// True if `slot` still holds the record with `serial` (the list's copy is current).
+    static bool candidateIsCurrent(const VisibilityCache& cache, uint32_t slot, uint32_t serial) {
+        return cache.alive(slot) && cache.record(slot).serial == serial;
+    }
 
     /// The candidates for a query at p with normal n.
     const CandidateList& candidates(Vec3 p, Vec3 n) const {
@@ -48,7 +54,7 @@ public:
     /// holds them, so callers need not touch the records.
     size_t weightedNearest(const VisibilityCache& cache, Vec3 p, Vec3 n, size_t k,
                            uint32_t* slots, float* weights, Vec3* positions = nullptr,
-                           Vec3* normals = nullptr) const;
+                           Vec3* normals = nullptr, uint32_t* serials = nullptr) const;
 
     size_t cellCount() const { return m_lists.size() / 6; }
 

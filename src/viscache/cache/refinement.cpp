@@ -123,6 +123,7 @@ StepResult CacheRefiner::step() {
 
     t0 = Clock::now();
     if (i != kInvalidId) {
+        result.removedAt = m_cache.record(i).p;
         m_cache.removeRecord(i);
         result.removed = i;
     }

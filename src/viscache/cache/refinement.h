@@ -32,6 +32,7 @@ struct StepTimings {
 struct StepResult {
     bool placed = false;             ///< false: no candidate could be placed near j
     uint32_t removed = kInvalidId;   ///< slot freed (only when the cache was full)
+    Vec3 removedAt;                  ///< where the removed record was
     uint32_t added = kInvalidId;     ///< slot of the new record
     uint32_t updated = 0;            ///< records whose links and rho were recomputed
     StepTimings timings;

@@ -21,11 +21,17 @@ void CachePathTracer::beginPass(int pass) {
         if (steps < 0)
             steps = std::clamp(int(kRefineShare * passSeconds / m_stepSeconds), 1, 256);
         // Refine with what the last passes credited, then let older statistics fade (SPEC 5).
-        for (int s = 0; s < steps; ++s) m_refiner.step();
+        for (int s = 0; s < steps; ++s) {
+            StepResult r = m_refiner.step();
+            // The grid copies record positions: refresh the cells around what moved.
+            if (r.removed != kInvalidId) m_grid.updateAround(m_cache, r.removedAt);
+            if (r.added != kInvalidId) m_grid.updateAround(m_cache, m_cache.record(r.added).p);
+        }
         const double stepsDone = std::chrono::duration<double>(Clock::now() - t0).count();
         m_stepSeconds = 0.5 * m_stepSeconds + 0.5 * stepsDone / steps;
         m_cache.decayUtility(m_settings.utilityDecay);
-        m_grid = RecordGrid(m_cache);  // records moved: the grid copies their positions
+        // The scale s drifts as records move; a full rebuild now and then follows it.
+        if (pass % kGridRebuildInterval == 0) m_grid = RecordGrid(m_cache);
         m_refineSeconds += std::chrono::duration<double>(Clock::now() - t0).count();
     }
     m_passStart = Clock::now();

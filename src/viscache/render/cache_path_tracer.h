@@ -26,6 +26,8 @@ class CachePathTracer : public Integrator {
 public:
     /// Share of the render time that automatic refinement aims at.
     static constexpr double kRefineShare = 0.1;
+    /// Passes between full rebuilds of the candidate grid (updated around moves otherwise).
+    static constexpr int kGridRebuildInterval = 64;
 
     /// `cache` is used and refined in place; it, `accel` and `camera` must outlive this.
     CachePathTracer(const EmbreeScene& accel, const PerspectiveCamera& camera,
