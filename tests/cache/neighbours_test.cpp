@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "viscache/util/rng.h"
 #include "viscache/util/sampling.h"
 
@@ -58,6 +60,21 @@ TEST(NeighbourWeight, PenalisesOffsetsAlongTheNormal) {
     EXPECT_EQ(above, 0.0f);
     EXPECT_GT(inPlane, diagonal);
     EXPECT_GT(diagonal, above);
+}
+
+}  // namespace
+}  // namespace viscache
+
+namespace viscache {
+namespace {
+
+TEST(QueryWeight, IsWAwayFromTheRecordAndItsOrientationAtIt) {
+    Vec3 n(0, 0, 1), tilted = normalize(Vec3(0, 0.6f, 0.8f));
+    EXPECT_FLOAT_EQ(queryWeight(Vec3(0, 0, 0), n, Vec3(0.3f, 0, 0), n, 1.0f),
+                    neighbourWeight(Vec3(0, 0, 0), n, Vec3(0.3f, 0, 0), n, 1.0f));
+    // At the record itself w is 0 (no self-links), but the record is the best stand-in.
+    EXPECT_NEAR(queryWeight(Vec3(0, 0, 0), n, Vec3(0, 0, 0), tilted, 1.0f), std::pow(0.8f, 4.0f), 1e-6f);
+    EXPECT_EQ(queryWeight(Vec3(0, 0, 0), n, Vec3(0, 0, 0), -n, 1.0f), 0.0f);
 }
 
 }  // namespace

@@ -10,18 +10,15 @@ namespace viscache {
 
 namespace {
 
-/// The largest w from (p, n) to a nearby record; a record at p itself counts as the
-/// strongest possible link (w is defined as 0 there, which would read as "far away").
+/// The largest weight from (p, n) to a nearby record (queryWeight: a record at p itself is
+/// as strong a link as its orientation allows, not "far away" as w = 0 there would say).
 float strongestLink(const VisibilityCache& cache, Vec3 p, Vec3 n) {
     uint32_t slots[RecordIndex::kMaxQuery];
-    float d2[RecordIndex::kMaxQuery];
-    size_t k = cache.nearest(p, size_t(cache.config().neighbourCandidates), slots, d2);
-    const float coincident = sqr(1e-4f * cache.scale());
+    size_t k = cache.nearest(p, size_t(cache.config().neighbourCandidates), slots);
     float strongest = 0.0f;
     for (size_t i = 0; i < k; ++i) {
         const Record& r = cache.record(slots[i]);
-        float w = d2[i] <= coincident ? 1.0f : neighbourWeight(p, n, r.p, r.n, cache.scale());
-        strongest = std::max(strongest, w);
+        strongest = std::max(strongest, queryWeight(p, n, r.p, r.n, 1.0f / cache.scale()));
     }
     return strongest;
 }

@@ -93,42 +93,15 @@ size_t RecordGrid::weightedNearest(const VisibilityCache& cache, Vec3 p, Vec3 n,
                                    Vec3* normals, uint32_t* serials) const {
     (void)cache;
     const CandidateList& list = candidates(p, n);
-    // w (SPEC 4) for all candidates at once, branch-free so the compiler vectorises it.
+    // w (SPEC 4) for all candidates at once, from the copies the list holds.
     float w[kGridCandidates];
     const float invScale = 1.0f / m_scale;
-    for (int i = 0; i < kGridCandidates; ++i) {
-        float dx = list.px[i] - p.x, dy = list.py[i] - p.y, dz = list.pz[i] - p.z;
-        float d2 = dx * dx + dy * dy + dz * dz;
-        float d = std::sqrt(d2);
-        float c = std::max(0.0f, list.nx[i] * n.x + list.ny[i] * n.y + list.nz[i] * n.z);
-        float c2 = c * c;
-        float orientation = c2 * c2;
-        static_assert(kOrientationExponent == 4, "the vectorised w assumes the exponent 4");
-        float spatial = 1.0f / (1.0f + d * invScale);
-        float along = std::abs(n.x * dx + n.y * dy + n.z * dz) / std::max(d, 1e-30f);
-        float offset = 1.0f - std::min(1.0f, along);
-        // A query at the record itself: the record's orientation alone (queryWeight).
-        bool coincident = d2 <= 1e-12f * m_scale * m_scale;
-        w[i] = coincident ? orientation : orientation * spatial * offset;
-    }
+    for (int i = 0; i < kGridCandidates; ++i)
+        w[i] = queryWeight(p, n, Vec3(list.px[i], list.py[i], list.pz[i]),
+                           Vec3(list.nx[i], list.ny[i], list.nz[i]), invScale);
     size_t count = 0;
     int index[kGridCandidates];
-    for (int i = 0; i < kGridCandidates; ++i) {
-        float wi = w[i];
-        if (!(wi > 0.0f)) continue;
-        size_t pos = count < k ? count++ : k;
-        if (pos == k) {
-            if (wi <= weights[k - 1]) continue;
-            pos = k - 1;
-        }
-        while (pos > 0 && weights[pos - 1] < wi) {
-            weights[pos] = weights[pos - 1];
-            index[pos] = index[pos - 1];
-            --pos;
-        }
-        weights[pos] = wi;
-        index[pos] = i;
-    }
+    for (int i = 0; i < kGridCandidates; ++i) count = insertByWeight(w[i], i, count, k, weights, index);
     for (size_t j = 0; j < count; ++j) {
         const int i = index[j];
         slots[j] = list.slot[i];
