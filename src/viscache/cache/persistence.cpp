@@ -107,7 +107,6 @@ struct Entry {
     uint32_t serial = 0;
     uint32_t flags = 0;
 };
-constexpr uint32_t kFlagNeedsUpdate = 1;
 
 uint64_t sectionBytes(uint32_t texels) {
     return uint64_t(kEntryBytes) + uint64_t(texels) * kTexelBytes + kChecksumBytes;
@@ -338,7 +337,7 @@ void saveCache(const VisibilityCache& cache, const Scene& scene, const std::stri
             s.f32(r.gamma);
             s.f32(cache.utility(slot));
             s.u32(r.serial);
-            s.u32(r.needsUpdate ? kFlagNeedsUpdate : 0);
+            s.u32(0);  // flags: none defined yet (kept for later versions)
             const size_t mapsAt = s.data().size();
             s.bytes(cache.distances(slot), size_t(texels) * sizeof(TexelDistance));
             s.bytes(cache.payload(slot), size_t(texels) * sizeof(TexelPayload));
@@ -396,7 +395,6 @@ std::unique_ptr<VisibilityCache> loadCache(const std::string& path, const Scene&
         r.rho = e.rho;
         r.gamma = e.gamma;
         r.serial = e.serial;
-        r.needsUpdate = (e.flags & kFlagNeedsUpdate) != 0;
         cache->addUtility(slot, e.utility);
         auto* d = reinterpret_cast<unsigned char*>(cache->distances(slot));
         auto* p = reinterpret_cast<unsigned char*>(cache->payload(slot));

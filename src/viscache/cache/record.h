@@ -24,7 +24,6 @@ struct Record {
     uint32_t indexPoint = kInvalidId;  ///< id of this record's point in the spatial index
     uint32_t serial = 0;  ///< increases with every record placed: seeds per-record sampling
     bool alive = false;
-    bool needsUpdate = false;  ///< links and rho must be recomputed (a neighbour moved)
 };
 
 }  // namespace viscache
