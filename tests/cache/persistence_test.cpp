@@ -81,7 +81,7 @@ protected:
     }
 
     /// Bytes of one record's section in the saved file.
-    static size_t sectionBytes() { return kEntryBytes + s_cache->layout().texelCount() * 14 + 8; }
+    static size_t sectionBytes() { return kEntryBytes + s_cache->layout().texelCount() * sizeof(Texel) + 8; }
 
     static std::unique_ptr<Scene> s_scene;
     static std::unique_ptr<EmbreeScene> s_accel;
@@ -127,10 +127,8 @@ TEST_F(Persistence, LoadedCacheHoldsEveryRecordFieldAndTexel) {
         EXPECT_EQ(rb.serial, ra.serial);
         EXPECT_EQ(b->utility(s), a.utility(s));
         for (uint32_t n : rb.neighbours) linked += n != kInvalidId;
-        ASSERT_EQ(std::memcmp(b->distances(s), a.distances(s), texels * sizeof(TexelDistance)), 0)
-            << "distance map of slot " << s;
-        ASSERT_EQ(std::memcmp(b->payload(s), a.payload(s), texels * sizeof(TexelPayload)), 0)
-            << "payload of slot " << s;
+        ASSERT_EQ(std::memcmp(b->texels(s), a.texels(s), texels * sizeof(Texel)), 0)
+            << "map of slot " << s;
     }
     EXPECT_GT(linked, int(a.size()));  // links exist, so their equality means something
 }
@@ -251,10 +249,12 @@ TEST_F(Persistence, RefusesOtherFilesAndVersionsAndTrailingBytes) {
     EXPECT_NE(message.find("not a viscache cache file"), std::string::npos) << message;
 
     std::vector<char> version = bytes;
-    version[8] = 2;
+    // A version this build does not read (the next one; older ones are refused the same way).
+    version[8] = char(kCacheFileVersion + 1);
     writeBytes(other, version);
     message = errorOf([&] { readCacheSummary(other.string()); });
-    EXPECT_NE(message.find("version 2"), std::string::npos) << message;
+    EXPECT_NE(message.find("version " + std::to_string(kCacheFileVersion + 1)), std::string::npos)
+        << message;
 
     std::vector<char> longer = bytes;
     longer.push_back(0);

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "support/film_helpers.h"
 #include "viscache/cache/refinement.h"
@@ -116,6 +117,40 @@ TEST(CachePath, MovedCameraShiftsUtilityToTheNewlySeenRegion) {
     float after = redSideShare(cache);
     EXPECT_GT(before, 0.6f);
     EXPECT_LT(after, 0.4f) << "before " << before;
+}
+
+// Paths traced as a batch (the renderer's tiles) draw the same random numbers and ask the
+// same questions as paths traced one at a time, so every sample must be identical: the batch
+// only reorders the cache's memory reads.
+TEST(CachePath, BatchedPathsGiveTheSameSamplesAsSinglePaths) {
+    CornellWithCache c;
+    for (int fromBounce : {1, 2}) {
+        CacheBackendSettings settings;
+        settings.fromBounce = fromBounce;
+        CacheBackend backend(c.accel, c.cache, *c.grid, settings);
+        PathTracerSettings s;
+        s.maxDepth = 5;
+        PathTracer pt(c.accel, c.camera, s, &backend);
+        constexpr size_t kCount = 256;
+        std::vector<Vec2> raster(kCount);
+        std::vector<Rng> batchRngs, singleRngs;
+        for (size_t i = 0; i < kCount; ++i) {
+            raster[i] = Vec2(float(i % 32) + 0.5f, float(i / 32 * 4) + 0.5f);
+            batchRngs.emplace_back(hashSeed(7, i));
+            singleRngs.emplace_back(hashSeed(7, i));
+        }
+        std::vector<Color> batch(kCount);
+        pt.sampleBatch(raster.data(), kCount, batchRngs.data(), batch.data());
+        int nonBlack = 0;
+        for (size_t i = 0; i < kCount; ++i) {
+            Color single = pt.samplePixel(raster[i].x, raster[i].y, singleRngs[i]);
+            EXPECT_EQ(single.r, batch[i].r) << "sample " << i << " from bounce " << fromBounce;
+            EXPECT_EQ(single.g, batch[i].g) << "sample " << i;
+            EXPECT_EQ(single.b, batch[i].b) << "sample " << i;
+            nonBlack += !single.isBlack();
+        }
+        EXPECT_GT(nonBlack, int(kCount) / 2);  // the comparison saw real light
+    }
 }
 
 }  // namespace

@@ -29,12 +29,11 @@ float CorrelationEstimator::agreement(const VisibilityCache& cache, uint32_t a, 
     const MapLayout& layout = cache.layout();
     if (m_texels.size() != m_directions.size() || m_resolution != layout.resolution())
         throw Error("CorrelationEstimator used with a cache of another map resolution");
-    const TexelDistance* mapA = cache.distances(a);
-    const TexelPayload* payloadA = cache.payload(a);
+    const Texel* mapA = cache.texels(a);
     const float footprint = 4.0f / float(layout.resolution());
     int agree = 0;
     for (size_t k = 0; k < m_directions.size(); ++k) {
-        float t = float(mapA[m_texels[k]]);
+        float t = float(mapA[m_texels[k]].distance);
         Vec3 d = ra.frame.toWorld(m_directions[k]);
         if (std::isinf(t)) {
             // x is at infinity along d: b agrees if it also sees nothing that way.
@@ -47,7 +46,7 @@ float CorrelationEstimator::agreement(const VisibilityCache& cache, uint32_t a, 
         if (!(lenB > 0.0f)) continue;
         // b must be in front of the face a sees at x: the two faces of a wall thinner than
         // tau are different surfaces, though their points lie within tau of each other.
-        Vec3 nx = faceForward(decodeOctahedralDirection(payloadA[m_texels[k]].normal), -d);
+        Vec3 nx = faceForward(decodeOctahedralDirection(mapA[m_texels[k]].normal), -d);
         if (dot(nx, toX) >= 0.0f) continue;
         Vec3 dB = toX / lenB;
         float tB = cache.distanceAlong(b, dB);

@@ -14,10 +14,9 @@ MapRenderer::MapRenderer(const EmbreeScene& accel, VisibilityCache& cache)
     : m_accel(accel), m_cache(cache), m_order(cache.layout().renderOrder()),
       m_offset(4.0f * accel.epsilon()) {
     const Scene& scene = accel.scene();
-    if (scene.meshes.size() >= 0xffff || scene.materials.size() >= 0xffff)
-        throw Error("the visibility cache supports scenes of up to 65534 meshes and materials; "
-                    "this one has " + std::to_string(scene.meshes.size()) + " meshes and " +
-                    std::to_string(scene.materials.size()) + " materials");
+    if (scene.meshes.size() >= kNoTexelId)
+        throw Error("the visibility cache supports scenes of up to 65534 meshes; this one has " +
+                    std::to_string(scene.meshes.size()));
     const int R = cache.layout().resolution();
     m_localDirections.reserve(m_order.size());
     for (uint32_t i : m_order) {
@@ -34,34 +33,30 @@ void MapRenderer::renderRange(uint32_t slot, size_t begin, size_t end) const {
     float t[kRayChunk];
     uint32_t mesh[kRayChunk], prim[kRayChunk];
     Vec2 bary[kRayChunk];
-    TexelDistance* distances = m_cache.distances(slot);
-    TexelPayload* payload = m_cache.payload(slot);
-    const Scene& scene = m_accel.scene();
+    Texel* texels = m_cache.texels(slot);
     for (size_t b = begin; b < end; b += kRayChunk) {
         const size_t n = std::min(kRayChunk, end - b);
         for (size_t i = 0; i < n; ++i) rays[i] = Ray{origin, r.frame.toWorld(m_localDirections[b + i])};
         m_accel.intersectDistances(rays, n, t, mesh, prim, bary, /*coherent=*/true);
         for (size_t i = 0; i < n; ++i) {
             const uint32_t texel = m_order[b + i];
-            TexelPayload& out = payload[texel];
+            Texel& out = texels[texel];
             if (mesh[i] == kInvalidId) {
-                distances[texel] = TexelDistance(kInfinity);
+                out.distance = Imath::half(kInfinity);
                 out.normal[0] = out.normal[1] = 0;
-                out.material = out.mesh = kNoTexelId;
-                out.u = out.v = Imath::half(0.0f);
+                out.mesh = kNoTexelId;
+                out.u = out.v = 0.0f;
                 continue;
             }
             Vec3 ns;
             Vec2 uv;
             m_accel.shadingAt(mesh[i], prim[i], bary[i], &ns, &uv);
             // Distances are measured from the record's point, not the offset origin.
-            distances[texel] = TexelDistance(t[i] + m_offset * m_localDirections[b + i].z);
+            out.distance = Imath::half(t[i] + m_offset * m_localDirections[b + i].z);
             encodeOctahedral(ns, out.normal);
-            uint32_t material = scene.meshes[mesh[i]].materialId;
-            out.material = material == kInvalidId ? kNoTexelId : uint16_t(material);
             out.mesh = uint16_t(mesh[i]);
-            out.u = Imath::half(uv.x);
-            out.v = Imath::half(uv.y);
+            out.u = uv.x;
+            out.v = uv.y;
         }
     }
 }

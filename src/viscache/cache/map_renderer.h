@@ -13,7 +13,7 @@ namespace viscache {
 /// Renders maps of one cache against one scene.
 class MapRenderer {
 public:
-    /// Throws Error if the scene has more meshes or materials than a texel can name (65535).
+    /// Throws Error if the scene has more meshes than a texel can name (65534).
     MapRenderer(const EmbreeScene& accel, VisibilityCache& cache);
 
     /// Renders the map of record `slot`, in parallel over its texels.

@@ -15,17 +15,17 @@ PathExtender::PathExtender(const EmbreeScene& accel, const VisibilityCache& cach
 }
 
 void PathExtender::fromTexel(uint32_t record, int32_t texel, Vec3 p, CachedHit* hit) const {
-    const TexelPayload& t = m_cache.payload(record)[texel];
+    const Texel& t = m_cache.texels(record)[texel];
     hit->p = p;
     hit->ns = decodeOctahedral(t.normal);
-    hit->uv = Vec2(float(t.u), float(t.v));
-    hit->materialId = t.material == kNoTexelId ? kInvalidId : t.material;
+    hit->uv = Vec2(t.u, t.v);
     hit->meshId = t.mesh == kNoTexelId ? kInvalidId : t.mesh;
+    hit->materialId = t.mesh == kNoTexelId ? kInvalidId : m_accel.scene().meshes[t.mesh].materialId;
     hit->record = record;
 }
 
 bool PathExtender::snapPicked(const Pick& pick, Vec3 dir, CachedHit* hit) const {
-    float t = float(m_cache.distances(pick.record)[pick.texel]);
+    float t = float(m_cache.texels(pick.record)[pick.texel].distance);
     if (std::isinf(t)) return false;
     fromTexel(pick.record, pick.texel, pick.p + dir * t, hit);
     return true;
@@ -42,7 +42,7 @@ bool PathExtender::march(uint32_t record, Vec3 x, Vec3 dir, CachedHit* hit) cons
         if (!(dist > 0.0f)) return false;
         *texel = m_cache.texelOf(record, toS / dist);
         if (*texel < 0) return false;  // below the record's horizon: no information
-        *depth = float(m_cache.distances(record)[*texel]);
+        *depth = float(m_cache.texels(record)[*texel].distance);
         return *depth <= dist;
     };
     const float ratio = std::pow(m_marchMax / m_marchMin, 1.0f / float(kMarchSteps - 1));
@@ -128,17 +128,21 @@ bool PathExtender::extend(Vec3 x, Vec3 n, Vec3 dir, float u, LookupMode mode,
 
 void PathExtender::snapBatch(const Query* queries, size_t count, CachedHit* hits,
                              bool* found) const {
-    constexpr size_t kBatch = 16;
+    // Three passes over groups of queries: prefetch their grid cells, then pick records and
+    // prefetch the texels, then read them. Each pass's misses are in flight together.
+    constexpr size_t kBatch = 32;
     Pick picks[kBatch];
     for (size_t begin = 0; begin < count; begin += kBatch) {
         const size_t n = std::min(kBatch, count - begin);
         for (size_t i = 0; i < n; ++i) {
             const Query& q = queries[begin + i];
+            m_grid.prefetch(q.x, q.n);
+        }
+        for (size_t i = 0; i < n; ++i) {
+            const Query& q = queries[begin + i];
             picks[i] = pick(q.x, q.n, q.dir, q.u);
-            if (picks[i].record != kInvalidId && picks[i].texel >= 0) {
-                __builtin_prefetch(&m_cache.distances(picks[i].record)[picks[i].texel]);
-                __builtin_prefetch(&m_cache.payload(picks[i].record)[picks[i].texel]);
-            }
+            if (picks[i].record != kInvalidId && picks[i].texel >= 0)
+                __builtin_prefetch(&m_cache.texels(picks[i].record)[picks[i].texel]);
         }
         for (size_t i = 0; i < n; ++i) {
             const Query& q = queries[begin + i];

@@ -26,9 +26,8 @@ constexpr char kMagic[8] = {'V', 'I', 'S', 'C', 'A', 'C', 'H', 'E'};
 constexpr uint32_t kHeaderBytes = 72;       // including its trailing checksum
 constexpr uint32_t kEntryBytes = 64;        // a record's fields, before its maps
 constexpr uint32_t kChecksumBytes = 8;
-constexpr uint32_t kTexelBytes = sizeof(TexelDistance) + sizeof(TexelPayload);
-static_assert(sizeof(TexelDistance) == 2 && sizeof(TexelPayload) == 12);
-static_assert(kTexelBytes == 14);
+constexpr uint32_t kTexelBytes = sizeof(Texel);
+static_assert(kTexelBytes == 16);
 
 // Bounds on configuration fields that are not backed by the file's size: beyond them a
 // writer was broken, and honouring them would mean absurd allocations.
@@ -80,11 +79,19 @@ private:
 
 /// Texel arrays are sequences of 16-bit values (half distances; the payload's six uint16
 /// and half fields): on a little-endian host they are the file's bytes as they are.
-void toLittleEndian16(unsigned char* data, size_t bytes) {
-    if constexpr (std::endian::native == std::endian::big)
-        for (size_t i = 0; i + 1 < bytes; i += 2) std::swap(data[i], data[i + 1]);
-    else
-        (void)data, (void)bytes;
+void toLittleEndianTexels(unsigned char* data, size_t texels) {
+    // A texel is four 16-bit fields (distance, mesh, normal[2]) and two 32-bit ones (u, v).
+    if constexpr (std::endian::native == std::endian::big) {
+        for (size_t i = 0; i < texels; ++i, data += kTexelBytes) {
+            for (int k = 0; k < 8; k += 2) std::swap(data[k], data[k + 1]);
+            for (int k = 8; k < 16; k += 4) {
+                std::swap(data[k], data[k + 3]);
+                std::swap(data[k + 1], data[k + 2]);
+            }
+        }
+    } else {
+        (void)data, (void)texels;
+    }
 }
 
 /// The header's fields (the layout's first 64 bytes).
@@ -166,12 +173,8 @@ public:
         return e;
     }
 
-    /// The current section's distance map (texels() * 2 bytes).
-    const unsigned char* distanceBytes() const { return m_section.data() + kEntryBytes; }
-    /// The current section's payload (texels() * 12 bytes).
-    const unsigned char* payloadBytes() const {
-        return distanceBytes() + size_t(m_header.texels) * sizeof(TexelDistance);
-    }
+    /// The current section's map (texels() * 16 bytes).
+    const unsigned char* texelBytes() const { return m_section.data() + kEntryBytes; }
 
     Error corrupt(const std::string& what) const {
         return Error(m_path + ": corrupt cache file (" + what + ")");
@@ -339,9 +342,8 @@ void saveCache(const VisibilityCache& cache, const Scene& scene, const std::stri
             s.u32(r.serial);
             s.u32(0);  // flags: none defined yet (kept for later versions)
             const size_t mapsAt = s.data().size();
-            s.bytes(cache.distances(slot), size_t(texels) * sizeof(TexelDistance));
-            s.bytes(cache.payload(slot), size_t(texels) * sizeof(TexelPayload));
-            toLittleEndian16(s.data().data() + mapsAt, s.data().size() - mapsAt);
+            s.bytes(cache.texels(slot), size_t(texels) * sizeof(Texel));
+            toLittleEndianTexels(s.data().data() + mapsAt, texels);
             s.u64(fnv1a(s.data().data(), s.data().size()));
             write(s);
         }
@@ -396,12 +398,9 @@ std::unique_ptr<VisibilityCache> loadCache(const std::string& path, const Scene&
         r.gamma = e.gamma;
         r.serial = e.serial;
         cache->addUtility(slot, e.utility);
-        auto* d = reinterpret_cast<unsigned char*>(cache->distances(slot));
-        auto* p = reinterpret_cast<unsigned char*>(cache->payload(slot));
-        std::memcpy(d, reader.distanceBytes(), size_t(texels) * sizeof(TexelDistance));
-        std::memcpy(p, reader.payloadBytes(), size_t(texels) * sizeof(TexelPayload));
-        toLittleEndian16(d, size_t(texels) * sizeof(TexelDistance));
-        toLittleEndian16(p, size_t(texels) * sizeof(TexelPayload));
+        auto* t = reinterpret_cast<unsigned char*>(cache->texels(slot));
+        std::memcpy(t, reader.texelBytes(), size_t(texels) * sizeof(Texel));
+        toLittleEndianTexels(t, texels);
     }
     for (uint32_t s : placeholders) cache->removeRecord(s);
     // A link to a slot that held no record when saved (never written by refinement, which

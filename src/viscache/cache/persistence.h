@@ -15,7 +15,7 @@
 namespace viscache {
 
 /// Version of the cache file format this build writes and reads.
-inline constexpr uint32_t kCacheFileVersion = 1;
+inline constexpr uint32_t kCacheFileVersion = 2;
 
 /// Writes every live record of `cache` (position, normal, links, rho, gamma, utility,
 /// serial, distance map and payload), its configuration and scale to `path`, with the

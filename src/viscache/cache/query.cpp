@@ -36,7 +36,7 @@ float recordSees(const VisibilityCache& cache, uint32_t slot, Vec3 target, Vec3 
     float fx = (uv.x + 1.0f) * 0.5f * float(R) - 0.5f, fy = (uv.y + 1.0f) * 0.5f * float(R) - 0.5f;
     int x0 = int(std::floor(fx)), y0 = int(std::floor(fy));
     float tx = fx - float(x0), ty = fy - float(y0);
-    const TexelDistance* map = cache.distances(slot);
+    const Texel* map = cache.texels(slot);
     float visible = 0.0f, total = 0.0f;
     for (int dy = 0; dy < 2; ++dy)
         for (int dx = 0; dx < 2; ++dx) {
@@ -46,26 +46,25 @@ float recordSees(const VisibilityCache& cache, uint32_t slot, Vec3 target, Vec3 
             if (texel < 0) continue;
             float w = (dx ? tx : 1.0f - tx) * (dy ? ty : 1.0f - ty);
             total += w;
-            visible += float(map[texel]) >= threshold ? w : 0.0f;
+            visible += float(map[texel].distance) >= threshold ? w : 0.0f;
         }
     if (total <= 0.0f) {  // at the very rim: the nearest stored texel alone
         int32_t texel = layout.indexOf(local);
-        return texel < 0 ? -1.0f : float(float(map[texel]) >= threshold);
+        return texel < 0 ? -1.0f : float(float(map[texel].distance) >= threshold);
     }
     return visible / total;
 }
 
-CachedVisibility cachedVisibility(const VisibilityCache& cache, Vec3 covered, Vec3 coveredN,
-                                  Vec3 other, Vec3 otherN, const RecordGrid* grid) {
-    uint32_t slots[3], serials[3];
-    float weights[3];
-    size_t k = grid ? grid->weightedNearest(cache, covered, coveredN, 3, slots, weights, nullptr,
-                                            nullptr, serials)
-                    : weightedNearest(cache, covered, coveredN, 3, slots, weights);
+namespace {
+
+/// w-weighted mean of the answers of `count` records (candidateIsCurrent checked when
+/// `serials` is given).
+CachedVisibility answer(const VisibilityCache& cache, const uint32_t* slots, const float* weights,
+                        const uint32_t* serials, size_t count, Vec3 other, Vec3 otherN) {
     CachedVisibility result;
     float sum = 0.0f, total = 0.0f;
-    for (size_t i = 0; i < k; ++i) {
-        if (grid && !RecordGrid::candidateIsCurrent(cache, slots[i], serials[i])) continue;
+    for (size_t i = 0; i < count; ++i) {
+        if (serials && !RecordGrid::candidateIsCurrent(cache, slots[i], serials[i])) continue;
         float sees = recordSees(cache, slots[i], other, otherN);
         if (sees < 0.0f) continue;
         sum += weights[i] * sees;
@@ -74,6 +73,51 @@ CachedVisibility cachedVisibility(const VisibilityCache& cache, Vec3 covered, Ve
     }
     if (total > 0.0f) result.visibility = sum / total;
     return result;
+}
+
+}  // namespace
+
+CachedVisibility cachedVisibility(const VisibilityCache& cache, Vec3 covered, Vec3 coveredN,
+                                  Vec3 other, Vec3 otherN, const RecordGrid* grid) {
+    if (grid)
+        return answerVisibility(cache, visibilityCandidates(cache, *grid, covered, coveredN), other,
+                                otherN);
+    uint32_t slots[3];
+    float weights[3];
+    size_t k = weightedNearest(cache, covered, coveredN, 3, slots, weights);
+    return answer(cache, slots, weights, nullptr, k, other, otherN);
+}
+
+VisibilityCandidates visibilityCandidates(const VisibilityCache& cache, const RecordGrid& grid,
+                                          Vec3 covered, Vec3 coveredN) {
+    VisibilityCandidates c;
+    c.count = grid.weightedNearest(cache, covered, coveredN, 3, c.slots, c.weights, nullptr, nullptr,
+                                   c.serials);
+    return c;
+}
+
+void prefetchAnswers(const VisibilityCache& cache, const VisibilityCandidates& candidates,
+                     Vec3 target) {
+    const MapLayout& layout = cache.layout();
+    const int R = layout.resolution();
+    for (size_t i = 0; i < candidates.count; ++i) {
+        const Record& r = cache.record(candidates.slots[i]);
+        Vec3 local = r.frame.toLocal(target - r.p);
+        if (!(local.z > 0.0f)) continue;
+        // The two rows of recordSees' 2x2 texels (see there).
+        Vec2 uv = paraboloid::fromDirection(normalize(local));
+        int x = clamp(int((uv.x + 1.0f) * 0.5f * float(R)), 0, R - 1);
+        int y = clamp(int((uv.y + 1.0f) * 0.5f * float(R) - 0.5f), 0, R - 2);
+        const Texel* map = cache.texels(candidates.slots[i]);
+        for (int row = y; row <= y + 1; ++row)
+            if (int32_t t = layout.index(x, row); t >= 0) __builtin_prefetch(&map[t]);
+    }
+}
+
+CachedVisibility answerVisibility(const VisibilityCache& cache,
+                                  const VisibilityCandidates& candidates, Vec3 other, Vec3 otherN) {
+    return answer(cache, candidates.slots, candidates.weights, candidates.serials, candidates.count,
+                  other, otherN);
 }
 
 CachedVisibility cachedVisibilityBothEnds(const VisibilityCache& cache, Vec3 a, Vec3 aN, Vec3 b,

@@ -39,6 +39,24 @@ struct CachedVisibility {
 CachedVisibility cachedVisibility(const VisibilityCache& cache, Vec3 covered, Vec3 coveredN,
                                   Vec3 other, Vec3 otherN = {}, const RecordGrid* grid = nullptr);
 
+/// The records one cachedVisibility query with a grid asks, with their weights: batched
+/// callers find them for many queries, prefetch (prefetchAnswers), then answer.
+struct VisibilityCandidates {
+    uint32_t slots[3], serials[3];
+    float weights[3];
+    size_t count = 0;
+};
+/// The candidates for a query from `covered` (normal `coveredN`), from the grid.
+VisibilityCandidates visibilityCandidates(const VisibilityCache& cache, const RecordGrid& grid,
+                                          Vec3 covered, Vec3 coveredN);
+/// Starts loading the texels the candidates' recordSees(target) will read.
+void prefetchAnswers(const VisibilityCache& cache, const VisibilityCandidates& candidates,
+                     Vec3 target);
+/// cachedVisibility from candidates found by visibilityCandidates.
+CachedVisibility answerVisibility(const VisibilityCache& cache,
+                                  const VisibilityCandidates& candidates, Vec3 other,
+                                  Vec3 otherN = {});
+
 /// Visibility between two points that both lie where the cache has records (path vertices,
 /// or a VPL and a camera-visible shading point): the mean of cachedVisibility answered from
 /// each end. Visibility is symmetric and the two ends' records err independently, so the

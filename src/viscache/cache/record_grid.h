@@ -49,6 +49,12 @@ public:
         return m_lists[cellOf(p) * 6 + normalBin(n)];
     }
 
+    /// Starts loading the candidates for (p, n) into the cache (batched queries).
+    void prefetch(Vec3 p, Vec3 n) const {
+        const char* list = reinterpret_cast<const char*>(&m_lists[cellOf(p) * 6 + normalBin(n)]);
+        for (size_t b = 0; b < sizeof(CandidateList); b += 64) __builtin_prefetch(list + b);
+    }
+
     /// Up to `k` (<= kGridCandidates) candidates with the highest w at (p, n), highest first:
     /// their slots, weights and (optional) the records' positions and normals as the grid
     /// holds them, so callers need not touch the records.

@@ -1,7 +1,8 @@
 #pragma once
-// The compact texel payload of a record's map (SPEC 2): the paper's reflective shadow map.
-// Distances are kept in their own array (the hot data of visibility queries); the payload
-// with shading normal, material and uv is only read by path extension.
+// One texel of a record's map (SPEC 2): the distance of the paper's shadow map with the
+// payload of its reflective shadow map, in 16 bytes. Path extension reads all of it for one
+// lookup; keeping it in one aligned 16-byte block makes that one cache line, where separate
+// distance and payload arrays cost two DRAM misses per lookup.
 
 #include <Imath/half.h>
 
@@ -13,22 +14,20 @@
 
 namespace viscache {
 
-/// Distance to the first surface along a texel's direction; +inf where the ray escapes.
-using TexelDistance = Imath::half;
-
-/// Shading normal (octahedral, 2 x 16 bit), material, surface (mesh) and uv (2 x half):
-/// 12 bytes. Mesh and material ids are limited to 65535 (checked when the cache is built).
+/// Distance to the first surface along the texel's direction (+inf where the ray escapes),
+/// the surface (mesh: its material and light follow from it), the shading normal (octahedral,
+/// 2 x 16 bit) and uv. Mesh ids are limited to 65535 (checked when the cache is built).
 /// Trivially constructible, so a cache's storage is not written before its maps are.
-struct TexelPayload {
+struct Texel {
+    Imath::half distance;
+    uint16_t mesh;  ///< Scene::meshes index; kNoTexelId: none (the ray escaped)
     uint16_t normal[2];
-    uint16_t material;  ///< Scene::materials index; kNoTexelId: none (the ray escaped)
-    uint16_t mesh;      ///< Scene::meshes index (emission, light id); kNoTexelId: none
-    Imath::half u, v;
+    float u, v;
 };
-static_assert(sizeof(TexelPayload) == 12);
-static_assert(std::is_trivially_default_constructible_v<TexelPayload>);
+static_assert(sizeof(Texel) == 16);
+static_assert(std::is_trivially_default_constructible_v<Texel>);
 
-/// Material or mesh id of a texel whose ray escaped.
+/// Mesh id of a texel whose ray escaped.
 inline constexpr uint16_t kNoTexelId = 0xffff;
 
 /// Octahedral encoding of a unit vector into two 16-bit values (Cigolle et al. 2014).

@@ -14,11 +14,8 @@ VisibilityCache::VisibilityCache(const CacheConfig& config)
     if (config.capacity == 0) throw Error("the visibility cache needs a capacity of at least 1");
     m_records.resize(config.capacity);
     // Uninitialised: pages are touched for the first time when maps are rendered.
-    m_distances = LargeArray<TexelDistance>(size_t(config.capacity) * m_texels);
-    m_payload = LargeArray<TexelPayload>(size_t(config.capacity) * m_texels);
-    auto parallel = [](size_t n, auto&& f) { tbb::parallel_for(size_t(0), n, f); };
-    m_distances.touch(parallel);
-    m_payload.touch(parallel);
+    m_texelData = LargeArray<Texel>(size_t(config.capacity) * m_texels);
+    m_texelData.touch([](size_t n, auto&& f) { tbb::parallel_for(size_t(0), n, f); });
     m_utility.reset(new std::atomic<float>[config.capacity]);
     for (uint32_t i = 0; i < config.capacity; ++i) m_utility[i] = 0.0f;
     m_freeSlots.reserve(config.capacity);
@@ -27,7 +24,7 @@ VisibilityCache::VisibilityCache(const CacheConfig& config)
 
 size_t VisibilityCache::bytesPerRecord(int resolution) {
     MapLayout layout(resolution);
-    return size_t(layout.texelCount()) * (sizeof(TexelDistance) + sizeof(TexelPayload)) +
+    return size_t(layout.texelCount()) * sizeof(Texel) +
            sizeof(Record) + sizeof(std::atomic<float>);
 }
 

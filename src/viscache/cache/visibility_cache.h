@@ -56,12 +56,8 @@ public:
     std::vector<uint32_t> liveSlots() const;
 
     /// The maps' storage is not initialised: a slot's map is valid once it was rendered.
-    TexelDistance* distances(uint32_t slot) { return &m_distances[size_t(slot) * m_texels]; }
-    const TexelDistance* distances(uint32_t slot) const {
-        return &m_distances[size_t(slot) * m_texels];
-    }
-    TexelPayload* payload(uint32_t slot) { return &m_payload[size_t(slot) * m_texels]; }
-    const TexelPayload* payload(uint32_t slot) const { return &m_payload[size_t(slot) * m_texels]; }
+    Texel* texels(uint32_t slot) { return &m_texelData[size_t(slot) * m_texels]; }
+    const Texel* texels(uint32_t slot) const { return &m_texelData[size_t(slot) * m_texels]; }
 
     /// Packed texel of record `slot` that holds world direction `dir`, or -1 if the record's
     /// hemisphere does not capture it.
@@ -74,7 +70,7 @@ public:
     /// map saw nothing, negative if the direction is not captured.
     float distanceAlong(uint32_t slot, Vec3 dir) const {
         int32_t t = texelOf(slot, dir);
-        return t < 0 ? -1.0f : float(distances(slot)[t]);
+        return t < 0 ? -1.0f : float(texels(slot)[t].distance);
     }
 
     /// Up to k nearest live records to p (closest first).
@@ -101,8 +97,7 @@ private:
     MapLayout m_layout;
     uint32_t m_texels;
     std::vector<Record> m_records;
-    LargeArray<TexelDistance> m_distances;  // capacity x texels, left uninitialised
-    LargeArray<TexelPayload> m_payload;
+    LargeArray<Texel> m_texelData;  // capacity x texels, left uninitialised
     std::unique_ptr<std::atomic<float>[]> m_utility;
     std::vector<uint32_t> m_freeSlots;
     RecordIndex m_index;

@@ -1,5 +1,8 @@
 #include "viscache/render/cache_backend.h"
 
+#include <memory>
+#include <vector>
+
 #include "viscache/cache/query.h"
 
 namespace viscache {
@@ -9,16 +12,15 @@ CacheBackend::CacheBackend(const EmbreeScene& accel, VisibilityCache& cache,
     : m_accel(accel), m_cache(cache), m_grid(grid), m_extender(accel, cache, grid), m_exact(accel),
       m_settings(settings), m_farAway(4.0f * length(accel.boundsMax() - accel.boundsMin())) {}
 
-bool CacheBackend::nextVertex(Vec3 p, Vec3 ng, Vec3 dir, int bounce, bool specular, float u,
-                                  SurfaceHit* hit) const {
+bool CacheBackend::cached(int bounce, bool specular, Vec3 ng) const {
     // The camera ray, the first bounces and specular directions keep the exact geometry.
-    if (bounce < m_settings.fromBounce || specular || lengthSquared(ng) == 0.0f)
-        return m_exact.nextVertex(p, ng, dir, bounce, specular, u, hit);
-    CachedHit c;
-    if (!m_extender.extend(p, ng, dir, u, m_settings.lookup, &c)) return false;
+    return bounce >= m_settings.fromBounce && !specular && lengthSquared(ng) > 0.0f;
+}
+
+void CacheBackend::toSurfaceHit(Vec3 from, int bounce, const CachedHit& c, SurfaceHit* hit) const {
     if (c.record != kInvalidId) m_cache.addUtility(c.record, 1.0f / float(bounce));  // SPEC 5
     const Scene& scene = m_accel.scene();
-    hit->t = distance(p, c.p);
+    hit->t = distance(from, c.p);
     hit->p = c.p;
     // The texel stores the shading normal only; it stands in for the geometric one.
     hit->ns = c.ns;
@@ -28,18 +30,79 @@ bool CacheBackend::nextVertex(Vec3 p, Vec3 ng, Vec3 dir, int bounce, bool specul
     hit->primId = kInvalidId;
     hit->materialId = c.materialId;
     hit->lightId = c.meshId != kInvalidId ? scene.meshes[c.meshId].lightId : kInvalidId;
+}
+
+bool CacheBackend::nextVertex(Vec3 p, Vec3 ng, Vec3 dir, int bounce, bool specular, float u,
+                              SurfaceHit* hit) const {
+    if (!cached(bounce, specular, ng)) return m_exact.nextVertex(p, ng, dir, bounce, specular, u, hit);
+    CachedHit c;
+    if (!m_extender.extend(p, ng, dir, u, m_settings.lookup, &c)) return false;
+    toSurfaceHit(p, bounce, c, hit);
     return true;
 }
 
-float CacheBackend::lightVisibility(Vec3 p, Vec3 ng, int bounce, Vec3 wi,
-                                        float distance) const {
-    if (!m_settings.shadowRays || bounce < m_settings.fromBounce ||
-        m_settings.lookup == LookupMode::kOracle)
-        return m_exact.lightVisibility(p, ng, bounce, wi, distance);
+void CacheBackend::nextVertices(const ExtensionQuery* queries, size_t count, SurfaceHit* hits,
+                                bool* found) const {
+    if (m_settings.lookup != LookupMode::kSnap) return VisibilityBackend::nextVertices(queries, count, hits, found);
+    // Exact ones at once; the cached ones gathered into one snap batch.
+    std::vector<PathExtender::Query> batch;
+    std::vector<uint32_t> where;
+    batch.reserve(count);
+    where.reserve(count);
+    for (size_t i = 0; i < count; ++i) {
+        const ExtensionQuery& q = queries[i];
+        if (cached(q.bounce, q.specular, q.ng)) {
+            batch.push_back({q.p, q.ng, q.dir, q.u});
+            where.push_back(uint32_t(i));
+        } else {
+            found[i] = m_exact.nextVertex(q.p, q.ng, q.dir, q.bounce, q.specular, q.u, &hits[i]);
+        }
+    }
+    if (batch.empty()) return;
+    std::vector<CachedHit> cachedHits(batch.size());
+    std::unique_ptr<bool[]> cachedFound(new bool[batch.size()]);
+    m_extender.snapBatch(batch.data(), batch.size(), cachedHits.data(), cachedFound.get());
+    for (size_t j = 0; j < batch.size(); ++j) {
+        const uint32_t i = where[j];
+        found[i] = cachedFound[j];
+        if (found[i]) toSurfaceHit(queries[i].p, queries[i].bounce, cachedHits[j], &hits[i]);
+    }
+}
+
+bool CacheBackend::cachedShadow(int bounce) const {
+    return m_settings.shadowRays && bounce >= m_settings.fromBounce &&
+           m_settings.lookup != LookupMode::kOracle;
+}
+
+float CacheBackend::lightVisibility(Vec3 p, Vec3 ng, int bounce, Vec3 wi, float distance) const {
+    if (!cachedShadow(bounce)) return m_exact.lightVisibility(p, ng, bounce, wi, distance);
     Vec3 target = p + wi * std::min(distance, m_farAway);
     CachedVisibility answer = cachedVisibility(m_cache, p, ng, target, {}, &m_grid);
     if (answer.visibility < 0.0f) return m_exact.lightVisibility(p, ng, bounce, wi, distance);
     return answer.visibility;
+}
+
+void CacheBackend::lightVisibilities(const ShadowQuery* queries, size_t count,
+                                     float* visibility) const {
+    // Three passes, as for snapping: request the grid cells of every cached test, then find
+    // each test's records and request their texels, then answer.
+    std::vector<VisibilityCandidates> candidates(count);
+    std::vector<Vec3> targets(count);
+    for (size_t i = 0; i < count; ++i)
+        if (cachedShadow(queries[i].bounce)) m_grid.prefetch(queries[i].p, queries[i].ng);
+    for (size_t i = 0; i < count; ++i) {
+        const ShadowQuery& q = queries[i];
+        if (!cachedShadow(q.bounce)) continue;
+        targets[i] = q.p + q.wi * std::min(q.distance, m_farAway);
+        candidates[i] = visibilityCandidates(m_cache, m_grid, q.p, q.ng);
+        prefetchAnswers(m_cache, candidates[i], targets[i]);
+    }
+    for (size_t i = 0; i < count; ++i) {
+        const ShadowQuery& q = queries[i];
+        float v = -1.0f;
+        if (cachedShadow(q.bounce)) v = answerVisibility(m_cache, candidates[i], targets[i]).visibility;
+        visibility[i] = v >= 0.0f ? v : m_exact.lightVisibility(q.p, q.ng, q.bounce, q.wi, q.distance);
+    }
 }
 
 }  // namespace viscache

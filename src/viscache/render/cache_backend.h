@@ -26,8 +26,18 @@ public:
     bool nextVertex(Vec3 p, Vec3 ng, Vec3 dir, int bounce, bool specular, float u,
                     SurfaceHit* hit) const override;
     float lightVisibility(Vec3 p, Vec3 ng, int bounce, Vec3 wi, float distance) const override;
+    /// Snap extensions of the batch go through PathExtender::snapBatch together.
+    void nextVertices(const ExtensionQuery* queries, size_t count, SurfaceHit* hits,
+                      bool* found) const override;
+    void lightVisibilities(const ShadowQuery* queries, size_t count,
+                           float* visibility) const override;
 
 private:
+    bool cached(int bounce, bool specular, Vec3 ng) const;  // extension through the cache?
+    bool cachedShadow(int bounce) const;                     // light sample through the cache?
+    /// The integrator's view of a cached vertex reached from `from`; credits the record.
+    void toSurfaceHit(Vec3 from, int bounce, const CachedHit& c, SurfaceHit* hit) const;
+
     const EmbreeScene& m_accel;
     VisibilityCache& m_cache;
     const RecordGrid& m_grid;

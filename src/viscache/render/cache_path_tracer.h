@@ -38,6 +38,9 @@ public:
     Color samplePixel(float px, float py, Rng& rng) const override {
         return m_tracer.samplePixel(px, py, rng);
     }
+    void sampleBatch(const Vec2* raster, size_t count, Rng* rngs, Color* out) const override {
+        m_tracer.sampleBatch(raster, count, rngs, out);
+    }
     std::string name() const override { return "cache-path"; }
 
     /// Seconds spent refining so far (to keep it a small share of the render).

@@ -1,5 +1,7 @@
 #include "viscache/render/path_tracer.h"
 
+#include <memory>
+
 #include "viscache/util/frame.h"
 #include "viscache/util/sampling.h"
 
@@ -14,130 +16,190 @@ PathTracer::PathTracer(const EmbreeScene& accel, const PerspectiveCamera& camera
         if (light->isInfinite()) m_infiniteLights.push_back(light.get());
 }
 
+namespace {
+
+/// One path in flight: radianceBatch advances all paths of a batch one vertex at a time.
+struct PathState {
+    Color L, beta{1.0f};
+    Vec3 prevP;
+    Vec3 prevNg;  // geometric normal at prevP on the side the path left (zero: the camera)
+    Vec3 dir;
+    bool specularBounce = true;  // the camera ray counts as "specular": emission taken fully
+    float bsdfPdf = 0.0f;        // solid-angle pdf of the direction that produced `dir`
+    float etaScale = 1.0f;
+    int depth = 0;
+    int surfacePasses = 0;
+};
+
+}  // namespace
+
 Color PathTracer::samplePixel(float px, float py, Rng& rng) const {
     return radiance(m_camera.generateRay(px, py), rng);
 }
 
+void PathTracer::sampleBatch(const Vec2* raster, size_t count, Rng* rngs, Color* out) const {
+    std::vector<Ray> rays(count);
+    for (size_t i = 0; i < count; ++i) rays[i] = m_camera.generateRay(raster[i].x, raster[i].y);
+    radianceBatch(rays.data(), count, rngs, out);
+}
+
 Color PathTracer::radiance(const Ray& cameraRay, Rng& rng) const {
+    Color L;
+    radianceBatch(&cameraRay, 1, &rng, &L);
+    return L;
+}
+
+void PathTracer::radianceBatch(const Ray* startRays, size_t count, Rng* rngs, Color* out) const {
     const bool useLightSampling = m_settings.direct != DirectLighting::kBsdfOnly;
     const bool useMis = m_settings.direct == DirectLighting::kMis;
-    Color L, beta(1.0f);
-    Ray ray = cameraRay;
-    bool specularBounce = true;  // the camera ray counts as "specular": emission taken fully
-    float bsdfPdf = 0.0f;        // solid-angle pdf of the direction that produced `ray`
-    Vec3 prevP = ray.origin;
-    Vec3 prevNg;  // geometric normal at prevP on the side the path left (zero: the camera)
-    float etaScale = 1.0f;
-    int surfacePasses = 0;
+    std::vector<PathState> paths(count);
+    std::vector<uint32_t> active(count);
+    for (size_t i = 0; i < count; ++i) {
+        paths[i].prevP = startRays[i].origin;
+        paths[i].dir = startRays[i].dir;
+        active[i] = uint32_t(i);
+    }
+    std::vector<ExtensionQuery> extensions(count);
+    std::vector<SurfaceHit> hits(count);
+    std::unique_ptr<bool[]> found(new bool[count]);
+    std::vector<ShadowQuery> shadows(count);
+    std::vector<Color> shadowContribution(count);
+    std::vector<uint32_t> shadowOwner(count);
+    std::vector<float> visibility(count);
 
     // Weight of emission found by BSDF sampling, against light sampling of the same light.
-    auto emissionWeight = [&](const Light* light, float lightPdf) {
-        if (specularBounce) return 1.0f;
+    auto emissionWeight = [&](const PathState& s, const Light* light, float lightPdf) {
+        if (s.specularBounce) return 1.0f;
         if (!useLightSampling) return 1.0f;
         if (!useMis) return 0.0f;
-        return powerHeuristic(1, bsdfPdf, 1, lightPdf * m_lightSampler.pmf(light));
+        return powerHeuristic(1, s.bsdfPdf, 1, lightPdf * m_lightSampler.pmf(light));
     };
 
-    for (int depth = 0;;) {
-        SurfaceHit hit;
-        if (!m_backend->nextVertex(prevP, prevNg, ray.dir, depth, specularBounce && depth > 0,
-                                   rng.nextFloat(), &hit)) {
-            for (const Light* light : m_infiniteLights) {
-                Color Le = light->Le(ray.dir);
-                if (Le.isBlack()) continue;
-                float w = emissionWeight(light, specularBounce ? 0.0f
-                                                               : light->pdfLi(prevP, ray.dir, {}, {}));
-                L += beta * Le * w;
+    // Every path's next vertex, then every path's shading and light sample, then every light
+    // sample's visibility: each step is one batch for the backend, whose lookups overlap.
+    while (!active.empty()) {
+        for (size_t k = 0; k < active.size(); ++k) {
+            PathState& s = paths[active[k]];
+            extensions[k] = {s.prevP, s.prevNg, s.dir, s.depth, s.specularBounce && s.depth > 0,
+                             rngs[active[k]].nextFloat()};
+        }
+        m_backend->nextVertices(extensions.data(), active.size(), hits.data(), found.get());
+
+        size_t shadowCount = 0, stillActive = 0;
+        for (size_t k = 0; k < active.size(); ++k) {
+            const uint32_t index = active[k];
+            PathState& s = paths[index];
+            Rng& rng = rngs[index];
+            const SurfaceHit& hit = hits[k];
+            // Continues the path (keeps it for the next round) or ends it.
+            auto keep = [&] { active[stillActive++] = index; };
+            if (!found[k]) {
+                for (const Light* light : m_infiniteLights) {
+                    Color Le = light->Le(s.dir);
+                    if (Le.isBlack()) continue;
+                    float w = emissionWeight(
+                        s, light, s.specularBounce ? 0.0f : light->pdfLi(s.prevP, s.dir, {}, {}));
+                    s.L += s.beta * Le * w;
+                }
+                continue;
             }
-            break;
-        }
-        Vec3 wo = -ray.dir;
-        if (hit.lightId != kInvalidId) {
-            const Light* light = m_scene.lights[hit.lightId].get();
-            // Cached vertices do not know their triangle: the light's common orientation.
-            Color Le = hit.primId != kInvalidId ? light->emittedAt(hit.primId, hit.ng, wo)
-                                                : light->emitted(hit.ng, wo);
-            if (!Le.isBlack()) {
-                float lightPdf = specularBounce ? 0.0f : light->pdfLi(prevP, ray.dir, hit.p, hit.ng);
-                L += beta * Le * emissionWeight(light, lightPdf);
+            Vec3 wo = -s.dir;
+            if (hit.lightId != kInvalidId) {
+                const Light* light = m_scene.lights[hit.lightId].get();
+                // Cached vertices do not know their triangle: the light's common orientation.
+                Color Le = hit.primId != kInvalidId ? light->emittedAt(hit.primId, hit.ng, wo)
+                                                    : light->emitted(hit.ng, wo);
+                if (!Le.isBlack()) {
+                    float lightPdf =
+                        s.specularBounce ? 0.0f : light->pdfLi(s.prevP, s.dir, hit.p, hit.ng);
+                    s.L += s.beta * Le * emissionWeight(s, light, lightPdf);
+                }
             }
-        }
-        if (depth >= m_settings.maxDepth) break;
+            if (s.depth >= m_settings.maxDepth) continue;
 
-        const Material* material =
-            hit.materialId != kInvalidId ? m_scene.materials[hit.materialId].get() : nullptr;
-        if (!material) {
-            // An interface without a surface ("none"): continue straight on, no bounce.
-            if (++surfacePasses > 64) break;
-            prevP = hit.p;
-            prevNg = faceForward(hit.ng, ray.dir);
-            continue;
-        }
+            const Material* material =
+                hit.materialId != kInvalidId ? m_scene.materials[hit.materialId].get() : nullptr;
+            if (!material) {
+                // An interface without a surface ("none"): continue straight on, no bounce.
+                if (++s.surfacePasses > 64) continue;
+                s.prevP = hit.p;
+                s.prevNg = faceForward(hit.ng, s.dir);
+                keep();
+                continue;
+            }
 
-        // Opaque surfaces are two-sided: shade the side the ray arrived from. Transmissive
-        // ones keep the mesh orientation so that entering and leaving are told apart.
-        Vec3 ng = hit.ng, ns = hit.ns;
-        if (!material->isTransmissive() && dot(wo, ng) < 0) {
-            ng = -ng;
-            ns = -ns;
-        }
-        if (dot(ns, ng) < 0 && !material->isTransmissive()) ns = ng;
-        Frame frame = Frame::fromNormal(ns);
-        Vec3 woLocal = frame.toLocal(wo);
+            // Opaque surfaces are two-sided: shade the side the ray arrived from. Transmissive
+            // ones keep the mesh orientation so that entering and leaving are told apart.
+            Vec3 ng = hit.ng, ns = hit.ns;
+            if (!material->isTransmissive() && dot(wo, ng) < 0) {
+                ng = -ng;
+                ns = -ns;
+            }
+            if (dot(ns, ng) < 0 && !material->isTransmissive()) ns = ng;
+            Frame frame = Frame::fromNormal(ns);
+            Vec3 woLocal = frame.toLocal(wo);
 
-        if (useLightSampling && material->hasSmoothLobes() && m_lightSampler.size() > 0) {
-            float lightPmf = 0.0f;
-            const Light* light = m_lightSampler.sample(rng.nextFloat(), &lightPmf);
-            Vec2 u = rng.next2D();
-            if (light && lightPmf > 0) {
-                if (auto ls = light->sampleLi(hit.p, u); ls && ls->pdf > 0 && !ls->Li.isBlack()) {
-                    Vec3 wiLocal = frame.toLocal(ls->wi);
-                    // A direction on the other side of the geometric surface than the
-                    // shading normal suggests would leak light through it.
-                    bool consistent = material->isTransmissive() ||
-                                      (dot(ls->wi, ng) > 0) == (wiLocal.z > 0);
-                    Color f = consistent ? material->eval(hit.uv, woLocal, wiLocal) *
-                                               std::abs(wiLocal.z)
-                                         : Color();
-                    float visible = f.isBlack() ? 0.0f
-                                                : m_backend->lightVisibility(hit.p, ng, depth,
-                                                                             ls->wi, ls->distance);
-                    if (visible > 0.0f) {
-                        float w = 1.0f;
-                        if (!ls->delta && useMis)
-                            w = powerHeuristic(1, ls->pdf * lightPmf, 1,
-                                               material->pdf(hit.uv, woLocal, wiLocal));
-                        L += beta * f * ls->Li * (visible * w / (ls->pdf * lightPmf));
+            if (useLightSampling && material->hasSmoothLobes() && m_lightSampler.size() > 0) {
+                float lightPmf = 0.0f;
+                const Light* light = m_lightSampler.sample(rng.nextFloat(), &lightPmf);
+                Vec2 u = rng.next2D();
+                if (light && lightPmf > 0) {
+                    if (auto ls = light->sampleLi(hit.p, u); ls && ls->pdf > 0 && !ls->Li.isBlack()) {
+                        Vec3 wiLocal = frame.toLocal(ls->wi);
+                        // A direction on the other side of the geometric surface than the
+                        // shading normal suggests would leak light through it.
+                        bool consistent = material->isTransmissive() ||
+                                          (dot(ls->wi, ng) > 0) == (wiLocal.z > 0);
+                        Color f = consistent ? material->eval(hit.uv, woLocal, wiLocal) *
+                                                   std::abs(wiLocal.z)
+                                             : Color();
+                        if (!f.isBlack()) {
+                            float w = 1.0f;
+                            if (!ls->delta && useMis)
+                                w = powerHeuristic(1, ls->pdf * lightPmf, 1,
+                                                   material->pdf(hit.uv, woLocal, wiLocal));
+                            // Counted once the batch's visibility tests are answered.
+                            shadows[shadowCount] = {hit.p, ng, ls->wi, s.depth, ls->distance};
+                            shadowContribution[shadowCount] = s.beta * f * ls->Li * (w / (ls->pdf * lightPmf));
+                            shadowOwner[shadowCount++] = index;
+                        }
                     }
                 }
             }
-        }
 
-        float uLobe = rng.nextFloat();
-        Vec2 u = rng.next2D();
-        auto bs = material->sample(hit.uv, woLocal, uLobe, u);
-        if (!bs || bs->pdf <= 0 || bs->f.isBlack()) break;
-        Vec3 wi = frame.toWorld(bs->wi);
-        if (!material->isTransmissive() && dot(wi, ng) <= 0) break;  // shading-normal leak
-        beta *= bs->f * (std::abs(bs->wi.z) / bs->pdf);
-        specularBounce = bs->specular;
-        bsdfPdf = bs->pdf;
-        if (bs->eta != 1.0f) etaScale *= sqr(bs->eta);
-        prevP = hit.p;
-        prevNg = ng;
-        ray.dir = wi;
-        ++depth;
+            float uLobe = rng.nextFloat();
+            Vec2 u = rng.next2D();
+            auto bs = material->sample(hit.uv, woLocal, uLobe, u);
+            if (!bs || bs->pdf <= 0 || bs->f.isBlack()) continue;
+            Vec3 wi = frame.toWorld(bs->wi);
+            if (!material->isTransmissive() && dot(wi, ng) <= 0) continue;  // shading-normal leak
+            s.beta *= bs->f * (std::abs(bs->wi.z) / bs->pdf);
+            s.specularBounce = bs->specular;
+            s.bsdfPdf = bs->pdf;
+            if (bs->eta != 1.0f) s.etaScale *= sqr(bs->eta);
+            s.prevP = hit.p;
+            s.prevNg = ng;
+            s.dir = wi;
+            ++s.depth;
 
-        // Russian roulette on the throughput without the radiance scaling of refraction
-        // (pbrt-v3), so paths inside glass are not killed for being "dim".
-        if (depth > m_settings.rrDepth) {
-            float q = std::max(0.05f, 1.0f - (beta * etaScale).maxComponent());
-            if (rng.nextFloat() < q) break;
-            beta *= 1.0f / (1.0f - q);
+            // Russian roulette on the throughput without the radiance scaling of refraction
+            // (pbrt-v3), so paths inside glass are not killed for being "dim".
+            if (s.depth > m_settings.rrDepth) {
+                float q = std::max(0.05f, 1.0f - (s.beta * s.etaScale).maxComponent());
+                if (rng.nextFloat() < q) continue;
+                s.beta *= 1.0f / (1.0f - q);
+            }
+            if (s.beta.isBlack()) continue;
+            keep();
         }
-        if (beta.isBlack()) break;
+        active.resize(stillActive);
+
+        m_backend->lightVisibilities(shadows.data(), shadowCount, visibility.data());
+        for (size_t i = 0; i < shadowCount; ++i)
+            if (visibility[i] > 0.0f)
+                paths[shadowOwner[i]].L += shadowContribution[i] * visibility[i];
     }
-    return L;
+    for (size_t i = 0; i < count; ++i) out[i] = paths[i].L;
 }
 
 }  // namespace viscache

@@ -36,10 +36,16 @@ public:
                const PathTracerSettings& settings, const VisibilityBackend* backend = nullptr);
 
     Color samplePixel(float px, float py, Rng& rng) const override;
+    /// Traces the batch's paths together (radianceBatch): same samples as samplePixel.
+    void sampleBatch(const Vec2* raster, size_t count, Rng* rngs, Color* out) const override;
     std::string name() const override { return "path"; }
 
     /// Radiance along `ray` (a camera ray or any other starting ray).
     Color radiance(const Ray& ray, Rng& rng) const;
+    /// Radiance along `count` rays, path i drawing its random numbers from rngs[i] in the
+    /// same order as radiance(): the paths advance one vertex at a time together, so the
+    /// backend answers each step for the whole batch (the cache overlaps its memory reads).
+    void radianceBatch(const Ray* rays, size_t count, Rng* rngs, Color* out) const;
 
 private:
     const Scene& m_scene;

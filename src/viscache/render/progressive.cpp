@@ -4,6 +4,7 @@
 #include <tbb/parallel_for.h>
 
 #include <chrono>
+#include <vector>
 
 #include "viscache/util/error.h"
 #include "viscache/util/progress.h"
@@ -43,13 +44,22 @@ RenderStats renderProgressive(Integrator& integrator, Film& film,
         tbb::parallel_for(
             tbb::blocked_range2d<int>(0, height, tile, 0, width, tile),
             [&](const tbb::blocked_range2d<int>& r) {
+                // The tile's samples go to the integrator as one batch.
+                std::vector<Vec2> raster;
+                std::vector<Rng> rngs;
                 for (int y = r.rows().begin(); y < r.rows().end(); ++y)
                     for (int x = r.cols().begin(); x < r.cols().end(); ++x) {
                         // Seeded per (seed, pixel, pass): independent of the thread schedule.
-                        Rng rng(hashSeed(settings.seed, uint64_t(y) * width + x, pass));
-                        Vec2 jitter = rng.next2D();
-                        Color c = integrator.samplePixel(float(x) + jitter.x,
-                                                         float(y) + jitter.y, rng);
+                        rngs.emplace_back(hashSeed(settings.seed, uint64_t(y) * width + x, pass));
+                        Vec2 jitter = rngs.back().next2D();
+                        raster.push_back(Vec2(float(x) + jitter.x, float(y) + jitter.y));
+                    }
+                std::vector<Color> colors(raster.size());
+                integrator.sampleBatch(raster.data(), raster.size(), rngs.data(), colors.data());
+                size_t i = 0;
+                for (int y = r.rows().begin(); y < r.rows().end(); ++y)
+                    for (int x = r.cols().begin(); x < r.cols().end(); ++x, ++i) {
+                        Color c = colors[i];
                         if (!c.isFinite()) {
                             nonFinite.fetch_add(1, std::memory_order_relaxed);
                             c = Color();

@@ -2,6 +2,22 @@
 
 namespace viscache {
 
+void VisibilityBackend::nextVertices(const ExtensionQuery* queries, size_t count,
+                                     SurfaceHit* hits, bool* found) const {
+    for (size_t i = 0; i < count; ++i) {
+        const ExtensionQuery& q = queries[i];
+        found[i] = nextVertex(q.p, q.ng, q.dir, q.bounce, q.specular, q.u, &hits[i]);
+    }
+}
+
+void VisibilityBackend::lightVisibilities(const ShadowQuery* queries, size_t count,
+                                          float* visibility) const {
+    for (size_t i = 0; i < count; ++i) {
+        const ShadowQuery& q = queries[i];
+        visibility[i] = lightVisibility(q.p, q.ng, q.bounce, q.wi, q.distance);
+    }
+}
+
 bool ExactVisibility::nextVertex(Vec3 p, Vec3 ng, Vec3 dir, int, bool, float,
                                  SurfaceHit* hit) const {
     return m_accel.intersect(Ray{m_accel.offsetOrigin(p, ng, dir), dir}, hit);

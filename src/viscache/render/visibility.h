@@ -2,9 +2,26 @@
 // How an integrator finds the next path vertex and tests light samples: one interface with an
 // exact backend (Embree rays) and a cached one (the visibility cache, SPEC 7).
 
+#include <cstddef>
+
 #include "viscache/accel/embree_scene.h"
 
 namespace viscache {
+
+/// One path extension of a batch: the arguments of VisibilityBackend::nextVertex.
+struct ExtensionQuery {
+    Vec3 p, ng, dir;
+    int bounce;
+    bool specular;
+    float u;
+};
+
+/// One light sample's visibility test of a batch: the arguments of lightVisibility.
+struct ShadowQuery {
+    Vec3 p, ng, wi;
+    int bounce;
+    float distance;
+};
 
 /// Answers the two geometric queries of a path tracer.
 class VisibilityBackend {
@@ -19,6 +36,14 @@ public:
     /// Visibility in [0, 1] of a light sample seen from p (normal ng) in direction wi at
     /// `distance` (kInfinity for distant and infinite lights).
     virtual float lightVisibility(Vec3 p, Vec3 ng, int bounce, Vec3 wi, float distance) const = 0;
+
+    /// nextVertex for `count` queries at once (found[i]: its return value). Backends whose
+    /// answers are memory lookups override it to overlap the lookups' cache misses.
+    virtual void nextVertices(const ExtensionQuery* queries, size_t count, SurfaceHit* hits,
+                              bool* found) const;
+    /// lightVisibility for `count` queries at once.
+    virtual void lightVisibilities(const ShadowQuery* queries, size_t count,
+                                   float* visibility) const;
 };
 
 /// Exact answers from Embree.
