@@ -263,9 +263,11 @@ int runBenchThroughput(const BenchCacheOptions& o) {
                                &snapFound[r.begin()]);
         });
     });
+    size_t snapFallbacks = 0;  // found by an exact ray: no record near the vertex captured it
     for (size_t i = 0; i < n; ++i) {
         snapHit[i] = snapFound[i];
         snapP[i] = snapHits[i].p;
+        snapFallbacks += snapFound[i] && snapHits[i].record == kInvalidId;
     }
     double march = cached(LookupMode::kMarch, marchHit, nullptr);
 
@@ -291,6 +293,7 @@ int runBenchThroughput(const BenchCacheOptions& o) {
         {"ratio_snap", embree / snap},
         {"ratio_march", embree / march},
         {"grid_cells", grid.cellCount()},
+        {"snap_bvh_fallback_fraction", double(snapFallbacks) / double(n)},
         {"snap_within_5_percent_of_exact", bothHit ? double(within) / double(bothHit) : 0.0},
         {"workload", "camera-path vertices (bounces 1-3) and their cosine-sampled directions; "
                      "every method returns position, shading normal, material and uv"},

@@ -88,10 +88,9 @@ bool PathExtender::exact(Vec3 x, Vec3 n, Vec3 dir, CachedHit* hit) const {
 PathExtender::Pick PathExtender::pick(Vec3 x, Vec3 n, Vec3 dir, float u) const {
     uint32_t slots[3];
     float weights[3];
-    Vec3 positions[3], normals[3];
+    Vec3 normals[3];
     uint32_t serials[3];
-    size_t k = m_grid.weightedNearest(m_cache, x, n, 3, slots, weights, positions, normals,
-                                      serials);
+    size_t k = m_grid.weightedNearest(m_cache, x, n, 3, slots, weights, normals, serials);
     // Only records whose hemisphere holds dir can answer; pick among them by w.
     float total = 0.0f;
     for (size_t i = 0; i < k; ++i) {
@@ -110,10 +109,10 @@ PathExtender::Pick PathExtender::pick(Vec3 x, Vec3 n, Vec3 dir, float u) const {
     }
     // A slot reused since the grid copied it would answer from another place.
     if (!RecordGrid::candidateIsCurrent(m_cache, slots[chosen], serials[chosen])) return result;
+    const Record& r = m_cache.record(slots[chosen]);
     result.record = slots[chosen];
-    result.p = positions[chosen];
-    // The frame follows from the normal (Frame::fromNormal is what records store).
-    Vec3 local = Frame::fromNormal(normals[chosen]).toLocal(dir);
+    result.p = r.p;
+    Vec3 local = r.frame.toLocal(dir);
     result.texel = m_cache.layout().indexOf(Vec3(local.x, local.y, std::max(local.z, 0.0f)));
     return result;
 }

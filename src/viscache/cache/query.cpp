@@ -91,7 +91,7 @@ CachedVisibility cachedVisibility(const VisibilityCache& cache, Vec3 covered, Ve
 VisibilityCandidates visibilityCandidates(const VisibilityCache& cache, const RecordGrid& grid,
                                           Vec3 covered, Vec3 coveredN) {
     VisibilityCandidates c;
-    c.count = grid.weightedNearest(cache, covered, coveredN, 3, c.slots, c.weights, nullptr, nullptr,
+    c.count = grid.weightedNearest(cache, covered, coveredN, 3, c.slots, c.weights, nullptr,
                                    c.serials);
     return c;
 }

@@ -31,7 +31,9 @@ RecordGrid::RecordGrid(const VisibilityCache& cache, float cellScale) {
     m_scale = cache.scale();
     m_lo = lo;
     for (int a = 0; a < 3; ++a) m_dims[a] = std::max(1, int(extent[a] * m_invCell) + 1);
-    m_lists.resize(size_t(m_dims[0]) * m_dims[1] * m_dims[2] * 6);
+    // In huge pages, like the maps: random lookups in megabytes of lists would otherwise
+    // miss the TLB as often as the cache.
+    m_lists = LargeArray<CandidateList>(size_t(m_dims[0]) * m_dims[1] * m_dims[2] * 6);
     tbb::parallel_for(0, m_dims[2], [&](int z) {
         for (int y = 0; y < m_dims[1]; ++y)
             for (int x = 0; x < m_dims[0]; ++x) fillCell(cache, x, y, z);
@@ -39,22 +41,18 @@ RecordGrid::RecordGrid(const VisibilityCache& cache, float cellScale) {
 }
 
 void RecordGrid::fillCell(const VisibilityCache& cache, int x, int y, int z) {
-    Vec3 centre = m_lo + Vec3(float(x) + 0.5f, float(y) + 0.5f, float(z) + 0.5f) * m_cell;
+    const Vec3 centre = cellCentre(x, y, z);
     size_t cell = (size_t(z) * m_dims[1] + y) * m_dims[0] + x;
     // Candidates for any point of the cell: the spatially nearest records to its centre,
     // ranked by w for each bin's normal; records out of a cell's reach rank low anyway.
     uint32_t near[RecordIndex::kMaxQuery];
     size_t found = cache.nearest(centre, 32, near);
+    const float step = m_cell / kOffsetSteps;
     for (int bin = 0; bin < 6; ++bin) {
         CandidateList& list = m_lists[cell * 6 + bin];
         // Unused entries get a zero normal: their w is 0 without a branch in the query.
         list = CandidateList{};
-        for (int i = 0; i < kGridCandidates; ++i) {
-            list.slot[i] = kInvalidId;
-            list.serial[i] = 0;
-            list.px[i] = list.py[i] = list.pz[i] = 0.0f;
-            list.nx[i] = list.ny[i] = list.nz[i] = 0.0f;
-        }
+        for (int i = 0; i < kGridCandidates; ++i) list.slot[i] = kInvalidId;
         std::pair<float, uint32_t> ranked[RecordIndex::kMaxQuery];
         size_t n = 0;
         for (size_t i = 0; i < found; ++i) {
@@ -70,10 +68,11 @@ void RecordGrid::fillCell(const VisibilityCache& cache, int x, int y, int z) {
         for (size_t i = 0; i < std::min<size_t>(n, kGridCandidates); ++i) {
             const Record& r = cache.record(ranked[i].second);
             list.slot[i] = ranked[i].second;
-            list.serial[i] = r.serial;
-            list.px[i] = r.p.x, list.py[i] = r.p.y, list.pz[i] = r.p.z;
-            list.nx[i] = r.n.x, list.ny[i] = r.n.y, list.nz[i] = r.n.z;
-            list.count = uint32_t(i + 1);
+            list.serial[i] = uint16_t(r.serial);
+            for (int a = 0; a < 3; ++a) {
+                list.offset[i][a] = int16_t(clamp(std::lround((r.p[a] - centre[a]) / step), -32767l, 32767l));
+                list.normal[i][a] = int8_t(std::lround(clamp(r.n[a], -1.0f, 1.0f) * 127.0f));
+            }
         }
     }
 }
@@ -89,24 +88,27 @@ void RecordGrid::updateAround(const VisibilityCache& cache, Vec3 p, int radius) 
 }
 
 size_t RecordGrid::weightedNearest(const VisibilityCache& cache, Vec3 p, Vec3 n, size_t k,
-                                   uint32_t* slots, float* weights, Vec3* positions,
-                                   Vec3* normals, uint32_t* serials) const {
+                                   uint32_t* slots, float* weights, Vec3* normals,
+                                   uint32_t* serials) const {
     (void)cache;
-    const CandidateList& list = candidates(p, n);
+    Vec3 centre;
+    const CandidateList& list = m_lists[cellOf(p, &centre) * 6 + normalBin(n)];
     // w (SPEC 4) for all candidates at once, from the copies the list holds.
     float w[kGridCandidates];
-    const float invScale = 1.0f / m_scale;
-    for (int i = 0; i < kGridCandidates; ++i)
-        w[i] = queryWeight(p, n, Vec3(list.px[i], list.py[i], list.pz[i]),
-                           Vec3(list.nx[i], list.ny[i], list.nz[i]), invScale);
+    Vec3 recordN[kGridCandidates];
+    const float invScale = 1.0f / m_scale, step = m_cell / kOffsetSteps;
+    for (int i = 0; i < kGridCandidates; ++i) {
+        Vec3 recordP = centre + Vec3(list.offset[i][0], list.offset[i][1], list.offset[i][2]) * step;
+        recordN[i] = Vec3(list.normal[i][0], list.normal[i][1], list.normal[i][2]) * (1.0f / 127.0f);
+        w[i] = queryWeight(p, n, recordP, recordN[i], invScale);
+    }
     size_t count = 0;
     int index[kGridCandidates];
     for (int i = 0; i < kGridCandidates; ++i) count = insertByWeight(w[i], i, count, k, weights, index);
     for (size_t j = 0; j < count; ++j) {
         const int i = index[j];
         slots[j] = list.slot[i];
-        if (positions) positions[j] = Vec3(list.px[i], list.py[i], list.pz[i]);
-        if (normals) normals[j] = Vec3(list.nx[i], list.ny[i], list.nz[i]);
+        if (normals) normals[j] = recordN[i];
         if (serials) serials[j] = list.serial[i];
     }
     return count;

@@ -10,21 +10,25 @@
 #include <vector>
 
 #include "viscache/cache/visibility_cache.h"
+#include "viscache/util/large_array.h"
 
 namespace viscache {
 
 /// Candidates kept per cell and normal bin.
 inline constexpr int kGridCandidates = 4;
 
-/// The candidates of one cell and normal bin, with their positions and normals copied in
-/// (structure of arrays): ranking them reads one contiguous block instead of eight records.
-struct CandidateList {
+/// The candidates of one cell and normal bin, with their positions and normals copied in,
+/// quantised so that the list is one cache line: ranking them is one memory access instead
+/// of four records'. The copies only rank candidates; callers read the exact position and
+/// frame from the chosen record.
+struct alignas(64) CandidateList {
     uint32_t slot[kGridCandidates];
-    uint32_t serial[kGridCandidates];  ///< Record::serial when copied: detects a reused slot
-    float px[kGridCandidates], py[kGridCandidates], pz[kGridCandidates];
-    float nx[kGridCandidates], ny[kGridCandidates], nz[kGridCandidates];
-    uint32_t count = 0;
+    uint16_t serial[kGridCandidates];  ///< low bits of Record::serial: detects a reused slot
+    /// Record position minus the cell centre, in units of the cell size / kOffsetSteps.
+    int16_t offset[kGridCandidates][3];
+    int8_t normal[kGridCandidates][3];  ///< unit normal times 127; zero for unused entries
 };
+static_assert(sizeof(CandidateList) == 64);
 
 /// Grid of precomputed record candidates. It copies record positions: after the cache
 /// changes, update the cells around every record removed or added (updateAround) or rebuild
@@ -41,26 +45,24 @@ public:
     void updateAround(const VisibilityCache& cache, Vec3 p, int radius = 2);
     /// True if `slot` still holds the record with `serial` (the list's copy is current).
     static bool candidateIsCurrent(const VisibilityCache& cache, uint32_t slot, uint32_t serial) {
-        return cache.alive(slot) && cache.record(slot).serial == serial;
+        return cache.alive(slot) && uint16_t(cache.record(slot).serial) == uint16_t(serial);
     }
+    /// Offsets are stored in steps of the cell size / kOffsetSteps (about a thousandth of the
+    /// scale s), up to 128 cells from the centre.
+    static constexpr float kOffsetSteps = 256.0f;
 
-    /// The candidates for a query at p with normal n.
-    const CandidateList& candidates(Vec3 p, Vec3 n) const {
-        return m_lists[cellOf(p) * 6 + normalBin(n)];
-    }
 
     /// Starts loading the candidates for (p, n) into the cache (batched queries).
     void prefetch(Vec3 p, Vec3 n) const {
-        const char* list = reinterpret_cast<const char*>(&m_lists[cellOf(p) * 6 + normalBin(n)]);
-        for (size_t b = 0; b < sizeof(CandidateList); b += 64) __builtin_prefetch(list + b);
+        __builtin_prefetch(&m_lists[cellOf(p) * 6 + normalBin(n)]);
     }
 
     /// Up to `k` (<= kGridCandidates) candidates with the highest w at (p, n), highest first:
-    /// their slots, weights and (optional) the records' positions and normals as the grid
-    /// holds them, so callers need not touch the records.
+    /// their slots, weights and (optional) the records' normals as the grid holds them
+    /// (quantised) and the serials to check candidateIsCurrent with.
     size_t weightedNearest(const VisibilityCache& cache, Vec3 p, Vec3 n, size_t k,
-                           uint32_t* slots, float* weights, Vec3* positions = nullptr,
-                           Vec3* normals = nullptr, uint32_t* serials = nullptr) const;
+                           uint32_t* slots, float* weights, Vec3* normals = nullptr,
+                           uint32_t* serials = nullptr) const;
 
     size_t cellCount() const { return m_lists.size() / 6; }
 
@@ -71,18 +73,22 @@ private:
         if (ay >= az) return n.y >= 0 ? 2 : 3;
         return n.z >= 0 ? 4 : 5;
     }
-    size_t cellOf(Vec3 p) const {
+    size_t cellOf(Vec3 p, Vec3* centre = nullptr) const {
         int x = clamp(int((p.x - m_lo.x) * m_invCell), 0, m_dims[0] - 1);
         int y = clamp(int((p.y - m_lo.y) * m_invCell), 0, m_dims[1] - 1);
         int z = clamp(int((p.z - m_lo.z) * m_invCell), 0, m_dims[2] - 1);
+        if (centre) *centre = cellCentre(x, y, z);
         return (size_t(z) * m_dims[1] + y) * m_dims[0] + x;
+    }
+    Vec3 cellCentre(int x, int y, int z) const {
+        return m_lo + Vec3(float(x) + 0.5f, float(y) + 0.5f, float(z) + 0.5f) * m_cell;
     }
     void fillCell(const VisibilityCache& cache, int x, int y, int z);
 
     Vec3 m_lo;
     float m_cell = 1.0f, m_invCell = 1.0f;
     int m_dims[3] = {1, 1, 1};
-    std::vector<CandidateList> m_lists;
+    LargeArray<CandidateList> m_lists;
     float m_scale = 1.0f;
 };
 
