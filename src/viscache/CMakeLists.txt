@@ -2,6 +2,7 @@
 add_library(viscache_lib
     # util
     util/log.cpp
+    util/memory.cpp
     util/transform.cpp
     util/progress.cpp
     util/distribution.cpp

@@ -1,7 +1,5 @@
 #include "viscache/cache/persistence.h"
 
-#include <unistd.h>
-
 #include <array>
 #include <bit>
 #include <cmath>
@@ -15,6 +13,7 @@
 #include "viscache/cache/scene_fingerprint.h"
 #include "viscache/util/error.h"
 #include "viscache/util/fnv1a.h"
+#include "viscache/util/memory.h"
 
 namespace viscache {
 
@@ -113,12 +112,6 @@ uint64_t sectionBytes(uint32_t texels) {
 }
 
 bool finite(Vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
-
-size_t physicalMemory() {
-    long pages = sysconf(_SC_PHYS_PAGES), pageSize = sysconf(_SC_PAGE_SIZE);
-    return pages > 0 && pageSize > 0 ? size_t(pages) * size_t(pageSize)
-                                     : std::numeric_limits<size_t>::max();
-}
 
 /// Reads a cache file section by section, verifying each checksum before anything of the
 /// section is used. Every size is checked against the file's size before it is read or
@@ -367,7 +360,7 @@ std::unique_ptr<VisibilityCache> loadCache(const std::string& path, const Scene&
     // Capacity is the one size the file's length does not bound (a cache may be mostly
     // empty): refuse what this machine cannot hold rather than fail inside the allocator.
     const size_t need = VisibilityCache::bytesPerRecord(h.config.mapResolution) * h.config.capacity;
-    if (need > physicalMemory())
+    if (need > physicalMemoryBytes())
         throw Error(fmt::format("{}: the cache needs {:.1f} GiB ({} records), more than this "
                                 "machine's memory",
                                 path, double(need) / double(1ull << 30), h.config.capacity));

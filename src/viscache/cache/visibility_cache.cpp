@@ -5,13 +5,28 @@
 #include <algorithm>
 
 #include "viscache/util/error.h"
+#include "viscache/util/memory.h"
 
 namespace viscache {
 
-VisibilityCache::VisibilityCache(const CacheConfig& config)
-    : m_config(config), m_layout(config.mapResolution), m_texels(m_layout.texelCount()),
-      m_index(size_t(config.capacity) * 64 + 1024) {
+namespace {
+
+/// `config`, once its capacity is known to fit in memory: checked before the first member
+/// (the record index) allocates anything from it.
+const CacheConfig& checkedConfig(const CacheConfig& config) {
     if (config.capacity == 0) throw Error("the visibility cache needs a capacity of at least 1");
+    const double perRecord = double(VisibilityCache::bytesPerRecord(config.mapResolution));
+    requireMemory(perRecord * config.capacity,
+                  "a visibility cache of " + std::to_string(config.capacity) +
+                      " records at map resolution " + std::to_string(config.mapResolution));
+    return config;
+}
+
+}  // namespace
+
+VisibilityCache::VisibilityCache(const CacheConfig& config)
+    : m_config(checkedConfig(config)), m_layout(config.mapResolution),
+      m_texels(m_layout.texelCount()), m_index(size_t(config.capacity) * 64 + 1024) {
     m_records.resize(config.capacity);
     // Uninitialised: pages are touched for the first time when maps are rendered.
     m_distances = LargeArray<TexelDistance>(size_t(config.capacity) * m_texels);

@@ -5,13 +5,40 @@
 #include <algorithm>
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "viscache/util/error.h"
+#include "viscache/util/memory.h"
 
 namespace viscache {
 
+namespace {
+
+/// `width`, once a film of width x height is known to fit (checked before any member allocates).
+int checkedWidth(int width, int height) {
+    if (width <= 0 || height <= 0)
+        throw Error(fmt::format("film resolution must be positive, got {}x{}", width, height));
+    requireFilmMemory(width, height, "");
+    return width;
+}
+
+}  // namespace
+
+double filmBytes(int width, int height) {
+    constexpr double kPerPixel =
+        sizeof(std::array<double, 3>) + sizeof(uint32_t) + sizeof(Color) + 3;
+    return double(width) * double(height) * kPerPixel;
+}
+
+void requireFilmMemory(int width, int height, const std::string& where) {
+    requireMemory(filmBytes(width, height),
+                  fmt::format("{}{}a film of {}x{} pixels", where, where.empty() ? "" : ": ",
+                              width, height));
+}
+
 Film::Film(int width, int height)
-    : m_width(width), m_height(height), m_sum(size_t(width) * height, {0.0, 0.0, 0.0}),
-      m_count(size_t(width) * height, 0) {}
+    : m_width(checkedWidth(width, height)), m_height(height),
+      m_sum(size_t(width) * height, {0.0, 0.0, 0.0}), m_count(size_t(width) * height, 0) {}
 
 Color Film::pixel(int x, int y) const {
     size_t i = size_t(y) * m_width + x;

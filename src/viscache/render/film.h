@@ -18,6 +18,7 @@ using ImageMetadata = std::map<std::string, std::string>;
 /// Accumulates samples per pixel. Each pixel is written by one thread at a time (tiles).
 class Film {
 public:
+    /// Throws Error when the film would not fit in this machine's memory (filmBytes).
     Film(int width, int height);
 
     /// Adds one radiance sample to pixel (x, y).
@@ -45,6 +46,14 @@ private:
     std::vector<std::array<double, 3>> m_sum;  // double: thousands of passes stay exact enough
     std::vector<uint32_t> m_count;
 };
+
+/// Bytes a film of width x height pixels holds while rendering and writing its image (sums,
+/// counts, the image and its 8-bit copy): what is checked against memory before allocating.
+double filmBytes(int width, int height);
+
+/// Throws Error "`where`: a film of WxH pixels needs ..., more than this machine's ..." when
+/// filmBytes(width, height) exceeds physical memory; `where` names the input that asked for it.
+void requireFilmMemory(int width, int height, const std::string& where);
 
 /// Writes `image` to `path`: linear float RGB for .exr (with `metadata` as string attributes),
 /// sRGB-encoded 8-bit for .png/.jpg. Throws Error naming the file when it cannot be written.

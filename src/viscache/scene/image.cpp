@@ -4,6 +4,8 @@
 
 #include <filesystem>
 
+#include "viscache/util/memory.h"
+
 namespace viscache {
 
 namespace {
@@ -19,6 +21,7 @@ Image loadImage(const std::string& path, bool srgbToLinear, const SourceLocation
         std::string prefix = where.file.empty() && where.line == 0 ? "" : where.toString() + ": ";
         return Error(prefix + "cannot read image '" + path + "': " + why);
     };
+    if (std::filesystem::is_directory(path, ec)) throw fail("is a directory");
     // pbrt ignores alpha: ask for the stored colour, not colour premultiplied by alpha.
     OIIO::ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1);
@@ -27,6 +30,10 @@ Image loadImage(const std::string& path, bool srgbToLinear, const SourceLocation
     const OIIO::ImageSpec& spec = in->spec();
     int w = spec.width, h = spec.height, nc = spec.nchannels;
     if (w <= 0 || h <= 0 || nc <= 0) throw fail("empty image");
+    // The header's size, before it is allocated: float channels, then the RGB image.
+    requireMemory(double(w) * double(h) * (double(nc) * sizeof(float) + sizeof(Color)),
+                  (where.line > 0 ? where.toString() + ": " : std::string()) + "image '" + path +
+                      "' of " + std::to_string(w) + "x" + std::to_string(h) + " pixels");
     std::vector<float> data(size_t(w) * h * nc);
     // read_image returns scanlines top to bottom for every format, PFM included (OIIO flips
     // PFM's bottom-to-top storage itself; ImageTest.PfmRowZeroIsTop checks this).

@@ -8,6 +8,7 @@
 #include "viscache/scene/light.h"
 #include "viscache/scene/material.h"
 #include "viscache/scene/mesh.h"
+#include "viscache/util/error.h"
 #include "viscache/util/transform.h"
 
 namespace viscache {
@@ -26,6 +27,7 @@ struct Scene {
     CameraDesc camera;
     int width = 640;       ///< Film "image" xresolution
     int height = 480;      ///< Film "image" yresolution
+    SourceLocation filmLocation;  ///< the Film directive that set them (empty: defaults)
     int maxDepth = 5;      ///< Integrator "maxdepth" (pbrt's default 5)
     int pixelSamples = 16; ///< Sampler "pixelsamples" (a hint; the CLI sets the real count)
     std::string source;    ///< file it was loaded from, or "<builtin:NAME>"
