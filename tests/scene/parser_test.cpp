@@ -189,7 +189,9 @@ TEST(Parser, MalformedInputNamesTheSpot) {
          "parameter 'radius' of type 'float' expects numbers, got \"two\""},
         {"Shape \"s\" \"string name\" [ 3 ]", "t.pbrt:1:27", "expects quoted strings"},
         {"Shape \"s\" \"bool b\" \"yes\"", "t.pbrt:1:20", "expects \"true\" or \"false\""},
-        {"Shape \"s\" \"float r\" [ 1 2", "t.pbrt:1:26", "expected a value or ']' for parameter 'r'"},
+        // At the bracket, not at the end of the file where the values ran out.
+        {"Shape \"s\" \"float r\" [ 1 2\n\n", "t.pbrt:1:21",
+         "'[' is never closed (values of parameter 'r')"},
         {"Shape \"s\" \"float r\" WorldBegin", "t.pbrt:1:21", "expected a value for parameter 'r'"},
         {"ActiveTransform Sometimes", "t.pbrt:1:17", "StartTime, EndTime or All"},
     };
@@ -200,15 +202,16 @@ TEST(Parser, MalformedInputNamesTheSpot) {
     }
 }
 
-TEST(Parser, UnknownDirectiveWarnsAndSkipsItsArguments) {
-    int before = warningCount();
-    testing::internal::CaptureStderr();
-    Recorder r = parse("Frobnicate \"x\" [ 1 2 Foo ] \"bool b\" true 3\nWorldBegin\n");
-    std::string err = testing::internal::GetCapturedStderr();
-    EXPECT_EQ(warningCount(), before + 1);
-    EXPECT_NE(err.find("t.pbrt:1:1: unknown directive 'Frobnicate'"), std::string::npos) << err;
-    ASSERT_EQ(r.calls.size(), 2u);
-    EXPECT_EQ(r.calls[0], "WorldBegin @t.pbrt:2:1");
+// pbrt-v4 stops at an unknown directive: a misspelt Shape would otherwise vanish silently.
+TEST(Parser, UnknownDirectiveIsAnErrorAtItsLocation) {
+    try {
+        parse("WorldBegin\n  Frobnicate \"x\" [ 1 2 ]\n");
+        FAIL() << "no error";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("t.pbrt:2:3: unknown directive 'Frobnicate'"),
+                  std::string::npos)
+            << e.what();
+    }
 }
 
 TEST(Parser, IncludeResolvesAgainstTheIncludingFile) {

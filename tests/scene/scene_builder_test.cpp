@@ -1,6 +1,7 @@
 // Building scenes from pbrt-v3 text: graphics state, transforms, camera, materials, area
 // lights, shapes and their validation, and the shared production scenes.
 #include <gmock/gmock.h>
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -11,6 +12,7 @@
 
 #include "support/scenes.h"
 #include "support/temp_files.h"
+#include "viscache/scene/scene_builder.h"
 #include "viscache/scene/scene_loader.h"
 #include "viscache/util/error.h"
 #include "viscache/util/log.h"
@@ -208,14 +210,37 @@ TEST(SceneBuilder, UnbalancedEndsAreErrorsWithLocation) {
                 HasSubstr("t.pbrt:3:1: TransformEnd does not match the AttributeBegin at t.pbrt:2:1"));
 }
 
-TEST(SceneBuilder, UnclosedBlocksWarnAtWorldEndAndAtEndOfFile) {
-    int before = warningCount();
-    load(world("AttributeBegin\nTransformBegin\n"));
-    EXPECT_EQ(warningCount(), before + 2);
-    before = warningCount();
-    Scene s = load("WorldBegin\nAttributeBegin\n" + std::string(kTriangle));  // no WorldEnd
-    EXPECT_EQ(warningCount(), before + 1);
-    EXPECT_EQ(s.meshes.size(), 1u);
+// pbrt-v3 warned; pbrt-v4 refuses the scene ("Missing end to AttributeBegin"), as we do.
+TEST(SceneBuilder, UnclosedBlocksAreErrorsAtWorldEndAndAtEndOfFile) {
+    EXPECT_THAT(errorOf(world("AttributeBegin\nTransformBegin\n")),
+                HasSubstr("t.pbrt:3:1: TransformBegin without a matching TransformEnd (2 blocks "
+                          "are open at t.pbrt:4:1)"));
+    EXPECT_THAT(errorOf("WorldBegin\nAttributeBegin\n" + std::string(kTriangle)),
+                HasSubstr("t.pbrt:2:1: AttributeBegin without a matching AttributeEnd"));
+    EXPECT_THAT(errorOf("WorldBegin\nObjectBegin \"o\"\n"),
+                HasSubstr("ObjectBegin \"o\" without ObjectEnd"));
+}
+
+TEST(SceneBuilder, NoWorldBeginIsAnError) {
+    EXPECT_THAT(errorOf("LookAt 0 0 1  0 0 0  0 1 0\n"),
+                HasSubstr("t.pbrt:2:1: end of file before WorldBegin"));
+}
+
+TEST(SceneBuilder, BlockNestingDepthIsBounded) {
+    std::string deep;
+    for (int i = 0; i < kMaxBlockDepth; ++i) deep += i % 2 ? "AttributeBegin\n" : "TransformBegin\n";
+    std::string closing;
+    for (int i = kMaxBlockDepth; i-- > 0;) closing += i % 2 ? "AttributeEnd\n" : "TransformEnd\n";
+    EXPECT_NO_THROW(load(world(deep + closing)));  // at the limit: fine
+    EXPECT_THAT(errorOf(world(deep + "AttributeBegin\n")),
+                HasSubstr(fmt::format("t.pbrt:{}:1: AttributeBegin nested deeper than {} blocks",
+                                      kMaxBlockDepth + 2, kMaxBlockDepth)));
+}
+
+TEST(SceneBuilder, NumbersPastFloatRangeAreErrorsNamingTheParameter) {
+    EXPECT_THAT(errorOf(world("Shape \"sphere\" \"float radius\" -3.5e38\n")),
+                HasSubstr("t.pbrt:2:16: parameter 'radius': value -3.5e+38 is out of the range "
+                          "of a float"));
 }
 
 TEST(SceneBuilder, ReverseOrientationAndMirroringFlipNormals) {

@@ -44,6 +44,14 @@ void expectMultiple(const Param& p, size_t k, const std::string& what) {
                                             what, valueCount(p)));
 }
 
+/// `v` as a float; values past float's range would become infinities deep in the renderer.
+float toFloat(const Param& p, double v) {
+    if (std::abs(v) > double(std::numeric_limits<float>::max()))
+        throw Error(p.location, fmt::format("parameter '{}': value {} is out of the range of a "
+                                            "float", p.name, v));
+    return float(v);
+}
+
 int toInt(const Param& p, double v) {
     if (v != std::floor(v) || v < double(std::numeric_limits<int>::min()) ||
         v > double(std::numeric_limits<int>::max()))
@@ -120,7 +128,7 @@ float ParamSet::getFloat(const std::string& name, float def) const {
     if (!isOneOf(p->type, {"float", "integer"})) throwType(*p, "'float'");
     expectCount(*p, 1, "float");
     p->used = true;
-    return float(p->numbers[0]);
+    return toFloat(*p, p->numbers[0]);
 }
 
 int ParamSet::getInt(const std::string& name, int def) const {
@@ -170,7 +178,7 @@ Vec3 ParamSet::getPoint(const std::string& name, Vec3 def) const {
     if (!isOneOf(p->type, {"point", "point3"})) throwType(*p, "'point'");
     expectCount(*p, 3, "point");
     p->used = true;
-    return {float(p->numbers[0]), float(p->numbers[1]), float(p->numbers[2])};
+    return {toFloat(*p, p->numbers[0]), toFloat(*p, p->numbers[1]), toFloat(*p, p->numbers[2])};
 }
 
 Vec3 ParamSet::getVector(const std::string& name, Vec3 def) const {
@@ -179,7 +187,7 @@ Vec3 ParamSet::getVector(const std::string& name, Vec3 def) const {
     if (!isOneOf(p->type, {"vector", "vector3", "normal", "normal3"})) throwType(*p, "'vector'");
     expectCount(*p, 3, "vector");
     p->used = true;
-    return {float(p->numbers[0]), float(p->numbers[1]), float(p->numbers[2])};
+    return {toFloat(*p, p->numbers[0]), toFloat(*p, p->numbers[1]), toFloat(*p, p->numbers[2])};
 }
 
 Color ParamSet::getRGB(const std::string& name, Color def) const {
@@ -188,7 +196,8 @@ Color ParamSet::getRGB(const std::string& name, Color def) const {
     if (isOneOf(p->type, {"rgb", "color"})) {
         expectCount(*p, 3, "rgb");
         p->used = true;
-        return Color(float(p->numbers[0]), float(p->numbers[1]), float(p->numbers[2]));
+        return Color(toFloat(*p, p->numbers[0]), toFloat(*p, p->numbers[1]),
+                     toFloat(*p, p->numbers[2]));
     }
     if (p->type == "spectrum") {
         if (!p->strings.empty()) {
@@ -201,7 +210,7 @@ Color ParamSet::getRGB(const std::string& name, Color def) const {
         }
         if (p->numbers.size() == 1) {
             p->used = true;
-            return Color(float(p->numbers[0]));
+            return Color(toFloat(*p, p->numbers[0]));
         }
         if (p->numbers.empty() || p->numbers.size() % 2 != 0)
             throw Error(p->location,
@@ -221,7 +230,7 @@ Color ParamSet::getRGB(const std::string& name, Color def) const {
                         fmt::format("parameter '{}' expects a temperature and optional scale "
                                     "(1 or 2 values), got {}",
                                     p->name, valueCount(*p)));
-        float scale = p->numbers.size() == 2 ? float(p->numbers[1]) : 1.0f;
+        float scale = p->numbers.size() == 2 ? toFloat(*p, p->numbers[1]) : 1.0f;
         p->used = true;
         return blackbodyRgb(p->numbers[0]) * scale;
     }
@@ -246,7 +255,10 @@ std::vector<float> ParamSet::getFloats(const std::string& name) const {
     if (!isOneOf(p->type, {"float", "integer"})) throwType(*p, "'float'");
     expectMultiple(*p, 1, "float values");
     p->used = true;
-    return std::vector<float>(p->numbers.begin(), p->numbers.end());
+    std::vector<float> out;
+    out.reserve(p->numbers.size());
+    for (double v : p->numbers) out.push_back(toFloat(*p, v));
+    return out;
 }
 
 std::vector<int> ParamSet::getInts(const std::string& name) const {
@@ -269,7 +281,8 @@ std::vector<Vec3> ParamSet::getPoints(const std::string& name) const {
     std::vector<Vec3> out;
     out.reserve(p->numbers.size() / 3);
     for (size_t i = 0; i + 2 < p->numbers.size(); i += 3)
-        out.emplace_back(float(p->numbers[i]), float(p->numbers[i + 1]), float(p->numbers[i + 2]));
+        out.emplace_back(toFloat(*p, p->numbers[i]), toFloat(*p, p->numbers[i + 1]),
+                         toFloat(*p, p->numbers[i + 2]));
     p->used = true;
     return out;
 }
@@ -282,7 +295,8 @@ std::vector<Vec3> ParamSet::getNormals(const std::string& name) const {
     std::vector<Vec3> out;
     out.reserve(p->numbers.size() / 3);
     for (size_t i = 0; i + 2 < p->numbers.size(); i += 3)
-        out.emplace_back(float(p->numbers[i]), float(p->numbers[i + 1]), float(p->numbers[i + 2]));
+        out.emplace_back(toFloat(*p, p->numbers[i]), toFloat(*p, p->numbers[i + 1]),
+                         toFloat(*p, p->numbers[i + 2]));
     p->used = true;
     return out;
 }

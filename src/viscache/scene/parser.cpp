@@ -8,7 +8,6 @@
 #include <vector>
 
 #include "viscache/scene/tokenizer.h"
-#include "viscache/util/log.h"
 
 namespace viscache {
 
@@ -133,10 +132,15 @@ ParamSet readParams(Tokenizer& in, const SourceLocation& directive) {
             throw Error(decl.location,
                         fmt::format("unknown parameter type '{}' for '{}'", type, name));
         if (in.peek().kind == TokenKind::LeftBracket) {
-            in.next();
+            const Token open = in.next();
             while (true) {
                 Token v = in.next();
                 if (v.kind == TokenKind::RightBracket) break;
+                // Pointing at the bracket finds the spot; "got end of file" would not.
+                if (v.kind == TokenKind::End)
+                    throw Error(open.location,
+                                fmt::format("'[' is never closed (values of parameter '{}')",
+                                            name));
                 if (!isValueToken(v))
                     expected(v, fmt::format("a value or ']' for parameter '{}'", name));
                 addValue(p, kind, v);
@@ -149,20 +153,6 @@ ParamSet readParams(Tokenizer& in, const SourceLocation& directive) {
         set.add(std::move(p));
     }
     return set;
-}
-
-/// Skips the arguments of an unknown directive: everything up to the next bare word that is
-/// not a value.
-void skipArguments(Tokenizer& in) {
-    int depth = 0;
-    while (true) {
-        const Token& t = in.peek();
-        if (t.kind == TokenKind::End) return;
-        if (depth == 0 && t.kind == TokenKind::Identifier && !isBoolWord(t)) return;
-        if (t.kind == TokenKind::LeftBracket) ++depth;
-        if (t.kind == TokenKind::RightBracket && depth > 0) --depth;
-        in.next();
-    }
 }
 
 std::string directoryOf(const std::string& path) {
@@ -315,8 +305,8 @@ private:
         } else if (d == "Include" || d == "Import") {
             include(str("a file name"), site);
         } else {
-            warn("{}: unknown directive '{}' ignored", site.location.toString(), d);
-            skipArguments(in);
+            // pbrt-v4 stops here too: a misspelt directive would silently drop what it holds.
+            throw Error(site.location, fmt::format("unknown directive '{}'", d));
         }
     }
 

@@ -7,6 +7,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -419,6 +420,10 @@ PlyMesh parsePly(std::string_view data, const std::string& name) {
 }
 
 PlyMesh readPly(const std::string& path) {
+    // An ifstream opens a directory and reads nothing: name the real problem.
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+        throw Error(path + ": is a directory, not a PLY file");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw MissingFileError(SourceLocation{}, path);
     std::ostringstream ss;

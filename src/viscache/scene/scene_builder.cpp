@@ -157,6 +157,7 @@ void SceneBuilder::film(const std::string& type, const ParamSet& params, const D
         throw Error(site.location, fmt::format("film resolution must be positive, got {}x{}", w, h));
     m_scene.width = w;
     m_scene.height = h;
+    m_scene.filmLocation = site.location;
     markAllUsed(params);  // file name, crop window, ...: the CLI decides the output
 }
 
@@ -205,45 +206,53 @@ void SceneBuilder::mediumInterface(const std::string&, const std::string&, const
 void SceneBuilder::worldBegin(const DirectiveSite& site) {
     if (m_inWorld) throw Error(site.location, "WorldBegin inside the world block");
     m_inWorld = true;
+    m_sawWorld = true;
     m_state.ctm = Transform();
     m_endTimeOnly = false;
     m_coordinateSystems["world"] = Transform();
 }
 
-void SceneBuilder::warnUnclosed() {
-    for (const Saved& s : m_stack)
-        warn("{}: {} without a matching {}", s.begin.toString(),
-             s.attribute ? "AttributeBegin" : "TransformBegin",
-             s.attribute ? "AttributeEnd" : "TransformEnd");
-    m_stack.clear();
+// pbrt-v3 warned about blocks left open; pbrt-v4 refuses the scene, and so do we: an
+// unbalanced file usually lost a line, and what follows it has the wrong transform.
+void SceneBuilder::refuseUnclosed(const DirectiveSite& site) const {
+    if (m_currentObject)
+        throw Error(site.location,
+                    fmt::format("ObjectBegin \"{}\" without ObjectEnd", *m_currentObject));
+    if (m_stack.empty()) return;
+    const Saved& s = m_stack.back();
+    std::string more = m_stack.size() > 1
+                           ? fmt::format(" ({} blocks are open at {})", m_stack.size(),
+                                         site.location.toString())
+                           : std::string();
+    throw Error(s.begin, fmt::format("{} without a matching {}{}",
+                                     s.attribute ? "AttributeBegin" : "TransformBegin",
+                                     s.attribute ? "AttributeEnd" : "TransformEnd", more));
 }
 
 void SceneBuilder::worldEnd(const DirectiveSite& site) {
     requireWorld("WorldEnd", site);
-    if (m_currentObject) {
-        warn("{}: ObjectBegin \"{}\" without ObjectEnd", site.location.toString(), *m_currentObject);
-        m_currentObject.reset();
-    }
-    warnUnclosed();
+    refuseUnclosed(site);
     m_inWorld = false;
 }
 
 void SceneBuilder::endOfInput(const DirectiveSite& site) {
-    if (m_currentObject) {
-        warn("{}: ObjectBegin \"{}\" without ObjectEnd", site.location.toString(), *m_currentObject);
-        m_currentObject.reset();
-    }
-    warnUnclosed();
+    refuseUnclosed(site);
+    if (!m_sawWorld) throw Error(site.location, "end of file before WorldBegin");
     m_missing->throwIfAny();
 }
 
-void SceneBuilder::attributeBegin(const DirectiveSite& site) {
-    m_stack.push_back({true, m_state, m_state.ctm, m_endTimeOnly, site.location});
+void SceneBuilder::pushBlock(bool attribute, const DirectiveSite& site) {
+    // A bound on input depth: the stack is a vector, but each entry copies the state.
+    if (m_stack.size() >= size_t(kMaxBlockDepth))
+        throw Error(site.location, fmt::format("{} nested deeper than {} blocks",
+                                               attribute ? "AttributeBegin" : "TransformBegin",
+                                               kMaxBlockDepth));
+    m_stack.push_back({attribute, attribute ? m_state : GraphicsState{}, m_state.ctm,
+                       m_endTimeOnly, site.location});
 }
 
-void SceneBuilder::transformBegin(const DirectiveSite& site) {
-    m_stack.push_back({false, GraphicsState{}, m_state.ctm, m_endTimeOnly, site.location});
-}
+void SceneBuilder::attributeBegin(const DirectiveSite& site) { pushBlock(true, site); }
+void SceneBuilder::transformBegin(const DirectiveSite& site) { pushBlock(false, site); }
 
 void SceneBuilder::popBlock(bool attribute, const DirectiveSite& site) {
     const char* end = attribute ? "AttributeEnd" : "TransformEnd";

@@ -16,6 +16,10 @@
 
 namespace viscache {
 
+/// AttributeBegin/TransformBegin blocks open at once beyond this are an error: real scenes
+/// nest a dozen deep, and each open block holds a copy of the graphics state.
+inline constexpr int kMaxBlockDepth = 4096;
+
 /// ParserTarget that accumulates a Scene. Usage: parse into it, then call finish() once.
 class SceneBuilder final : public ParserTarget {
 public:
@@ -107,8 +111,10 @@ private:
                                                   const DirectiveSite& site) const;
     uint32_t addMaterial(std::shared_ptr<const Material> m);
     uint32_t currentMaterial();
+    void pushBlock(bool attribute, const DirectiveSite& site);
     void popBlock(bool attribute, const DirectiveSite& site);
-    void warnUnclosed();
+    /// Throws for a block or object definition still open at WorldEnd or the end of input.
+    void refuseUnclosed(const DirectiveSite& site) const;
     void addMesh(TriangleMesh mesh, const DirectiveSite& site);
 
     LoadOptions m_options;
@@ -119,6 +125,7 @@ private:
     std::vector<Saved> m_stack;
     std::map<std::string, Transform> m_coordinateSystems;
     bool m_inWorld = false;
+    bool m_sawWorld = false;  ///< a WorldBegin was read (pbrt-v4: none is an error)
     bool m_endTimeOnly = false;  ///< ActiveTransform EndTime: transform directives are ignored
     uint32_t m_defaultMaterial = kInvalidId;
     std::optional<std::string> m_currentObject;  ///< inside ObjectBegin NAME

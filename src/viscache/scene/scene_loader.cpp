@@ -12,6 +12,8 @@ namespace viscache {
 
 Scene loadScene(const std::string& path, const LoadOptions& options) {
     if (!std::filesystem::exists(path)) throw MissingFileError(SourceLocation{path, 0, 0}, path);
+    if (std::filesystem::is_directory(path))
+        throw Error(path + ": is a directory, not a scene file");
     std::string ext = std::filesystem::path(path).extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(),
                    [](unsigned char c) { return char(std::tolower(c)); });

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -30,6 +31,10 @@ Tokenizer::Tokenizer(std::string text, std::string fileName)
     : m_text(std::move(text)), m_file(std::move(fileName)) {}
 
 Tokenizer Tokenizer::fromFile(const std::string& path, const SourceLocation& includedFrom) {
+    // An ifstream opens a directory and reads it as empty: say so instead of parsing nothing.
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+        throw Error(includedFrom, path + " is a directory, not a pbrt file");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw MissingFileError(includedFrom, path);
     std::ostringstream ss;
