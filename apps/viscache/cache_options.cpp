@@ -30,9 +30,10 @@ size_t parseByteSize(const std::string& text) {
     else if (suffix == "M" || suffix == "m" || suffix == "MiB") factor = 1024.0 * 1024.0;
     else if (suffix == "G" || suffix == "g" || suffix == "GiB") factor = 1024.0 * 1024.0 * 1024.0;
     else if (!suffix.empty() && suffix != "B") i = 0;
-    if (i == 0) throw Error("--cache-memory " + text + ": expected a byte count such as 800M or 2G");
+    if (i == 0)
+        throw UsageError("--cache-memory " + text + ": expected a byte count such as 800M or 2G");
     double value = std::strtod(text.substr(0, i).c_str(), nullptr) * factor;
-    if (value > 1e15) throw Error("--cache-memory " + text + ": too large");
+    if (value > 1e15) throw UsageError("--cache-memory " + text + ": too large");
     return size_t(value);
 }
 
@@ -44,7 +45,7 @@ CacheConfig cacheConfig(const CacheOptions& o) {
         size_t budget = parseByteSize(o.memory);
         config.capacity = VisibilityCache::capacityForBudget(budget, o.mapResolution);
         if (config.capacity == 0)
-            throw Error("--cache-memory " + o.memory + ": not enough for one record of " +
+            throw UsageError("--cache-memory " + o.memory + ": not enough for one record of " +
                         std::to_string(VisibilityCache::bytesPerRecord(o.mapResolution)) + " bytes");
     } else if (o.records > 0) {
         config.capacity = o.records;

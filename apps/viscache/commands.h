@@ -4,7 +4,16 @@
 
 #include <CLI/CLI.hpp>
 
+#include "viscache/util/error.h"
+
 namespace viscache::cli {
+
+/// A command-line value refused after CLI11 parsed it (--res 8by8): exit status 2, like the
+/// usage errors CLI11 finds itself; errors in input files exit 1.
+class UsageError : public Error {
+public:
+    using Error::Error;
+};
 
 void addRenderCommand(CLI::App& app, int& exitCode);
 void addDiffCommand(CLI::App& app, int& exitCode);

@@ -3,6 +3,7 @@
 #include <charconv>
 #include <chrono>
 
+#include "viscache/render/film.h"
 #include "viscache/scene/default_scenes.h"
 #include "viscache/scene/scene_loader.h"
 #include "viscache/util/error.h"
@@ -31,8 +32,8 @@ std::pair<int, int> resolveResolution(const std::string& res, const Scene& scene
     // 16384^2 pixels of film need 6 GiB: beyond that it is a typo, not a render.
     constexpr int kMaxSide = 16384;
     if (!ok || w <= 0 || h <= 0 || w > kMaxSide || h > kMaxSide)
-        throw Error("--res " + res + ": expected WIDTHxHEIGHT with sides from 1 to " +
-                    std::to_string(kMaxSide) + ", e.g. 640x360");
+        throw UsageError("--res " + res + ": expected WIDTHxHEIGHT with sides from 1 to " +
+                         std::to_string(kMaxSide) + ", e.g. 640x360");
     return {w, h};
 }
 
@@ -46,6 +47,12 @@ std::unique_ptr<SceneSetup> openScene(const std::string& path, const CommonOptio
     setup->accel = std::make_unique<EmbreeScene>(setup->scene);
     auto t2 = Clock::now();
     auto [width, height] = resolveResolution(res, setup->scene);
+    // Refused here, before anything is rendered, naming what asked for the size.
+    requireFilmMemory(width, height,
+                      !res.empty() ? "--res " + res
+                      : setup->scene.filmLocation.file.empty()
+                          ? setup->scene.source
+                          : setup->scene.filmLocation.toString());
     setup->camera = std::make_unique<PerspectiveCamera>(setup->scene.camera, width, height);
     setup->loadSeconds = std::chrono::duration<double>(t1 - t0).count();
     setup->buildSeconds = std::chrono::duration<double>(t2 - t1).count();
