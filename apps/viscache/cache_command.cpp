@@ -11,6 +11,7 @@
 
 #include "cache_options.h"
 #include "commands.h"
+#include "interrupt.h"
 #include "json_report.h"
 #include "refine_loop.h"
 #include "scene_options.h"
@@ -55,6 +56,7 @@ struct CacheVisualizeOptions {
 };
 
 int runCacheBuild(const CacheBuildOptions& o) {
+    const std::atomic<bool>& stop = installInterruptHandlers();
     auto threads = applyCommonOptions(o.common);
     auto setup = openScene(o.scene, o.common);
     const Scene& scene = setup->scene;
@@ -70,7 +72,9 @@ int runCacheBuild(const CacheBuildOptions& o) {
     info("built {} records (capacity {}, maps {}x{}) in {:.2f} s", cache.size(), cache.capacity(),
          cache.config().mapResolution, cache.config().mapResolution, buildSeconds);
 
-    RefineLoopResult loop = runRefinementLoop(accel, camera, cache, refiner, o.steps, o.seed);
+    // A signal ends the refinement early; the cache refined so far is still saved.
+    RefineLoopResult loop =
+        runRefinementLoop(accel, camera, cache, refiner, o.steps, o.seed, "refine", &stop);
     // Saved gamma is that of the final cache, not of the last step's start.
     updateImportance(cache);
 
@@ -82,7 +86,12 @@ int runCacheBuild(const CacheBuildOptions& o) {
     info("wrote {}: {} records, {} bytes ({} in memory); scene {:.2f} s, build {:.2f} s, "
          "{} refinement steps {:.2f} s ({} without a placement), save {:.2f} s",
          o.out, cache.size(), ec ? 0 : fileBytes, cache.bytes(), loadSeconds, buildSeconds,
-         o.steps, loop.seconds, loop.failedPlacements, saveSeconds);
+         loop.steps, loop.seconds, loop.failedPlacements, saveSeconds);
+    if (stop.load()) {
+        info("interrupted after {} of {} refinement steps; the cache so far was saved",
+             loop.steps, o.steps);
+        return interruptedExitCode();
+    }
     return 0;
 }
 

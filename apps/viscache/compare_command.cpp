@@ -141,7 +141,7 @@ int runCompare(const CompareOptions& o) {
                         {"reference", o.reference},
                         {"results", results}};
     writeJsonReport(j, o.json);
-    return stop.load() ? kInterruptedExitCode : 0;
+    return stop.load() ? interruptedExitCode() : 0;
 }
 
 }  // namespace

@@ -1,15 +1,16 @@
 #pragma once
-// SIGINT/SIGTERM handling: the first signal asks the render to stop after its current pass
-// (the image so far is saved); a second one exits at once.
+// SIGINT/SIGTERM handling: the first signal asks the render (or cache refinement) to stop
+// after its current pass or step, so the work so far is saved; a second one exits at once.
 
 #include <atomic>
 
 namespace viscache::cli {
 
-/// Installs the handlers and returns the flag they set.
+/// Installs the handlers (again is harmless) and returns the flag they set.
 const std::atomic<bool>& installInterruptHandlers();
 
-/// Exit status for a render stopped by a signal (128 + SIGINT, as shells report it).
-inline constexpr int kInterruptedExitCode = 130;
+/// Exit status for work stopped by a signal: 128 + its number, as shells report it (130 for
+/// SIGINT, 143 for SIGTERM); 130 when no signal has arrived.
+int interruptedExitCode();
 
 }  // namespace viscache::cli

@@ -9,7 +9,8 @@ namespace viscache::cli {
 
 RefineLoopResult runRefinementLoop(const EmbreeScene& accel, const PerspectiveCamera& camera,
                                    VisibilityCache& cache, CacheRefiner& refiner, int steps,
-                                   uint64_t seed, const char* label) {
+                                   uint64_t seed, const char* label,
+                                   const std::atomic<bool>* stop) {
     using Clock = std::chrono::steady_clock;
     auto secondsSince = [](Clock::time_point t) {
         return std::chrono::duration<double>(Clock::now() - t).count();
@@ -20,6 +21,7 @@ RefineLoopResult runRefinementLoop(const EmbreeScene& accel, const PerspectiveCa
     ProgressBar progress(label, steps, 0, true);  // quiet output disables it
     const auto t0 = Clock::now();
     for (int s = 0; s < steps; ++s) {
+        if (stop && stop->load()) break;
         if (s % kStepsPerFrame == 0) {
             const auto tu = Clock::now();
             cache.decayUtility(kUtilityDecay);
@@ -31,6 +33,7 @@ RefineLoopResult runRefinementLoop(const EmbreeScene& accel, const PerspectiveCa
         if (!r.placed) ++result.failedPlacements;
         result.timings.push_back(r.timings);
         result.gammaVariance.push_back(r.importance.variance);
+        result.steps = s + 1;
         const double elapsed = secondsSince(t0);
         progress.update(s + 1, elapsed, (s + 1) / elapsed, "steps");
     }

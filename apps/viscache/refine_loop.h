@@ -2,6 +2,7 @@
 // The refinement loop shared by `bench refine` and `cache build`: steps of CacheRefiner with
 // utility gathered between them the way a renderer would between frames (SPEC 5).
 
+#include <atomic>
 #include <cstdint>
 #include <vector>
 
@@ -22,6 +23,7 @@ inline constexpr float kUtilityDecay = 0.5f;
 struct RefineLoopResult {
     std::vector<StepTimings> timings;   ///< per step, by phase
     std::vector<double> gammaVariance;  ///< per step: variance of gamma before the step
+    int steps = 0;                      ///< steps run (fewer than asked when stopped)
     int failedPlacements = 0;           ///< steps that found no place for a new record
     double utilitySeconds = 0;          ///< time spent gathering utility
     double seconds = 0;                 ///< wall time of the whole loop
@@ -30,9 +32,10 @@ struct RefineLoopResult {
 /// Runs `steps` refinement steps of `refiner` on `cache`: every kStepsPerFrame steps,
 /// utility decays by kUtilityDecay and kUtilityPathsPerFrame camera paths (bounces 1 to 3)
 /// credit records. Deterministic for `seed`. Shows a progress bar labelled `label` unless
-/// output is quiet.
+/// output is quiet. When `stop` (may be null) becomes true, the loop ends after the current step.
 RefineLoopResult runRefinementLoop(const EmbreeScene& accel, const PerspectiveCamera& camera,
                                    VisibilityCache& cache, CacheRefiner& refiner, int steps,
-                                   uint64_t seed, const char* label = "refine");
+                                   uint64_t seed, const char* label = "refine",
+                                   const std::atomic<bool>* stop = nullptr);
 
 }  // namespace viscache::cli

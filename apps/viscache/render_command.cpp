@@ -57,10 +57,13 @@ std::pair<std::string, std::string> outputPaths(const std::string& out) {
     std::string ext = p.extension().string();
     if (ext == ".exr") return {out, p.replace_extension(".png").string()};
     if (ext == ".png") return {std::filesystem::path(out).replace_extension(".exr").string(), out};
-    throw Error("--out " + out + ": expected a file name ending in .exr or .png");
+    throw UsageError("--out " + out + ": expected a file name ending in .exr or .png");
 }
 
 int runRender(const RenderOptions& o) {
+    // From the start: a signal while the scene loads or the cache builds still ends in an
+    // image (of the passes done, maybe none) and the signal's exit status.
+    const std::atomic<bool>& stop = installInterruptHandlers();
     auto threads = applyCommonOptions(o.common);
     if (o.integrator != "path" && o.integrator != "cache-path")
         throw Error("--integrator " + o.integrator +
@@ -123,7 +126,6 @@ int runRender(const RenderOptions& o) {
             current = k;
         };
     }
-    const std::atomic<bool>& stop = installInterruptHandlers();
     Film film(width, height);
     RenderStats stats = renderProgressive(integrator, film, progressive, &stop);
 
@@ -176,7 +178,7 @@ int runRender(const RenderOptions& o) {
     }
     if (stats.interrupted) {
         info("render interrupted after {} passes; the image so far was saved", stats.passes);
-        return kInterruptedExitCode;
+        return interruptedExitCode();
     }
     return 0;
 }
