@@ -2,6 +2,7 @@
 // Materials are BSDFs evaluated in the local shading frame (z = shading normal). They depend
 // on uv only (textures), so the visibility cache can shade a vertex from its texel payload.
 
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -39,6 +40,13 @@ public:
     virtual bool isTransmissive() const { return false; }
     /// Short type name for messages ("matte", "metal", ...).
     virtual std::string typeName() const = 0;
+    /// Materials one eval() visits, this one included (a mix adds both of its own).
+    virtual uint64_t nestedMaterials() const { return 1; }
 };
+
+/// Mix materials whose eval() would visit more materials than this are refused when built:
+/// the recursion of a long chain of mixes, and the doubling of one whose links mix the same
+/// material twice, are bounded by it.
+inline constexpr uint64_t kMaxNestedMaterials = 1024;
 
 }  // namespace viscache

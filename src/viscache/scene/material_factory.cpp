@@ -2,6 +2,8 @@
 
 #include <atomic>
 
+#include <fmt/format.h>
+
 #include "viscache/scene/materials.h"
 #include "viscache/scene/mix_material.h"
 #include "viscache/scene/textures.h"
@@ -47,7 +49,14 @@ std::shared_ptr<const Material> makeMix(const ParamSet& params, const NamedTextu
         return it == materials->end() ? nullptr : it->second;
     };
     std::shared_ptr<const Material> m1 = lookup(name1), m2 = lookup(name2);
-    if (m1 && m2) return std::make_shared<MixMaterial>(m1, m2, amount);
+    if (m1 && m2) {
+        auto mix = std::make_shared<MixMaterial>(m1, m2, amount);
+        if (mix->nestedMaterials() > kMaxNestedMaterials)
+            throw Error(ctx.location, fmt::format("mix of mix materials nested too far: one "
+                                                  "evaluation would visit more than {} materials",
+                                                  kMaxNestedMaterials));
+        return mix;
+    }
     warn("{}: mix material: named material '{}' not available; using {}",
          ctx.location.toString(), m1 ? name2 : name1,
          m1 ? "'" + name1 + "' alone" : (m2 ? "'" + name2 + "' alone" : "a grey matte"));

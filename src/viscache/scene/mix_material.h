@@ -1,6 +1,7 @@
 #pragma once
 // pbrt-v3's "mix" material: amount * first + (1 - amount) * second, per colour channel.
 
+#include <algorithm>
 #include <memory>
 
 #include "viscache/scene/material.h"
@@ -14,7 +15,9 @@ class MixMaterial final : public Material {
 public:
     MixMaterial(std::shared_ptr<const Material> first, std::shared_ptr<const Material> second,
                 ColorTexturePtr amount)
-        : m_first(std::move(first)), m_second(std::move(second)), m_amount(std::move(amount)) {}
+        : m_first(std::move(first)), m_second(std::move(second)), m_amount(std::move(amount)),
+          m_nested(std::min(1 + m_first->nestedMaterials() + m_second->nestedMaterials(),
+                            kMaxNestedMaterials + 1)) {}
     Color eval(Vec2 uv, Vec3 wo, Vec3 wi) const override;
     float pdf(Vec2 uv, Vec3 wo, Vec3 wi) const override;
     std::optional<BsdfSample> sample(Vec2 uv, Vec3 wo, float uLobe, Vec2 u) const override;
@@ -25,6 +28,7 @@ public:
         return m_first->isTransmissive() || m_second->isTransmissive();
     }
     std::string typeName() const override { return "mix"; }
+    uint64_t nestedMaterials() const override { return m_nested; }
 
 private:
     /// Clamped amount at uv (the first material's colour weight).
@@ -32,6 +36,7 @@ private:
 
     std::shared_ptr<const Material> m_first, m_second;
     ColorTexturePtr m_amount;
+    uint64_t m_nested;
 };
 
 }  // namespace viscache

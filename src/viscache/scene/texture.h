@@ -2,6 +2,9 @@
 // Textures are functions of the surface uv only: the visibility cache stores (material, uv)
 // per texel and must be able to shade from them alone.
 
+#include <algorithm>
+#include <cstdint>
+#include <initializer_list>
 #include <memory>
 
 #include "viscache/util/math.h"
@@ -15,7 +18,21 @@ public:
     virtual ~Texture() = default;
     /// Value at texture coordinates `uv` (v = 0 is the bottom of an image, as in pbrt).
     virtual T eval(Vec2 uv) const = 0;
+    /// Textures one eval() visits, this one included (composites add their inputs').
+    virtual uint64_t lookups() const { return 1; }
 };
+
+/// Textures whose eval() would visit more textures than this are refused when built: a long
+/// chain of scale/mix textures would recurse that deep on every lookup, and a chain whose
+/// links share their inputs doubles the work per link.
+inline constexpr uint64_t kMaxTextureLookups = 4096;
+
+/// 1 + the sum of `inputs`, saturating just past kMaxTextureLookups (so it cannot wrap).
+inline uint64_t compositeLookups(std::initializer_list<uint64_t> inputs) {
+    uint64_t sum = 1;
+    for (uint64_t n : inputs) sum = std::min(sum + n, kMaxTextureLookups + 1);
+    return sum;
+}
 
 using ColorTexture = Texture<Color>;
 using FloatTexture = Texture<float>;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <filesystem>
 
+#include <fmt/format.h>
+
 #include "viscache/scene/image_cache.h"
 #include "viscache/scene/textures.h"
 #include "viscache/util/log.h"
@@ -111,9 +113,10 @@ std::shared_ptr<const Texture<T>> makeImageMap(const ParamSet& params, const Loa
 }
 
 template <typename T>
-std::shared_ptr<const Texture<T>> makeTexture(const std::string& className,
-                                              const ParamSet& params, const NamedTextures& named,
-                                              const LoadContext& ctx) {
+std::shared_ptr<const Texture<T>> makeTextureOfClass(const std::string& className,
+                                                     const ParamSet& params,
+                                                     const NamedTextures& named,
+                                                     const LoadContext& ctx) {
     using Ptr = std::shared_ptr<const Texture<T>>;
     T one = TextureKind<T>::grey(1), zero = TextureKind<T>::grey(0);
     if (className == "imagemap") return makeImageMap<T>(params, ctx);
@@ -139,6 +142,18 @@ std::shared_ptr<const Texture<T>> makeTexture(const std::string& className,
     warn("{}: unsupported texture class '{}'; using constant 0.5", ctx.location.toString(),
          className);
     return std::make_shared<ConstantTexture<T>>(TextureKind<T>::grey(0.5f));
+}
+
+template <typename T>
+std::shared_ptr<const Texture<T>> makeTexture(const std::string& className,
+                                              const ParamSet& params, const NamedTextures& named,
+                                              const LoadContext& ctx) {
+    auto texture = makeTextureOfClass<T>(className, params, named, ctx);
+    if (texture->lookups() > kMaxTextureLookups)
+        throw Error(ctx.location, fmt::format("texture of textures nested too far: one lookup "
+                                              "would visit more than {} textures",
+                                              kMaxTextureLookups));
+    return texture;
 }
 
 }  // namespace

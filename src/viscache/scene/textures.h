@@ -41,11 +41,14 @@ template <typename T>
 class ScaleTexture final : public Texture<T> {
 public:
     ScaleTexture(std::shared_ptr<const Texture<T>> a, std::shared_ptr<const Texture<T>> b)
-        : m_a(std::move(a)), m_b(std::move(b)) {}
+        : m_a(std::move(a)), m_b(std::move(b)),
+          m_lookups(compositeLookups({m_a->lookups(), m_b->lookups()})) {}
     T eval(Vec2 uv) const override { return m_a->eval(uv) * m_b->eval(uv); }
+    uint64_t lookups() const override { return m_lookups; }
 
 private:
     std::shared_ptr<const Texture<T>> m_a, m_b;
+    uint64_t m_lookups;
 };
 
 /// (1 - amount) tex1 + amount tex2.
@@ -54,15 +57,18 @@ class MixTexture final : public Texture<T> {
 public:
     MixTexture(std::shared_ptr<const Texture<T>> a, std::shared_ptr<const Texture<T>> b,
                FloatTexturePtr amount)
-        : m_a(std::move(a)), m_b(std::move(b)), m_amount(std::move(amount)) {}
+        : m_a(std::move(a)), m_b(std::move(b)), m_amount(std::move(amount)),
+          m_lookups(compositeLookups({m_a->lookups(), m_b->lookups(), m_amount->lookups()})) {}
     T eval(Vec2 uv) const override {
         float t = m_amount->eval(uv);
         return m_a->eval(uv) * (1 - t) + m_b->eval(uv) * t;
     }
+    uint64_t lookups() const override { return m_lookups; }
 
 private:
     std::shared_ptr<const Texture<T>> m_a, m_b;
     FloatTexturePtr m_amount;
+    uint64_t m_lookups;
 };
 
 /// 2D checkerboard: tex1 where floor(s) + floor(t) is even, tex2 elsewhere (point-sampled:
@@ -72,7 +78,9 @@ class CheckerboardTexture final : public Texture<T> {
 public:
     CheckerboardTexture(std::shared_ptr<const Texture<T>> a, std::shared_ptr<const Texture<T>> b,
                         UvMapping mapping)
-        : m_a(std::move(a)), m_b(std::move(b)), m_mapping(mapping) {}
+        : m_a(std::move(a)), m_b(std::move(b)), m_mapping(mapping),
+          m_lookups(compositeLookups({m_a->lookups(), m_b->lookups()})) {}
+    uint64_t lookups() const override { return m_lookups; }
     T eval(Vec2 uv) const override {
         Vec2 st = m_mapping.map(uv);
         long sum = long(std::floor(st.x)) + long(std::floor(st.y));
@@ -82,6 +90,7 @@ public:
 private:
     std::shared_ptr<const Texture<T>> m_a, m_b;
     UvMapping m_mapping;
+    uint64_t m_lookups;
 };
 
 /// How image lookups outside [0, 1] behave.
@@ -122,6 +131,7 @@ class GreyTexture final : public ColorTexture {
 public:
     explicit GreyTexture(FloatTexturePtr tex) : m_tex(std::move(tex)) {}
     Color eval(Vec2 uv) const override { return Color(m_tex->eval(uv)); }
+    uint64_t lookups() const override { return compositeLookups({m_tex->lookups()}); }
 
 private:
     FloatTexturePtr m_tex;
@@ -132,6 +142,7 @@ class AverageTexture final : public FloatTexture {
 public:
     explicit AverageTexture(ColorTexturePtr tex) : m_tex(std::move(tex)) {}
     float eval(Vec2 uv) const override { return m_tex->eval(uv).average(); }
+    uint64_t lookups() const override { return compositeLookups({m_tex->lookups()}); }
 
 private:
     ColorTexturePtr m_tex;
