@@ -8,6 +8,7 @@ add_executable(viscache_tests
     support/film_helpers.cpp
     support/bsdf_test_util.cpp
     support/temp_files.cpp
+    support/process.cpp
     # util
     util/transform_test.cpp
     util/distribution_test.cpp
@@ -45,11 +46,17 @@ add_executable(viscache_tests
     render/cache_path_test.cpp
     # analysis
     analysis/image_metrics_test.cpp
+    # apps: the real program on bad input and signals
+    apps/bad_input_test.cpp
+    apps/interrupt_test.cpp
 )
 target_link_libraries(viscache_tests PRIVATE viscache_lib GTest::gtest_main GTest::gmock)
 target_include_directories(viscache_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(viscache_tests PRIVATE
-    VISCACHE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    VISCACHE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    VISCACHE_BINARY="$<TARGET_FILE:viscache>")
+# tests/apps run the program itself.
+add_dependencies(viscache_tests viscache)
 
 include(GoogleTest)
 gtest_discover_tests(viscache_tests TEST_FILTER "-*Slow*"
