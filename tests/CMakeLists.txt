@@ -91,10 +91,14 @@ add_test(NAME cli_cache_inspect_refuses_other_files
         $<TARGET_FILE:viscache> ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt)
 set_tests_properties(cli_cache_inspect_refuses_other_files PROPERTIES LABELS fast)
 # Ctrl-C during a render: the image so far is written with its sample count, exit status 130.
+# The signal waits for the render line: before its handler is installed the program inherits
+# sh's SIG_IGN for SIGINT in background jobs, and a fixed sleep lost that race under load.
 add_test(NAME cli_interrupted_render_saves_its_image
-    COMMAND sh -c "rm -f \"$1/cli_interrupted.exr\"
-        \"$0\" render --spp 1000000 --res 64x64 --quiet --out \"$1/cli_interrupted.exr\" &
-        pid=$!; sleep 1; kill -INT $pid; wait $pid; status=$?
+    COMMAND sh -c "rm -f \"$1/cli_interrupted.exr\" \"$1/cli_interrupted.log\"
+        \"$0\" render --spp 1000000 --res 64x64 --out \"$1/cli_interrupted.exr\" 2> \"$1/cli_interrupted.log\" &
+        pid=$!; i=0
+        until grep -q ' triangles, ' \"$1/cli_interrupted.log\" || test $i -ge 600; do sleep 0.1; i=$((i+1)); done
+        kill -INT $pid; wait $pid; status=$?
         test $status -eq 130 && test -s \"$1/cli_interrupted.exr\" && test -s \"$1/cli_interrupted.png\""
         $<TARGET_FILE:viscache> ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(cli_interrupted_render_saves_its_image PROPERTIES LABELS fast)
