@@ -258,18 +258,26 @@ std::vector<Case> cases() {
         // the last, a hang on every shading point. Line 17's (8191 lookups) is refused.
         std::string body = "Texture \"t0\" \"spectrum\" \"constant\"\n";
         for (int i = 1; i <= 40; ++i)
-            body += fmt::format("Texture \"t{}\" \"spectrum\" \"scale\" \"texture tex1\" \"t{}\" "
-                                "\"texture tex2\" \"t{}\"\n",
-                                i, i - 1, i - 1);
-        t.push_back({"TextureNestingExplodes", {pbrt(body)}, render(), 1,
+            body += fmt::format(
+                "Texture \"t{}\" \"spectrum\" \"scale\" \"texture tex1\" \"t{}\" "
+                "\"texture tex2\" \"t{}\"\n",
+                i, i - 1, i - 1);
+        t.push_back({"TextureNestingExplodes",
+                     {pbrt(body)},
+                     render(),
+                     1,
                      {"bad.pbrt:17:1:", "nested too far", "more than 4096 textures"}});
         std::string mixes = "MakeNamedMaterial \"m0\" \"string type\" \"matte\"\n";
         for (int i = 1; i <= 40; ++i)
-            mixes += fmt::format("MakeNamedMaterial \"m{}\" \"string type\" \"mix\" "
-                                 "\"string namedmaterial1\" \"m{}\" \"string namedmaterial2\" "
-                                 "\"m{}\"\n",
-                                 i, i - 1, i - 1);
-        t.push_back({"MixMaterialNestingExplodes", {pbrt(mixes)}, render(), 1,
+            mixes += fmt::format(
+                "MakeNamedMaterial \"m{}\" \"string type\" \"mix\" "
+                "\"string namedmaterial1\" \"m{}\" \"string namedmaterial2\" "
+                "\"m{}\"\n",
+                i, i - 1, i - 1);
+        t.push_back({"MixMaterialNestingExplodes",
+                     {pbrt(mixes)},
+                     render(),
+                     1,
                      {"bad.pbrt:15:1:", "nested too far", "more than 1024 materials"}});
     }
     // ---- Include ---------------------------------------------------------------------

@@ -228,7 +228,8 @@ TEST(SceneBuilder, NoWorldBeginIsAnError) {
 
 TEST(SceneBuilder, BlockNestingDepthIsBounded) {
     std::string deep;
-    for (int i = 0; i < kMaxBlockDepth; ++i) deep += i % 2 ? "AttributeBegin\n" : "TransformBegin\n";
+    for (int i = 0; i < kMaxBlockDepth; ++i)
+        deep += i % 2 ? "AttributeBegin\n" : "TransformBegin\n";
     std::string closing;
     for (int i = kMaxBlockDepth; i-- > 0;) closing += i % 2 ? "AttributeEnd\n" : "TransformEnd\n";
     EXPECT_NO_THROW(load(world(deep + closing)));  // at the limit: fine
