@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -97,6 +98,9 @@ std::function<void(const fs::path&)> damagedCache(std::function<void(std::string
         std::ofstream(dir / "bad.vcache", std::ios::binary) << bytes;
     };
 }
+
+/// GoogleTest prints a row by its name (CTest lists it so), not as the bytes of the struct.
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
 std::vector<std::string> cacheRender() {
     return render({"--integrator", "cache-path", "--cache", "{dir}/bad.vcache"});
