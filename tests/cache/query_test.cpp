@@ -5,6 +5,7 @@
 #include "support/scene_factories.h"
 #include "viscache/accel/embree_scene.h"
 #include "viscache/cache/map_renderer.h"
+#include "viscache/cache/record_grid.h"
 #include "viscache/cache/refinement.h"
 #include "viscache/scene/default_scenes.h"
 #include "viscache/util/rng.h"
@@ -90,6 +91,45 @@ TEST(CacheQuery, AgreesWithExactRaysBetweenSurfacePointsOfTheCornellBox) {
     EXPECT_GT(double(agree) / n, 0.9);
     EXPECT_GT(double(agreeBoth) / n, 0.9);
     EXPECT_GE(agreeBoth, agree - n / 100);  // averaging both ends does not lose accuracy
+}
+
+// Path tracing asks one record per light sample, picked by w (pickAnsweringRecord): over
+// its random choice that answer must average to the w-weighted mean of the 3 records
+// (answerVisibility), so the estimate is unbiased with respect to SPEC 7's query.
+TEST(CacheQuery, OneRecordPickedByWeightAveragesToTheWeightedMean) {
+    Scene scene = makeCornellBox();
+    EmbreeScene accel(scene);
+    PerspectiveCamera camera(scene.camera, 64, 64);
+    CacheConfig config;
+    config.capacity = 400;
+    config.mapResolution = 64;
+    VisibilityCache cache(config);
+    CacheRefiner(accel, cache, 7).build(camera);
+    RecordGrid grid(cache);
+    Rng rng(9);
+    int compared = 0, partial = 0;
+    while (compared < 300) {
+        SurfaceHit a, b;
+        if (!accel.intersect(camera.generateRay(rng.nextFloat() * 64, rng.nextFloat() * 64), &a) ||
+            !accel.intersect(camera.generateRay(rng.nextFloat() * 64, rng.nextFloat() * 64), &b))
+            continue;
+        Vec3 na = faceForward(a.ng, camera.position() - a.p);
+        VisibilityCandidates candidates = visibilityCandidates(cache, grid, a.p, na);
+        CachedVisibility mean = answerVisibility(cache, candidates, b.p);
+        if (mean.visibility < 0.0f) continue;
+        // Stratified u: the average over the pick is exact up to the strata's width.
+        constexpr int kStrata = 1000;
+        double sum = 0.0;
+        for (int k = 0; k < kStrata; ++k) {
+            uint32_t slot = pickAnsweringRecord(cache, candidates, b.p, (k + 0.5f) / kStrata);
+            ASSERT_NE(slot, kInvalidId);
+            sum += recordSees(cache, slot, b.p);
+        }
+        EXPECT_NEAR(sum / kStrata, mean.visibility, 2e-3) << "pair " << compared;
+        partial += mean.visibility > 0.01f && mean.visibility < 0.99f;
+        ++compared;
+    }
+    EXPECT_GT(partial, 0);  // some pairs where the records disagree: the test has teeth
 }
 
 }  // namespace

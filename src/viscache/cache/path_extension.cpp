@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "viscache/cache/neighbours.h"
 #include "viscache/util/frame.h"
 
 namespace viscache {
@@ -99,14 +100,7 @@ PathExtender::Pick PathExtender::pick(Vec3 x, Vec3 n, Vec3 dir, float u) const {
     }
     Pick result;
     if (!(total > 0.0f)) return result;
-    float remaining = u * total;
-    size_t chosen = 0;
-    for (size_t i = 0; i < k; ++i) {
-        if (weights[i] <= 0.0f) continue;
-        chosen = i;
-        if (remaining < weights[i]) break;
-        remaining -= weights[i];
-    }
+    const size_t chosen = pickByWeight(weights, k, total, u);
     // A slot reused since the grid copied it would answer from another place.
     if (!RecordGrid::candidateIsCurrent(m_cache, slots[chosen], serials[chosen])) return result;
     const Record& r = m_cache.record(slots[chosen]);

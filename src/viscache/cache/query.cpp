@@ -96,22 +96,33 @@ VisibilityCandidates visibilityCandidates(const VisibilityCache& cache, const Re
     return c;
 }
 
-void prefetchAnswers(const VisibilityCache& cache, const VisibilityCandidates& candidates,
-                     Vec3 target) {
+uint32_t pickAnsweringRecord(const VisibilityCache& cache, const VisibilityCandidates& candidates,
+                             Vec3 target, float u) {
+    float weights[3], total = 0.0f;
+    for (size_t i = 0; i < candidates.count; ++i) {
+        const uint32_t slot = candidates.slots[i];
+        bool usable = RecordGrid::candidateIsCurrent(cache, slot, candidates.serials[i]) &&
+                      dot(cache.record(slot).n, target - cache.record(slot).p) >= 0.0f;  // as recordSees
+        weights[i] = usable ? candidates.weights[i] : 0.0f;
+        total += weights[i];
+    }
+    if (!(total > 0.0f)) return kInvalidId;
+    return candidates.slots[pickByWeight(weights, candidates.count, total, u)];
+}
+
+void prefetchRecordSees(const VisibilityCache& cache, uint32_t slot, Vec3 target) {
     const MapLayout& layout = cache.layout();
     const int R = layout.resolution();
-    for (size_t i = 0; i < candidates.count; ++i) {
-        const Record& r = cache.record(candidates.slots[i]);
-        Vec3 local = r.frame.toLocal(target - r.p);
-        if (!(local.z > 0.0f)) continue;
-        // The two rows of recordSees' 2x2 texels (see there).
-        Vec2 uv = paraboloid::fromDirection(normalize(local));
-        int x = clamp(int((uv.x + 1.0f) * 0.5f * float(R)), 0, R - 1);
-        int y = clamp(int((uv.y + 1.0f) * 0.5f * float(R) - 0.5f), 0, R - 2);
-        const Texel* map = cache.texels(candidates.slots[i]);
-        for (int row = y; row <= y + 1; ++row)
-            if (int32_t t = layout.index(x, row); t >= 0) __builtin_prefetch(&map[t]);
-    }
+    const Record& r = cache.record(slot);
+    Vec3 local = r.frame.toLocal(target - r.p);
+    if (!(local.z > 0.0f)) return;
+    // The two rows of recordSees' 2x2 texels (see there).
+    Vec2 uv = paraboloid::fromDirection(normalize(local));
+    int x = clamp(int((uv.x + 1.0f) * 0.5f * float(R)), 0, R - 1);
+    int y = clamp(int((uv.y + 1.0f) * 0.5f * float(R) - 0.5f), 0, R - 2);
+    const Texel* map = cache.texels(slot);
+    for (int row = y; row <= y + 1; ++row)
+        if (int32_t t = layout.index(x, row); t >= 0) __builtin_prefetch(&map[t]);
 }
 
 CachedVisibility answerVisibility(const VisibilityCache& cache,

@@ -49,9 +49,13 @@ struct VisibilityCandidates {
 /// The candidates for a query from `covered` (normal `coveredN`), from the grid.
 VisibilityCandidates visibilityCandidates(const VisibilityCache& cache, const RecordGrid& grid,
                                           Vec3 covered, Vec3 coveredN);
-/// Starts loading the texels the candidates' recordSees(target) will read.
-void prefetchAnswers(const VisibilityCache& cache, const VisibilityCandidates& candidates,
-                     Vec3 target);
+/// One of the candidates whose map captures the direction to `target`, picked with
+/// probability proportional to w by `u` in [0, 1): its recordSees(target) is an unbiased
+/// estimate of answerVisibility. kInvalidId if none captures it (or a slot was reused).
+uint32_t pickAnsweringRecord(const VisibilityCache& cache, const VisibilityCandidates& candidates,
+                             Vec3 target, float u);
+/// Starts loading the texels recordSees(cache, slot, target) will read.
+void prefetchRecordSees(const VisibilityCache& cache, uint32_t slot, Vec3 target);
 /// cachedVisibility from candidates found by visibilityCandidates.
 CachedVisibility answerVisibility(const VisibilityCache& cache,
                                   const VisibilityCandidates& candidates, Vec3 other,

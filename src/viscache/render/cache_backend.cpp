@@ -74,19 +74,19 @@ bool CacheBackend::cachedShadow(int bounce) const {
            m_settings.lookup != LookupMode::kOracle;
 }
 
-float CacheBackend::lightVisibility(Vec3 p, Vec3 ng, int bounce, Vec3 wi, float distance) const {
-    if (!cachedShadow(bounce)) return m_exact.lightVisibility(p, ng, bounce, wi, distance);
-    Vec3 target = p + wi * std::min(distance, m_farAway);
-    CachedVisibility answer = cachedVisibility(m_cache, p, ng, target, {}, &m_grid);
-    if (answer.visibility < 0.0f) return m_exact.lightVisibility(p, ng, bounce, wi, distance);
-    return answer.visibility;
+float CacheBackend::lightVisibility(Vec3 p, Vec3 ng, int bounce, Vec3 wi, float distance,
+                                    float u) const {
+    ShadowQuery q{p, ng, wi, bounce, distance, u};
+    float v;
+    lightVisibilities(&q, 1, &v);
+    return v;
 }
 
 void CacheBackend::lightVisibilities(const ShadowQuery* queries, size_t count,
                                      float* visibility) const {
-    // Three passes, as for snapping: request the grid cells of every cached test, then find
-    // each test's records and request their texels, then answer.
-    std::vector<VisibilityCandidates> candidates(count);
+    // Three passes, as for snapping: request the grid cells of every cached test, then pick
+    // each test's record and request its texels, then answer.
+    std::vector<uint32_t> record(count, kInvalidId);
     std::vector<Vec3> targets(count);
     for (size_t i = 0; i < count; ++i)
         if (cachedShadow(queries[i].bounce)) m_grid.prefetch(queries[i].p, queries[i].ng);
@@ -94,14 +94,14 @@ void CacheBackend::lightVisibilities(const ShadowQuery* queries, size_t count,
         const ShadowQuery& q = queries[i];
         if (!cachedShadow(q.bounce)) continue;
         targets[i] = q.p + q.wi * std::min(q.distance, m_farAway);
-        candidates[i] = visibilityCandidates(m_cache, m_grid, q.p, q.ng);
-        prefetchAnswers(m_cache, candidates[i], targets[i]);
+        record[i] = pickAnsweringRecord(m_cache, visibilityCandidates(m_cache, m_grid, q.p, q.ng),
+                                        targets[i], q.u);
+        if (record[i] != kInvalidId) prefetchRecordSees(m_cache, record[i], targets[i]);
     }
     for (size_t i = 0; i < count; ++i) {
         const ShadowQuery& q = queries[i];
-        float v = -1.0f;
-        if (cachedShadow(q.bounce)) v = answerVisibility(m_cache, candidates[i], targets[i]).visibility;
-        visibility[i] = v >= 0.0f ? v : m_exact.lightVisibility(q.p, q.ng, q.bounce, q.wi, q.distance);
+        float v = record[i] != kInvalidId ? recordSees(m_cache, record[i], targets[i]) : -1.0f;
+        visibility[i] = v >= 0.0f ? v : m_exact.lightVisibility(q.p, q.ng, q.bounce, q.wi, q.distance, q.u);
     }
 }
 

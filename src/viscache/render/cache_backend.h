@@ -25,7 +25,11 @@ public:
 
     bool nextVertex(Vec3 p, Vec3 ng, Vec3 dir, int bounce, bool specular, float u,
                     SurfaceHit* hit) const override;
-    float lightVisibility(Vec3 p, Vec3 ng, int bounce, Vec3 wi, float distance) const override;
+    /// From cached vertices: one of the 3 records with the highest w, picked with
+    /// probability proportional to w among those whose map captures the light's direction,
+    /// answers (an unbiased estimate of their w-weighted mean, at a third of the lookups).
+    float lightVisibility(Vec3 p, Vec3 ng, int bounce, Vec3 wi, float distance,
+                          float u) const override;
     /// Snap extensions of the batch go through PathExtender::snapBatch together.
     void nextVertices(const ExtensionQuery* queries, size_t count, SurfaceHit* hits,
                       bool* found) const override;

@@ -159,7 +159,8 @@ void PathTracer::radianceBatch(const Ray* startRays, size_t count, Rng* rngs, Co
                                 w = powerHeuristic(1, ls->pdf * lightPmf, 1,
                                                    material->pdf(hit.uv, woLocal, wiLocal));
                             // Counted once the batch's visibility tests are answered.
-                            shadows[shadowCount] = {hit.p, ng, ls->wi, s.depth, ls->distance};
+                            shadows[shadowCount] = {hit.p, ng, ls->wi, s.depth, ls->distance,
+                                                    rng.nextFloat()};
                             shadowContribution[shadowCount] = s.beta * f * ls->Li * (w / (ls->pdf * lightPmf));
                             shadowOwner[shadowCount++] = index;
                         }

@@ -14,7 +14,7 @@ void VisibilityBackend::lightVisibilities(const ShadowQuery* queries, size_t cou
                                           float* visibility) const {
     for (size_t i = 0; i < count; ++i) {
         const ShadowQuery& q = queries[i];
-        visibility[i] = lightVisibility(q.p, q.ng, q.bounce, q.wi, q.distance);
+        visibility[i] = lightVisibility(q.p, q.ng, q.bounce, q.wi, q.distance, q.u);
     }
 }
 
@@ -23,7 +23,8 @@ bool ExactVisibility::nextVertex(Vec3 p, Vec3 ng, Vec3 dir, int, bool, float,
     return m_accel.intersect(Ray{m_accel.offsetOrigin(p, ng, dir), dir}, hit);
 }
 
-float ExactVisibility::lightVisibility(Vec3 p, Vec3 ng, int, Vec3 wi, float distance) const {
+float ExactVisibility::lightVisibility(Vec3 p, Vec3 ng, int, Vec3 wi, float distance,
+                                      float) const {
     Ray shadow{m_accel.offsetOrigin(p, ng, wi), wi, 0.0f,
                distance * (1.0f - 1e-4f) - m_accel.epsilon()};
     return m_accel.occluded(shadow) ? 0.0f : 1.0f;

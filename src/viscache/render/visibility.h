@@ -21,6 +21,7 @@ struct ShadowQuery {
     Vec3 p, ng, wi;
     int bounce;
     float distance;
+    float u;
 };
 
 /// Answers the two geometric queries of a path tracer.
@@ -34,8 +35,10 @@ public:
     virtual bool nextVertex(Vec3 p, Vec3 ng, Vec3 dir, int bounce, bool specular, float u,
                             SurfaceHit* hit) const = 0;
     /// Visibility in [0, 1] of a light sample seen from p (normal ng) in direction wi at
-    /// `distance` (kInfinity for distant and infinite lights).
-    virtual float lightVisibility(Vec3 p, Vec3 ng, int bounce, Vec3 wi, float distance) const = 0;
+    /// `distance` (kInfinity for distant and infinite lights). `u` in [0,1) drives any random
+    /// choice (the answer may be a random estimate whose mean is the visibility).
+    virtual float lightVisibility(Vec3 p, Vec3 ng, int bounce, Vec3 wi, float distance,
+                                  float u) const = 0;
 
     /// nextVertex for `count` queries at once (found[i]: its return value). Backends whose
     /// answers are memory lookups override it to overlap the lookups' cache misses.
@@ -52,7 +55,8 @@ public:
     explicit ExactVisibility(const EmbreeScene& accel) : m_accel(accel) {}
     bool nextVertex(Vec3 p, Vec3 ng, Vec3 dir, int bounce, bool specular, float u,
                     SurfaceHit* hit) const override;
-    float lightVisibility(Vec3 p, Vec3 ng, int bounce, Vec3 wi, float distance) const override;
+    float lightVisibility(Vec3 p, Vec3 ng, int bounce, Vec3 wi, float distance,
+                          float u) const override;
 
 private:
     const EmbreeScene& m_accel;
