@@ -30,6 +30,20 @@ std::unique_ptr<ChildProcess> start(const fs::path& dir, std::vector<std::string
     return std::make_unique<ChildProcess>(args, dir / "stderr.txt");
 }
 
+/// Waits until stderr shows `line`, lets the work run a moment, sends `sig` and expects the
+/// program to exit by itself (no crash, no hang) with `exitCode`.
+void expectStopsWith(ChildProcess& child, const char* line, int sig, int exitCode) {
+    ASSERT_TRUE(child.waitForStderr(line, kLimit)) << child.stderrText();
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    child.signal(sig);
+    ProcessResult r = child.wait(kLimit);
+    ASSERT_FALSE(r.timedOut);
+    ASSERT_EQ(r.signal, 0);
+    EXPECT_EQ(r.exitCode, exitCode) << r.stderrText;
+    if (sig == SIGTERM || sig == SIGINT)
+        EXPECT_NE(r.stderrText.find("interrupted"), std::string::npos) << r.stderrText;
+}
+
 void expectSavedImage(const fs::path& exr, const std::string& integrator) {
     ASSERT_TRUE(fs::exists(exr));
     EXPECT_TRUE(fs::exists(fs::path(exr).replace_extension(".png")));
@@ -47,14 +61,7 @@ TEST(Interrupt, SigtermSavesTheImageWithItsSampleCountAndExits143) {
     const fs::path dir = freshTempDirForCurrentTest();
     auto child = start(dir, {"render", "--spp", "1000000", "--res", "32x32", "--threads", "1",
                              "--out", (dir / "t.exr").string()});
-    ASSERT_TRUE(child->waitForStderr(kRendering, kLimit)) << child->stderrText();
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    child->signal(SIGTERM);
-    ProcessResult r = child->wait(kLimit);
-    ASSERT_FALSE(r.timedOut);
-    ASSERT_EQ(r.signal, 0);
-    EXPECT_EQ(r.exitCode, 143) << r.stderrText;
-    EXPECT_NE(r.stderrText.find("interrupted"), std::string::npos) << r.stderrText;
+    expectStopsWith(*child, kRendering, SIGTERM, 143);
     expectSavedImage(dir / "t.exr", "path");
 }
 
@@ -63,13 +70,7 @@ TEST(Interrupt, SigintStopsACachePathRender) {
     auto child = start(dir, {"render", "--integrator", "cache-path", "--records", "50", "--map-res",
                              "8", "--refine-steps", "1", "--spp", "1000000", "--res", "16x16",
                              "--threads", "1", "--out", (dir / "c.exr").string()});
-    ASSERT_TRUE(child->waitForStderr("cache: ", kLimit)) << child->stderrText();
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    child->signal(SIGINT);
-    ProcessResult r = child->wait(kLimit);
-    ASSERT_FALSE(r.timedOut);
-    ASSERT_EQ(r.signal, 0);
-    EXPECT_EQ(r.exitCode, 130) << r.stderrText;
+    expectStopsWith(*child, "cache: ", SIGINT, 130);
     expectSavedImage(dir / "c.exr", "cache-path");
 }
 
@@ -96,13 +97,7 @@ TEST(Interrupt, SigtermDuringCacheRefinementSavesTheCacheSoFar) {
     const fs::path out = dir / "c.vcache";
     auto child = start(dir, {"cache", "build", "--records", "100", "--map-res", "8", "--steps",
                              "10000000", "--threads", "1", "--out", out.string()});
-    ASSERT_TRUE(child->waitForStderr("built ", kLimit)) << child->stderrText();
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    child->signal(SIGTERM);
-    ProcessResult r = child->wait(kLimit);
-    ASSERT_FALSE(r.timedOut);
-    ASSERT_EQ(r.signal, 0);
-    EXPECT_EQ(r.exitCode, 143) << r.stderrText;
+    expectStopsWith(*child, "built ", SIGTERM, 143);
     // A whole, valid cache file (every checksum verified), not a partial one.
     CacheFileSummary s = readCacheSummary(out.string());
     EXPECT_GT(s.records(), 0u);

@@ -58,15 +58,26 @@ TEST(CacheQuery, DirectionsBelowTheRecordAreNotCaptured) {
     EXPECT_GE(recordSees(cache, r, Vec3(0.3f, 0.5f, 0.3f)), 0.0f);
 }
 
-TEST(CacheQuery, AgreesWithExactRaysBetweenSurfacePointsOfTheCornellBox) {
+/// The Cornell box with a built cache of 400 records (64 x 64 maps), seen at 64 x 64.
+struct CornellCache {
     Scene scene = makeCornellBox();
-    EmbreeScene accel(scene);
-    PerspectiveCamera camera(scene.camera, 64, 64);
-    CacheConfig config;
-    config.capacity = 400;
-    config.mapResolution = 64;
-    VisibilityCache cache(config);
-    CacheRefiner(accel, cache, 7).build(camera);
+    EmbreeScene accel{scene};
+    PerspectiveCamera camera{scene.camera, 64, 64};
+    VisibilityCache cache{config()};
+    CornellCache() { CacheRefiner(accel, cache, 7).build(camera); }
+    static CacheConfig config() {
+        CacheConfig c;
+        c.capacity = 400;
+        c.mapResolution = 64;
+        return c;
+    }
+};
+
+TEST(CacheQuery, AgreesWithExactRaysBetweenSurfacePointsOfTheCornellBox) {
+    CornellCache c;
+    const EmbreeScene& accel = c.accel;
+    const PerspectiveCamera& camera = c.camera;
+    const VisibilityCache& cache = c.cache;
     Rng rng(8);
     int agree = 0, agreeBoth = 0, n = 0;
     while (n < 3000) {
@@ -97,14 +108,10 @@ TEST(CacheQuery, AgreesWithExactRaysBetweenSurfacePointsOfTheCornellBox) {
 // its random choice that answer must average to the w-weighted mean of the 3 records
 // (answerVisibility), so the estimate is unbiased with respect to SPEC 7's query.
 TEST(CacheQuery, OneRecordPickedByWeightAveragesToTheWeightedMean) {
-    Scene scene = makeCornellBox();
-    EmbreeScene accel(scene);
-    PerspectiveCamera camera(scene.camera, 64, 64);
-    CacheConfig config;
-    config.capacity = 400;
-    config.mapResolution = 64;
-    VisibilityCache cache(config);
-    CacheRefiner(accel, cache, 7).build(camera);
+    CornellCache c;
+    const EmbreeScene& accel = c.accel;
+    const PerspectiveCamera& camera = c.camera;
+    const VisibilityCache& cache = c.cache;
     RecordGrid grid(cache);
     Rng rng(9);
     int compared = 0, partial = 0;
