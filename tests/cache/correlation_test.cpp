@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/cache_config.h"
 #include "support/scene_factories.h"
 #include "viscache/accel/embree_scene.h"
 #include "viscache/cache/map_renderer.h"
@@ -19,7 +20,10 @@ struct TwoRecords {
     uint32_t a, b;
 
     TwoRecords(Scene s, Vec3 pa, Vec3 pb, Vec3 n)
-        : scene(std::move(s)), accel(scene), cache(config()), estimator(cache.layout()) {
+        : scene(std::move(s)),
+          accel(scene),
+          cache(test::cacheConfig(2, 64)),
+          estimator(cache.layout()) {
         a = cache.addRecord(pa, n);
         b = cache.addRecord(pb, n);
         MapRenderer renderer(accel, cache);
@@ -29,20 +33,14 @@ struct TwoRecords {
         linkNeighbours(cache, a);
         linkNeighbours(cache, b);
     }
-    static CacheConfig config() {
-        CacheConfig c;
-        c.capacity = 2;
-        c.mapResolution = 64;
-        return c;
-    }
 };
 
 TEST(Correlation, RecordsOnAnOpenPlaneUnderACeilingCorrelateFully) {
     // A floor and, 2 m above it, a ceiling much wider than the records' separation: both
     // records see the same ceiling points (and the same sky past its edges).
-    Scene scene = test::makeBoxScene({{Vec3(-50, -0.1f, -50), Vec3(50, 0, 50)},
-                                      {Vec3(-50, 2, -50), Vec3(50, 2.1f, 50)}},
-                                     Vec3(0, 1, 5), Vec3(0, 0, 0));
+    Scene scene = test::makeBoxScene(
+        {{Vec3(-50, -0.1f, -50), Vec3(50, 0, 50)}, {Vec3(-50, 2, -50), Vec3(50, 2.1f, 50)}},
+        Vec3(0, 1, 5), Vec3(0, 0, 0));
     TwoRecords t(std::move(scene), Vec3(0, 0, 0), Vec3(0.1f, 0, 0), Vec3(0, 1, 0));
     EXPECT_EQ(t.cache.record(t.a).neighbours[0], t.b);
     EXPECT_GT(t.estimator.agreement(t.cache, t.a, t.b), 0.97f);
@@ -52,9 +50,9 @@ TEST(Correlation, RecordsOnAnOpenPlaneUnderACeilingCorrelateFully) {
 TEST(Correlation, RecordsOnTheTwoSidesOfAThinWallDoNot) {
     // A closed room split by a 1 cm wall from floor to ceiling; the records stand 5 cm to
     // either side of it. Everything one of them sees lies in its own half of the room.
-    Scene scene = test::makeBoxScene({{Vec3(-3, -0.1f, -3), Vec3(3, 0, 3)},     // floor
-                                      {Vec3(-3, 2, -3), Vec3(3, 2.1f, 3)},      // ceiling
-                                      {Vec3(-3.1f, 0, -3), Vec3(-3, 2, 3)},     // walls
+    Scene scene = test::makeBoxScene({{Vec3(-3, -0.1f, -3), Vec3(3, 0, 3)},  // floor
+                                      {Vec3(-3, 2, -3), Vec3(3, 2.1f, 3)},   // ceiling
+                                      {Vec3(-3.1f, 0, -3), Vec3(-3, 2, 3)},  // walls
                                       {Vec3(3, 0, -3), Vec3(3.1f, 2, 3)},
                                       {Vec3(-3, 0, -3.1f), Vec3(3, 2, -3)},
                                       {Vec3(-3, 0, 3), Vec3(3, 2, 3.1f)},
@@ -69,7 +67,7 @@ TEST(Correlation, RecordsOnTheTwoSidesOfAThinWallDoNot) {
 }
 
 TEST(Correlation, DirectionsAreStratifiedOverTheHemisphere) {
-    VisibilityCache cache(TwoRecords::config());
+    VisibilityCache cache(test::cacheConfig(2, 64));
     CorrelationEstimator e(cache.layout(), 1024);
     EXPECT_EQ(e.directionCount(), 1024u);
 }

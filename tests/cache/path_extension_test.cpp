@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/cache_config.h"
 #include "support/scene_factories.h"
 #include "viscache/cache/map_renderer.h"
 #include "viscache/util/rng.h"
@@ -21,7 +22,7 @@ struct RoomWithRecord {
                                       {Vec3(0.5f, 0, -0.5f), Vec3(1.5f, 0.8f, 0.5f)}},
                                      Vec3(0, 1, 2.5f), Vec3(0, 0, 0));
     EmbreeScene accel{scene};
-    VisibilityCache cache{config()};
+    VisibilityCache cache{test::cacheConfig(1, 128)};
     uint32_t record;
     std::unique_ptr<RecordGrid> grid;
 
@@ -30,12 +31,6 @@ struct RoomWithRecord {
         MapRenderer(accel, cache).render(record);
         cache.setScale(1.0f);
         grid = std::make_unique<RecordGrid>(cache);
-    }
-    static CacheConfig config() {
-        CacheConfig c;
-        c.capacity = 1;
-        c.mapResolution = 128;
-        return c;
     }
 };
 
@@ -49,8 +44,10 @@ TEST(PathExtension, SnapAtTheRecordFindsTheExactHit) {
     for (int i = 0; i < 2000; ++i) {
         Vec3 dir = Frame::fromNormal(Vec3(0, 1, 0)).toWorld(sampleCosineHemisphere(rng.next2D()));
         CachedHit snapped, exact;
-        bool s = extender.extend(Vec3(0, 0, 0), Vec3(0, 1, 0), dir, 0.5f, LookupMode::kSnap, &snapped);
-        bool e = extender.extend(Vec3(0, 0, 0), Vec3(0, 1, 0), dir, 0.5f, LookupMode::kOracle, &exact);
+        bool s =
+            extender.extend(Vec3(0, 0, 0), Vec3(0, 1, 0), dir, 0.5f, LookupMode::kSnap, &snapped);
+        bool e =
+            extender.extend(Vec3(0, 0, 0), Vec3(0, 1, 0), dir, 0.5f, LookupMode::kOracle, &exact);
         ASSERT_EQ(s, e);  // the room is closed: both always hit
         ASSERT_NE(snapped.record, kInvalidId);
         float d = distance(Vec3(0, 0, 0), exact.p);

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/cache_config.h"
 #include "support/scene_factories.h"
 #include "viscache/accel/embree_scene.h"
 #include "viscache/cache/map_renderer.h"
@@ -63,14 +64,8 @@ struct CornellCache {
     Scene scene = makeCornellBox();
     EmbreeScene accel{scene};
     PerspectiveCamera camera{scene.camera, 64, 64};
-    VisibilityCache cache{config()};
+    VisibilityCache cache{test::cacheConfig(400, 64)};
     CornellCache() { CacheRefiner(accel, cache, 7).build(camera); }
-    static CacheConfig config() {
-        CacheConfig c;
-        c.capacity = 400;
-        c.mapResolution = 64;
-        return c;
-    }
 };
 
 TEST(CacheQuery, AgreesWithExactRaysBetweenSurfacePointsOfTheCornellBox) {

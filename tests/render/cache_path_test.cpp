@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "support/cache_config.h"
 #include "support/film_helpers.h"
 #include "viscache/cache/refinement.h"
 #include "viscache/render/cache_backend.h"
@@ -18,18 +19,12 @@ struct CornellWithCache {
     Scene scene = makeCornellBox();
     EmbreeScene accel{scene};
     PerspectiveCamera camera{scene.camera, 32, 32};
-    VisibilityCache cache{config()};
+    VisibilityCache cache{test::cacheConfig(300, 64)};
     std::unique_ptr<RecordGrid> grid;
 
     CornellWithCache() {
         CacheRefiner(accel, cache, 2).build(camera);
         grid = std::make_unique<RecordGrid>(cache);
-    }
-    static CacheConfig config() {
-        CacheConfig c;
-        c.capacity = 300;
-        c.mapResolution = 64;
-        return c;
     }
     Film render(const VisibilityBackend* backend, int spp, uint64_t seed) {
         PathTracerSettings s;
