@@ -295,8 +295,9 @@ int runBenchThroughput(const BenchCacheOptions& o) {
         {"grid_cells", grid.cellCount()},
         {"snap_bvh_fallback_fraction", double(snapFallbacks) / double(n)},
         {"snap_within_5_percent_of_exact", bothHit ? double(within) / double(bothHit) : 0.0},
-        {"workload", "camera-path vertices (bounces 1-3) and their cosine-sampled directions; "
-                     "every method returns position, shading normal, material and uv"},
+        {"workload",
+         "camera-path vertices (bounces 1-3) and their cosine-sampled directions; "
+         "every method returns position, shading normal, material and uv"},
     };
     writeJsonReport(j, o.json);
     return 0;

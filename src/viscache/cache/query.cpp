@@ -91,8 +91,8 @@ CachedVisibility cachedVisibility(const VisibilityCache& cache, Vec3 covered, Ve
 VisibilityCandidates visibilityCandidates(const VisibilityCache& cache, const RecordGrid& grid,
                                           Vec3 covered, Vec3 coveredN) {
     VisibilityCandidates c;
-    c.count = grid.weightedNearest(cache, covered, coveredN, 3, c.slots, c.weights, nullptr,
-                                   c.serials);
+    c.count =
+        grid.weightedNearest(cache, covered, coveredN, 3, c.slots, c.weights, nullptr, c.serials);
     return c;
 }
 
@@ -101,8 +101,9 @@ uint32_t pickAnsweringRecord(const VisibilityCache& cache, const VisibilityCandi
     float weights[3], total = 0.0f;
     for (size_t i = 0; i < candidates.count; ++i) {
         const uint32_t slot = candidates.slots[i];
-        bool usable = RecordGrid::candidateIsCurrent(cache, slot, candidates.serials[i]) &&
-                      dot(cache.record(slot).n, target - cache.record(slot).p) >= 0.0f;  // as recordSees
+        bool usable =
+            RecordGrid::candidateIsCurrent(cache, slot, candidates.serials[i]) &&
+            dot(cache.record(slot).n, target - cache.record(slot).p) >= 0.0f;  // as recordSees
         weights[i] = usable ? candidates.weights[i] : 0.0f;
         total += weights[i];
     }

@@ -70,7 +70,8 @@ void RecordGrid::fillCell(const VisibilityCache& cache, int x, int y, int z) {
             list.slot[i] = ranked[i].second;
             list.serial[i] = uint16_t(r.serial);
             for (int a = 0; a < 3; ++a) {
-                list.offset[i][a] = int16_t(clamp(std::lround((r.p[a] - centre[a]) / step), -32767l, 32767l));
+                list.offset[i][a] =
+                    int16_t(clamp(std::lround((r.p[a] - centre[a]) / step), -32767l, 32767l));
                 list.normal[i][a] = int8_t(std::lround(clamp(r.n[a], -1.0f, 1.0f) * 127.0f));
             }
         }
@@ -98,8 +99,10 @@ size_t RecordGrid::weightedNearest(const VisibilityCache& cache, Vec3 p, Vec3 n,
     Vec3 recordN[kGridCandidates];
     const float invScale = 1.0f / m_scale, step = m_cell / kOffsetSteps;
     for (int i = 0; i < kGridCandidates; ++i) {
-        Vec3 recordP = centre + Vec3(list.offset[i][0], list.offset[i][1], list.offset[i][2]) * step;
-        recordN[i] = Vec3(list.normal[i][0], list.normal[i][1], list.normal[i][2]) * (1.0f / 127.0f);
+        Vec3 recordP =
+            centre + Vec3(list.offset[i][0], list.offset[i][1], list.offset[i][2]) * step;
+        recordN[i] =
+            Vec3(list.normal[i][0], list.normal[i][1], list.normal[i][2]) * (1.0f / 127.0f);
         w[i] = queryWeight(p, n, recordP, recordN[i], invScale);
     }
     size_t count = 0;

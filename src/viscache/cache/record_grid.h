@@ -51,7 +51,6 @@ public:
     /// scale s), up to 128 cells from the centre.
     static constexpr float kOffsetSteps = 256.0f;
 
-
     /// Starts loading the candidates for (p, n) into the cache (batched queries).
     void prefetch(Vec3 p, Vec3 n) const {
         __builtin_prefetch(&m_lists[cellOf(p) * 6 + normalBin(n)]);
@@ -60,8 +59,8 @@ public:
     /// Up to `k` (<= kGridCandidates) candidates with the highest w at (p, n), highest first:
     /// their slots, weights and (optional) the records' normals as the grid holds them
     /// (quantised) and the serials to check candidateIsCurrent with.
-    size_t weightedNearest(const VisibilityCache& cache, Vec3 p, Vec3 n, size_t k,
-                           uint32_t* slots, float* weights, Vec3* normals = nullptr,
+    size_t weightedNearest(const VisibilityCache& cache, Vec3 p, Vec3 n, size_t k, uint32_t* slots,
+                           float* weights, Vec3* normals = nullptr,
                            uint32_t* serials = nullptr) const;
 
     size_t cellCount() const { return m_lists.size() / 6; }

@@ -25,8 +25,10 @@ const CacheConfig& checkedConfig(const CacheConfig& config) {
 }  // namespace
 
 VisibilityCache::VisibilityCache(const CacheConfig& config)
-    : m_config(checkedConfig(config)), m_layout(config.mapResolution),
-      m_texels(m_layout.texelCount()), m_index(size_t(config.capacity) * 64 + 1024) {
+    : m_config(checkedConfig(config)),
+      m_layout(config.mapResolution),
+      m_texels(m_layout.texelCount()),
+      m_index(size_t(config.capacity) * 64 + 1024) {
     m_records.resize(config.capacity);
     // Uninitialised: pages are touched for the first time when maps are rendered.
     m_texelData = LargeArray<Texel>(size_t(config.capacity) * m_texels);
@@ -39,8 +41,8 @@ VisibilityCache::VisibilityCache(const CacheConfig& config)
 
 size_t VisibilityCache::bytesPerRecord(int resolution) {
     MapLayout layout(resolution);
-    return size_t(layout.texelCount()) * sizeof(Texel) +
-           sizeof(Record) + sizeof(std::atomic<float>);
+    return size_t(layout.texelCount()) * sizeof(Texel) + sizeof(Record) +
+           sizeof(std::atomic<float>);
 }
 
 uint32_t VisibilityCache::capacityForBudget(size_t bytes, int resolution) {

@@ -34,7 +34,8 @@ void CacheBackend::toSurfaceHit(Vec3 from, int bounce, const CachedHit& c, Surfa
 
 bool CacheBackend::nextVertex(Vec3 p, Vec3 ng, Vec3 dir, int bounce, bool specular, float u,
                               SurfaceHit* hit) const {
-    if (!cached(bounce, specular, ng)) return m_exact.nextVertex(p, ng, dir, bounce, specular, u, hit);
+    if (!cached(bounce, specular, ng))
+        return m_exact.nextVertex(p, ng, dir, bounce, specular, u, hit);
     CachedHit c;
     if (!m_extender.extend(p, ng, dir, u, m_settings.lookup, &c)) return false;
     toSurfaceHit(p, bounce, c, hit);
@@ -43,7 +44,8 @@ bool CacheBackend::nextVertex(Vec3 p, Vec3 ng, Vec3 dir, int bounce, bool specul
 
 void CacheBackend::nextVertices(const ExtensionQuery* queries, size_t count, SurfaceHit* hits,
                                 bool* found) const {
-    if (m_settings.lookup != LookupMode::kSnap) return VisibilityBackend::nextVertices(queries, count, hits, found);
+    if (m_settings.lookup != LookupMode::kSnap)
+        return VisibilityBackend::nextVertices(queries, count, hits, found);
     // Exact ones at once; the cached ones gathered into one snap batch.
     std::vector<PathExtender::Query> batch;
     std::vector<uint32_t> where;
@@ -101,7 +103,8 @@ void CacheBackend::lightVisibilities(const ShadowQuery* queries, size_t count,
     for (size_t i = 0; i < count; ++i) {
         const ShadowQuery& q = queries[i];
         float v = record[i] != kInvalidId ? recordSees(m_cache, record[i], targets[i]) : -1.0f;
-        visibility[i] = v >= 0.0f ? v : m_exact.lightVisibility(q.p, q.ng, q.bounce, q.wi, q.distance, q.u);
+        visibility[i] =
+            v >= 0.0f ? v : m_exact.lightVisibility(q.p, q.ng, q.bounce, q.wi, q.distance, q.u);
     }
 }
 

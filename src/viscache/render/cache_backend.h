@@ -38,7 +38,7 @@ public:
 
 private:
     bool cached(int bounce, bool specular, Vec3 ng) const;  // extension through the cache?
-    bool cachedShadow(int bounce) const;                     // light sample through the cache?
+    bool cachedShadow(int bounce) const;                    // light sample through the cache?
     /// The integrator's view of a cached vertex reached from `from`; credits the record.
     void toSurfaceHit(Vec3 from, int bounce, const CachedHit& c, SurfaceHit* hit) const;
 

@@ -1,11 +1,10 @@
 #include "viscache/render/film.h"
 
 #include <OpenImageIO/imageio.h>
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
-
-#include <fmt/format.h>
 
 #include "viscache/util/error.h"
 #include "viscache/util/memory.h"
@@ -31,14 +30,15 @@ double filmBytes(int width, int height) {
 }
 
 void requireFilmMemory(int width, int height, const std::string& where) {
-    requireMemory(filmBytes(width, height),
-                  fmt::format("{}{}a film of {}x{} pixels", where, where.empty() ? "" : ": ",
-                              width, height));
+    requireMemory(filmBytes(width, height), fmt::format("{}{}a film of {}x{} pixels", where,
+                                                        where.empty() ? "" : ": ", width, height));
 }
 
 Film::Film(int width, int height)
-    : m_width(checkedWidth(width, height)), m_height(height),
-      m_sum(size_t(width) * height, {0.0, 0.0, 0.0}), m_count(size_t(width) * height, 0) {}
+    : m_width(checkedWidth(width, height)),
+      m_height(height),
+      m_sum(size_t(width) * height, {0.0, 0.0, 0.0}),
+      m_count(size_t(width) * height, 0) {}
 
 Color Film::pixel(int x, int y) const {
     size_t i = size_t(y) * m_width + x;

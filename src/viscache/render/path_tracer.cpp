@@ -80,7 +80,11 @@ void PathTracer::radianceBatch(const Ray* startRays, size_t count, Rng* rngs, Co
     while (!active.empty()) {
         for (size_t k = 0; k < active.size(); ++k) {
             PathState& s = paths[active[k]];
-            extensions[k] = {s.prevP, s.prevNg, s.dir, s.depth, s.specularBounce && s.depth > 0,
+            extensions[k] = {s.prevP,
+                             s.prevNg,
+                             s.dir,
+                             s.depth,
+                             s.specularBounce && s.depth > 0,
                              rngs[active[k]].nextFloat()};
         }
         m_backend->nextVertices(extensions.data(), active.size(), hits.data(), found.get());
@@ -144,12 +148,13 @@ void PathTracer::radianceBatch(const Ray* startRays, size_t count, Rng* rngs, Co
                 const Light* light = m_lightSampler.sample(rng.nextFloat(), &lightPmf);
                 Vec2 u = rng.next2D();
                 if (light && lightPmf > 0) {
-                    if (auto ls = light->sampleLi(hit.p, u); ls && ls->pdf > 0 && !ls->Li.isBlack()) {
+                    if (auto ls = light->sampleLi(hit.p, u);
+                        ls && ls->pdf > 0 && !ls->Li.isBlack()) {
                         Vec3 wiLocal = frame.toLocal(ls->wi);
                         // A direction on the other side of the geometric surface than the
                         // shading normal suggests would leak light through it.
-                        bool consistent = material->isTransmissive() ||
-                                          (dot(ls->wi, ng) > 0) == (wiLocal.z > 0);
+                        bool consistent =
+                            material->isTransmissive() || (dot(ls->wi, ng) > 0) == (wiLocal.z > 0);
                         Color f = consistent ? material->eval(hit.uv, woLocal, wiLocal) *
                                                    std::abs(wiLocal.z)
                                              : Color();
@@ -159,9 +164,10 @@ void PathTracer::radianceBatch(const Ray* startRays, size_t count, Rng* rngs, Co
                                 w = powerHeuristic(1, ls->pdf * lightPmf, 1,
                                                    material->pdf(hit.uv, woLocal, wiLocal));
                             // Counted once the batch's visibility tests are answered.
-                            shadows[shadowCount] = {hit.p, ng, ls->wi, s.depth, ls->distance,
-                                                    rng.nextFloat()};
-                            shadowContribution[shadowCount] = s.beta * f * ls->Li * (w / (ls->pdf * lightPmf));
+                            shadows[shadowCount] = {hit.p,   ng,           ls->wi,
+                                                    s.depth, ls->distance, rng.nextFloat()};
+                            shadowContribution[shadowCount] =
+                                s.beta * f * ls->Li * (w / (ls->pdf * lightPmf));
                             shadowOwner[shadowCount++] = index;
                         }
                     }

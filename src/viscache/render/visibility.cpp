@@ -2,8 +2,8 @@
 
 namespace viscache {
 
-void VisibilityBackend::nextVertices(const ExtensionQuery* queries, size_t count,
-                                     SurfaceHit* hits, bool* found) const {
+void VisibilityBackend::nextVertices(const ExtensionQuery* queries, size_t count, SurfaceHit* hits,
+                                     bool* found) const {
     for (size_t i = 0; i < count; ++i) {
         const ExtensionQuery& q = queries[i];
         found[i] = nextVertex(q.p, q.ng, q.dir, q.bounce, q.specular, q.u, &hits[i]);
@@ -23,8 +23,7 @@ bool ExactVisibility::nextVertex(Vec3 p, Vec3 ng, Vec3 dir, int, bool, float,
     return m_accel.intersect(Ray{m_accel.offsetOrigin(p, ng, dir), dir}, hit);
 }
 
-float ExactVisibility::lightVisibility(Vec3 p, Vec3 ng, int, Vec3 wi, float distance,
-                                      float) const {
+float ExactVisibility::lightVisibility(Vec3 p, Vec3 ng, int, Vec3 wi, float distance, float) const {
     Ray shadow{m_accel.offsetOrigin(p, ng, wi), wi, 0.0f,
                distance * (1.0f - 1e-4f) - m_accel.epsilon()};
     return m_accel.occluded(shadow) ? 0.0f : 1.0f;
