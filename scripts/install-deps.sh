@@ -13,6 +13,7 @@ packages=(
     libnanoflann-dev       # kd-trees
     libcli11-dev nlohmann-json3-dev libfmt-dev
     libgtest-dev libgmock-dev libbenchmark-dev
+    clang libclang-rt-14-dev  # clang++ and libFuzzer + its sanitizer runtimes (scripts/fuzz.sh)
 )
 
 sudo_cmd=()

@@ -3,7 +3,9 @@
 // nanoflann 1.4's dynamic index leaves a bounding box uninitialised until its first build,
 // which GCC 12 reports at every instantiation; the library is correct, so silence it here.
 #pragma GCC diagnostic push
+#if !defined(__clang__)  // clang (the fuzz build) has no such warning and would warn about it
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <nanoflann.hpp>
 
 namespace viscache {
