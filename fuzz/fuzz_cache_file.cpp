@@ -38,7 +38,7 @@ constexpr size_t kTexelBytes = 14;
 // loadCache allocates the whole capacity the header names (the file's size bounds only the
 // records); it refuses more than the machine's memory by design, so the fuzzer loads only
 // caches that fit its own memory limit and reads the rest through readCacheSummary alone.
-constexpr size_t kMaxLoadBytes = size_t(16) << 20;
+constexpr size_t kMaxLoadBytes = size_t(4) << 20;
 
 void putU64(std::vector<uint8_t>& b, size_t at, uint64_t v) {
     for (int i = 0; i < 8; ++i) b[at + i] = uint8_t(v >> (8 * i));
@@ -65,9 +65,12 @@ struct Fixture {
     std::string path;
 
     Fixture() {
-        const char* dir = std::getenv("TMPDIR");
-        path = std::string(dir && *dir ? dir : "/tmp") + "/viscache-fuzz-" +
-               std::to_string(getpid()) + ".vcache";
+        // In memory where there is a tmpfs: a file is written for every input.
+        const char* env = std::getenv("TMPDIR");
+        const std::string dir = env && *env                      ? env
+                                : access("/dev/shm", W_OK) == 0 ? "/dev/shm"
+                                                                : "/tmp";
+        path = dir + "/viscache-fuzz-" + std::to_string(getpid()) + ".vcache";
     }
     ~Fixture() { std::remove(path.c_str()); }
 

@@ -11,8 +11,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     try {
-        viscache::PlyMesh mesh =
-            viscache::parsePly(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.ply");
+        const std::string_view bytes(reinterpret_cast<const char*>(data), size);
+        viscache::PlyMesh mesh = viscache::parsePly(bytes, "fuzz.ply");
         // What the mesh builder relies on: every index names a vertex.
         for (uint32_t i : mesh.indices)
             if (i >= mesh.positions.size()) __builtin_trap();
