@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include "viscache/cache/map_layout.h"
+#include "viscache/util/error.h"
+
 namespace viscache {
 namespace {
 
@@ -19,6 +22,19 @@ TEST(Paraboloid, EveryTexelCentreRoundTrips) {
                 ASSERT_EQ(jy, iy) << "R " << R << " texel " << ix << "," << iy;
             }
     }
+}
+
+TEST(MapLayout, CountsTheDiscTexelsWithoutBuildingTheLayout) {
+    // texelCountFor is what cache files are checked against before a layout is built.
+    for (int R : {2, 3, 4, 7, 32, 129, 1000}) {
+        uint32_t inDisc = 0;
+        for (int iy = 0; iy < R; ++iy)
+            for (int ix = 0; ix < R; ++ix) inDisc += paraboloid::texelInDisc(ix, iy, R);
+        EXPECT_EQ(MapLayout::texelCountFor(R), inDisc) << "R " << R;
+        EXPECT_EQ(MapLayout(R).texelCount(), inDisc) << "R " << R;
+    }
+    EXPECT_THROW(MapLayout::texelCountFor(1), Error);
+    EXPECT_THROW(MapLayout::texelCountFor(4097), Error);
 }
 
 TEST(Paraboloid, SpecFormulasForKnownDirections) {

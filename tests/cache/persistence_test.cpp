@@ -1,5 +1,7 @@
 #include "viscache/cache/persistence.h"
 
+#include <fmt/format.h>
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -9,11 +11,13 @@
 
 #include "support/temp_files.h"
 #include "viscache/accel/embree_scene.h"
+#include "viscache/cache/map_layout.h"
 #include "viscache/cache/query.h"
 #include "viscache/cache/refinement.h"
 #include "viscache/cache/scene_fingerprint.h"
 #include "viscache/scene/default_scenes.h"
 #include "viscache/util/error.h"
+#include "viscache/util/fnv1a.h"
 #include "viscache/util/rng.h"
 
 namespace viscache {
@@ -264,6 +268,26 @@ TEST_F(Persistence, RefusesOtherFilesAndVersionsAndTrailingBytes) {
 
     message = errorOf([&] { loadCache((m_dir / "absent.vcache").string(), *s_scene); });
     EXPECT_NE(message.find("absent.vcache"), std::string::npos) << message;
+}
+
+// Found by fuzz/fuzz_cache_file: a header naming a large resolution with a texel count that
+// does not match it (and a valid checksum) took seconds to refuse, as the layout of that
+// resolution was built twice for the check. Now its texels are counted; the cost is not
+// timed here (tests never assert a time), this keeps the check and its message right.
+TEST_F(Persistence, RefusesATexelCountThatDoesNotMatchALargeResolution) {
+    using ::testing::HasSubstr;
+    std::vector<char> bytes = readBytes(m_file);
+    const int32_t resolution = 4096;
+    std::memcpy(bytes.data() + 24, &resolution, 4);  // little-endian host, as the format
+    const uint64_t checksum = fnv1a(bytes.data(), kHeaderBytes - 8);
+    std::memcpy(bytes.data() + kHeaderBytes - 8, &checksum, 8);
+    const std::filesystem::path bad = m_dir / "resolution.vcache";
+    writeBytes(bad, bytes);
+    const std::string expected =
+        fmt::format("corrupt cache file ({} texels per map, but resolution 4096 stores {})",
+                    s_cache->layout().texelCount(), MapLayout::texelCountFor(4096));
+    EXPECT_THAT(errorOf([&] { readCacheSummary(bad.string()); }), HasSubstr(expected));
+    EXPECT_THAT(errorOf([&] { loadCache(bad.string(), *s_scene); }), HasSubstr(expected));
 }
 
 TEST(SceneFingerprint, ChangesWithGeometryAndMaterialCountOnly) {

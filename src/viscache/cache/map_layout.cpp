@@ -4,20 +4,39 @@
 
 namespace viscache {
 
+namespace {
+
+/// Texels [begin, end) of row iy lie in the disc (begin = end = 0 for an empty row). The
+/// disc's rows are intervals, so the ends are searched from the row's two sides.
+void rowExtent(int iy, int resolution, int& begin, int& end) {
+    begin = 0;
+    while (begin < resolution && !paraboloid::texelInDisc(begin, iy, resolution)) ++begin;
+    end = resolution;
+    while (end > begin && !paraboloid::texelInDisc(end - 1, iy, resolution)) --end;
+    if (end <= begin) begin = end = 0;
+}
+
+}  // namespace
+
+uint32_t MapLayout::texelCountFor(int resolution) {
+    if (resolution < 2 || resolution > 4096)
+        throw Error("map resolution must be between 2 and 4096, got " + std::to_string(resolution));
+    uint32_t count = 0;
+    for (int iy = 0; iy < resolution; ++iy) {
+        int begin, end;
+        rowExtent(iy, resolution, begin, end);
+        count += uint32_t(end - begin);
+    }
+    return count;
+}
+
 MapLayout::MapLayout(int resolution) : m_resolution(resolution), m_rows(size_t(resolution)) {
     if (resolution < 2 || resolution > 4096)
         throw Error("map resolution must be between 2 and 4096, got " + std::to_string(resolution));
     for (int iy = 0; iy < resolution; ++iy) {
         Row& row = m_rows[iy];
         row.offset = m_texelCount;
-        row.begin = resolution;
-        row.end = 0;
-        for (int ix = 0; ix < resolution; ++ix)
-            if (paraboloid::texelInDisc(ix, iy, resolution)) {
-                row.begin = std::min(row.begin, ix);
-                row.end = ix + 1;
-            }
-        if (row.end <= row.begin) row.begin = row.end = 0;
+        rowExtent(iy, resolution, row.begin, row.end);
         for (int ix = row.begin; ix < row.end; ++ix) m_texels.push_back((uint32_t(iy) << 16) | uint32_t(ix));
         m_texelCount += uint32_t(row.end - row.begin);
     }

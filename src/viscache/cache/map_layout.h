@@ -14,6 +14,11 @@ class MapLayout {
 public:
     explicit MapLayout(int resolution = 128);
 
+    /// texelCount() of the layout of `resolution` (2..4096), without building it: a header
+    /// of a few bytes can name any resolution, and a layout of 4096 costs 16M texel tests
+    /// and 130 MB, so cache files are checked against this first.
+    static uint32_t texelCountFor(int resolution);
+
     int resolution() const { return m_resolution; }
     /// Number of stored texels per map.
     uint32_t texelCount() const { return m_texelCount; }

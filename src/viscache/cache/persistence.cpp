@@ -255,11 +255,12 @@ private:
                                     expected));
         if (m_fileBytes > expected)
             throw corrupt(fmt::format("{} bytes after the last record", m_fileBytes - expected));
-        // Only now is the layout (its allocation bounded by the resolution) worth building.
-        if (MapLayout(c.mapResolution).texelCount() != m_header.texels)
+        // Counted, not built: a 72-byte file can name resolution 4096, whose layout costs
+        // far more than the whole file is worth checking.
+        if (const uint32_t stored = MapLayout::texelCountFor(c.mapResolution);
+            stored != m_header.texels)
             throw corrupt(fmt::format("{} texels per map, but resolution {} stores {}",
-                                      m_header.texels, c.mapResolution,
-                                      MapLayout(c.mapResolution).texelCount()));
+                                      m_header.texels, c.mapResolution, stored));
     }
 
     void validate(const Entry& e, uint32_t index) const {
