@@ -84,10 +84,17 @@ add_test(NAME cli_cache_inspect_refuses_other_files
         $<TARGET_FILE:viscache> ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt)
 set_tests_properties(cli_cache_inspect_refuses_other_files PROPERTIES LABELS fast)
 # Ctrl-C during a render: the image so far is written with its sample count, exit status 130.
+# The signal is sent once the handler is in place (SIGINT, bit 2, in /proc's SigCgt): before,
+# it would be lost, as sh starts background commands with SIGINT ignored, and a slow start
+# (the ASan build, a busy machine) would then render a million samples per pixel.
 add_test(NAME cli_interrupted_render_saves_its_image
     COMMAND sh -c "rm -f \"$1/cli_interrupted.exr\"
         \"$0\" render --spp 1000000 --res 64x64 --quiet --out \"$1/cli_interrupted.exr\" &
-        pid=$!; sleep 1; kill -INT $pid; wait $pid; status=$?
+        pid=$!; i=0
+        while [ $i -lt 600 ]; do
+            c=$(sed -n 's/^SigCgt:[[:space:]]*//p' /proc/$pid/status 2>/dev/null); c=\${c#????????}
+            [ $(( 0x\${c:-0} & 2 )) -ne 0 ] && break; sleep 0.1; i=$((i + 1)); done
+        sleep 1; kill -INT $pid; wait $pid; status=$?
         test $status -eq 130 && test -s \"$1/cli_interrupted.exr\" && test -s \"$1/cli_interrupted.png\""
         $<TARGET_FILE:viscache> ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(cli_interrupted_render_saves_its_image PROPERTIES LABELS fast)
