@@ -21,6 +21,7 @@
 
 #include "viscache/cache/persistence.h"
 #include "viscache/cache/scene_fingerprint.h"
+#include "viscache/cache/texel.h"
 #include "viscache/scene/default_scenes.h"
 #include "viscache/util/error.h"
 #include "viscache/util/fnv1a.h"
@@ -33,7 +34,7 @@ constexpr size_t kTexelsAt = 52;
 constexpr size_t kHeaderChecksumAt = 64;
 constexpr size_t kHeaderBytes = 72;
 constexpr size_t kEntryBytes = 64;
-constexpr size_t kTexelBytes = 14;
+constexpr size_t kTexelBytes = sizeof(viscache::Texel);  // 16: format version 2
 
 // loadCache allocates the whole capacity the header names (the file's size bounds only the
 // records); it refuses more than the machine's memory by design, so the fuzzer loads only

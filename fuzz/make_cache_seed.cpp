@@ -30,9 +30,9 @@ int main(int argc, char** argv) {
     const uint32_t texels = cache.layout().texelCount();
     const uint16_t halfOne = 0x3c00;  // distance 1.0 as a half
     for (uint32_t s : {a, hole, b}) {
+        std::memset(static_cast<void*>(cache.texels(s)), 0, texels * sizeof(Texel));
         for (uint32_t t = 0; t < texels; ++t)
-            std::memcpy(&cache.distances(s)[t], &halfOne, sizeof(halfOne));
-        std::memset(static_cast<void*>(cache.payload(s)), 0, texels * sizeof(TexelPayload));
+            std::memcpy(&cache.texels(s)[t].distance, &halfOne, sizeof(halfOne));
     }
     cache.removeRecord(hole);
     cache.record(a).neighbours[0] = b;
