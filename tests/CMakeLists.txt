@@ -29,6 +29,7 @@ add_executable(viscache_tests
     scene/light_test.cpp
     scene/infinite_light_test.cpp
     scene/light_sampler_test.cpp
+    scene/light_emission_test.cpp
     # accel
     accel/embree_scene_test.cpp
     # cache
@@ -43,6 +44,7 @@ add_executable(viscache_tests
     render/path_tracer_test.cpp
     render/cornell_box_test.cpp
     render/cache_path_test.cpp
+    render/instant_radiosity_test.cpp
     # analysis
     analysis/image_metrics_test.cpp
 )

@@ -12,6 +12,8 @@ add_executable(viscache
     cache_command.cpp
     refine_loop.cpp
     cache_options.cpp
+    ir_options.cpp
+    bench_ir_command.cpp
     json_report.cpp
 )
 target_link_libraries(viscache PRIVATE viscache_lib CLI11::CLI11)

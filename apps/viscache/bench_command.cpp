@@ -96,6 +96,7 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
     rays->callback([o, &exitCode] { exitCode = runBenchRays(*o); });
 
     addBenchCacheCommands(*bench, exitCode);
+    addBenchIrCommand(*bench, exitCode);
 }
 
 }  // namespace viscache::cli

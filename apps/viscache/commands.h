@@ -11,6 +11,8 @@ void addDiffCommand(CLI::App& app, int& exitCode);
 void addBenchCommand(CLI::App& app, int& exitCode);
 /// `bench refine` and `bench visibility`, under the `bench` group.
 void addBenchCacheCommands(CLI::App& bench, int& exitCode);
+/// `bench ir`, under the `bench` group.
+void addBenchIrCommand(CLI::App& bench, int& exitCode);
 void addCacheCommand(CLI::App& app, int& exitCode);
 void addCompareCommand(CLI::App& app, int& exitCode);
 

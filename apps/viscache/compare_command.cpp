@@ -1,12 +1,15 @@
-// `viscache compare`: path and cache-path (from bounce 1 and 2) at equal wall time.
+// `viscache compare`: integrators (path, cache-path from bounce 1 and 2, ir with each
+// visibility mode) at equal wall time.
 #include <tbb/task_arena.h>
 
 #include <chrono>
 #include <filesystem>
+#include <sstream>
 
 #include "cache_options.h"
 #include "commands.h"
 #include "interrupt.h"
+#include "ir_options.h"
 #include "json_report.h"
 #include "scene_options.h"
 #include "viscache/analysis/image_metrics.h"
@@ -29,9 +32,46 @@ struct CompareOptions {
     std::string json;
     int maxDepth = -1;
     uint64_t seed = 0;
+    std::string integrators = "path,cache-path-b1,cache-path-b2";
     CacheOptions cache;
+    IrOptions ir;
     CommonOptions common;
 };
+
+/// One method of the comparison.
+struct Run {
+    std::string name;        // output file stem and JSON key
+    int fromBounce = 0;      // cache-path: the bounce the cache takes over; 0: not cache-path
+    bool ir = false;
+    VplVisibility visibility = VplVisibility::kExact;
+};
+
+/// Parses "path,cache-path-b1,cache-path-b2,ir:exact,ir:shadowmap,ir:cache".
+std::vector<Run> parseIntegrators(const std::string& list) {
+    std::vector<Run> runs;
+    std::stringstream in(list);
+    std::string item;
+    while (std::getline(in, item, ',')) {
+        if (item.empty()) continue;
+        Run r;
+        r.name = item;
+        if (item == "path") {
+        } else if (item == "cache-path-b1" || item == "cache-path-b2") {
+            r.fromBounce = item.back() - '0';
+        } else if (item.rfind("ir:", 0) == 0 && parseVplVisibility(item.substr(3))) {
+            r.ir = true;
+            r.visibility = *parseVplVisibility(item.substr(3));
+            r.name = "ir-" + item.substr(3);
+        } else {
+            throw Error("--integrators: unknown method " + item +
+                        " (available: path, cache-path-b1, cache-path-b2, ir:exact, "
+                        "ir:shadowmap, ir:cache)");
+        }
+        runs.push_back(r);
+    }
+    if (runs.empty()) throw Error("--integrators: no method given");
+    return runs;
+}
 
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t) {
@@ -77,11 +117,7 @@ int runCompare(const CompareOptions& o) {
 
     PathTracerSettings pathSettings;
     pathSettings.maxDepth = o.maxDepth >= 0 ? o.maxDepth : setup->scene.maxDepth;
-    struct Run {
-        std::string name;
-        int fromBounce;  // 0: path
-    };
-    const Run runs[] = {{"path", 0}, {"cache-path-b1", 1}, {"cache-path-b2", 2}};
+    const std::vector<Run> runs = parseIntegrators(o.integrators);
     nlohmann::json results = nlohmann::json::object();
     std::vector<Image> images, errors;
     double pathRelMse = 0;
@@ -90,11 +126,19 @@ int runCompare(const CompareOptions& o) {
         const auto t0 = Clock::now();
         std::unique_ptr<VisibilityCache> cache;
         std::unique_ptr<Integrator> integrator;
-        if (run.fromBounce == 0) {
-            integrator = std::make_unique<PathTracer>(*setup->accel, camera, pathSettings);
-        } else {
+        if (run.fromBounce > 0 || (run.ir && run.visibility == VplVisibility::kCache)) {
             cache = std::make_unique<VisibilityCache>(cacheConfig(o.cache));
             CacheRefiner(*setup->accel, *cache, o.seed).build(camera);
+        }
+        if (run.ir) {
+            InstantRadiositySettings is =
+                irSettings(o.ir, pathSettings.maxDepth, o.cache.mapResolution, 1);
+            is.visibility = run.visibility;
+            integrator = std::make_unique<InstantRadiosity>(*setup->accel, camera, is,
+                                                            cache.get(), o.seed);
+        } else if (run.fromBounce == 0) {
+            integrator = std::make_unique<PathTracer>(*setup->accel, camera, pathSettings);
+        } else {
             CachePathSettings cs;
             cs.path = pathSettings;
             cs.backend.fromBounce = run.fromBounce;
@@ -118,7 +162,7 @@ int runCompare(const CompareOptions& o) {
             ImageErrors e = compareImages(image, *reference);
             r["relmse"] = e.relMse;
             r["rmse"] = e.rmse;
-            if (run.fromBounce == 0) pathRelMse = e.relMse;
+            if (run.name == "path") pathRelMse = e.relMse;
             else if (pathRelMse > 0) r["relmse_ratio_to_path"] = e.relMse / pathRelMse;
             errors.push_back(errorImage(image, image.width == reference->width
                                                     ? *reference
@@ -149,7 +193,8 @@ int runCompare(const CompareOptions& o) {
 void addCompareCommand(CLI::App& app, int& exitCode) {
     auto o = std::make_shared<CompareOptions>();
     CLI::App* cmd = app.add_subcommand(
-        "compare", "path and cache-path (from bounce 1 and 2) at equal wall time, against a reference");
+        "compare", "Integrators at equal wall time (default: path and cache-path from bounce 1 and 2), "
+                   "against a reference");
     cmd->add_option("scene", o->scene, "Scene file (default: the built-in Cornell box)");
     cmd->add_option("--time", o->time, "Wall time of each method in seconds (cache build included)")
         ->check(CLI::Range(0.01, 1e6))
@@ -162,7 +207,12 @@ void addCompareCommand(CLI::App& app, int& exitCode) {
     cmd->add_option("--max-depth", o->maxDepth, "Maximum bounces (default: the scene's)")
         ->check(CLI::Range(0, 100000));
     cmd->add_option("--seed", o->seed, "Random seed");
+    cmd->add_option("--integrators", o->integrators,
+                    "Comma-separated methods: path, cache-path-b1, cache-path-b2, ir:exact, "
+                    "ir:shadowmap, ir:cache (images DIR/NAME.exr, ir as ir-exact.exr ...)")
+        ->capture_default_str();
     addCacheOptions(*cmd, o->cache);
+    addIrOptions(*cmd, o->ir, /*withVisibility=*/false);
     addCommonOptions(*cmd, o->common);
     cmd->callback([o, &exitCode] { exitCode = runCompare(*o); });
 }

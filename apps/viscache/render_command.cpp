@@ -8,6 +8,7 @@
 #include "commands.h"
 #include "cache_options.h"
 #include "interrupt.h"
+#include "ir_options.h"
 #include "scene_options.h"
 #include "viscache/accel/embree_scene.h"
 #include "viscache/render/film.h"
@@ -42,6 +43,7 @@ struct RenderOptions {
     std::string cacheFile, saveCache;
     std::string cameraPath;
     CacheOptions cache;
+    IrOptions ir;
 };
 
 LookupMode parseLookup(const std::string& s) {
@@ -62,9 +64,9 @@ std::pair<std::string, std::string> outputPaths(const std::string& out) {
 
 int runRender(const RenderOptions& o) {
     auto threads = applyCommonOptions(o.common);
-    if (o.integrator != "path" && o.integrator != "cache-path")
+    if (o.integrator != "path" && o.integrator != "cache-path" && o.integrator != "ir")
         throw Error("--integrator " + o.integrator +
-                    ": unknown integrator (available: path, cache-path)");
+                    ": unknown integrator (available: path, cache-path, ir)");
     auto [exrPath, pngPath] = outputPaths(o.out);
 
     auto setup = openScene(o.scene, o.common, o.res);
@@ -78,7 +80,9 @@ int runRender(const RenderOptions& o) {
     double cacheSeconds = 0;
     std::unique_ptr<Integrator> integratorPtr;
     const CachePathTracer* cachePath = nullptr;
-    if (o.integrator == "cache-path") {
+    const InstantRadiosity* ir = nullptr;
+    const bool irCache = o.integrator == "ir" && o.ir.visibility == "cache";
+    if (o.integrator == "cache-path" || irCache) {
         auto t0 = std::chrono::steady_clock::now();
         if (!o.cacheFile.empty()) {
             cache = loadCache(o.cacheFile, scene);
@@ -87,6 +91,16 @@ int runRender(const RenderOptions& o) {
             CacheRefiner(*setup->accel, *cache, o.seed).build(camera);
         }
         cacheSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        info("cache: {} records ({} bytes) in {:.2f} s", cache->size(), cache->bytes(), cacheSeconds);
+    }
+    if (o.integrator == "ir") {
+        auto tracer = std::make_unique<InstantRadiosity>(
+            *setup->accel, camera,
+            irSettings(o.ir, settings.maxDepth, o.cache.mapResolution, o.refineSteps),
+            cache.get(), o.seed);
+        ir = tracer.get();
+        integratorPtr = std::move(tracer);
+    } else if (o.integrator == "cache-path") {
         CachePathSettings cs;
         cs.path = settings;
         cs.backend.fromBounce = o.cacheFromBounce;
@@ -96,7 +110,6 @@ int runRender(const RenderOptions& o) {
         auto tracer = std::make_unique<CachePathTracer>(*setup->accel, camera, *cache, cs, o.seed);
         cachePath = tracer.get();
         integratorPtr = std::move(tracer);
-        info("cache: {} records ({} bytes) in {:.2f} s", cache->size(), cache->bytes(), cacheSeconds);
     } else {
         integratorPtr = std::make_unique<PathTracer>(*setup->accel, camera, settings);
     }
@@ -171,6 +184,17 @@ int runRender(const RenderOptions& o) {
             {"cache_s", cacheSeconds},
             {"refine_s", cachePath ? cachePath->refineSeconds() : 0.0},
         };
+        if (ir) {
+            const IrTimings& t = ir->timings();
+            j["ir"] = {{"visibility", toString(ir->settings().visibility)},
+                       {"vpl_paths_per_frame", ir->settings().vplPaths},
+                       {"vpls_per_frame", ir->frames() ? double(ir->totalVpls()) / ir->frames() : 0.0},
+                       {"clamp", ir->settings().clamp},
+                       {"uncaptured_queries", ir->uncapturedQueries()},
+                       {"seconds", {{"refine", t.refine}, {"vpls", t.vpls}, {"maps", t.maps},
+                                    {"assign", t.assign}, {"primary", t.primary},
+                                    {"shade", t.shade}}}};
+        }
         std::ofstream f(o.stats);
         if (!(f << j.dump(2) << "\n")) throw Error(o.stats + ": cannot write the statistics file");
     }
@@ -187,7 +211,7 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
     auto o = std::make_shared<RenderOptions>();
     CLI::App* cmd = app.add_subcommand("render", "Render a scene (default: the built-in Cornell box)");
     cmd->add_option("scene", o->scene, "pbrt-v3 scene or mesh file (OBJ, PLY, glTF)");
-    cmd->add_option("--integrator", o->integrator, "Integrator: path or cache-path")
+    cmd->add_option("--integrator", o->integrator, "Integrator: path, cache-path or ir")
         ->capture_default_str();
     auto* spp = cmd->add_option("--spp", o->spp, "Samples per pixel (default: the scene's)")
                     ->check(CLI::Range(1, 1 << 24));
@@ -214,7 +238,8 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
         ->check(CLI::IsMember({"on", "off"}))
         ->capture_default_str();
     cmd->add_option("--refine-steps", o->refineSteps,
-                    "cache-path: refinement steps between passes (default: about 10% of the time)")
+                    "cache-path: refinement steps between passes (default: about 10% of the "
+                    "time); ir with cache visibility: per frame (default 1)")
         ->check(CLI::Range(0, 1000000));
     cmd->add_option("--camera-path", o->cameraPath,
                     "Keyframes (pass eye look-at up fov per line, see docs/camera_path.md) that "
@@ -223,6 +248,7 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
     cmd->add_option("--cache", o->cacheFile, "cache-path: start from this saved cache");
     cmd->add_option("--save-cache", o->saveCache, "cache-path: save the refined cache here");
     addCacheOptions(*cmd, o->cache);
+    addIrOptions(*cmd, o->ir);
     cmd->callback([o, &exitCode] { exitCode = runRender(*o); });
 }
 

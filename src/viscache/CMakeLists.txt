@@ -67,6 +67,9 @@ add_library(viscache_lib
     render/visibility.cpp
     render/cache_backend.cpp
     render/cache_path_tracer.cpp
+    render/frame_refinement.cpp
+    render/vpl.cpp
+    render/instant_radiosity.cpp
     # analysis
     analysis/image_metrics.cpp
     analysis/ray_workload.cpp

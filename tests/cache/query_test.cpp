@@ -5,6 +5,7 @@
 #include "support/scene_factories.h"
 #include "viscache/accel/embree_scene.h"
 #include "viscache/cache/map_renderer.h"
+#include "viscache/cache/record_grid.h"
 #include "viscache/cache/refinement.h"
 #include "viscache/scene/default_scenes.h"
 #include "viscache/util/rng.h"
@@ -90,6 +91,85 @@ TEST(CacheQuery, AgreesWithExactRaysBetweenSurfacePointsOfTheCornellBox) {
     EXPECT_GT(double(agree) / n, 0.9);
     EXPECT_GT(double(agreeBoth) / n, 0.9);
     EXPECT_GE(agreeBoth, agree - n / 100);  // averaging both ends does not lose accuracy
+}
+
+}  // namespace
+}  // namespace viscache
+
+namespace viscache {
+namespace {
+
+/// Fills every texel of record `slot`'s map with distance `t`.
+void fillMap(VisibilityCache& cache, uint32_t slot, float t) {
+    TexelDistance* d = cache.distances(slot);
+    for (uint32_t i = 0; i < cache.layout().texelCount(); ++i) d[i] = TexelDistance(t);
+}
+
+TEST(CacheQuery, AssignedWeightsAreNormalisedAndZeroWhereTheDirectionIsNotCaptured) {
+    // Three records near a VPL at the origin: two face up, one faces down (it cannot see a
+    // target above). Record 1's map is blocked everywhere, record 0's open.
+    CacheConfig config;
+    config.capacity = 3;
+    config.mapResolution = 16;
+    VisibilityCache cache(config);
+    uint32_t open = cache.addRecord(Vec3(0.1f, 0, 0), Vec3(0, 1, 0));
+    uint32_t blocked = cache.addRecord(Vec3(-0.1f, 0, 0), Vec3(0, 1, 0));
+    uint32_t below = cache.addRecord(Vec3(0, 0, 0.1f), Vec3(0, -1, 0));
+    fillMap(cache, open, kInfinity);
+    fillMap(cache, blocked, 0.01f);
+    fillMap(cache, below, kInfinity);
+    AssignedRecords records;
+    records.count = 3;
+    const uint32_t slots[3] = {open, blocked, below};
+    const float w[3] = {0.5f, 0.3f, 0.2f};
+    for (int i = 0; i < 3; ++i) records.slot[i] = slots[i], records.weight[i] = w[i];
+
+    float normalized[kAssignedRecords];
+    const Vec3 above(0, 2, 0);
+    float v = assignedVisibility(cache, records, above, Vec3(0, -1, 0), normalized);
+    EXPECT_FLOAT_EQ(normalized[0] + normalized[1] + normalized[2], 1.0f);
+    EXPECT_EQ(normalized[2], 0.0f) << "the record facing away does not capture the direction";
+    EXPECT_FLOAT_EQ(normalized[0], 0.5f / 0.8f);
+    EXPECT_FLOAT_EQ(normalized[1], 0.3f / 0.8f);
+    EXPECT_FLOAT_EQ(v, 0.5f / 0.8f);  // the open record sees it, the blocked one does not
+
+    // Below the up-facing records only the down-facing one answers: it alone weighs 1.
+    v = assignedVisibility(cache, records, Vec3(0, -2, 0), Vec3(0, 1, 0), normalized);
+    EXPECT_FLOAT_EQ(v, 1.0f);
+    EXPECT_EQ(normalized[0], 0.0f);
+    EXPECT_EQ(normalized[1], 0.0f);
+    EXPECT_FLOAT_EQ(normalized[2], 1.0f);
+
+    // No record captures a direction: -1 and all weights 0.
+    records.count = 1;  // the open record alone
+    v = assignedVisibility(cache, records, Vec3(0, -2, 0), Vec3(0, 1, 0), normalized);
+    EXPECT_LT(v, 0.0f);
+    for (float x : normalized) EXPECT_EQ(x, 0.0f);
+}
+
+TEST(CacheQuery, AssignRecordsFromTheGridMatchesTheKdTree) {
+    Scene scene = makeCornellBox();
+    EmbreeScene accel(scene);
+    PerspectiveCamera camera(scene.camera, 32, 32);
+    CacheConfig config;
+    config.capacity = 200;
+    config.mapResolution = 16;
+    VisibilityCache cache(config);
+    CacheRefiner(accel, cache, 3).build(camera);
+    RecordGrid grid(cache);
+    int same = 0, n = 0;
+    for (uint32_t slot : cache.liveSlots()) {
+        const Record& r = cache.record(slot);
+        Vec3 p = r.p + r.frame.t * (0.3f * cache.scale());
+        AssignedRecords a = assignRecords(cache, &grid, p, r.n);
+        AssignedRecords b = assignRecords(cache, nullptr, p, r.n);
+        ASSERT_GT(a.count, 0);
+        for (int i = 0; i + 1 < a.count; ++i) EXPECT_GE(a.weight[i], a.weight[i + 1]);
+        same += a.slot[0] == b.slot[0];
+        ++n;
+    }
+    // The grid keeps the best candidates at cell centres: the best record mostly agrees.
+    EXPECT_GT(double(same) / n, 0.8);
 }
 
 }  // namespace

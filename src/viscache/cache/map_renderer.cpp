@@ -11,38 +11,56 @@ constexpr size_t kRayChunk = 256;
 }
 
 MapRenderer::MapRenderer(const EmbreeScene& accel, VisibilityCache& cache)
-    : m_accel(accel), m_cache(cache), m_order(cache.layout().renderOrder()),
+    : MapRenderer(accel, cache.layout()) {
+    m_cache = &cache;
+}
+
+MapRenderer::MapRenderer(const EmbreeScene& accel, const MapLayout& layout)
+    : m_accel(accel), m_cache(nullptr), m_order(layout.renderOrder()),
       m_offset(4.0f * accel.epsilon()) {
     const Scene& scene = accel.scene();
     if (scene.meshes.size() >= 0xffff || scene.materials.size() >= 0xffff)
         throw Error("the visibility cache supports scenes of up to 65534 meshes and materials; "
                     "this one has " + std::to_string(scene.meshes.size()) + " meshes and " +
                     std::to_string(scene.materials.size()) + " materials");
-    const int R = cache.layout().resolution();
+    const int R = layout.resolution();
     m_localDirections.reserve(m_order.size());
     for (uint32_t i : m_order) {
         int ix, iy;
-        cache.layout().texel(i, &ix, &iy);
+        layout.texel(i, &ix, &iy);
         m_localDirections.push_back(paraboloid::toDirection(paraboloid::texelCentre(ix, iy, R)));
     }
 }
 
 void MapRenderer::renderRange(uint32_t slot, size_t begin, size_t end) const {
-    const Record& r = m_cache.record(slot);
-    const Vec3 origin = r.p + r.n * m_offset;
+    const Record& r = m_cache->record(slot);
+    renderRange(r.p, r.frame, m_cache->distances(slot), m_cache->payload(slot), begin, end);
+}
+
+void MapRenderer::renderDistances(Vec3 p, const Frame& frame, TexelDistance* out) const {
+    renderRange(p, frame, out, nullptr, 0, m_order.size());
+}
+
+void MapRenderer::renderRange(Vec3 p, const Frame& frame, TexelDistance* distances,
+                              TexelPayload* payload, size_t begin, size_t end) const {
+    const Vec3 origin = p + frame.n * m_offset;
     Ray rays[kRayChunk];
     float t[kRayChunk];
     uint32_t mesh[kRayChunk], prim[kRayChunk];
     Vec2 bary[kRayChunk];
-    TexelDistance* distances = m_cache.distances(slot);
-    TexelPayload* payload = m_cache.payload(slot);
     const Scene& scene = m_accel.scene();
     for (size_t b = begin; b < end; b += kRayChunk) {
         const size_t n = std::min(kRayChunk, end - b);
-        for (size_t i = 0; i < n; ++i) rays[i] = Ray{origin, r.frame.toWorld(m_localDirections[b + i])};
+        for (size_t i = 0; i < n; ++i) rays[i] = Ray{origin, frame.toWorld(m_localDirections[b + i])};
         m_accel.intersectDistances(rays, n, t, mesh, prim, bary, /*coherent=*/true);
         for (size_t i = 0; i < n; ++i) {
             const uint32_t texel = m_order[b + i];
+            if (!payload) {
+                distances[texel] = TexelDistance(mesh[i] == kInvalidId
+                                                     ? kInfinity
+                                                     : t[i] + m_offset * m_localDirections[b + i].z);
+                continue;
+            }
             TexelPayload& out = payload[texel];
             if (mesh[i] == kInvalidId) {
                 distances[texel] = TexelDistance(kInfinity);

@@ -15,19 +15,31 @@ class MapRenderer {
 public:
     /// Throws Error if the scene has more meshes or materials than a texel can name (65535).
     MapRenderer(const EmbreeScene& accel, VisibilityCache& cache);
+    /// A renderer of distance maps in `layout` with no cache behind it (renderDistances
+    /// only; `layout` must outlive it).
+    MapRenderer(const EmbreeScene& accel, const MapLayout& layout);
 
     /// Renders the map of record `slot`, in parallel over its texels.
     void render(uint32_t slot) const;
     /// Renders the maps of many records, in parallel over records.
     void renderAll(const std::vector<uint32_t>& slots) const;
+    /// Renders distances only (no payload) of a map at p with frame `frame` (z = the normal)
+    /// into `out` (layout().texelCount() entries), on the calling thread: instant
+    /// radiosity's per-VPL shadow maps, in the same layout as the records' maps so one
+    /// lookup serves both.
+    void renderDistances(Vec3 p, const Frame& frame, TexelDistance* out) const;
     /// Offset of map ray origins along the record normal.
     float originOffset() const { return m_offset; }
 
 private:
     void renderRange(uint32_t slot, size_t begin, size_t end) const;
+    /// Texels [begin, end) of the render order of a map at p (frame z = normal); payload
+    /// may be null (distances only).
+    void renderRange(Vec3 p, const Frame& frame, TexelDistance* distances, TexelPayload* payload,
+                     size_t begin, size_t end) const;
 
     const EmbreeScene& m_accel;
-    VisibilityCache& m_cache;
+    VisibilityCache* m_cache;  // null: renderDistances only
     std::vector<uint32_t> m_order;       // packed texel indices in render order
     std::vector<Vec3> m_localDirections;  // per entry of m_order
     float m_offset;

@@ -2,9 +2,11 @@
 // Visibility queries answered by the cache (SPEC 7): a record near one endpoint looks up the
 // distance towards the other endpoint in its map and compares it with the true distance.
 
+#include <cmath>
 #include <cstdint>
 
 #include "viscache/cache/visibility_cache.h"
+#include "viscache/util/frame.h"
 
 namespace viscache {
 
@@ -16,14 +18,105 @@ inline constexpr float kDepthBias = 0.01f;
 /// Largest slope factor tan(theta) used for the slope-scaled part of the tolerance.
 inline constexpr float kMaxSlope = 4.0f;
 
-/// How visible `target` (with unit normal `targetN`, or a zero vector when unknown: then
-/// the slope is taken as 1) is from
-/// record `slot`, in [0, 1]: a shadow-map test with percentage-closer filtering over the
-/// 2x2 texels around the direction and a slope-scaled depth bias (one texel's angular
-/// footprint times tan of the angle at the target, which grows towards the map's rim where
-/// texels see surfaces at grazing angles). Negative if the map does not capture the
-/// direction.
-float recordSees(const VisibilityCache& cache, uint32_t slot, Vec3 target, Vec3 targetN = {});
+/// How visible `target` (with unit normal `targetN`, or a zero vector when unknown: then the
+/// slope is taken as 1) is from a paraboloid distance map at `origin` with frame `frame`
+/// (z = the map's normal) whose disc texels `map` are laid out by `layout`, in [0, 1]: a
+/// shadow-map test with percentage-closer filtering over the 2x2 texels around the direction
+/// and a slope-scaled depth bias (one texel's angular footprint times tan of the angle at
+/// the target, which grows towards the map's rim where texels see surfaces at grazing
+/// angles). Negative if the map does not capture the direction. Serves cache records and
+/// instant radiosity's per-VPL shadow maps alike.
+inline float mapSees(const MapLayout& layout, const TexelDistance* map, Vec3 origin,
+                     const Frame& frame, Vec3 target, Vec3 targetN = {}) {
+    Vec3 offset = target - origin;
+    float dist = length(offset);
+    if (!(dist > 0.0f)) return 1.0f;
+    Vec3 dir = offset / dist;
+    Vec3 local = frame.toLocal(dir);
+    if (local.z < 0.0f) return -1.0f;
+
+    const int R = layout.resolution();
+    Vec2 uv = paraboloid::fromDirection(local);
+    float r2 = uv.x * uv.x + uv.y * uv.y;
+    // Angular width of one texel here: |d omega / du dv| = 4 / (1 + r^2)^2, so one texel of
+    // side 2/R spans 4 / (R (1 + r^2)) radians.
+    float texelAngle = 4.0f / (float(R) * (1.0f + r2));
+    // Without the target's normal (a light sample, say) assume 45 degrees: the largest slope
+    // would make anything within an eighth of the distance in front of the target transparent.
+    float slope = 1.0f;
+    if (lengthSquared(targetN) > 0.0f) {
+        float c = std::abs(dot(targetN, dir));
+        slope = c > 0.0f ? std::min(kMaxSlope, safeSqrt(1.0f - c * c) / c) : kMaxSlope;
+    }
+    float threshold = dist * (1.0f - kDepthBias) - dist * texelAngle * slope;
+
+    // Bilinear weights over the 2x2 texels whose centres surround the direction.
+    float fx = (uv.x + 1.0f) * 0.5f * float(R) - 0.5f, fy = (uv.y + 1.0f) * 0.5f * float(R) - 0.5f;
+    int x0 = int(std::floor(fx)), y0 = int(std::floor(fy));
+    float tx = fx - float(x0), ty = fy - float(y0);
+    float visible = 0.0f, total = 0.0f;
+    for (int dy = 0; dy < 2; ++dy)
+        for (int dx = 0; dx < 2; ++dx) {
+            int ix = x0 + dx, iy = y0 + dy;
+            if (ix < 0 || iy < 0 || ix >= R || iy >= R) continue;
+            int32_t texel = layout.index(ix, iy);
+            if (texel < 0) continue;
+            float w = (dx ? tx : 1.0f - tx) * (dy ? ty : 1.0f - ty);
+            total += w;
+            visible += float(map[texel]) >= threshold ? w : 0.0f;
+        }
+    if (total <= 0.0f) {  // at the very rim: the nearest stored texel alone
+        int32_t texel = layout.indexOf(local);
+        return texel < 0 ? -1.0f : float(float(map[texel]) >= threshold);
+    }
+    return visible / total;
+}
+
+/// mapSees for the map of record `slot`.
+inline float recordSees(const VisibilityCache& cache, uint32_t slot, Vec3 target,
+                        Vec3 targetN = {}) {
+    const Record& r = cache.record(slot);
+    return mapSees(cache.layout(), cache.distances(slot), r.p, r.frame, target, targetN);
+}
+
+/// Records a VPL (or any point) takes its visibility from (SPEC 7, paper 4.1).
+inline constexpr int kAssignedRecords = 3;
+
+/// The kAssignedRecords records with the highest w to a point, assigned once per VPL.
+struct AssignedRecords {
+    uint32_t slot[kAssignedRecords];
+    float weight[kAssignedRecords];  ///< w (queryWeight), not normalised, highest first
+    int count = 0;
+};
+
+/// The records with the highest w for (p, n): from `grid` in constant time where given,
+/// otherwise from the cache's k-d tree.
+AssignedRecords assignRecords(const VisibilityCache& cache, const RecordGrid* grid, Vec3 p, Vec3 n);
+
+/// Visibility of `target` (normal `targetN`, zero if unknown) from the point the records were
+/// assigned to: the average of the records' answers weighted by w, where a record whose map
+/// does not capture the direction weighs 0. `normalized` (may be null, else
+/// kAssignedRecords entries) receives the weights actually used, normalised to sum to 1 (all
+/// 0 when no record captures): what the records earn as utility. -1 if no record captures.
+/// (Inline: instant radiosity calls it for every pixel and VPL.)
+inline float assignedVisibility(const VisibilityCache& cache, const AssignedRecords& records,
+                                Vec3 target, Vec3 targetN = {}, float* normalized = nullptr) {
+    float sees[kAssignedRecords], w[kAssignedRecords];
+    float total = 0.0f;
+    for (int i = 0; i < records.count; ++i) {
+        sees[i] = recordSees(cache, records.slot[i], target, targetN);
+        w[i] = sees[i] < 0.0f ? 0.0f : records.weight[i];  // not captured: weight 0
+        total += w[i];
+    }
+    float visibility = 0.0f;
+    const float inv = total > 0.0f ? 1.0f / total : 0.0f;
+    for (int i = 0; i < kAssignedRecords; ++i) {
+        float wi = i < records.count ? w[i] * inv : 0.0f;
+        if (normalized) normalized[i] = wi;
+        if (wi > 0.0f) visibility += wi * sees[i];
+    }
+    return total > 0.0f ? visibility : -1.0f;
+}
 
 /// Records used by one query and how they answered.
 struct CachedVisibility {

@@ -5,8 +5,8 @@
 #include <chrono>
 #include <memory>
 
-#include "viscache/cache/refinement.h"
 #include "viscache/render/cache_backend.h"
+#include "viscache/render/frame_refinement.h"
 #include "viscache/render/path_tracer.h"
 
 namespace viscache {
@@ -26,8 +26,6 @@ class CachePathTracer : public Integrator {
 public:
     /// Share of the render time that automatic refinement aims at.
     static constexpr double kRefineShare = 0.1;
-    /// Passes between full rebuilds of the candidate grid (updated around moves otherwise).
-    static constexpr int kGridRebuildInterval = 64;
 
     /// `cache` is used and refined in place; it, `accel` and `camera` must outlive this.
     CachePathTracer(const EmbreeScene& accel, const PerspectiveCamera& camera,
@@ -41,17 +39,13 @@ public:
     std::string name() const override { return "cache-path"; }
 
     /// Seconds spent refining so far (to keep it a small share of the render).
-    double refineSeconds() const { return m_refineSeconds; }
+    double refineSeconds() const { return m_refinement.seconds(); }
 
 private:
-    VisibilityCache& m_cache;
     CachePathSettings m_settings;
-    CacheRefiner m_refiner;
-    RecordGrid m_grid;
+    FrameRefinement m_refinement;
     CacheBackend m_backend;
     PathTracer m_tracer;
-    double m_refineSeconds = 0;
-    double m_stepSeconds = 2e-3;  // running estimate of one step's time
     std::chrono::steady_clock::time_point m_passStart;
 };
 

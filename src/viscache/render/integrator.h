@@ -1,12 +1,16 @@
 #pragma once
 // An integrator is a per-sample kernel driven by the progressive driver (Tungsten's split).
 
+#include <atomic>
+#include <cstdint>
 #include <string>
 
 #include "viscache/util/math.h"
 #include "viscache/util/rng.h"
 
 namespace viscache {
+
+class Film;
 
 /// Estimates radiance for camera samples. `samplePixel` is called concurrently from many
 /// threads and must not modify shared state except through atomics.
@@ -15,6 +19,19 @@ public:
     virtual ~Integrator() = default;
     /// Called between passes on one thread (later integrators refine their caches here).
     virtual void beginPass(int pass) { (void)pass; }
+    /// Integrators that shade whole frames at once (instant radiosity: many pixels against
+    /// many VPLs, blocked) add one sample to every pixel of `film` for pass `pass` (pixel RNGs
+    /// seeded from `seed`, the pixel and the pass) and return true; samples that are not
+    /// finite are dropped and counted in `nonFinite`. The default returns false: the driver
+    /// then calls samplePixel per pixel.
+    virtual bool renderPass(int pass, uint64_t seed, Film& film,
+                            std::atomic<uint64_t>& nonFinite) {
+        (void)pass;
+        (void)seed;
+        (void)film;
+        (void)nonFinite;
+        return false;
+    }
     /// One radiance sample through continuous raster position (px, py).
     virtual Color samplePixel(float px, float py, Rng& rng) const = 0;
     /// Name for messages and metadata ("path", ...).

@@ -40,23 +40,25 @@ RenderStats renderProgressive(Integrator& integrator, Film& film,
         const double passStart = elapsed();
         if (settings.beforePass) settings.beforePass(pass, film);
         integrator.beginPass(pass);
-        tbb::parallel_for(
-            tbb::blocked_range2d<int>(0, height, tile, 0, width, tile),
-            [&](const tbb::blocked_range2d<int>& r) {
-                for (int y = r.rows().begin(); y < r.rows().end(); ++y)
-                    for (int x = r.cols().begin(); x < r.cols().end(); ++x) {
-                        // Seeded per (seed, pixel, pass): independent of the thread schedule.
-                        Rng rng(hashSeed(settings.seed, uint64_t(y) * width + x, pass));
-                        Vec2 jitter = rng.next2D();
-                        Color c = integrator.samplePixel(float(x) + jitter.x,
-                                                         float(y) + jitter.y, rng);
-                        if (!c.isFinite()) {
-                            nonFinite.fetch_add(1, std::memory_order_relaxed);
-                            c = Color();
+        if (!integrator.renderPass(pass, settings.seed, film, nonFinite)) {
+            tbb::parallel_for(
+                tbb::blocked_range2d<int>(0, height, tile, 0, width, tile),
+                [&](const tbb::blocked_range2d<int>& r) {
+                    for (int y = r.rows().begin(); y < r.rows().end(); ++y)
+                        for (int x = r.cols().begin(); x < r.cols().end(); ++x) {
+                            // Seeded per (seed, pixel, pass): independent of the thread schedule.
+                            Rng rng(hashSeed(settings.seed, uint64_t(y) * width + x, pass));
+                            Vec2 jitter = rng.next2D();
+                            Color c = integrator.samplePixel(float(x) + jitter.x,
+                                                             float(y) + jitter.y, rng);
+                            if (!c.isFinite()) {
+                                nonFinite.fetch_add(1, std::memory_order_relaxed);
+                                c = Color();
+                            }
+                            film.addSample(x, y, c);
                         }
-                        film.addSample(x, y, c);
-                    }
-            });
+                });
+        }
         lastPassSeconds = elapsed() - passStart;
         stats.passes = pass + 1;
         double t = elapsed();

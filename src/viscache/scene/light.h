@@ -19,6 +19,17 @@ struct LightSample {
     bool delta = false;  ///< point, spot and distant lights: no MIS with BSDF sampling
 };
 
+/// A ray leaving a light, for light tracing (instant radiosity's VPLs).
+struct EmissionSample {
+    Vec3 origin;     ///< where the ray starts (on the light, or on a disc outside the scene)
+    Vec3 dir;        ///< unit direction of travel
+    /// Power carried by the ray: Le * |cos| / (pdfPos * pdfDir), the light's flux when
+    /// summed over samples (divide by the sample count).
+    Color weight;
+    float pdfPos = 0;  ///< area density of origin (per unit area of the light or the disc)
+    float pdfDir = 0;  ///< solid-angle density of dir (1 for distant lights: a delta)
+};
+
 /// A light source of the scene.
 class Light {
 public:
@@ -44,6 +55,15 @@ public:
     virtual Color emittedAt(uint32_t primId, Vec3 ngUnflipped, Vec3 w) const {
         (void)primId;
         return emitted(ngUnflipped, w);
+    }
+    /// Samples a ray leaving the light, cosine-weighted about the emitting normal for area
+    /// lights; distant and infinite lights start their rays on a disc of the scene's bounding
+    /// radius facing the direction (needs preprocess). `uPos`, `uDir` in [0,1)^2. nullopt
+    /// where the light cannot be sampled this way (point and spot lights, no area).
+    virtual std::optional<EmissionSample> sampleLe(Vec2 uPos, Vec2 uDir) const {
+        (void)uPos;
+        (void)uDir;
+        return std::nullopt;
     }
     /// True for lights that light escaping rays (Le is meaningful).
     virtual bool isInfinite() const { return false; }

@@ -34,6 +34,13 @@ public:
     virtual std::optional<BsdfSample> sample(Vec2 uv, Vec3 wo, float uLobe, Vec2 u) const = 0;
     /// True if the BSDF has a non-delta part (next-event estimation is worthwhile).
     virtual bool hasSmoothLobes() const = 0;
+    /// True if the BSDF at `uv` is exactly Lambertian, f = albedo / pi, with `albedo` set:
+    /// instant radiosity then shades many VPLs without evaluating the BSDF per pair.
+    virtual bool lambertian(Vec2 uv, Color* albedo) const {
+        (void)uv;
+        (void)albedo;
+        return false;
+    }
     /// True if it transmits light (the shading normal must then not flip wo into the
     /// upper hemisphere).
     virtual bool isTransmissive() const { return false; }

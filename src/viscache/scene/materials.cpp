@@ -31,6 +31,12 @@ void addGlossy(LobeMix& mix, float weight, Color r, std::pair<float, float> alph
 }
 }  // namespace
 
+bool MatteMaterial::lambertian(Vec2 uv, Color* albedo) const {
+    if (clamp(m_sigma->eval(uv), 0.0f, 90.0f) > 0) return false;
+    *albedo = clampZero(m_kd->eval(uv));
+    return true;
+}
+
 void MatteMaterial::addLobes(Vec2 uv, Vec3, LobeMix& mix) const {
     Color kd = clampZero(m_kd->eval(uv));
     float sigma = clamp(m_sigma->eval(uv), 0.0f, 90.0f);

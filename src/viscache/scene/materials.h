@@ -12,6 +12,8 @@ public:
     MatteMaterial(ColorTexturePtr kd, FloatTexturePtr sigma)
         : m_kd(std::move(kd)), m_sigma(std::move(sigma)) {}
     bool hasSmoothLobes() const override { return true; }
+    /// Lambertian where sigma is 0 (Oren-Nayar otherwise).
+    bool lambertian(Vec2 uv, Color* albedo) const override;
     std::string typeName() const override { return "matte"; }
 
 protected:

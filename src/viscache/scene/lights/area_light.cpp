@@ -1,6 +1,7 @@
 #include "viscache/scene/lights/area_light.h"
 
 #include "viscache/scene/lights/light_common.h"
+#include "viscache/util/frame.h"
 #include "viscache/util/sampling.h"
 
 namespace viscache {
@@ -92,6 +93,36 @@ Color AreaLight::emittedAt(uint32_t primId, Vec3 ngUnflipped, Vec3 w) const {
     if (primId >= m_triangles.size()) return emitted(ngUnflipped, w);
     Vec3 n = m_triangles[primId].flipped ? -ngUnflipped : ngUnflipped;
     return emitsTowards(n, w) ? m_L : Color();
+}
+
+std::optional<EmissionSample> AreaLight::sampleLe(Vec2 uPos, Vec2 uDir) const {
+    if (!(m_area > 0)) return std::nullopt;
+    float uTri = 0;
+    size_t i = m_byArea.sampleDiscrete(uPos.x, nullptr, &uTri);
+    const Triangle& t = m_triangles[i];
+    Vec2 b = sampleUniformTriangle(Vec2(uTri, uPos.y));
+    Vec3 n = t.n;
+    float sidePdf = 1.0f;
+    if (m_twoSided) {
+        // Reuse uDir.x for the side: the halves of [0,1) each cover the hemisphere.
+        sidePdf = 0.5f;
+        if (uDir.x < 0.5f) {
+            n = -n;
+            uDir.x *= 2.0f;
+        } else {
+            uDir.x = std::min(2.0f * uDir.x - 1.0f, kOneMinusEpsilon);
+        }
+    }
+    Vec3 local = sampleCosineHemisphere(uDir);
+    if (!(local.z > 0)) return std::nullopt;
+    EmissionSample s;
+    s.origin = t.p0 * b.x + t.p1 * b.y + t.p2 * (1.0f - b.x - b.y);
+    s.dir = Frame::fromNormal(n).toWorld(local);
+    s.pdfPos = 1.0f / m_area;
+    s.pdfDir = sidePdf * cosineHemispherePdf(local.z);
+    // L cos / (pdfPos * pdfDir) = L * area * pi / sidePdf.
+    s.weight = m_L * (local.z / (s.pdfPos * s.pdfDir));
+    return s;
 }
 
 float AreaLight::power() const {

@@ -36,6 +36,9 @@ public:
     /// is the hit's geometric normal from the winding. An out-of-range primId falls back to
     /// emitted().
     Color emittedAt(uint32_t primId, Vec3 ngUnflipped, Vec3 w) const override;
+    /// A uniform point by area and a cosine-weighted direction on its emitting side (either
+    /// side with probability 1/2 when two-sided): weight L * area * pi (doubled two-sided).
+    std::optional<EmissionSample> sampleLe(Vec2 uPos, Vec2 uDir) const override;
     bool isDelta() const override { return false; }
     /// pbrt-v3: luminance(L) * totalArea * pi, doubled when two-sided.
     float power() const override;

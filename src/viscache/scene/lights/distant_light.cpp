@@ -6,6 +6,18 @@ namespace viscache {
 
 void DistantLight::preprocess(Vec3 sceneMin, Vec3 sceneMax) {
     m_sceneRadius = detail::boundingSphereRadius(sceneMin, sceneMax);
+    m_sceneCentre = (sceneMin + sceneMax) * 0.5f;
+}
+
+std::optional<EmissionSample> DistantLight::sampleLe(Vec2 uPos, Vec2) const {
+    if (!(m_sceneRadius > 0)) return std::nullopt;
+    EmissionSample s;
+    s.dir = -m_wLight;
+    s.origin = detail::originOnSceneDisc(m_sceneCentre, m_sceneRadius, s.dir, uPos);
+    s.pdfPos = 1.0f / (kPi * sqr(m_sceneRadius));
+    s.pdfDir = 1.0f;
+    s.weight = m_L / s.pdfPos;
+    return s;
 }
 
 std::optional<LightSample> DistantLight::sampleLi(Vec3, Vec2) const {

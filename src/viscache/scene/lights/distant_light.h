@@ -17,6 +17,9 @@ public:
     std::optional<LightSample> sampleLi(Vec3 p, Vec2 u) const override;
     /// Always 0: delta light.
     float pdfLi(Vec3, Vec3, Vec3, Vec3) const override { return 0.0f; }
+    /// Rays along -towardsLight from a uniform point on the disc of the scene's bounding
+    /// radius that faces the light: weight L * pi R^2 (pdfDir 1: a delta direction).
+    std::optional<EmissionSample> sampleLe(Vec2 uPos, Vec2 uDir) const override;
     bool isDelta() const override { return true; }
     /// pbrt-v3: luminance(L) * pi * R^2, R the scene's bounding-sphere radius (the flux
     /// through the scene's silhouette); 0 before preprocess.
@@ -29,6 +32,7 @@ private:
     Vec3 m_wLight;
     Color m_L;
     float m_sceneRadius = 0;
+    Vec3 m_sceneCentre;
 };
 
 }  // namespace viscache

@@ -67,6 +67,20 @@ void InfiniteLight::buildDistribution() {
 
 void InfiniteLight::preprocess(Vec3 sceneMin, Vec3 sceneMax) {
     m_sceneRadius = detail::boundingSphereRadius(sceneMin, sceneMax);
+    m_sceneCentre = (sceneMin + sceneMax) * 0.5f;
+}
+
+std::optional<EmissionSample> InfiniteLight::sampleLe(Vec2 uPos, Vec2 uDir) const {
+    if (!(m_sceneRadius > 0)) return std::nullopt;
+    std::optional<LightSample> ls = sampleLi(Vec3(), uDir);
+    if (!ls || !(ls->pdf > 0)) return std::nullopt;
+    EmissionSample s;
+    s.dir = -ls->wi;
+    s.origin = detail::originOnSceneDisc(m_sceneCentre, m_sceneRadius, s.dir, uPos);
+    s.pdfPos = 1.0f / (kPi * sqr(m_sceneRadius));
+    s.pdfDir = ls->pdf;
+    s.weight = ls->Li / (s.pdfPos * s.pdfDir);
+    return s;
 }
 
 Vec2 InfiniteLight::directionToUv(Vec3 w) {

@@ -38,6 +38,9 @@ public:
     float pdfLi(Vec3 p, Vec3 wi, Vec3 lightP, Vec3 lightN) const override;
     /// Radiance arriving along world direction `-dir`, i.e. seen by a ray travelling along dir.
     Color Le(Vec3 dir) const override;
+    /// A direction wi as sampleLi draws it; the ray travels along -wi from a uniform point on
+    /// the scene's bounding disc facing wi: weight Le(wi) * pi R^2 / pdf(wi).
+    std::optional<EmissionSample> sampleLe(Vec2 uPos, Vec2 uDir) const override;
     bool isInfinite() const override { return true; }
     bool isDelta() const override { return false; }
     /// pi * R^2 * (luminance of Le averaged over the sphere by solid angle), R the scene's
@@ -66,6 +69,7 @@ private:
     std::unique_ptr<Distribution2D> m_distribution;  ///< over (s, t); null without a map
     float m_averageLuminance = 0;
     float m_sceneRadius = 0;
+    Vec3 m_sceneCentre;
 };
 
 }  // namespace viscache

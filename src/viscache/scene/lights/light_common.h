@@ -5,6 +5,8 @@
 #include <optional>
 
 #include "viscache/scene/light.h"
+#include "viscache/util/frame.h"
+#include "viscache/util/sampling.h"
 #include "viscache/scene/params.h"
 #include "viscache/util/math.h"
 
@@ -24,6 +26,16 @@ inline float boundingSphereRadius(Vec3 lo, Vec3 hi) {
     Vec3 centre = (lo + hi) * 0.5f;
     float r = distance(centre, hi);
     return std::isfinite(r) ? r : 0.0f;
+}
+
+/// Origin of a ray entering the scene along unit `dir` from a distant or infinite light: a
+/// uniform point (`u` in [0,1)^2) on the disc of `radius` about `centre`, perpendicular to
+/// dir and `radius` behind the centre, so every ray towards the scene's bounding sphere
+/// starts there. Its area density is 1 / (pi radius^2).
+inline Vec3 originOnSceneDisc(Vec3 centre, float radius, Vec3 dir, Vec2 u) {
+    Frame frame = Frame::fromNormal(dir);
+    Vec2 d = sampleConcentricDisk(u);
+    return centre + (frame.t * d.x + frame.b * d.y - dir) * radius;
 }
 
 /// A LightSample with wi and distance set for the segment from receiver `p` to light point

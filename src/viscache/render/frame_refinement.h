@@ -1,0 +1,47 @@
+#pragma once
+// What every renderer that refines the visibility cache between frames does (paper 3.3 and
+// 4): a few refinement steps with the utility the last frame credited, the record grid kept
+// current around what moved, then older utility fades (SPEC 5). Shared by `cache-path` and
+// `ir`.
+
+#include <chrono>
+#include <cstdint>
+
+#include "viscache/cache/record_grid.h"
+#include "viscache/cache/refinement.h"
+
+namespace viscache {
+
+/// Refinement between frames of one cache, with the candidate grid its queries use.
+class FrameRefinement {
+public:
+    /// Passes between full rebuilds of the candidate grid (updated around moves otherwise).
+    static constexpr int kGridRebuildInterval = 64;
+
+    /// `accel` and `cache` must outlive this; `utilityDecay` multiplies utility after each
+    /// frame's steps.
+    FrameRefinement(const EmbreeScene& accel, VisibilityCache& cache, uint64_t seed,
+                    float utilityDecay = 0.5f);
+
+    /// Runs `steps` refinement steps before frame `pass`, refreshes the grid around the
+    /// records removed and added, decays utility and now and then rebuilds the grid (the
+    /// scale s drifts as records move). Returns the seconds it took.
+    double refine(int pass, int steps);
+
+    const RecordGrid& grid() const { return m_grid; }
+    CacheRefiner& refiner() { return m_refiner; }
+    /// Running estimate of one step's time in seconds (for time-share budgets).
+    double stepSeconds() const { return m_stepSeconds; }
+    /// Seconds spent in refine() so far.
+    double seconds() const { return m_seconds; }
+
+private:
+    VisibilityCache& m_cache;
+    CacheRefiner m_refiner;
+    RecordGrid m_grid;
+    float m_utilityDecay;
+    double m_stepSeconds = 2e-3;
+    double m_seconds = 0;
+};
+
+}  // namespace viscache

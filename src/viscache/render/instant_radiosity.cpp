@@ -1,0 +1,456 @@
+#include "viscache/render/instant_radiosity.h"
+
+#include <tbb/blocked_range2d.h>
+#include <tbb/parallel_for.h>
+
+#include <chrono>
+
+#include "viscache/render/film.h"
+#include "viscache/scene/lights/light_common.h"
+#include "viscache/util/error.h"
+#include "viscache/util/sampling.h"
+
+namespace viscache {
+
+/// The first diffuse or glossy vertex of a pixel's camera path in a frame, and what the
+/// camera sees besides the VPLs' light (emission on the way, direct light).
+struct InstantRadiosity::ShadingPoint {
+    Vec3 p, ng, ns;  // normals on the side the camera sees
+    Frame frame;
+    Vec3 woLocal;
+    Vec2 uv;
+    const Material* material = nullptr;  // null: nothing to light from VPLs
+    Color beta;      // throughput of the specular chain from the camera
+    Color diffuse;   // Lambertian: beta * albedo / pi
+    bool lambertian = false;
+    Color base;      // emission seen and direct light
+};
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point t) {
+    return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+/// Specular (or pass-through) vertices followed from the camera before giving up.
+constexpr int kMaxSpecularChain = 8;
+
+}  // namespace
+
+std::string toString(VplVisibility v) {
+    switch (v) {
+        case VplVisibility::kExact: return "exact";
+        case VplVisibility::kShadowMap: return "shadowmap";
+        case VplVisibility::kCache: return "cache";
+    }
+    return "?";
+}
+
+std::optional<VplVisibility> parseVplVisibility(const std::string& s) {
+    if (s == "exact") return VplVisibility::kExact;
+    if (s == "shadowmap") return VplVisibility::kShadowMap;
+    if (s == "cache") return VplVisibility::kCache;
+    return std::nullopt;
+}
+
+IrTimings& IrTimings::operator+=(const IrTimings& o) {
+    refine += o.refine;
+    vpls += o.vpls;
+    maps += o.maps;
+    assign += o.assign;
+    primary += o.primary;
+    shade += o.shade;
+    return *this;
+}
+
+InstantRadiosity::InstantRadiosity(const EmbreeScene& accel, const PerspectiveCamera& camera,
+                                   const InstantRadiositySettings& settings,
+                                   VisibilityCache* cache, uint64_t seed)
+    : m_accel(accel), m_scene(accel.scene()), m_camera(camera), m_settings(settings),
+      m_cache(cache), m_seed(seed), m_lightSampler(accel.scene().lights) {
+    for (const auto& light : m_scene.lights)
+        if (light->isInfinite()) m_infiniteLights.push_back(light.get());
+    const float radius = detail::boundingSphereRadius(accel.boundsMin(), accel.boundsMax());
+    m_minDistanceSquared = sqr(std::max(0.0f, settings.clamp) * radius);
+    if (settings.visibility == VplVisibility::kCache) {
+        if (!cache) throw Error("ir: cache visibility needs a visibility cache");
+        m_refinement = std::make_unique<FrameRefinement>(accel, *cache, seed, settings.utilityDecay);
+    }
+    if (settings.visibility == VplVisibility::kShadowMap) {
+        m_mapLayout = std::make_unique<MapLayout>(settings.mapResolution);
+        m_mapRenderer = std::make_unique<MapRenderer>(accel, *m_mapLayout);
+    }
+}
+
+InstantRadiosity::~InstantRadiosity() = default;
+
+void InstantRadiosity::beginPass(int pass) {
+    IrTimings t;
+    auto t0 = Clock::now();
+    if (m_refinement && pass > 0) t.refine = m_refinement->refine(pass, m_settings.refineSteps);
+
+    t0 = Clock::now();
+    VplSettings vs;
+    vs.paths = m_settings.vplPaths;
+    vs.maxDepth = m_settings.maxDepth - 1;
+    m_vpls = vs.maxDepth >= 1 ? traceVpls(m_accel, m_lightSampler, vs, hashSeed(m_seed, pass, 1))
+                              : std::vector<Vpl>();
+    m_vplColor.resize(m_vpls.size());
+    for (size_t i = 0; i < m_vpls.size(); ++i)
+        m_vplColor[i] = m_vpls[i].lambertian ? m_vpls[i].power * m_vpls[i].albedo * kInvPi : Color();
+    t.vpls = secondsSince(t0);
+
+    if (!m_settings.assumeVisible && m_settings.visibility == VplVisibility::kShadowMap) {
+        // The paper's reference: one map per VPL and frame, at the cache's map resolution.
+        t0 = Clock::now();
+        const size_t texels = m_mapLayout->texelCount();
+        m_maps.resize(m_vpls.size() * texels);
+        m_mapFrames.resize(m_vpls.size());
+        tbb::parallel_for(size_t(0), m_vpls.size(), [&](size_t i) {
+            m_mapFrames[i] = Frame::fromNormal(m_vpls[i].ng);
+            m_mapRenderer->renderDistances(m_vpls[i].p, m_mapFrames[i], &m_maps[i * texels]);
+        });
+        t.maps = secondsSince(t0);
+    }
+    if (!m_settings.assumeVisible && m_settings.visibility == VplVisibility::kCache) {
+        // Each VPL is assigned its records once (paper 4.1).
+        t0 = Clock::now();
+        m_records.resize(m_vpls.size());
+        tbb::parallel_for(size_t(0), m_vpls.size(), [&](size_t i) {
+            m_records[i] = assignRecords(*m_cache, &m_refinement->grid(), m_vpls[i].p, m_vpls[i].ng);
+        });
+        t.assign = secondsSince(t0);
+    }
+    m_timings += t;
+    m_totalVpls += m_vpls.size();
+    ++m_frames;
+}
+
+bool InstantRadiosity::primaryVertex(float px, float py, Rng& rng, ShadingPoint* sp) const {
+    Ray ray = m_camera.generateRay(px, py);
+    Color beta(1.0f);
+    sp->base = Color();
+    sp->material = nullptr;
+    for (int chain = 0; chain <= kMaxSpecularChain; ++chain) {
+        SurfaceHit hit;
+        if (!m_accel.intersect(ray, &hit)) {
+            for (const Light* light : m_infiniteLights) sp->base += beta * light->Le(ray.dir);
+            return false;
+        }
+        Vec3 wo = -ray.dir;
+        if (hit.lightId != kInvalidId)
+            sp->base += beta * m_scene.lights[hit.lightId]->emittedAt(hit.primId, hit.ng, wo);
+        const Material* material =
+            hit.materialId != kInvalidId ? m_scene.materials[hit.materialId].get() : nullptr;
+        if (!material) {
+            ray.origin = m_accel.offsetOrigin(hit.p, hit.ng, ray.dir);
+            continue;
+        }
+        // Shade the side the camera sees (transmissive surfaces too: ir lights their
+        // reflecting side only).
+        Vec3 ng = hit.ng, ns = hit.ns;
+        if (dot(wo, ng) < 0) {
+            ng = -ng;
+            ns = -ns;
+        }
+        if (dot(ns, ng) < 0) ns = ng;
+        Frame frame = Frame::fromNormal(ns);
+        Vec3 woLocal = frame.toLocal(wo);
+        if (material->hasSmoothLobes() && woLocal.z > 0) {
+            sp->p = hit.p;
+            sp->ng = ng;
+            sp->ns = ns;
+            sp->frame = frame;
+            sp->woLocal = woLocal;
+            sp->uv = hit.uv;
+            sp->material = material;
+            sp->beta = beta;
+            Color albedo;
+            sp->lambertian = material->lambertian(hit.uv, &albedo);
+            sp->diffuse = sp->lambertian ? beta * albedo * kInvPi : Color();
+            return true;
+        }
+        // Mirrors and smooth glass: follow the sampled delta lobe.
+        auto bs = material->sample(hit.uv, woLocal, rng.nextFloat(), rng.next2D());
+        if (!bs || bs->pdf <= 0 || bs->f.isBlack()) return false;
+        Vec3 wi = frame.toWorld(bs->wi);
+        beta *= bs->f * (std::abs(bs->wi.z) / bs->pdf);
+        ray = Ray{m_accel.offsetOrigin(hit.p, hit.ng, wi), wi};
+    }
+    return false;
+}
+
+Color InstantRadiosity::directLight(const ShadingPoint& sp, Rng& rng) const {
+    // As `path` gathers it at its first vertex: light sampling and BSDF sampling with MIS;
+    // the BSDF-sampled ray follows delta vertices (curtains, glass) to the light.
+    Color L;
+    const Material& m = *sp.material;
+    float lightPmf = 0.0f;
+    const Light* light = m_lightSampler.size() ? m_lightSampler.sample(rng.nextFloat(), &lightPmf)
+                                               : nullptr;
+    Vec2 u = rng.next2D();
+    if (light && lightPmf > 0) {
+        if (auto ls = light->sampleLi(sp.p, u); ls && ls->pdf > 0 && !ls->Li.isBlack()) {
+            Vec3 wiLocal = sp.frame.toLocal(ls->wi);
+            if (dot(ls->wi, sp.ng) > 0 && wiLocal.z > 0) {
+                Color f = m.eval(sp.uv, sp.woLocal, wiLocal) * wiLocal.z;
+                Ray shadow{m_accel.offsetOrigin(sp.p, sp.ng, ls->wi), ls->wi, 0.0f,
+                           std::isfinite(ls->distance) ? ls->distance * (1.0f - 1e-4f) -
+                                                             m_accel.epsilon()
+                                                       : kInfinity};
+                if (!f.isBlack() && !m_accel.occluded(shadow)) {
+                    float w = ls->delta ? 1.0f
+                                        : powerHeuristic(1, ls->pdf * lightPmf, 1,
+                                                         m.pdf(sp.uv, sp.woLocal, wiLocal));
+                    L += f * ls->Li * (w / (ls->pdf * lightPmf));
+                }
+            }
+        }
+    }
+    float uLobe = rng.nextFloat();
+    auto bs = m.sample(sp.uv, sp.woLocal, uLobe, rng.next2D());
+    if (!bs || bs->pdf <= 0 || bs->f.isBlack()) return L * sp.beta;
+    Vec3 wi = sp.frame.toWorld(bs->wi);
+    if (!m.isTransmissive() && dot(wi, sp.ng) <= 0) return L * sp.beta;
+    Color beta = bs->f * (std::abs(bs->wi.z) / bs->pdf);
+    const bool firstSpecular = bs->specular;
+    const float bsdfPdf = bs->pdf;
+    Vec3 prevP = sp.p;
+    Ray ray{m_accel.offsetOrigin(sp.p, sp.ng, wi), wi};
+    for (int chain = 0; chain <= kMaxSpecularChain; ++chain) {
+        // Emission found after a delta vertex has no light-sampling counterpart: weight 1.
+        const bool mis = chain == 0 && !firstSpecular;
+        SurfaceHit hit;
+        if (!m_accel.intersect(ray, &hit)) {
+            for (const Light* inf : m_infiniteLights) {
+                Color Le = inf->Le(ray.dir);
+                if (Le.isBlack()) continue;
+                float w = mis ? powerHeuristic(1, bsdfPdf, 1,
+                                               inf->pdfLi(prevP, ray.dir, {}, {}) *
+                                                   m_lightSampler.pmf(inf))
+                              : 1.0f;
+                L += beta * Le * w;
+            }
+            break;
+        }
+        if (hit.lightId != kInvalidId) {
+            const Light* hitLight = m_scene.lights[hit.lightId].get();
+            Color Le = hitLight->emittedAt(hit.primId, hit.ng, -ray.dir);
+            if (!Le.isBlack()) {
+                float w = mis ? powerHeuristic(1, bsdfPdf, 1,
+                                               hitLight->pdfLi(prevP, ray.dir, hit.p, hit.ng) *
+                                                   m_lightSampler.pmf(hitLight))
+                              : 1.0f;
+                L += beta * Le * w;
+            }
+        }
+        if (chain == 0 && !firstSpecular) break;  // a diffuse vertex: no longer direct light
+        const Material* hm =
+            hit.materialId != kInvalidId ? m_scene.materials[hit.materialId].get() : nullptr;
+        if (!hm) {
+            ray.origin = m_accel.offsetOrigin(hit.p, hit.ng, ray.dir);
+            continue;
+        }
+        // Keep following only through delta lobes (pass-through curtains, glass, mirrors).
+        Vec3 hng = hit.ng, hns = hit.ns;
+        if (!hm->isTransmissive() && dot(-ray.dir, hng) < 0) {
+            hng = -hng;
+            hns = -hns;
+        }
+        if (dot(hns, hng) < 0 && !hm->isTransmissive()) hns = hng;
+        Frame hf = Frame::fromNormal(hns);
+        auto hs = hm->sample(hit.uv, hf.toLocal(-ray.dir), rng.nextFloat(), rng.next2D());
+        if (!hs || !hs->specular || hs->pdf <= 0 || hs->f.isBlack()) break;
+        Vec3 next = hf.toWorld(hs->wi);
+        beta *= hs->f * (std::abs(hs->wi.z) / hs->pdf);
+        prevP = hit.p;
+        ray = Ray{m_accel.offsetOrigin(hit.p, hit.ng, next), next};
+    }
+    return L * sp.beta;
+}
+
+void InstantRadiosity::shade(const ShadingPoint* points, int count, Color* out) const {
+    // Structure of arrays for the loops over a tile's pixels, which the compiler vectorises.
+    constexpr int kMax = kTileSize * kTileSize;
+    if (count > kMax) throw Error("ir: tile too large");
+    alignas(64) float px[kMax], py[kMax], pz[kMax], nx[kMax], ny[kMax], nz[kMax], gx[kMax],
+        gy[kMax], gz[kMax], G[kMax], V[kMax];
+    alignas(64) float dr[kMax], dg[kMax], db[kMax];  // Lambertian pixels: sum of VPL light * G V
+    Color glossy[kMax];                               // other pixels: sum of f_x f_y Phi G V
+    int active[kMax];
+    bool lambertian[kMax];
+    for (int i = 0; i < count; ++i) {
+        const ShadingPoint& s = points[i];
+        px[i] = s.p.x, py[i] = s.p.y, pz[i] = s.p.z;
+        nx[i] = s.ns.x, ny[i] = s.ns.y, nz[i] = s.ns.z;
+        gx[i] = s.ng.x, gy[i] = s.ng.y, gz[i] = s.ng.z;
+        dr[i] = dg[i] = db[i] = 0.0f;
+        glossy[i] = Color();
+        lambertian[i] = s.lambertian;
+    }
+    const float minD2 = m_minDistanceSquared;
+    const VplVisibility mode = m_settings.visibility;
+    const bool assumeVisible = m_settings.assumeVisible;
+    const size_t texels = m_mapLayout ? m_mapLayout->texelCount() : 0;
+    uint64_t uncaptured = 0;
+
+    for (size_t v = 0; v < m_vpls.size(); ++v) {
+        const Vpl& vpl = m_vpls[v];
+        const float vx = vpl.p.x, vy = vpl.p.y, vz = vpl.p.z;
+        const Vec3 vn = vpl.frame.n;
+        const float vnx = vn.x, vny = vn.y, vnz = vn.z;
+        const float vgx = vpl.ng.x, vgy = vpl.ng.y, vgz = vpl.ng.z;
+        // Clamped geometry term, zero where either side faces away.
+        for (int i = 0; i < count; ++i) {
+            float dx = vx - px[i], dy = vy - py[i], dz = vz - pz[i];
+            float d2 = dx * dx + dy * dy + dz * dz;
+            float cx = nx[i] * dx + ny[i] * dy + nz[i] * dz;
+            float cgx = gx[i] * dx + gy[i] * dy + gz[i] * dz;
+            float cy = -(vnx * dx + vny * dy + vnz * dz);
+            float cgy = -(vgx * dx + vgy * dy + vgz * dz);
+            bool front = cx > 0.0f && cgx > 0.0f && cy > 0.0f && cgy > 0.0f;
+            // cos_x cos_y / d^2 = (n_x . d)(n_y . -d) / d^4 before clamping d^2 from below.
+            G[i] = front ? cx * cy / (d2 * std::max(d2, minD2)) : 0.0f;
+        }
+        int n = 0;
+        for (int i = 0; i < count; ++i)
+            if (G[i] > 0.0f) active[n++] = i;
+        if (n == 0) continue;
+
+        if (assumeVisible) {
+            for (int k = 0; k < n; ++k) V[active[k]] = 1.0f;
+        } else if (mode == VplVisibility::kExact) {
+            for (int k = 0; k < n; ++k) {
+                int i = active[k];
+                Vec3 x(px[i], py[i], pz[i]), g(gx[i], gy[i], gz[i]);
+                Vec3 d = vpl.p - x;
+                float dist = length(d);
+                Vec3 dir = d / dist;
+                Ray r{m_accel.offsetOrigin(x, g, dir), dir, 0.0f,
+                      dist * (1.0f - 1e-3f) - m_accel.epsilon()};
+                V[i] = r.tMax <= 0.0f || !m_accel.occluded(r) ? 1.0f : 0.0f;
+            }
+        } else if (mode == VplVisibility::kShadowMap) {
+            const TexelDistance* map = &m_maps[v * texels];
+            const Frame& frame = m_mapFrames[v];
+            for (int k = 0; k < n; ++k) {
+                int i = active[k];
+                float s = mapSees(*m_mapLayout, map, vpl.p, frame, Vec3(px[i], py[i], pz[i]),
+                                  Vec3(gx[i], gy[i], gz[i]));
+                V[i] = std::max(0.0f, s);
+            }
+        } else {
+            const AssignedRecords& records = m_records[v];
+            float utility[kAssignedRecords] = {};
+            for (int k = 0; k < n; ++k) {
+                int i = active[k];
+                float w[kAssignedRecords];
+                float s = assignedVisibility(*m_cache, records, Vec3(px[i], py[i], pz[i]),
+                                             Vec3(gx[i], gy[i], gz[i]), w);
+                if (s < 0.0f) ++uncaptured;
+                V[i] = std::max(0.0f, s);
+                for (int r = 0; r < kAssignedRecords; ++r) utility[r] += w[r];
+            }
+            // Utility: the normalised weights with which each record answered (SPEC 5).
+            for (int r = 0; r < records.count; ++r)
+                if (utility[r] > 0.0f) m_cache->addUtility(records.slot[r], utility[r]);
+        }
+
+        const Color c = m_vplColor[v];
+        const Material* vm = vpl.lambertian ? nullptr : m_scene.materials[vpl.materialId].get();
+        for (int k = 0; k < n; ++k) {
+            int i = active[k];
+            float gv = G[i] * V[i];
+            if (!(gv > 0.0f)) continue;
+            if (lambertian[i] && vpl.lambertian) {
+                dr[i] += c.r * gv;
+                dg[i] += c.g * gv;
+                db[i] += c.b * gv;
+                continue;
+            }
+            // Glossy on either end: evaluate the BSDFs for this pair.
+            const ShadingPoint& s = points[i];
+            Vec3 dir = normalize(vpl.p - s.p);
+            Color fy = vm ? vm->eval(vpl.uv, vpl.woLocal, vpl.frame.toLocal(-dir)) * vpl.power : c;
+            if (lambertian[i]) {
+                dr[i] += fy.r * gv;
+                dg[i] += fy.g * gv;
+                db[i] += fy.b * gv;
+            } else {
+                glossy[i] += s.material->eval(s.uv, s.woLocal, s.frame.toLocal(dir)) * fy * gv;
+            }
+        }
+    }
+    if (uncaptured) m_uncaptured.fetch_add(uncaptured, std::memory_order_relaxed);
+    for (int i = 0; i < count; ++i)
+        out[i] = points[i].diffuse * Color(dr[i], dg[i], db[i]) + points[i].beta * glossy[i];
+}
+
+bool InstantRadiosity::renderPass(int pass, uint64_t seed, Film& film,
+                                  std::atomic<uint64_t>& nonFinite) {
+    const int width = film.width(), height = film.height();
+    const size_t pixels = size_t(width) * height;
+    m_points.resize(pixels);
+    IrTimings t;
+    auto t0 = Clock::now();
+    // Camera vertices (jittered per frame) and direct light, as the per-pixel driver seeds them.
+    tbb::parallel_for(size_t(0), pixels, [&](size_t i) {
+        int x = int(i % width), y = int(i / width);
+        Rng rng(hashSeed(seed, uint64_t(y) * width + x, pass));
+        Vec2 jitter = rng.next2D();
+        ShadingPoint& sp = m_points[i];
+        if (primaryVertex(float(x) + jitter.x, float(y) + jitter.y, rng, &sp))
+            sp.base += directLight(sp, rng);
+    });
+    t.primary = secondsSince(t0);
+
+    t0 = Clock::now();
+    tbb::parallel_for(
+        tbb::blocked_range2d<int>(0, height, kTileSize, 0, width, kTileSize),
+        [&](const tbb::blocked_range2d<int>& r) {
+            // Pixels with a vertex to light, gathered; whole tiles go through `shade`.
+            ShadingPoint local[kTileSize * kTileSize];
+            int index[kTileSize * kTileSize];
+            Color indirect[kTileSize * kTileSize];
+            for (int y0 = r.rows().begin(); y0 < r.rows().end(); y0 += kTileSize)
+                for (int x0 = r.cols().begin(); x0 < r.cols().end(); x0 += kTileSize) {
+                    int n = 0;
+                    const int y1 = std::min(r.rows().end(), y0 + kTileSize);
+                    const int x1 = std::min(r.cols().end(), x0 + kTileSize);
+                    for (int y = y0; y < y1; ++y)
+                        for (int x = x0; x < x1; ++x) {
+                            const ShadingPoint& sp = m_points[size_t(y) * width + x];
+                            if (sp.material) {
+                                local[n] = sp;
+                                index[n++] = y * width + x;
+                            }
+                        }
+                    shade(local, n, indirect);
+                    for (int k = 0; k < n; ++k) m_points[size_t(index[k])].base += indirect[k];
+                    for (int y = y0; y < y1; ++y)
+                        for (int x = x0; x < x1; ++x) {
+                            Color c = m_points[size_t(y) * width + x].base;
+                            if (!c.isFinite()) {
+                                nonFinite.fetch_add(1, std::memory_order_relaxed);
+                                c = Color();
+                            }
+                            film.addSample(x, y, c);
+                        }
+                }
+        });
+    t.shade = secondsSince(t0);
+    m_timings += t;
+    return true;
+}
+
+Color InstantRadiosity::samplePixel(float px, float py, Rng& rng) const {
+    ShadingPoint sp;
+    if (!primaryVertex(px, py, rng, &sp)) return sp.base;
+    Color L = sp.base + directLight(sp, rng);
+    Color indirect;
+    shade(&sp, 1, &indirect);
+    return L + indirect;
+}
+
+}  // namespace viscache

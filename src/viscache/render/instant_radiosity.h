@@ -1,0 +1,133 @@
+#pragma once
+// `ir` (SPEC 8, paper 4.1): instant radiosity. Each frame traces light paths that deposit
+// virtual point lights (VPLs), then lights every pixel's first diffuse or glossy camera
+// vertex from all of them, with visibility from exact rays, from one paraboloid shadow map
+// per VPL (the paper's reference) or from the visibility cache; direct light is gathered as
+// `path` does. Frames accumulate progressively, each with new VPLs.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "viscache/cache/map_renderer.h"
+#include "viscache/cache/query.h"
+#include "viscache/render/frame_refinement.h"
+#include "viscache/render/integrator.h"
+#include "viscache/render/vpl.h"
+#include "viscache/scene/camera.h"
+
+namespace viscache {
+
+/// Where the visibility between a shading point and a VPL comes from.
+enum class VplVisibility {
+    kExact,      ///< one Embree occlusion ray per pixel and VPL
+    kShadowMap,  ///< one paraboloid distance map per VPL and frame, looked up per pixel
+    kCache,      ///< the 3 records with the highest w to the VPL, w-weighted (SPEC 7)
+};
+
+/// "exact", "shadowmap" or "cache".
+std::string toString(VplVisibility v);
+/// Inverse of toString; nullopt for anything else.
+std::optional<VplVisibility> parseVplVisibility(const std::string& s);
+
+/// Default of InstantRadiositySettings::clamp.
+inline constexpr float kDefaultVplClamp = 0.01f;
+
+/// Settings of instant radiosity.
+struct InstantRadiositySettings {
+    int vplPaths = 500;  ///< light paths traced per frame (each deposits VPLs at its bounces)
+    /// Bounces of the camera paths the estimate covers, as `path`'s max depth: VPLs sit at
+    /// light-path bounces 1 .. maxDepth - 1; 1 gives direct light only.
+    int maxDepth = 5;
+    /// Geometry-term clamping: G = cos cos / max(d^2, (clamp * r)^2), r the radius of the
+    /// scene's bounding sphere: VPLs closer than clamp * r to a pixel light it as if they
+    /// were at that distance (the usual bias against VPL splotches). 0 turns it off.
+    float clamp = kDefaultVplClamp;
+    VplVisibility visibility = VplVisibility::kExact;
+    int mapResolution = 128;  ///< shadow-map mode: R of the per-VPL maps (the cache's default)
+    int refineSteps = 1;      ///< cache mode: refinement steps per frame (from the second on)
+    float utilityDecay = 0.5f;  ///< cache mode: utility is multiplied by this per frame
+    /// Tests: every VPL is visible from every pixel in front of it (no visibility queries).
+    bool assumeVisible = false;
+};
+
+/// Wall time of a frame's phases in seconds (summed over frames by the integrator).
+struct IrTimings {
+    double refine = 0;   ///< cache refinement steps (cache mode)
+    double vpls = 0;     ///< light tracing
+    double maps = 0;     ///< per-VPL shadow maps (shadow-map mode)
+    double assign = 0;   ///< choosing each VPL's records (cache mode)
+    double primary = 0;  ///< camera vertices and direct light
+    double shade = 0;    ///< every pixel against every VPL, visibility included
+    double total() const { return refine + vpls + maps + assign + primary + shade; }
+    IrTimings& operator+=(const IrTimings& o);
+};
+
+/// Instant radiosity over an Embree scene.
+class InstantRadiosity : public Integrator {
+public:
+    /// Pixels shaded together against each VPL (a 16 x 16 tile).
+    static constexpr int kTileSize = 16;
+
+    /// `accel`, `camera` and (cache mode: required) `cache` must outlive the integrator; the
+    /// cache is refined in place.
+    InstantRadiosity(const EmbreeScene& accel, const PerspectiveCamera& camera,
+                     const InstantRadiositySettings& settings, VisibilityCache* cache,
+                     uint64_t seed);
+    ~InstantRadiosity() override;
+
+    /// Prepares frame `pass`: refinement (cache mode), new VPLs, their shadow maps or records.
+    void beginPass(int pass) override;
+    /// Shades the frame in tiles, VPLs in the outer loop of each tile.
+    bool renderPass(int pass, uint64_t seed, Film& film,
+                    std::atomic<uint64_t>& nonFinite) override;
+    /// One pixel against the current frame's VPLs (the same kernel, a tile of one pixel).
+    Color samplePixel(float px, float py, Rng& rng) const override;
+    std::string name() const override { return "ir"; }
+
+    const InstantRadiositySettings& settings() const { return m_settings; }
+    /// Phase times summed over the frames rendered so far.
+    const IrTimings& timings() const { return m_timings; }
+    int frames() const { return m_frames; }
+    /// VPLs of the current frame.
+    const std::vector<Vpl>& vpls() const { return m_vpls; }
+    /// VPLs summed over frames.
+    uint64_t totalVpls() const { return m_totalVpls; }
+    /// Cache mode: pixel-VPL queries no assigned record captured (counted as occluded).
+    uint64_t uncapturedQueries() const { return m_uncaptured.load(); }
+
+    struct ShadingPoint;
+
+private:
+    bool primaryVertex(float px, float py, Rng& rng, ShadingPoint* sp) const;
+    void shade(const ShadingPoint* points, int count, Color* out) const;
+    Color directLight(const ShadingPoint& sp, Rng& rng) const;
+
+    const EmbreeScene& m_accel;
+    const Scene& m_scene;
+    const PerspectiveCamera& m_camera;
+    InstantRadiositySettings m_settings;
+    VisibilityCache* m_cache;
+    uint64_t m_seed;
+    LightSampler m_lightSampler;
+    std::vector<const Light*> m_infiniteLights;
+    float m_minDistanceSquared = 0;
+
+    std::unique_ptr<FrameRefinement> m_refinement;  // cache mode
+    std::unique_ptr<MapLayout> m_mapLayout;          // shadow-map mode
+    std::unique_ptr<MapRenderer> m_mapRenderer;
+    std::vector<TexelDistance> m_maps;  // shadow-map mode: one map per VPL, reused per frame
+    std::vector<Frame> m_mapFrames;
+    std::vector<AssignedRecords> m_records;  // cache mode: per VPL
+    std::vector<Color> m_vplColor;  // Lambertian VPLs: power * albedo / pi
+
+    std::vector<Vpl> m_vpls;
+    std::vector<ShadingPoint> m_points;  // per pixel, this frame
+    IrTimings m_timings;
+    int m_frames = 0;
+    uint64_t m_totalVpls = 0;
+    mutable std::atomic<uint64_t> m_uncaptured{0};
+};
+
+}  // namespace viscache

@@ -1,0 +1,130 @@
+#include "viscache/render/instant_radiosity.h"
+
+#include <gtest/gtest.h>
+
+#include "viscache/accel/embree_scene.h"
+#include "viscache/analysis/image_metrics.h"
+#include "viscache/cache/refinement.h"
+#include "viscache/render/film.h"
+#include "viscache/render/path_tracer.h"
+#include "viscache/render/progressive.h"
+#include "viscache/scene/default_scenes.h"
+
+namespace viscache {
+namespace {
+
+Image render(Integrator& integrator, int size, int passes, uint64_t seed) {
+    Film film(size, size);
+    ProgressiveSettings ps;
+    ps.maxPasses = passes;
+    ps.seed = seed;
+    ps.showProgress = false;
+    renderProgressive(integrator, film, ps);
+    return film.toImage();
+}
+
+/// Per-channel means of b x b blocks.
+Image blockMeans(const Image& image, int b) { return boxDownsample(image, b); }
+
+TEST(InstantRadiosity, ModesAgreeWhenEveryVplIsVisible) {
+    // With visibility forced to 1 nothing but the visibility source differs between the
+    // modes, and they share VPLs, shading and pixel loops: the images must be identical.
+    Scene scene = makeCornellBox();
+    EmbreeScene accel(scene);
+    PerspectiveCamera camera(scene.camera, 24, 24);
+    CacheConfig config;
+    config.capacity = 64;
+    config.mapResolution = 32;
+    VisibilityCache cache(config);
+    CacheRefiner(accel, cache, 1).build(camera);
+    std::vector<Image> images;
+    for (VplVisibility mode :
+         {VplVisibility::kExact, VplVisibility::kShadowMap, VplVisibility::kCache}) {
+        InstantRadiositySettings s;
+        s.vplPaths = 50;
+        s.maxDepth = 3;
+        s.visibility = mode;
+        s.mapResolution = 32;
+        s.assumeVisible = true;
+        InstantRadiosity ir(accel, camera, s, &cache, 7);
+        images.push_back(render(ir, 24, 2, 3));
+    }
+    double sum = 0;
+    for (const Color& c : images[0].pixels) sum += c.average();
+    EXPECT_GT(sum, 0.0);
+    for (size_t m = 1; m < images.size(); ++m)
+        for (size_t i = 0; i < images[0].pixels.size(); ++i)
+            for (int k = 0; k < 3; ++k)
+                ASSERT_FLOAT_EQ(images[m].pixels[i][k], images[0].pixels[i][k]) << "mode " << m;
+}
+
+TEST(InstantRadiosity, VisibilityModesAgreeWithExactOnTheCornellBox) {
+    // The shadow maps and the cache answer what exact rays do, up to their resolution: the
+    // accumulated images are close (the boxes' shadows are large against a texel).
+    Scene scene = makeCornellBox();
+    EmbreeScene accel(scene);
+    const int size = 32;
+    PerspectiveCamera camera(scene.camera, size, size);
+    CacheConfig config;
+    config.capacity = 400;
+    config.mapResolution = 64;
+    VisibilityCache cache(config);
+    CacheRefiner(accel, cache, 1).build(camera);
+    std::vector<Image> images;
+    for (VplVisibility mode :
+         {VplVisibility::kExact, VplVisibility::kShadowMap, VplVisibility::kCache}) {
+        InstantRadiositySettings s;
+        s.vplPaths = 100;
+        s.maxDepth = 2;
+        s.visibility = mode;
+        s.mapResolution = 64;
+        InstantRadiosity ir(accel, camera, s, &cache, 5);
+        images.push_back(render(ir, size, 4, 3));
+    }
+    for (size_t m = 1; m < images.size(); ++m) {
+        ImageErrors e = compareImages(blockMeans(images[m], 4), blockMeans(images[0], 4));
+        EXPECT_LT(e.relMse, 0.01) << toString(VplVisibility(m));
+        for (int k = 0; k < 3; ++k)
+            EXPECT_NEAR(e.meanImage[k], e.meanReference[k], 0.05 * e.meanReference[k]);
+    }
+}
+
+TEST(InstantRadiositySlow, ExactConvergesToOneBounceOfPathTracing) {
+    // maxDepth 2: direct light plus one bounce of indirect light, in both integrators. The
+    // only bias left in ir is the clamped geometry term, small on the Cornell box (VPLs
+    // within 1% of the scene radius of a pixel: its corners).
+    Scene scene = makeCornellBox();
+    EmbreeScene accel(scene);
+    const int size = 32;
+    PerspectiveCamera camera(scene.camera, size, size);
+    PathTracerSettings ps;
+    ps.maxDepth = 2;
+    PathTracer path(accel, camera, ps);
+    Image reference = render(path, size, 1024, 11);
+
+    InstantRadiositySettings s;
+    s.vplPaths = 256;
+    s.maxDepth = 2;
+    InstantRadiosity ir(accel, camera, s, nullptr, 13);
+    Image image = render(ir, size, 96, 17);
+
+    ImageErrors e = compareImages(blockMeans(image, 4), blockMeans(reference, 4));
+    for (int k = 0; k < 3; ++k)
+        EXPECT_NEAR(e.meanImage[k], e.meanReference[k], 0.02 * e.meanReference[k]) << k;
+    // 8x8 blocks of 4x4 pixels: noise of both estimates is well below this.
+    EXPECT_LT(e.relMse, 2e-3);
+
+    // Without the indirect bounce both are direct light only, and agree as closely.
+    s.maxDepth = 1;
+    ps.maxDepth = 1;
+    InstantRadiosity direct(accel, camera, s, nullptr, 13);
+    PathTracer pathDirect(accel, camera, ps);
+    ImageErrors d = compareImages(blockMeans(render(direct, size, 256, 17), 4),
+                                  blockMeans(render(pathDirect, size, 256, 11), 4));
+    EXPECT_LT(d.relMse, 2e-3);
+    // The indirect bounce adds light: the comparison above is not direct light alone.
+    EXPECT_GT(e.meanImage.average(), 1.05 * d.meanImage.average());
+}
+
+}  // namespace
+}  // namespace viscache
