@@ -174,3 +174,75 @@ TEST(CacheQuery, AssignRecordsFromTheGridMatchesTheKdTree) {
 
 }  // namespace
 }  // namespace viscache
+
+namespace viscache {
+namespace {
+
+TEST(CacheQuery, HalfBitsAtMostIsTheLargestHalfNotAbove) {
+    Rng rng(9);
+    for (int i = 0; i < 20000; ++i) {
+        float t = std::exp(rng.nextFloat() * 20.0f - 9.0f);  // 1e-4 .. 6e4
+        uint16_t bits = detail::halfBitsAtMost(t);
+        Imath::half h;
+        h.setBits(bits);
+        ASSERT_LE(float(h), t);
+        Imath::half next;
+        next.setBits(uint16_t(bits + 1));
+        ASSERT_GT(float(next), t) << t;
+    }
+    EXPECT_EQ(detail::halfBitsAtMost(0.0f), 0);
+    EXPECT_EQ(detail::halfBitsAtMost(-1.0f), 0);
+    EXPECT_EQ(detail::halfBitsAtMost(1e6f), Imath::half(kInfinity).bits());
+}
+
+}  // namespace
+}  // namespace viscache
+
+namespace viscache {
+namespace {
+
+TEST(CacheQuery, BatchedLookupsAnswerAsSingleOnes) {
+    // Instant radiosity looks up many pixels at once: the batched forms must agree with
+    // mapSees and assignedVisibility target by target.
+    Scene scene = makeCornellBox();
+    EmbreeScene accel(scene);
+    PerspectiveCamera camera(scene.camera, 32, 32);
+    CacheConfig config;
+    config.capacity = 100;
+    config.mapResolution = 32;
+    VisibilityCache cache(config);
+    CacheRefiner(accel, cache, 3).build(camera);
+    std::vector<uint32_t> live = cache.liveSlots();
+    Rng rng(4);
+    float x[kMaxBatch], y[kMaxBatch], z[kMaxBatch], nx[kMaxBatch], ny[kMaxBatch], nz[kMaxBatch];
+    for (int round = 0; round < 20; ++round) {
+        const Record& r = cache.record(live[rng.nextUint() % live.size()]);
+        const int n = 200;
+        for (int k = 0; k < n; ++k) {
+            Vec3 d = sampleUniformSphere(rng.next2D());
+            Vec3 p = r.p + d * (0.05f + rng.nextFloat());
+            Vec3 nn = sampleUniformSphere(rng.next2D());
+            x[k] = p.x, y[k] = p.y, z[k] = p.z, nx[k] = nn.x, ny[k] = nn.y, nz[k] = nn.z;
+        }
+        TargetBatch batch{x, y, z, nx, ny, nz, n};
+        float out[kMaxBatch];
+        uint32_t slot = live[size_t(round) % live.size()];
+        const Record& rec = cache.record(slot);
+        mapSeesBatch(cache.layout(), cache.distances(slot), rec.p, rec.frame, batch, out);
+        AssignedRecords records = assignRecords(cache, nullptr, r.p, r.n);
+        float vis[kMaxBatch], utility[kAssignedRecords] = {}, expectedUtility[kAssignedRecords] = {};
+        assignedVisibilityBatch(cache, records, batch, vis, utility);
+        for (int k = 0; k < n; ++k) {
+            Vec3 p(x[k], y[k], z[k]), nn(nx[k], ny[k], nz[k]);
+            EXPECT_NEAR(out[k], recordSees(cache, slot, p, nn), 1e-4f) << k;
+            float w[kAssignedRecords];
+            EXPECT_NEAR(vis[k], assignedVisibility(cache, records, p, nn, w), 1e-4f) << k;
+            for (int i = 0; i < kAssignedRecords; ++i) expectedUtility[i] += w[i];
+        }
+        for (int i = 0; i < kAssignedRecords; ++i)
+            EXPECT_NEAR(utility[i], expectedUtility[i], 1e-3f * (1.0f + expectedUtility[i]));
+    }
+}
+
+}  // namespace
+}  // namespace viscache

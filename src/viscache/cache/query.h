@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 #include "viscache/cache/visibility_cache.h"
 #include "viscache/util/frame.h"
@@ -17,6 +18,23 @@ class RecordGrid;
 inline constexpr float kDepthBias = 0.01f;
 /// Largest slope factor tan(theta) used for the slope-scaled part of the tolerance.
 inline constexpr float kMaxSlope = 4.0f;
+
+namespace detail {
+
+/// The bits of the largest half float not above t >= 0 (0 for t below the smallest normal
+/// half, +inf beyond the largest finite one). Non-negative halves order like their bits, so
+/// comparing stored distances with it needs no half-to-float conversion (Imath's goes through
+/// a 256 KB table, which instant radiosity's millions of lookups would keep evicting).
+inline uint16_t halfBitsAtMost(float t) {
+    uint32_t bits;
+    std::memcpy(&bits, &t, sizeof bits);
+    int e = int(bits >> 23) - 127 + 15;
+    if (!(t > 0.0f) || e <= 0) return 0;
+    if (e >= 31) return 0x7c00;
+    return uint16_t((uint32_t(e) << 10) | ((bits >> 13) & 0x3ff));
+}
+
+}  // namespace detail
 
 /// How visible `target` (with unit normal `targetN`, or a zero vector when unknown: then the
 /// slope is taken as 1) is from a paraboloid distance map at `origin` with frame `frame`
@@ -49,6 +67,9 @@ inline float mapSees(const MapLayout& layout, const TexelDistance* map, Vec3 ori
         slope = c > 0.0f ? std::min(kMaxSlope, safeSqrt(1.0f - c * c) / c) : kMaxSlope;
     }
     float threshold = dist * (1.0f - kDepthBias) - dist * texelAngle * slope;
+    // A texel sees the target when its distance is at least the threshold (rounded down to a
+    // half: a tolerance of under 0.1% more).
+    const uint16_t thresholdBits = detail::halfBitsAtMost(threshold);
 
     // Bilinear weights over the 2x2 texels whose centres surround the direction.
     float fx = (uv.x + 1.0f) * 0.5f * float(R) - 0.5f, fy = (uv.y + 1.0f) * 0.5f * float(R) - 0.5f;
@@ -63,13 +84,91 @@ inline float mapSees(const MapLayout& layout, const TexelDistance* map, Vec3 ori
             if (texel < 0) continue;
             float w = (dx ? tx : 1.0f - tx) * (dy ? ty : 1.0f - ty);
             total += w;
-            visible += float(map[texel]) >= threshold ? w : 0.0f;
+            visible += map[texel].bits() >= thresholdBits ? w : 0.0f;
         }
     if (total <= 0.0f) {  // at the very rim: the nearest stored texel alone
         int32_t texel = layout.indexOf(local);
-        return texel < 0 ? -1.0f : float(float(map[texel]) >= threshold);
+        return texel < 0 ? -1.0f : float(map[texel].bits() >= thresholdBits);
     }
     return visible / total;
+}
+
+/// Targets for mapSeesBatch, as structure of arrays (positions and unit normals).
+struct TargetBatch {
+    const float *x, *y, *z, *nx, *ny, *nz;
+    int count;
+};
+
+/// Most targets mapSeesBatch takes at once.
+inline constexpr int kMaxBatch = 256;
+
+/// mapSees for many targets (all with normals) against one map: the projection and the
+/// thresholds in loops the compiler vectorises, then the texel tests; out[k] as mapSees
+/// answers for target k. Instant radiosity's shadow maps and cache records both go through
+/// it. `count` <= kMaxBatch.
+inline void mapSeesBatch(const MapLayout& layout, const TexelDistance* map, Vec3 origin,
+                         const Frame& frame, const TargetBatch& targets, float* out) {
+    const int R = layout.resolution();
+    const float halfR = 0.5f * float(R), invR4 = 4.0f / float(R);
+    alignas(64) float fxs[kMaxBatch], fys[kMaxBatch], thresholds[kMaxBatch];
+    alignas(64) float status[kMaxBatch];  // 1: look up, 0: at the origin (visible), -1: not captured
+    const int n = targets.count;
+    // Value selects only (no std::min/max references, no division under a branch), so the
+    // loop has no control flow and vectorises.
+    auto maxf = [](float a, float b) { return a > b ? a : b; };
+    auto minf = [](float a, float b) { return a < b ? a : b; };
+    for (int k = 0; k < n; ++k) {
+        float ox = targets.x[k] - origin.x, oy = targets.y[k] - origin.y,
+              oz = targets.z[k] - origin.z;
+        float d2 = ox * ox + oy * oy + oz * oz;
+        float dist = std::sqrt(d2);
+        float inv = 1.0f / maxf(dist, 1e-30f);
+        float lx = (ox * frame.t.x + oy * frame.t.y + oz * frame.t.z) * inv;
+        float ly = (ox * frame.b.x + oy * frame.b.y + oz * frame.b.z) * inv;
+        float lz = (ox * frame.n.x + oy * frame.n.y + oz * frame.n.z) * inv;
+        float s = 1.0f / (1.0f + maxf(lz, 0.0f));
+        float u = lx * s, v = ly * s;
+        float r2 = u * u + v * v;
+        float texelAngle = invR4 / (1.0f + r2);
+        float c = std::abs(targets.nx[k] * ox + targets.ny[k] * oy + targets.nz[k] * oz) * inv;
+        // c = 0 gives kMaxSlope, as in mapSees.
+        float slope = minf(kMaxSlope, std::sqrt(maxf(0.0f, 1.0f - c * c)) / maxf(c, 1e-30f));
+        thresholds[k] = dist * (1.0f - kDepthBias) - dist * texelAngle * slope;
+        fxs[k] = (u + 1.0f) * halfR - 0.5f;
+        fys[k] = (v + 1.0f) * halfR - 0.5f;
+        float sign = lz < 0.0f ? -1.0f : 1.0f;
+        status[k] = dist > 0.0f ? sign : 0.0f;
+    }
+    for (int k = 0; k < n; ++k) {
+        if (status[k] <= 0.0f) {
+            out[k] = status[k] == 0.0f ? 1.0f : -1.0f;
+            continue;
+        }
+        const uint16_t thresholdBits = detail::halfBitsAtMost(thresholds[k]);
+        float fx = fxs[k], fy = fys[k];
+        // fx, fy >= -0.5: truncation after +1 is floor, without a libm call.
+        int x0 = int(fx + 1.0f) - 1, y0 = int(fy + 1.0f) - 1;
+        float tx = fx - float(x0), ty = fy - float(y0);
+        float visible = 0.0f, total = 0.0f;
+        for (int dy = 0; dy < 2; ++dy)
+            for (int dx = 0; dx < 2; ++dx) {
+                int ix = x0 + dx, iy = y0 + dy;
+                if (ix < 0 || iy < 0 || ix >= R || iy >= R) continue;
+                int32_t texel = layout.index(ix, iy);
+                if (texel < 0) continue;
+                float w = (dx ? tx : 1.0f - tx) * (dy ? ty : 1.0f - ty);
+                total += w;
+                visible += map[texel].bits() >= thresholdBits ? w : 0.0f;
+            }
+        if (total > 0.0f) {
+            out[k] = visible / total;
+        } else {  // at the very rim: the nearest stored texel alone (as mapSees)
+            Vec3 local = frame.toLocal(
+                normalize(Vec3(targets.x[k], targets.y[k], targets.z[k]) - origin));
+            int32_t texel = layout.indexOf(local);
+            out[k] = texel < 0 ? -1.0f : float(map[texel].bits() >= thresholdBits);
+        }
+    }
 }
 
 /// mapSees for the map of record `slot`.
@@ -139,5 +238,40 @@ CachedVisibility cachedVisibility(const VisibilityCache& cache, Vec3 covered, Ve
 /// rays). Falls back to the end that answered when the other's records capture nothing.
 CachedVisibility cachedVisibilityBothEnds(const VisibilityCache& cache, Vec3 a, Vec3 aN, Vec3 b,
                                           Vec3 bN);
+
+/// assignedVisibility for many targets: visibility[k] for target k (-1 where no record
+/// captures it); `utility[i]` (kAssignedRecords entries) is increased by the sum over targets
+/// of record i's normalised weight. Returns how many targets no record captured.
+inline int assignedVisibilityBatch(const VisibilityCache& cache, const AssignedRecords& records,
+                                   const TargetBatch& targets, float* visibility,
+                                   float* utility) {
+    alignas(64) float sees[kAssignedRecords][kMaxBatch];
+    for (int i = 0; i < records.count; ++i) {
+        const Record& r = cache.record(records.slot[i]);
+        mapSeesBatch(cache.layout(), cache.distances(records.slot[i]), r.p, r.frame, targets,
+                     sees[i]);
+    }
+    int uncaptured = 0;
+    for (int k = 0; k < targets.count; ++k) {
+        float w[kAssignedRecords], total = 0.0f;
+        for (int i = 0; i < records.count; ++i) {
+            w[i] = sees[i][k] < 0.0f ? 0.0f : records.weight[i];  // not captured: weight 0
+            total += w[i];
+        }
+        if (!(total > 0.0f)) {
+            visibility[k] = -1.0f;
+            ++uncaptured;
+            continue;
+        }
+        const float inv = 1.0f / total;
+        float v = 0.0f;
+        for (int i = 0; i < records.count; ++i) {
+            if (w[i] > 0.0f) v += w[i] * inv * sees[i][k];
+            utility[i] += w[i] * inv;
+        }
+        visibility[k] = v;
+    }
+    return uncaptured;
+}
 
 }  // namespace viscache

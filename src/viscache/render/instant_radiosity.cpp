@@ -2,6 +2,8 @@
 
 #include <tbb/blocked_range2d.h>
 #include <tbb/parallel_for.h>
+#include <tbb/partitioner.h>
+#include <tbb/task_arena.h>
 
 #include <chrono>
 
@@ -270,30 +272,50 @@ Color InstantRadiosity::directLight(const ShadingPoint& sp, Rng& rng) const {
     return L * sp.beta;
 }
 
+namespace {
+
+/// A tile's pixels as structure of arrays, reused by each thread from tile to tile.
+struct TileArrays {
+    std::vector<float> px, py, pz, nx, ny, nz, gx, gy, gz, G, dr, dg, db;
+    std::vector<Color> glossy;
+    std::vector<int> active;
+    std::vector<uint8_t> lambertian;
+    void resize(size_t n) {
+        for (auto* v : {&px, &py, &pz, &nx, &ny, &nz, &gx, &gy, &gz, &G, &dr, &dg, &db})
+            v->resize(n);
+        glossy.resize(n);
+        active.resize(n);
+        lambertian.resize(n);
+    }
+};
+
+}  // namespace
+
 void InstantRadiosity::shade(const ShadingPoint* points, int count, Color* out) const {
     // Structure of arrays for the loops over a tile's pixels, which the compiler vectorises.
-    constexpr int kMax = kTileSize * kTileSize;
-    if (count > kMax) throw Error("ir: tile too large");
-    alignas(64) float px[kMax], py[kMax], pz[kMax], nx[kMax], ny[kMax], nz[kMax], gx[kMax],
-        gy[kMax], gz[kMax], G[kMax], V[kMax];
-    alignas(64) float dr[kMax], dg[kMax], db[kMax];  // Lambertian pixels: sum of VPL light * G V
-    Color glossy[kMax];                               // other pixels: sum of f_x f_y Phi G V
-    int active[kMax];
-    bool lambertian[kMax];
+    static thread_local TileArrays a;
+    a.resize(size_t(count));
     for (int i = 0; i < count; ++i) {
         const ShadingPoint& s = points[i];
-        px[i] = s.p.x, py[i] = s.p.y, pz[i] = s.p.z;
-        nx[i] = s.ns.x, ny[i] = s.ns.y, nz[i] = s.ns.z;
-        gx[i] = s.ng.x, gy[i] = s.ng.y, gz[i] = s.ng.z;
-        dr[i] = dg[i] = db[i] = 0.0f;
-        glossy[i] = Color();
-        lambertian[i] = s.lambertian;
+        a.px[i] = s.p.x, a.py[i] = s.p.y, a.pz[i] = s.p.z;
+        a.nx[i] = s.ns.x, a.ny[i] = s.ns.y, a.nz[i] = s.ns.z;
+        a.gx[i] = s.ng.x, a.gy[i] = s.ng.y, a.gz[i] = s.ng.z;
+        a.dr[i] = a.dg[i] = a.db[i] = 0.0f;  // Lambertian pixels: sum of VPL light * G V
+        a.glossy[i] = Color();               // other pixels: sum of f_x f_y Phi G V
+        a.lambertian[i] = s.lambertian;
     }
+    const float* px = a.px.data(); const float* py = a.py.data(); const float* pz = a.pz.data();
+    const float* nx = a.nx.data(); const float* ny = a.ny.data(); const float* nz = a.nz.data();
+    const float* gx = a.gx.data(); const float* gy = a.gy.data(); const float* gz = a.gz.data();
+    float* G = a.G.data();
+    int* active = a.active.data();
     const float minD2 = m_minDistanceSquared;
     const VplVisibility mode = m_settings.visibility;
     const bool assumeVisible = m_settings.assumeVisible;
     const size_t texels = m_mapLayout ? m_mapLayout->texelCount() : 0;
     uint64_t uncaptured = 0;
+    alignas(64) float ax[kMaxBatch], ay[kMaxBatch], az[kMaxBatch], anx[kMaxBatch],
+        any[kMaxBatch], anz[kMaxBatch], V[kMaxBatch];
 
     for (size_t v = 0; v < m_vpls.size(); ++v) {
         const Vpl& vpl = m_vpls[v];
@@ -313,78 +335,79 @@ void InstantRadiosity::shade(const ShadingPoint* points, int count, Color* out) 
             // cos_x cos_y / d^2 = (n_x . d)(n_y . -d) / d^4 before clamping d^2 from below.
             G[i] = front ? cx * cy / (d2 * std::max(d2, minD2)) : 0.0f;
         }
-        int n = 0;
+        int lit = 0;
         for (int i = 0; i < count; ++i)
-            if (G[i] > 0.0f) active[n++] = i;
-        if (n == 0) continue;
-
-        if (assumeVisible) {
-            for (int k = 0; k < n; ++k) V[active[k]] = 1.0f;
-        } else if (mode == VplVisibility::kExact) {
-            for (int k = 0; k < n; ++k) {
-                int i = active[k];
-                Vec3 x(px[i], py[i], pz[i]), g(gx[i], gy[i], gz[i]);
-                Vec3 d = vpl.p - x;
-                float dist = length(d);
-                Vec3 dir = d / dist;
-                Ray r{m_accel.offsetOrigin(x, g, dir), dir, 0.0f,
-                      dist * (1.0f - 1e-3f) - m_accel.epsilon()};
-                V[i] = r.tMax <= 0.0f || !m_accel.occluded(r) ? 1.0f : 0.0f;
-            }
-        } else if (mode == VplVisibility::kShadowMap) {
-            const TexelDistance* map = &m_maps[v * texels];
-            const Frame& frame = m_mapFrames[v];
-            for (int k = 0; k < n; ++k) {
-                int i = active[k];
-                float s = mapSees(*m_mapLayout, map, vpl.p, frame, Vec3(px[i], py[i], pz[i]),
-                                  Vec3(gx[i], gy[i], gz[i]));
-                V[i] = std::max(0.0f, s);
-            }
-        } else {
-            const AssignedRecords& records = m_records[v];
-            float utility[kAssignedRecords] = {};
-            for (int k = 0; k < n; ++k) {
-                int i = active[k];
-                float w[kAssignedRecords];
-                float s = assignedVisibility(*m_cache, records, Vec3(px[i], py[i], pz[i]),
-                                             Vec3(gx[i], gy[i], gz[i]), w);
-                if (s < 0.0f) ++uncaptured;
-                V[i] = std::max(0.0f, s);
-                for (int r = 0; r < kAssignedRecords; ++r) utility[r] += w[r];
-            }
-            // Utility: the normalised weights with which each record answered (SPEC 5).
-            for (int r = 0; r < records.count; ++r)
-                if (utility[r] > 0.0f) m_cache->addUtility(records.slot[r], utility[r]);
-        }
-
+            if (G[i] > 0.0f) active[lit++] = i;
         const Color c = m_vplColor[v];
         const Material* vm = vpl.lambertian ? nullptr : m_scene.materials[vpl.materialId].get();
-        for (int k = 0; k < n; ++k) {
-            int i = active[k];
-            float gv = G[i] * V[i];
-            if (!(gv > 0.0f)) continue;
-            if (lambertian[i] && vpl.lambertian) {
-                dr[i] += c.r * gv;
-                dg[i] += c.g * gv;
-                db[i] += c.b * gv;
-                continue;
+        float utility[kAssignedRecords] = {};
+
+        // The lit pixels in batches, packed for the lookups' vectorised loops. Large tiles
+        // matter here: each VPL's map (or its records' maps) is fetched from memory once
+        // per tile, and the fetches, not the arithmetic, bound the lookups.
+        for (int b0 = 0; b0 < lit; b0 += kMaxBatch) {
+            const int n = std::min(kMaxBatch, lit - b0);
+            const int* act = active + b0;
+            for (int k = 0; k < n; ++k) {
+                int i = act[k];
+                ax[k] = px[i], ay[k] = py[i], az[k] = pz[i];
+                anx[k] = gx[i], any[k] = gy[i], anz[k] = gz[i];
             }
-            // Glossy on either end: evaluate the BSDFs for this pair.
-            const ShadingPoint& s = points[i];
-            Vec3 dir = normalize(vpl.p - s.p);
-            Color fy = vm ? vm->eval(vpl.uv, vpl.woLocal, vpl.frame.toLocal(-dir)) * vpl.power : c;
-            if (lambertian[i]) {
-                dr[i] += fy.r * gv;
-                dg[i] += fy.g * gv;
-                db[i] += fy.b * gv;
+            const TargetBatch batch{ax, ay, az, anx, any, anz, n};
+            if (assumeVisible) {
+                for (int k = 0; k < n; ++k) V[k] = 1.0f;
+            } else if (mode == VplVisibility::kExact) {
+                for (int k = 0; k < n; ++k) {
+                    Vec3 x(ax[k], ay[k], az[k]), g(anx[k], any[k], anz[k]);
+                    Vec3 d = vpl.p - x;
+                    float dist = length(d);
+                    Vec3 dir = d / dist;
+                    Ray r{m_accel.offsetOrigin(x, g, dir), dir, 0.0f,
+                          dist * (1.0f - 1e-3f) - m_accel.epsilon()};
+                    V[k] = r.tMax <= 0.0f || !m_accel.occluded(r) ? 1.0f : 0.0f;
+                }
+            } else if (mode == VplVisibility::kShadowMap) {
+                mapSeesBatch(*m_mapLayout, &m_maps[v * texels], vpl.p, m_mapFrames[v], batch, V);
+                for (int k = 0; k < n; ++k) V[k] = std::max(0.0f, V[k]);
             } else {
-                glossy[i] += s.material->eval(s.uv, s.woLocal, s.frame.toLocal(dir)) * fy * gv;
+                // Records that do not capture a pixel's direction weigh 0; none: occluded.
+                uncaptured +=
+                    uint64_t(assignedVisibilityBatch(*m_cache, m_records[v], batch, V, utility));
+                for (int k = 0; k < n; ++k) V[k] = std::max(0.0f, V[k]);
+            }
+
+            for (int k = 0; k < n; ++k) {
+                int i = act[k];
+                float gv = G[i] * V[k];
+                if (!(gv > 0.0f)) continue;
+                if (a.lambertian[i] && vpl.lambertian) {
+                    a.dr[i] += c.r * gv;
+                    a.dg[i] += c.g * gv;
+                    a.db[i] += c.b * gv;
+                    continue;
+                }
+                // Glossy on either end: evaluate the BSDFs for this pair.
+                const ShadingPoint& s = points[i];
+                Vec3 dir = normalize(vpl.p - s.p);
+                Color fy =
+                    vm ? vm->eval(vpl.uv, vpl.woLocal, vpl.frame.toLocal(-dir)) * vpl.power : c;
+                if (a.lambertian[i]) {
+                    a.dr[i] += fy.r * gv;
+                    a.dg[i] += fy.g * gv;
+                    a.db[i] += fy.b * gv;
+                } else {
+                    a.glossy[i] += s.material->eval(s.uv, s.woLocal, s.frame.toLocal(dir)) * fy * gv;
+                }
             }
         }
+        // Utility: the normalised weights with which each record answered (SPEC 5).
+        if (mode == VplVisibility::kCache && !assumeVisible)
+            for (int r = 0; r < m_records[v].count; ++r)
+                if (utility[r] > 0.0f) m_cache->addUtility(m_records[v].slot[r], utility[r]);
     }
     if (uncaptured) m_uncaptured.fetch_add(uncaptured, std::memory_order_relaxed);
     for (int i = 0; i < count; ++i)
-        out[i] = points[i].diffuse * Color(dr[i], dg[i], db[i]) + points[i].beta * glossy[i];
+        out[i] = points[i].diffuse * Color(a.dr[i], a.dg[i], a.db[i]) + points[i].beta * a.glossy[i];
 }
 
 bool InstantRadiosity::renderPass(int pass, uint64_t seed, Film& film,
@@ -406,39 +429,45 @@ bool InstantRadiosity::renderPass(int pass, uint64_t seed, Film& film,
     t.primary = secondsSince(t0);
 
     t0 = Clock::now();
+    // Tiles of kTileSize^2 pixels, split further only to give every thread work.
+    const int tilesX = (width + kTileSize - 1) / kTileSize, tilesY = (height + kTileSize - 1) / kTileSize;
+    int split = 1;
+    const int threads = tbb::this_task_arena::max_concurrency();
+    while (tilesX * tilesY * split * split < 2 * threads && kTileSize / (2 * split) >= 16) split *= 2;
+    const int tile = kTileSize / split;
     tbb::parallel_for(
-        tbb::blocked_range2d<int>(0, height, kTileSize, 0, width, kTileSize),
+        tbb::blocked_range2d<int>(0, height, tile, 0, width, tile),
         [&](const tbb::blocked_range2d<int>& r) {
             // Pixels with a vertex to light, gathered; whole tiles go through `shade`.
-            ShadingPoint local[kTileSize * kTileSize];
-            int index[kTileSize * kTileSize];
-            Color indirect[kTileSize * kTileSize];
-            for (int y0 = r.rows().begin(); y0 < r.rows().end(); y0 += kTileSize)
-                for (int x0 = r.cols().begin(); x0 < r.cols().end(); x0 += kTileSize) {
-                    int n = 0;
-                    const int y1 = std::min(r.rows().end(), y0 + kTileSize);
-                    const int x1 = std::min(r.cols().end(), x0 + kTileSize);
-                    for (int y = y0; y < y1; ++y)
-                        for (int x = x0; x < x1; ++x) {
-                            const ShadingPoint& sp = m_points[size_t(y) * width + x];
-                            if (sp.material) {
-                                local[n] = sp;
-                                index[n++] = y * width + x;
-                            }
-                        }
-                    shade(local, n, indirect);
-                    for (int k = 0; k < n; ++k) m_points[size_t(index[k])].base += indirect[k];
-                    for (int y = y0; y < y1; ++y)
-                        for (int x = x0; x < x1; ++x) {
-                            Color c = m_points[size_t(y) * width + x].base;
-                            if (!c.isFinite()) {
-                                nonFinite.fetch_add(1, std::memory_order_relaxed);
-                                c = Color();
-                            }
-                            film.addSample(x, y, c);
-                        }
+            static thread_local std::vector<ShadingPoint> local;
+            static thread_local std::vector<int> index;
+            static thread_local std::vector<Color> indirect;
+            const size_t most = size_t(r.rows().size()) * r.cols().size();
+            local.resize(most);
+            index.resize(most);
+            indirect.resize(most);
+            int n = 0;
+            for (int y = r.rows().begin(); y < r.rows().end(); ++y)
+                for (int x = r.cols().begin(); x < r.cols().end(); ++x) {
+                    const ShadingPoint& sp = m_points[size_t(y) * width + x];
+                    if (sp.material) {
+                        local[size_t(n)] = sp;
+                        index[size_t(n++)] = y * width + x;
+                    }
                 }
-        });
+            shade(local.data(), n, indirect.data());
+            for (int k = 0; k < n; ++k) m_points[size_t(index[k])].base += indirect[k];
+            for (int y = r.rows().begin(); y < r.rows().end(); ++y)
+                for (int x = r.cols().begin(); x < r.cols().end(); ++x) {
+                    Color c = m_points[size_t(y) * width + x].base;
+                    if (!c.isFinite()) {
+                        nonFinite.fetch_add(1, std::memory_order_relaxed);
+                        c = Color();
+                    }
+                    film.addSample(x, y, c);
+                }
+        },
+        tbb::simple_partitioner());
     t.shade = secondsSince(t0);
     m_timings += t;
     return true;

@@ -67,8 +67,9 @@ struct IrTimings {
 /// Instant radiosity over an Embree scene.
 class InstantRadiosity : public Integrator {
 public:
-    /// Pixels shaded together against each VPL (a 16 x 16 tile).
-    static constexpr int kTileSize = 16;
+    /// Pixels shaded together against each VPL: tiles of 64 x 64 (smaller only where the
+    /// image has too few tiles for the threads), so a VPL's maps are fetched once per tile.
+    static constexpr int kTileSize = 64;
 
     /// `accel`, `camera` and (cache mode: required) `cache` must outlive the integrator; the
     /// cache is refined in place.
