@@ -41,12 +41,21 @@ void tracePath(const EmbreeScene& accel, const LightSampler& lights, const VplSe
         if (dot(ns, ng) < 0 && !material->isTransmissive()) ns = ng;
         Frame frame = Frame::fromNormal(ns);
         Vec3 woLocal = frame.toLocal(wo);
-        if (material->hasSmoothLobes() && !material->isTransmissive() && woLocal.z > 0) {
+        // The VPL re-emits on the side the light arrived from. Transmissive surfaces
+        // (curtains) keep the mesh orientation for scattering, so orient theirs here; as on
+        // the camera side, only their reflection is lit from VPLs.
+        const bool back = dot(wo, hit.ng) < 0;
+        Vec3 vng = back ? -hit.ng : hit.ng;
+        Vec3 vns = back ? -hit.ns : hit.ns;
+        if (dot(vns, vng) < 0) vns = vng;
+        Frame vframe = Frame::fromNormal(vns);
+        Vec3 vwo = vframe.toLocal(wo);
+        if (material->hasSmoothLobes() && vwo.z > 0) {
             Vpl v;
             v.p = hit.p;
-            v.ng = ng;
-            v.frame = frame;
-            v.woLocal = woLocal;
+            v.ng = vng;
+            v.frame = vframe;
+            v.woLocal = vwo;
             v.uv = hit.uv;
             v.materialId = hit.materialId;
             v.power = power * beta;

@@ -34,7 +34,8 @@ struct VplSettings {
 
 /// Traces settings.paths light paths (lights chosen by power, rays sampled by
 /// Light::sampleLe) and returns their VPLs. Deterministic for `seed`; runs in parallel.
-/// Specular and transmissive vertices continue the path without a VPL.
+/// Specular vertices continue the path without a VPL; transmissive ones (curtains) get one
+/// that re-emits by reflection only.
 std::vector<Vpl> traceVpls(const EmbreeScene& accel, const LightSampler& lights,
                            const VplSettings& settings, uint64_t seed);
 
