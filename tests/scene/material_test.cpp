@@ -9,6 +9,7 @@
 #include "viscache/scene/materials.h"
 #include "viscache/scene/textures.h"
 #include "viscache/util/rng.h"
+#include "viscache/util/sampling.h"
 
 namespace viscache {
 namespace {
@@ -402,6 +403,29 @@ TEST(MaterialFresnel, DielectricLimits) {
     EXPECT_NEAR(frDielectric(-1, 1.5f), 0.04f, 1e-6f);
     Color c = frConductor(1, Color(1.5f), Color(0));  // k = 0: a dielectric
     EXPECT_NEAR(c.r, 0.04f, 1e-5f);
+}
+
+TEST(Material, LambertianAlbedoIsWhatEvalReturns) {
+    // Instant radiosity shades pairs of Lambertian surfaces from the albedo alone: it must be
+    // exactly the non-delta part of eval, and only claimed where the BSDF is Lambertian.
+    struct Expect {
+        std::shared_ptr<const Material> m;
+        bool lambertian;
+    };
+    const Expect cases[] = {{matte(0.8f), true},          {matte(0.8f, 20), false},
+                            {uber(1, 0, 0.53f), true},    {uber(0.4f, 0.4f, 1), false},
+                            {substrate(0.5f, 0.04f, 0.1f, 0.1f), false}};
+    Rng rng(21);
+    for (const Expect& c : cases) {
+        Color albedo;
+        ASSERT_EQ(c.m->lambertian(Vec2(0.3f, 0.6f), &albedo), c.lambertian) << c.m->typeName();
+        if (!c.lambertian) continue;
+        for (int i = 0; i < 100; ++i) {
+            Vec3 wo = sampleCosineHemisphere(rng.next2D()), wi = sampleCosineHemisphere(rng.next2D());
+            Color f = c.m->eval(Vec2(0.3f, 0.6f), wo, wi);
+            for (int k = 0; k < 3; ++k) EXPECT_NEAR(f[k], albedo[k] * kInvPi, 1e-5f);
+        }
+    }
 }
 
 }  // namespace

@@ -92,6 +92,14 @@ UberMaterial::UberMaterial(UberParams params) : m_p(std::move(params)) {
     m_hasSmooth = !(kd && kd->isBlack() && ks && ks->isBlack());
 }
 
+bool UberMaterial::lambertian(Vec2 uv, Color* albedo) const {
+    Color op = m_p.opacity->eval(uv);
+    op = Color(clamp(op.r, 0.0f, 1.0f), clamp(op.g, 0.0f, 1.0f), clamp(op.b, 0.0f, 1.0f));
+    if (!(op * clampZero(m_p.ks->eval(uv))).isBlack()) return false;
+    *albedo = op * clampZero(m_p.kd->eval(uv));
+    return true;
+}
+
 void UberMaterial::addLobes(Vec2 uv, Vec3 wo, LobeMix& mix) const {
     Color op = m_p.opacity->eval(uv);
     op = Color(clamp(op.r, 0.0f, 1.0f), clamp(op.g, 0.0f, 1.0f), clamp(op.b, 0.0f, 1.0f));

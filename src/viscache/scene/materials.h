@@ -123,6 +123,8 @@ public:
     explicit UberMaterial(UberParams params);
     bool hasSmoothLobes() const override { return m_hasSmooth; }
     bool isTransmissive() const override { return m_transmissive; }
+    /// Lambertian (opacity * Kd; the other lobes are deltas) where Ks is black.
+    bool lambertian(Vec2 uv, Color* albedo) const override;
     std::string typeName() const override { return "uber"; }
 
 protected:
