@@ -68,6 +68,9 @@ add_library(viscache_lib
     render/visibility.cpp
     render/cache_backend.cpp
     render/cache_path_tracer.cpp
+    render/frame_refinement.cpp
+    render/vpl.cpp
+    render/instant_radiosity.cpp
     # analysis
     analysis/image_metrics.cpp
     analysis/ray_workload.cpp
@@ -77,3 +80,8 @@ target_link_libraries(viscache_lib
     PUBLIC fmt::fmt TBB::tbb nlohmann_json::nlohmann_json PkgConfig::IMATH
     PRIVATE embree PkgConfig::OIIO assimp::assimp nanoflann::nanoflann Threads::Threads)
 set_target_properties(viscache_lib PROPERTIES OUTPUT_NAME viscache)
+
+# Instant radiosity's per-pixel loops (geometry terms, map projections in cache/query.h's
+# mapSeesBatch) vectorise only when floating-point comparisons and selects may not trap;
+# nothing in viscache reads floating-point exception flags.
+set_source_files_properties(render/instant_radiosity.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)

@@ -101,7 +101,7 @@ TEST(CacheQuery, AgreesWithExactRaysBetweenSurfacePointsOfTheCornellBox) {
 
 // Path tracing asks one record per light sample, picked by w (pickAnsweringRecord): over
 // its random choice that answer must average to the w-weighted mean of the 3 records
-// (answerVisibility), so the estimate is unbiased with respect to SPEC 7's query.
+// (assignedVisibility), so the estimate is unbiased with respect to SPEC 7's query.
 TEST(CacheQuery, OneRecordPickedByWeightAveragesToTheWeightedMean) {
     CornellCache c;
     const EmbreeScene& accel = c.accel;
@@ -116,9 +116,9 @@ TEST(CacheQuery, OneRecordPickedByWeightAveragesToTheWeightedMean) {
             !accel.intersect(camera.generateRay(rng.nextFloat() * 64, rng.nextFloat() * 64), &b))
             continue;
         Vec3 na = faceForward(a.ng, camera.position() - a.p);
-        VisibilityCandidates candidates = visibilityCandidates(cache, grid, a.p, na);
-        CachedVisibility mean = answerVisibility(cache, candidates, b.p);
-        if (mean.visibility < 0.0f) continue;
+        AssignedRecords candidates = assignRecords(cache, &grid, a.p, na);
+        const float mean = assignedVisibility(cache, candidates, b.p);
+        if (mean < 0.0f) continue;
         // Stratified u: the average over the pick is exact up to the strata's width.
         constexpr int kStrata = 1000;
         double sum = 0.0;
@@ -127,11 +127,162 @@ TEST(CacheQuery, OneRecordPickedByWeightAveragesToTheWeightedMean) {
             ASSERT_NE(slot, kInvalidId);
             sum += recordSees(cache, slot, b.p);
         }
-        EXPECT_NEAR(sum / kStrata, mean.visibility, 2e-3) << "pair " << compared;
-        partial += mean.visibility > 0.01f && mean.visibility < 0.99f;
+        EXPECT_NEAR(sum / kStrata, mean, 2e-3) << "pair " << compared;
+        partial += mean > 0.01f && mean < 0.99f;
         ++compared;
     }
     EXPECT_GT(partial, 0);  // some pairs where the records disagree: the test has teeth
+}
+
+}  // namespace
+}  // namespace viscache
+
+namespace viscache {
+namespace {
+
+/// Fills every texel of record `slot`'s map with distance `t`.
+void fillMap(VisibilityCache& cache, uint32_t slot, float t) {
+    Texel* texels = cache.texels(slot);
+    for (uint32_t i = 0; i < cache.layout().texelCount(); ++i) texels[i].distance = TexelDistance(t);
+}
+
+TEST(CacheQuery, AssignedWeightsAreNormalisedAndZeroWhereTheDirectionIsNotCaptured) {
+    // Three records near a VPL at the origin: two face up, one faces down (it cannot see a
+    // target above). Record 1's map is blocked everywhere, record 0's open.
+    CacheConfig config;
+    config.capacity = 3;
+    config.mapResolution = 16;
+    VisibilityCache cache(config);
+    uint32_t open = cache.addRecord(Vec3(0.1f, 0, 0), Vec3(0, 1, 0));
+    uint32_t blocked = cache.addRecord(Vec3(-0.1f, 0, 0), Vec3(0, 1, 0));
+    uint32_t below = cache.addRecord(Vec3(0, 0, 0.1f), Vec3(0, -1, 0));
+    fillMap(cache, open, kInfinity);
+    fillMap(cache, blocked, 0.01f);
+    fillMap(cache, below, kInfinity);
+    AssignedRecords records;
+    records.count = 3;
+    const uint32_t slots[3] = {open, blocked, below};
+    const float w[3] = {0.5f, 0.3f, 0.2f};
+    for (int i = 0; i < 3; ++i) records.slot[i] = slots[i], records.weight[i] = w[i];
+
+    float normalized[kAssignedRecords];
+    const Vec3 above(0, 2, 0);
+    float v = assignedVisibility(cache, records, above, Vec3(0, -1, 0), normalized);
+    EXPECT_FLOAT_EQ(normalized[0] + normalized[1] + normalized[2], 1.0f);
+    EXPECT_EQ(normalized[2], 0.0f) << "the record facing away does not capture the direction";
+    EXPECT_FLOAT_EQ(normalized[0], 0.5f / 0.8f);
+    EXPECT_FLOAT_EQ(normalized[1], 0.3f / 0.8f);
+    EXPECT_FLOAT_EQ(v, 0.5f / 0.8f);  // the open record sees it, the blocked one does not
+
+    // Below the up-facing records only the down-facing one answers: it alone weighs 1.
+    v = assignedVisibility(cache, records, Vec3(0, -2, 0), Vec3(0, 1, 0), normalized);
+    EXPECT_FLOAT_EQ(v, 1.0f);
+    EXPECT_EQ(normalized[0], 0.0f);
+    EXPECT_EQ(normalized[1], 0.0f);
+    EXPECT_FLOAT_EQ(normalized[2], 1.0f);
+
+    // No record captures a direction: -1 and all weights 0.
+    records.count = 1;  // the open record alone
+    v = assignedVisibility(cache, records, Vec3(0, -2, 0), Vec3(0, 1, 0), normalized);
+    EXPECT_LT(v, 0.0f);
+    for (float x : normalized) EXPECT_EQ(x, 0.0f);
+}
+
+TEST(CacheQuery, AssignRecordsFromTheGridMatchesTheKdTree) {
+    Scene scene = makeCornellBox();
+    EmbreeScene accel(scene);
+    PerspectiveCamera camera(scene.camera, 32, 32);
+    CacheConfig config;
+    config.capacity = 200;
+    config.mapResolution = 16;
+    VisibilityCache cache(config);
+    CacheRefiner(accel, cache, 3).build(camera);
+    RecordGrid grid(cache);
+    int same = 0, n = 0;
+    for (uint32_t slot : cache.liveSlots()) {
+        const Record& r = cache.record(slot);
+        Vec3 p = r.p + r.frame.t * (0.3f * cache.scale());
+        AssignedRecords a = assignRecords(cache, &grid, p, r.n);
+        AssignedRecords b = assignRecords(cache, nullptr, p, r.n);
+        ASSERT_GT(a.count, 0);
+        for (int i = 0; i + 1 < a.count; ++i) EXPECT_GE(a.weight[i], a.weight[i + 1]);
+        same += a.slot[0] == b.slot[0];
+        ++n;
+    }
+    // The grid keeps the best candidates at cell centres: the best record mostly agrees.
+    EXPECT_GT(double(same) / n, 0.8);
+}
+
+}  // namespace
+}  // namespace viscache
+
+namespace viscache {
+namespace {
+
+TEST(CacheQuery, HalfBitsAtMostIsTheLargestHalfNotAbove) {
+    Rng rng(9);
+    for (int i = 0; i < 20000; ++i) {
+        float t = std::exp(rng.nextFloat() * 20.0f - 9.0f);  // 1e-4 .. 6e4
+        uint16_t bits = detail::halfBitsAtMost(t);
+        Imath::half h;
+        h.setBits(bits);
+        ASSERT_LE(float(h), t);
+        Imath::half next;
+        next.setBits(uint16_t(bits + 1));
+        ASSERT_GT(float(next), t) << t;
+    }
+    EXPECT_EQ(detail::halfBitsAtMost(0.0f), 0);
+    EXPECT_EQ(detail::halfBitsAtMost(-1.0f), 0);
+    EXPECT_EQ(detail::halfBitsAtMost(1e6f), Imath::half(kInfinity).bits());
+}
+
+}  // namespace
+}  // namespace viscache
+
+namespace viscache {
+namespace {
+
+TEST(CacheQuery, BatchedLookupsAnswerAsSingleOnes) {
+    // Instant radiosity looks up many pixels at once: the batched forms must agree with
+    // mapSees and assignedVisibility target by target.
+    Scene scene = makeCornellBox();
+    EmbreeScene accel(scene);
+    PerspectiveCamera camera(scene.camera, 32, 32);
+    CacheConfig config;
+    config.capacity = 100;
+    config.mapResolution = 32;
+    VisibilityCache cache(config);
+    CacheRefiner(accel, cache, 3).build(camera);
+    std::vector<uint32_t> live = cache.liveSlots();
+    Rng rng(4);
+    float x[kMaxBatch], y[kMaxBatch], z[kMaxBatch], nx[kMaxBatch], ny[kMaxBatch], nz[kMaxBatch];
+    for (int round = 0; round < 20; ++round) {
+        const Record& r = cache.record(live[rng.nextUint() % live.size()]);
+        const int n = 200;
+        for (int k = 0; k < n; ++k) {
+            Vec3 d = sampleUniformSphere(rng.next2D());
+            Vec3 p = r.p + d * (0.05f + rng.nextFloat());
+            Vec3 nn = sampleUniformSphere(rng.next2D());
+            x[k] = p.x, y[k] = p.y, z[k] = p.z, nx[k] = nn.x, ny[k] = nn.y, nz[k] = nn.z;
+        }
+        TargetBatch batch{x, y, z, nx, ny, nz, n};
+        float out[kMaxBatch];
+        uint32_t slot = live[size_t(round) % live.size()];
+        const Record& rec = cache.record(slot);
+        mapSeesBatch(cache.layout(), cache.distanceMap(slot), rec.p, rec.frame, batch, out);
+        AssignedRecords records = assignRecords(cache, nullptr, r.p, r.n);
+        float vis[kMaxBatch], utility[kAssignedRecords] = {}, expectedUtility[kAssignedRecords] = {};
+        assignedVisibilityBatch(cache, records, batch, vis, utility);
+        for (int k = 0; k < n; ++k) {
+            Vec3 p(x[k], y[k], z[k]), nn(nx[k], ny[k], nz[k]);
+            EXPECT_NEAR(out[k], recordSees(cache, slot, p, nn), 1e-4f) << k;
+            float w[kAssignedRecords];
+            EXPECT_NEAR(vis[k], assignedVisibility(cache, records, p, nn, w), 1e-4f) << k;
+            for (int i = 0; i < kAssignedRecords; ++i) expectedUtility[i] += w[i];
+        }
+        for (int i = 0; i < kAssignedRecords; ++i)
+            EXPECT_NEAR(utility[i], expectedUtility[i], 1e-3f * (1.0f + expectedUtility[i]));
+    }
 }
 
 }  // namespace

@@ -2,9 +2,12 @@
 // Visibility queries answered by the cache (SPEC 7): a record near one endpoint looks up the
 // distance towards the other endpoint in its map and compares it with the true distance.
 
+#include <cmath>
 #include <cstdint>
+#include <cstring>
 
 #include "viscache/cache/visibility_cache.h"
+#include "viscache/util/frame.h"
 
 namespace viscache {
 
@@ -16,14 +19,203 @@ inline constexpr float kDepthBias = 0.01f;
 /// Largest slope factor tan(theta) used for the slope-scaled part of the tolerance.
 inline constexpr float kMaxSlope = 4.0f;
 
-/// How visible `target` (with unit normal `targetN`, or a zero vector when unknown: then
-/// the slope is taken as 1) is from
-/// record `slot`, in [0, 1]: a shadow-map test with percentage-closer filtering over the
-/// 2x2 texels around the direction and a slope-scaled depth bias (one texel's angular
-/// footprint times tan of the angle at the target, which grows towards the map's rim where
-/// texels see surfaces at grazing angles). Negative if the map does not capture the
-/// direction.
-float recordSees(const VisibilityCache& cache, uint32_t slot, Vec3 target, Vec3 targetN = {});
+namespace detail {
+
+/// The bits of the largest half float not above t >= 0 (0 for t below the smallest normal
+/// half, +inf beyond the largest finite one). Non-negative halves order like their bits, so
+/// comparing stored distances with it needs no half-to-float conversion (Imath's goes through
+/// a 256 KB table, which instant radiosity's millions of lookups would keep evicting).
+inline uint16_t halfBitsAtMost(float t) {
+    uint32_t bits;
+    std::memcpy(&bits, &t, sizeof bits);
+    int e = int(bits >> 23) - 127 + 15;
+    if (!(t > 0.0f) || e <= 0) return 0;
+    if (e >= 31) return 0x7c00;
+    return uint16_t((uint32_t(e) << 10) | ((bits >> 13) & 0x3ff));
+}
+
+}  // namespace detail
+
+/// How visible `target` (with unit normal `targetN`, or a zero vector when unknown: then the
+/// slope is taken as 1) is from a paraboloid distance map at `origin` with frame `frame`
+/// (z = the map's normal) whose disc texels `map` are laid out by `layout`, in [0, 1]: a
+/// shadow-map test with percentage-closer filtering over the 2x2 texels around the direction
+/// and a slope-scaled depth bias (one texel's angular footprint times tan of the angle at
+/// the target, which grows towards the map's rim where texels see surfaces at grazing
+/// angles). Negative if the map does not capture the direction. Serves cache records and
+/// instant radiosity's per-VPL shadow maps alike.
+inline float mapSees(const MapLayout& layout, DistanceMap map, Vec3 origin,
+                     const Frame& frame, Vec3 target, Vec3 targetN = {}) {
+    Vec3 offset = target - origin;
+    float dist = length(offset);
+    if (!(dist > 0.0f)) return 1.0f;
+    Vec3 dir = offset / dist;
+    Vec3 local = frame.toLocal(dir);
+    if (local.z < 0.0f) return -1.0f;
+
+    const int R = layout.resolution();
+    Vec2 uv = paraboloid::fromDirection(local);
+    float r2 = uv.x * uv.x + uv.y * uv.y;
+    // Angular width of one texel here: |d omega / du dv| = 4 / (1 + r^2)^2, so one texel of
+    // side 2/R spans 4 / (R (1 + r^2)) radians.
+    float texelAngle = 4.0f / (float(R) * (1.0f + r2));
+    // Without the target's normal (a light sample, say) assume 45 degrees: the largest slope
+    // would make anything within an eighth of the distance in front of the target transparent.
+    float slope = 1.0f;
+    if (lengthSquared(targetN) > 0.0f) {
+        float c = std::abs(dot(targetN, dir));
+        slope = c > 0.0f ? std::min(kMaxSlope, safeSqrt(1.0f - c * c) / c) : kMaxSlope;
+    }
+    float threshold = dist * (1.0f - kDepthBias) - dist * texelAngle * slope;
+    // A texel sees the target when its distance is at least the threshold (rounded down to a
+    // half: a tolerance of under 0.1% more).
+    const uint16_t thresholdBits = detail::halfBitsAtMost(threshold);
+
+    // Bilinear weights over the 2x2 texels whose centres surround the direction.
+    float fx = (uv.x + 1.0f) * 0.5f * float(R) - 0.5f, fy = (uv.y + 1.0f) * 0.5f * float(R) - 0.5f;
+    int x0 = int(std::floor(fx)), y0 = int(std::floor(fy));
+    float tx = fx - float(x0), ty = fy - float(y0);
+    float visible = 0.0f, total = 0.0f;
+    for (int dy = 0; dy < 2; ++dy)
+        for (int dx = 0; dx < 2; ++dx) {
+            int ix = x0 + dx, iy = y0 + dy;
+            if (ix < 0 || iy < 0 || ix >= R || iy >= R) continue;
+            int32_t texel = layout.index(ix, iy);
+            if (texel < 0) continue;
+            float w = (dx ? tx : 1.0f - tx) * (dy ? ty : 1.0f - ty);
+            total += w;
+            visible += map[texel].bits() >= thresholdBits ? w : 0.0f;
+        }
+    if (total <= 0.0f) {  // at the very rim: the nearest stored texel alone
+        int32_t texel = layout.indexOf(local);
+        return texel < 0 ? -1.0f : float(map[texel].bits() >= thresholdBits);
+    }
+    return visible / total;
+}
+
+/// Targets for mapSeesBatch, as structure of arrays (positions and unit normals).
+struct TargetBatch {
+    const float *x, *y, *z, *nx, *ny, *nz;
+    int count;
+};
+
+/// Most targets mapSeesBatch takes at once.
+inline constexpr int kMaxBatch = 256;
+
+/// mapSees for many targets (all with normals) against one map: the projection and the
+/// thresholds in loops the compiler vectorises, then the texel tests; out[k] as mapSees
+/// answers for target k. Instant radiosity's shadow maps and cache records both go through
+/// it. `count` <= kMaxBatch.
+inline void mapSeesBatch(const MapLayout& layout, DistanceMap map, Vec3 origin,
+                         const Frame& frame, const TargetBatch& targets, float* out) {
+    const int R = layout.resolution();
+    const float halfR = 0.5f * float(R), invR4 = 4.0f / float(R);
+    alignas(64) float fxs[kMaxBatch], fys[kMaxBatch], thresholds[kMaxBatch];
+    alignas(64) float status[kMaxBatch];  // 1: look up, 0: at the origin (visible), -1: not captured
+    const int n = targets.count;
+    // Value selects only (no std::min/max references, no division under a branch), so the
+    // loop has no control flow and vectorises.
+    auto maxf = [](float a, float b) { return a > b ? a : b; };
+    auto minf = [](float a, float b) { return a < b ? a : b; };
+    for (int k = 0; k < n; ++k) {
+        float ox = targets.x[k] - origin.x, oy = targets.y[k] - origin.y,
+              oz = targets.z[k] - origin.z;
+        float d2 = ox * ox + oy * oy + oz * oz;
+        float dist = std::sqrt(d2);
+        float inv = 1.0f / maxf(dist, 1e-30f);
+        float lx = (ox * frame.t.x + oy * frame.t.y + oz * frame.t.z) * inv;
+        float ly = (ox * frame.b.x + oy * frame.b.y + oz * frame.b.z) * inv;
+        float lz = (ox * frame.n.x + oy * frame.n.y + oz * frame.n.z) * inv;
+        float s = 1.0f / (1.0f + maxf(lz, 0.0f));
+        float u = lx * s, v = ly * s;
+        float r2 = u * u + v * v;
+        float texelAngle = invR4 / (1.0f + r2);
+        float c = std::abs(targets.nx[k] * ox + targets.ny[k] * oy + targets.nz[k] * oz) * inv;
+        // c = 0 gives kMaxSlope, as in mapSees.
+        float slope = minf(kMaxSlope, std::sqrt(maxf(0.0f, 1.0f - c * c)) / maxf(c, 1e-30f));
+        thresholds[k] = dist * (1.0f - kDepthBias) - dist * texelAngle * slope;
+        fxs[k] = (u + 1.0f) * halfR - 0.5f;
+        fys[k] = (v + 1.0f) * halfR - 0.5f;
+        float sign = lz < 0.0f ? -1.0f : 1.0f;
+        status[k] = dist > 0.0f ? sign : 0.0f;
+    }
+    for (int k = 0; k < n; ++k) {
+        if (status[k] <= 0.0f) {
+            out[k] = status[k] == 0.0f ? 1.0f : -1.0f;
+            continue;
+        }
+        const uint16_t thresholdBits = detail::halfBitsAtMost(thresholds[k]);
+        float fx = fxs[k], fy = fys[k];
+        // fx, fy >= -0.5: truncation after +1 is floor, without a libm call.
+        int x0 = int(fx + 1.0f) - 1, y0 = int(fy + 1.0f) - 1;
+        float tx = fx - float(x0), ty = fy - float(y0);
+        float visible = 0.0f, total = 0.0f;
+        for (int dy = 0; dy < 2; ++dy)
+            for (int dx = 0; dx < 2; ++dx) {
+                int ix = x0 + dx, iy = y0 + dy;
+                if (ix < 0 || iy < 0 || ix >= R || iy >= R) continue;
+                int32_t texel = layout.index(ix, iy);
+                if (texel < 0) continue;
+                float w = (dx ? tx : 1.0f - tx) * (dy ? ty : 1.0f - ty);
+                total += w;
+                visible += map[texel].bits() >= thresholdBits ? w : 0.0f;
+            }
+        if (total > 0.0f) {
+            out[k] = visible / total;
+        } else {  // at the very rim: the nearest stored texel alone (as mapSees)
+            Vec3 local = frame.toLocal(
+                normalize(Vec3(targets.x[k], targets.y[k], targets.z[k]) - origin));
+            int32_t texel = layout.indexOf(local);
+            out[k] = texel < 0 ? -1.0f : float(map[texel].bits() >= thresholdBits);
+        }
+    }
+}
+
+/// mapSees for the map of record `slot`.
+inline float recordSees(const VisibilityCache& cache, uint32_t slot, Vec3 target,
+                        Vec3 targetN = {}) {
+    const Record& r = cache.record(slot);
+    return mapSees(cache.layout(), cache.distanceMap(slot), r.p, r.frame, target, targetN);
+}
+
+/// Records a VPL (or any point) takes its visibility from (SPEC 7, paper 4.1).
+inline constexpr int kAssignedRecords = 3;
+
+/// The kAssignedRecords records with the highest w to a point, assigned once per VPL.
+struct AssignedRecords {
+    uint32_t slot[kAssignedRecords];
+    float weight[kAssignedRecords];  ///< w (queryWeight), not normalised, highest first
+    int count = 0;
+};
+
+/// The records with the highest w for (p, n): from `grid` in constant time where given,
+/// otherwise from the cache's k-d tree.
+AssignedRecords assignRecords(const VisibilityCache& cache, const RecordGrid* grid, Vec3 p, Vec3 n);
+
+/// Visibility of `target` (normal `targetN`, zero if unknown) from the point the records were
+/// assigned to: the average of the records' answers weighted by w, where a record whose map
+/// does not capture the direction weighs 0. `normalized` (may be null, else
+/// kAssignedRecords entries) receives the weights actually used, normalised to sum to 1 (all
+/// 0 when no record captures): what the records earn as utility. -1 if no record captures.
+/// (Inline: instant radiosity calls it for every pixel and VPL.)
+inline float assignedVisibility(const VisibilityCache& cache, const AssignedRecords& records,
+                                Vec3 target, Vec3 targetN = {}, float* normalized = nullptr) {
+    float sees[kAssignedRecords], w[kAssignedRecords];
+    float total = 0.0f;
+    for (int i = 0; i < records.count; ++i) {
+        sees[i] = recordSees(cache, records.slot[i], target, targetN);
+        w[i] = sees[i] < 0.0f ? 0.0f : records.weight[i];  // not captured: weight 0
+        total += w[i];
+    }
+    float visibility = 0.0f;
+    const float inv = total > 0.0f ? 1.0f / total : 0.0f;
+    for (int i = 0; i < kAssignedRecords; ++i) {
+        float wi = i < records.count ? w[i] * inv : 0.0f;
+        if (normalized) normalized[i] = wi;
+        if (wi > 0.0f) visibility += wi * sees[i];
+    }
+    return total > 0.0f ? visibility : -1.0f;
+}
 
 /// Records used by one query and how they answered.
 struct CachedVisibility {
@@ -39,27 +231,14 @@ struct CachedVisibility {
 CachedVisibility cachedVisibility(const VisibilityCache& cache, Vec3 covered, Vec3 coveredN,
                                   Vec3 other, Vec3 otherN = {}, const RecordGrid* grid = nullptr);
 
-/// The records one cachedVisibility query with a grid asks, with their weights: batched
-/// callers find them for many queries, prefetch (prefetchAnswers), then answer.
-struct VisibilityCandidates {
-    uint32_t slots[3], serials[3];
-    float weights[3];
-    size_t count = 0;
-};
-/// The candidates for a query from `covered` (normal `coveredN`), from the grid.
-VisibilityCandidates visibilityCandidates(const VisibilityCache& cache, const RecordGrid& grid,
-                                          Vec3 covered, Vec3 coveredN);
-/// One of the candidates whose map captures the direction to `target`, picked with
+/// One of the assigned records whose map captures the direction to `target`, picked with
 /// probability proportional to w by `u` in [0, 1): its recordSees(target) is an unbiased
-/// estimate of answerVisibility. kInvalidId if none captures it (or a slot was reused).
-uint32_t pickAnsweringRecord(const VisibilityCache& cache, const VisibilityCandidates& candidates,
+/// estimate of assignedVisibility, at a third of the lookups (path tracing's light samples).
+/// kInvalidId if none captures it.
+uint32_t pickAnsweringRecord(const VisibilityCache& cache, const AssignedRecords& records,
                              Vec3 target, float u);
 /// Starts loading the texels recordSees(cache, slot, target) will read.
 void prefetchRecordSees(const VisibilityCache& cache, uint32_t slot, Vec3 target);
-/// cachedVisibility from candidates found by visibilityCandidates.
-CachedVisibility answerVisibility(const VisibilityCache& cache,
-                                  const VisibilityCandidates& candidates, Vec3 other,
-                                  Vec3 otherN = {});
 
 /// Visibility between two points that both lie where the cache has records (path vertices,
 /// or a VPL and a camera-visible shading point): the mean of cachedVisibility answered from
@@ -68,5 +247,40 @@ CachedVisibility answerVisibility(const VisibilityCache& cache,
 /// rays). Falls back to the end that answered when the other's records capture nothing.
 CachedVisibility cachedVisibilityBothEnds(const VisibilityCache& cache, Vec3 a, Vec3 aN, Vec3 b,
                                           Vec3 bN);
+
+/// assignedVisibility for many targets: visibility[k] for target k (-1 where no record
+/// captures it); `utility[i]` (kAssignedRecords entries) is increased by the sum over targets
+/// of record i's normalised weight. Returns how many targets no record captured.
+inline int assignedVisibilityBatch(const VisibilityCache& cache, const AssignedRecords& records,
+                                   const TargetBatch& targets, float* visibility,
+                                   float* utility) {
+    alignas(64) float sees[kAssignedRecords][kMaxBatch];
+    for (int i = 0; i < records.count; ++i) {
+        const Record& r = cache.record(records.slot[i]);
+        mapSeesBatch(cache.layout(), cache.distanceMap(records.slot[i]), r.p, r.frame, targets,
+                     sees[i]);
+    }
+    int uncaptured = 0;
+    for (int k = 0; k < targets.count; ++k) {
+        float w[kAssignedRecords], total = 0.0f;
+        for (int i = 0; i < records.count; ++i) {
+            w[i] = sees[i][k] < 0.0f ? 0.0f : records.weight[i];  // not captured: weight 0
+            total += w[i];
+        }
+        if (!(total > 0.0f)) {
+            visibility[k] = -1.0f;
+            ++uncaptured;
+            continue;
+        }
+        const float inv = 1.0f / total;
+        float v = 0.0f;
+        for (int i = 0; i < records.count; ++i) {
+            if (w[i] > 0.0f) v += w[i] * inv * sees[i][k];
+            utility[i] += w[i] * inv;
+        }
+        visibility[k] = v;
+    }
+    return uncaptured;
+}
 
 }  // namespace viscache

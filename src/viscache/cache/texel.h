@@ -27,6 +27,17 @@ struct Texel {
 static_assert(sizeof(Texel) == 16);
 static_assert(std::is_trivially_default_constructible_v<Texel>);
 
+/// Distance of a distance-only map (instant radiosity's per-VPL shadow maps).
+using TexelDistance = Imath::half;
+
+/// The distances of a map, wherever they are stored: inside a record's 16-byte texels
+/// (stride 8 halves) or in a distance-only map (stride 1). One lookup code serves both.
+struct DistanceMap {
+    const TexelDistance* base;
+    uint32_t stride;
+    TexelDistance operator[](int32_t texel) const { return base[size_t(texel) * stride]; }
+};
+
 /// Mesh id of a texel whose ray escaped.
 inline constexpr uint16_t kNoTexelId = 0xffff;
 

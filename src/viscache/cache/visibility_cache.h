@@ -58,6 +58,10 @@ public:
     /// The maps' storage is not initialised: a slot's map is valid once it was rendered.
     Texel* texels(uint32_t slot) { return &m_texelData[size_t(slot) * m_texels]; }
     const Texel* texels(uint32_t slot) const { return &m_texelData[size_t(slot) * m_texels]; }
+    /// The distances of record `slot`'s map (inside its texels).
+    DistanceMap distanceMap(uint32_t slot) const {
+        return {&texels(slot)->distance, uint32_t(sizeof(Texel) / sizeof(TexelDistance))};
+    }
 
     /// Packed texel of record `slot` that holds world direction `dir`, or -1 if the record's
     /// hemisphere does not capture it.

@@ -96,7 +96,7 @@ void CacheBackend::lightVisibilities(const ShadowQuery* queries, size_t count,
         const ShadowQuery& q = queries[i];
         if (!cachedShadow(q.bounce)) continue;
         targets[i] = q.p + q.wi * std::min(q.distance, m_farAway);
-        record[i] = pickAnsweringRecord(m_cache, visibilityCandidates(m_cache, m_grid, q.p, q.ng),
+        record[i] = pickAnsweringRecord(m_cache, assignRecords(m_cache, &m_grid, q.p, q.ng),
                                         targets[i], q.u);
         if (record[i] != kInvalidId) prefetchRecordSees(m_cache, record[i], targets[i]);
     }

@@ -31,6 +31,12 @@ void addGlossy(LobeMix& mix, float weight, Color r, std::pair<float, float> alph
 }
 }  // namespace
 
+bool MatteMaterial::lambertian(Vec2 uv, Color* albedo) const {
+    if (clamp(m_sigma->eval(uv), 0.0f, 90.0f) > 0) return false;
+    *albedo = clampZero(m_kd->eval(uv));
+    return true;
+}
+
 void MatteMaterial::addLobes(Vec2 uv, Vec3, LobeMix& mix) const {
     Color kd = clampZero(m_kd->eval(uv));
     float sigma = clamp(m_sigma->eval(uv), 0.0f, 90.0f);
@@ -84,6 +90,14 @@ UberMaterial::UberMaterial(UberParams params) : m_p(std::move(params)) {
     const Color* kd = constantValue(m_p.kd);
     const Color* ks = constantValue(m_p.ks);
     m_hasSmooth = !(kd && kd->isBlack() && ks && ks->isBlack());
+}
+
+bool UberMaterial::lambertian(Vec2 uv, Color* albedo) const {
+    Color op = m_p.opacity->eval(uv);
+    op = Color(clamp(op.r, 0.0f, 1.0f), clamp(op.g, 0.0f, 1.0f), clamp(op.b, 0.0f, 1.0f));
+    if (!(op * clampZero(m_p.ks->eval(uv))).isBlack()) return false;
+    *albedo = op * clampZero(m_p.kd->eval(uv));
+    return true;
 }
 
 void UberMaterial::addLobes(Vec2 uv, Vec3 wo, LobeMix& mix) const {
