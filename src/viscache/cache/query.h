@@ -34,6 +34,24 @@ inline uint16_t halfBitsAtMost(float t) {
     return uint16_t((uint32_t(e) << 10) | ((bits >> 13) & 0x3ff));
 }
 
+/// Percentage-closer filtering over the 2x2 texels from (x0, y0) with bilinear weights
+/// (tx, ty): adds the weight of texels that see past the threshold to `visible` and of all
+/// stored texels to `total`.
+inline void filterTexels(const MapLayout& layout, DistanceMap map, int x0, int y0, float tx,
+                         float ty, uint16_t thresholdBits, float* visible, float* total) {
+    const int R = layout.resolution();
+    for (int dy = 0; dy < 2; ++dy)
+        for (int dx = 0; dx < 2; ++dx) {
+            int ix = x0 + dx, iy = y0 + dy;
+            if (ix < 0 || iy < 0 || ix >= R || iy >= R) continue;
+            int32_t texel = layout.index(ix, iy);
+            if (texel < 0) continue;
+            float w = (dx ? tx : 1.0f - tx) * (dy ? ty : 1.0f - ty);
+            *total += w;
+            *visible += map[texel].bits() >= thresholdBits ? w : 0.0f;
+        }
+}
+
 }  // namespace detail
 
 /// How visible `target` (with unit normal `targetN`, or a zero vector when unknown: then the
@@ -76,16 +94,7 @@ inline float mapSees(const MapLayout& layout, DistanceMap map, Vec3 origin,
     int x0 = int(std::floor(fx)), y0 = int(std::floor(fy));
     float tx = fx - float(x0), ty = fy - float(y0);
     float visible = 0.0f, total = 0.0f;
-    for (int dy = 0; dy < 2; ++dy)
-        for (int dx = 0; dx < 2; ++dx) {
-            int ix = x0 + dx, iy = y0 + dy;
-            if (ix < 0 || iy < 0 || ix >= R || iy >= R) continue;
-            int32_t texel = layout.index(ix, iy);
-            if (texel < 0) continue;
-            float w = (dx ? tx : 1.0f - tx) * (dy ? ty : 1.0f - ty);
-            total += w;
-            visible += map[texel].bits() >= thresholdBits ? w : 0.0f;
-        }
+    detail::filterTexels(layout, map, x0, y0, tx, ty, thresholdBits, &visible, &total);
     if (total <= 0.0f) {  // at the very rim: the nearest stored texel alone
         int32_t texel = layout.indexOf(local);
         return texel < 0 ? -1.0f : float(map[texel].bits() >= thresholdBits);
@@ -150,16 +159,7 @@ inline void mapSeesBatch(const MapLayout& layout, DistanceMap map, Vec3 origin,
         int x0 = int(fx + 1.0f) - 1, y0 = int(fy + 1.0f) - 1;
         float tx = fx - float(x0), ty = fy - float(y0);
         float visible = 0.0f, total = 0.0f;
-        for (int dy = 0; dy < 2; ++dy)
-            for (int dx = 0; dx < 2; ++dx) {
-                int ix = x0 + dx, iy = y0 + dy;
-                if (ix < 0 || iy < 0 || ix >= R || iy >= R) continue;
-                int32_t texel = layout.index(ix, iy);
-                if (texel < 0) continue;
-                float w = (dx ? tx : 1.0f - tx) * (dy ? ty : 1.0f - ty);
-                total += w;
-                visible += map[texel].bits() >= thresholdBits ? w : 0.0f;
-            }
+        detail::filterTexels(layout, map, x0, y0, tx, ty, thresholdBits, &visible, &total);
         if (total > 0.0f) {
             out[k] = visible / total;
         } else {  // at the very rim: the nearest stored texel alone (as mapSees)

@@ -2,6 +2,7 @@
 
 #include <memory>
 
+#include "viscache/render/shading_side.h"
 #include "viscache/util/frame.h"
 #include "viscache/util/sampling.h"
 
@@ -132,15 +133,9 @@ void PathTracer::radianceBatch(const Ray* startRays, size_t count, Rng* rngs, Co
                 continue;
             }
 
-            // Opaque surfaces are two-sided: shade the side the ray arrived from. Transmissive
-            // ones keep the mesh orientation so that entering and leaving are told apart.
-            Vec3 ng = hit.ng, ns = hit.ns;
-            if (!material->isTransmissive() && dot(wo, ng) < 0) {
-                ng = -ng;
-                ns = -ns;
-            }
-            if (dot(ns, ng) < 0 && !material->isTransmissive()) ns = ng;
-            Frame frame = Frame::fromNormal(ns);
+            const ShadingSide side = shadingSide(*material, hit.ng, hit.ns, wo);
+            const Vec3 ng = side.ng;
+            const Frame& frame = side.frame;
             Vec3 woLocal = frame.toLocal(wo);
 
             if (useLightSampling && material->hasSmoothLobes() && m_lightSampler.size() > 0) {

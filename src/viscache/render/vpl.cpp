@@ -2,6 +2,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include "viscache/render/shading_side.h"
 #include "viscache/util/rng.h"
 
 namespace viscache {
@@ -33,13 +34,9 @@ void tracePath(const EmbreeScene& accel, const LightSampler& lights, const VplSe
             continue;
         }
         Vec3 wo = -ray.dir;
-        Vec3 ng = hit.ng, ns = hit.ns;
-        if (!material->isTransmissive() && dot(wo, ng) < 0) {
-            ng = -ng;
-            ns = -ns;
-        }
-        if (dot(ns, ng) < 0 && !material->isTransmissive()) ns = ng;
-        Frame frame = Frame::fromNormal(ns);
+        const ShadingSide side = shadingSide(*material, hit.ng, hit.ns, wo);
+        const Vec3 ng = side.ng;
+        const Frame& frame = side.frame;
         Vec3 woLocal = frame.toLocal(wo);
         // The VPL re-emits on the side the light arrived from. Transmissive surfaces
         // (curtains) keep the mesh orientation for scattering, so orient theirs here; as on
