@@ -40,8 +40,9 @@ void expectStopsWith(ChildProcess& child, const char* line, int sig, int exitCod
     ASSERT_FALSE(r.timedOut);
     ASSERT_EQ(r.signal, 0);
     EXPECT_EQ(r.exitCode, exitCode) << r.stderrText;
-    if (sig == SIGTERM || sig == SIGINT)
+    if (sig == SIGTERM || sig == SIGINT) {
         EXPECT_NE(r.stderrText.find("interrupted"), std::string::npos) << r.stderrText;
+    }
 }
 
 void expectSavedImage(const fs::path& exr, const std::string& integrator) {

@@ -76,12 +76,23 @@ bool CacheBackend::cachedShadow(int bounce) const {
            m_settings.lookup != LookupMode::kOracle;
 }
 
+uint32_t CacheBackend::shadowRecord(const ShadowQuery& q, Vec3* target) const {
+    *target = q.p + q.wi * std::min(q.distance, m_farAway);
+    return pickAnsweringRecord(m_cache, assignRecords(m_cache, &m_grid, q.p, q.ng), *target, q.u);
+}
+
+float CacheBackend::shadowAnswer(const ShadowQuery& q, uint32_t record, Vec3 target) const {
+    float v = record != kInvalidId ? recordSees(m_cache, record, target) : -1.0f;
+    return v >= 0.0f ? v : m_exact.lightVisibility(q.p, q.ng, q.bounce, q.wi, q.distance, q.u);
+}
+
 float CacheBackend::lightVisibility(Vec3 p, Vec3 ng, int bounce, Vec3 wi, float distance,
                                     float u) const {
-    ShadowQuery q{p, ng, wi, bounce, distance, u};
-    float v;
-    lightVisibilities(&q, 1, &v);
-    return v;
+    const ShadowQuery q{p, ng, wi, bounce, distance, u};
+    if (!cachedShadow(bounce)) return m_exact.lightVisibility(p, ng, bounce, wi, distance, u);
+    Vec3 target;
+    const uint32_t record = shadowRecord(q, &target);
+    return shadowAnswer(q, record, target);
 }
 
 void CacheBackend::lightVisibilities(const ShadowQuery* queries, size_t count,
@@ -93,19 +104,11 @@ void CacheBackend::lightVisibilities(const ShadowQuery* queries, size_t count,
     for (size_t i = 0; i < count; ++i)
         if (cachedShadow(queries[i].bounce)) m_grid.prefetch(queries[i].p, queries[i].ng);
     for (size_t i = 0; i < count; ++i) {
-        const ShadowQuery& q = queries[i];
-        if (!cachedShadow(q.bounce)) continue;
-        targets[i] = q.p + q.wi * std::min(q.distance, m_farAway);
-        record[i] = pickAnsweringRecord(m_cache, assignRecords(m_cache, &m_grid, q.p, q.ng),
-                                        targets[i], q.u);
+        if (!cachedShadow(queries[i].bounce)) continue;
+        record[i] = shadowRecord(queries[i], &targets[i]);
         if (record[i] != kInvalidId) prefetchRecordSees(m_cache, record[i], targets[i]);
     }
-    for (size_t i = 0; i < count; ++i) {
-        const ShadowQuery& q = queries[i];
-        float v = record[i] != kInvalidId ? recordSees(m_cache, record[i], targets[i]) : -1.0f;
-        visibility[i] =
-            v >= 0.0f ? v : m_exact.lightVisibility(q.p, q.ng, q.bounce, q.wi, q.distance, q.u);
-    }
+    for (size_t i = 0; i < count; ++i) visibility[i] = shadowAnswer(queries[i], record[i], targets[i]);
 }
 
 }  // namespace viscache

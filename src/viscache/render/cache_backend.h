@@ -39,6 +39,11 @@ public:
 private:
     bool cached(int bounce, bool specular, Vec3 ng) const;  // extension through the cache?
     bool cachedShadow(int bounce) const;                    // light sample through the cache?
+    /// The record a cached light sample asks, picked by w (kInvalidId: none captures the
+    /// light's direction), and the point it tests (`target`: distant lights stand far away).
+    uint32_t shadowRecord(const ShadowQuery& q, Vec3* target) const;
+    /// The record's answer, or an exact ray where it has none.
+    float shadowAnswer(const ShadowQuery& q, uint32_t record, Vec3 target) const;
     /// The integrator's view of a cached vertex reached from `from`; credits the record.
     void toSurfaceHit(Vec3 from, int bounce, const CachedHit& c, SurfaceHit* hit) const;
 
