@@ -84,4 +84,5 @@ set_target_properties(viscache_lib PROPERTIES OUTPUT_NAME viscache)
 # Instant radiosity's per-pixel loops (geometry terms, map projections in cache/query.h's
 # mapSeesBatch) vectorise only when floating-point comparisons and selects may not trap;
 # nothing in viscache reads floating-point exception flags.
-set_source_files_properties(render/instant_radiosity.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
+set_source_files_properties(render/instant_radiosity.cpp cache/record_grid.cpp
+    PROPERTIES COMPILE_OPTIONS -fno-trapping-math)

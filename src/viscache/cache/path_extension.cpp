@@ -86,7 +86,7 @@ bool PathExtender::exact(Vec3 x, Vec3 n, Vec3 dir, CachedHit* hit) const {
     return true;
 }
 
-PathExtender::Pick PathExtender::pick(Vec3 x, Vec3 n, Vec3 dir, float u) const {
+PathExtender::Candidate PathExtender::choose(Vec3 x, Vec3 n, Vec3 dir, float u) const {
     uint32_t slots[3];
     float weights[3];
     Vec3 normals[3];
@@ -98,13 +98,22 @@ PathExtender::Pick PathExtender::pick(Vec3 x, Vec3 n, Vec3 dir, float u) const {
         if (dot(normals[i], dir) < 0.0f) weights[i] = 0.0f;
         total += weights[i];
     }
-    Pick result;
+    Candidate result;
     if (!(total > 0.0f)) return result;
     const size_t chosen = pickByWeight(weights, k, total, u);
+    result.slot = slots[chosen];
+    result.serial = serials[chosen];
+    return result;
+}
+
+PathExtender::Pick PathExtender::locate(Candidate candidate, Vec3 dir) const {
+    Pick result;
     // A slot reused since the grid copied it would answer from another place.
-    if (!RecordGrid::candidateIsCurrent(m_cache, slots[chosen], serials[chosen])) return result;
-    const Record& r = m_cache.record(slots[chosen]);
-    result.record = slots[chosen];
+    if (candidate.slot == kInvalidId ||
+        !RecordGrid::candidateIsCurrent(m_cache, candidate.slot, candidate.serial))
+        return result;
+    const Record& r = m_cache.record(candidate.slot);
+    result.record = candidate.slot;
     result.p = r.p;
     Vec3 local = r.frame.toLocal(dir);
     result.texel = m_cache.layout().indexOf(Vec3(local.x, local.y, std::max(local.z, 0.0f)));
@@ -114,16 +123,20 @@ PathExtender::Pick PathExtender::pick(Vec3 x, Vec3 n, Vec3 dir, float u) const {
 bool PathExtender::extend(Vec3 x, Vec3 n, Vec3 dir, float u, LookupMode mode,
                           CachedHit* hit) const {
     if (mode == LookupMode::kOracle) return exact(x, n, dir, hit);
-    Pick p = pick(x, n, dir, u);
+    Pick p = locate(choose(x, n, dir, u), dir);
     if (p.record == kInvalidId || p.texel < 0) return exact(x, n, dir, hit);
     return mode == LookupMode::kSnap ? snapPicked(p, dir, hit) : march(p.record, x, dir, hit);
 }
 
 void PathExtender::snapBatch(const Query* queries, size_t count, CachedHit* hits,
                              bool* found) const {
-    // Three passes over groups of queries: prefetch their grid cells, then pick records and
-    // prefetch the texels, then read them. Each pass's misses are in flight together.
+    // Passes over groups of queries, each starting the memory reads the next one needs, so
+    // that a group's misses are in flight together: grid cells, then the chosen records,
+    // then their texels. Each prefetch sits in a loop of its own: a prefetch that misses the
+    // TLB holds its place in the reorder buffer until the page walk ends, and with a pick's
+    // arithmetic between two of them only one or two walks would overlap.
     constexpr size_t kBatch = 32;
+    Candidate candidates[kBatch];
     Pick picks[kBatch];
     for (size_t begin = 0; begin < count; begin += kBatch) {
         const size_t n = std::min(kBatch, count - begin);
@@ -133,10 +146,14 @@ void PathExtender::snapBatch(const Query* queries, size_t count, CachedHit* hits
         }
         for (size_t i = 0; i < n; ++i) {
             const Query& q = queries[begin + i];
-            picks[i] = pick(q.x, q.n, q.dir, q.u);
+            candidates[i] = choose(q.x, q.n, q.dir, q.u);
+        }
+        for (size_t i = 0; i < n; ++i)
+            if (candidates[i].slot != kInvalidId) m_cache.prefetchRecord(candidates[i].slot);
+        for (size_t i = 0; i < n; ++i) picks[i] = locate(candidates[i], queries[begin + i].dir);
+        for (size_t i = 0; i < n; ++i)
             if (picks[i].record != kInvalidId && picks[i].texel >= 0)
                 __builtin_prefetch(&m_cache.texels(picks[i].record)[picks[i].texel]);
-        }
         for (size_t i = 0; i < n; ++i) {
             const Query& q = queries[begin + i];
             if (picks[i].record == kInvalidId || picks[i].texel < 0)

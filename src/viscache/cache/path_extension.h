@@ -59,7 +59,14 @@ private:
         int32_t texel = -1;
         Vec3 p;  // the record's position
     };
-    Pick pick(Vec3 x, Vec3 n, Vec3 dir, float u) const;
+    /// The grid candidate a query picks (from the grid alone: no record is read).
+    struct Candidate {
+        uint32_t slot = kInvalidId;  // kInvalidId: no candidate's hemisphere holds dir
+        uint32_t serial = 0;
+    };
+    Candidate choose(Vec3 x, Vec3 n, Vec3 dir, float u) const;
+    /// The candidate's record and texel along dir (no record if the slot was reused).
+    Pick locate(Candidate candidate, Vec3 dir) const;
     bool snapPicked(const Pick& pick, Vec3 dir, CachedHit* hit) const;
     bool march(uint32_t record, Vec3 x, Vec3 dir, CachedHit* hit) const;
     bool exact(Vec3 x, Vec3 n, Vec3 dir, CachedHit* hit) const;

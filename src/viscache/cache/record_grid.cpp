@@ -70,9 +70,9 @@ void RecordGrid::fillCell(const VisibilityCache& cache, int x, int y, int z) {
             list.slot[i] = ranked[i].second;
             list.serial[i] = uint16_t(r.serial);
             for (int a = 0; a < 3; ++a) {
-                list.offset[i][a] =
+                list.offset[a][i] =
                     int16_t(clamp(std::lround((r.p[a] - centre[a]) / step), -32767l, 32767l));
-                list.normal[i][a] = int8_t(std::lround(clamp(r.n[a], -1.0f, 1.0f) * 127.0f));
+                list.normal[a][i] = int8_t(std::lround(clamp(r.n[a], -1.0f, 1.0f) * 127.0f));
             }
         }
     }
@@ -94,25 +94,49 @@ size_t RecordGrid::weightedNearest(const VisibilityCache& cache, Vec3 p, Vec3 n,
     (void)cache;
     Vec3 centre;
     const CandidateList& list = m_lists[cellOf(p, &centre) * 6 + normalBin(n)];
-    // w (SPEC 4) for all candidates at once, from the copies the list holds.
-    float w[kGridCandidates];
-    Vec3 recordN[kGridCandidates];
-    const float invScale = 1.0f / m_scale, step = m_cell / kOffsetSteps;
+    // w (SPEC 4, as queryWeight) for the candidates in one loop of lanes, from the copies the
+    // list holds: no branches and no calls, so it compiles to a few vector instructions
+    // instead of four dependent chains of square roots and divisions.
+    const float invScale = 1.0f / m_scale, step = m_cell / kOffsetSteps, unit = 1.0f / 127.0f;
+    const Vec3 origin = centre - p;  // candidate offset from p = origin + offset * step
+    alignas(16) float w[kGridCandidates], rnx[kGridCandidates], rny[kGridCandidates],
+        rnz[kGridCandidates], ox[kGridCandidates], oy[kGridCandidates], oz[kGridCandidates];
     for (int i = 0; i < kGridCandidates; ++i) {
-        Vec3 recordP =
-            centre + Vec3(list.offset[i][0], list.offset[i][1], list.offset[i][2]) * step;
-        recordN[i] =
-            Vec3(list.normal[i][0], list.normal[i][1], list.normal[i][2]) * (1.0f / 127.0f);
-        w[i] = queryWeight(p, n, recordP, recordN[i], invScale);
+        ox[i] = origin.x + float(list.offset[0][i]) * step;
+        oy[i] = origin.y + float(list.offset[1][i]) * step;
+        oz[i] = origin.z + float(list.offset[2][i]) * step;
+        rnx[i] = float(list.normal[0][i]) * unit;
+        rny[i] = float(list.normal[1][i]) * unit;
+        rnz[i] = float(list.normal[2][i]) * unit;
     }
+    for (int i = 0; i < kGridCandidates; ++i) {
+        float d = std::sqrt(ox[i] * ox[i] + oy[i] * oy[i] + oz[i] * oz[i]);
+        float c = n.x * rnx[i] + n.y * rny[i] + n.z * rnz[i];
+        c = c > 0.0f ? c : 0.0f;
+        float c2 = c * c;
+        float along = std::abs(n.x * ox[i] + n.y * oy[i] + n.z * oz[i]);
+        // At the record itself (d = 0) the offset is 0: spatial and surface-offset factors
+        // are 1, as queryWeight has them.
+        float coincident = d * invScale <= 1e-6f ? 0.0f : 1.0f;
+        float ratio = along / (d > 1e-30f ? d : 1e-30f);
+        float surfaceOffset = 1.0f - coincident * (ratio < 1.0f ? ratio : 1.0f);
+        float spatial = 1.0f / (1.0f + coincident * d * invScale);
+        w[i] = c2 * c2 * spatial * surfaceOffset;
+    }
+    static_assert(kOrientationExponent == 4, "the lanes above raise the orientation to the 4th");
+    // Rank by w, highest first and ties in list order (as insertByWeight), without branches:
+    // candidate i goes to the place of the candidates ranked above it.
     size_t count = 0;
-    int index[kGridCandidates];
-    for (int i = 0; i < kGridCandidates; ++i) count = insertByWeight(w[i], i, count, k, weights, index);
-    for (size_t j = 0; j < count; ++j) {
-        const int i = index[j];
-        slots[j] = list.slot[i];
-        if (normals) normals[j] = recordN[i];
-        if (serials) serials[j] = list.serial[i];
+    for (int i = 0; i < kGridCandidates; ++i) {
+        int rank = 0;
+        for (int j = 0; j < kGridCandidates; ++j)
+            rank += int(w[j] > w[i]) | int(j < i && w[j] == w[i]);
+        if (!(w[i] > 0.0f) || size_t(rank) >= k) continue;
+        ++count;
+        weights[rank] = w[i];
+        slots[rank] = list.slot[i];
+        if (normals) normals[rank] = Vec3(rnx[i], rny[i], rnz[i]);
+        if (serials) serials[rank] = list.serial[i];
     }
     return count;
 }

@@ -24,9 +24,10 @@ inline constexpr int kGridCandidates = 4;
 struct alignas(64) CandidateList {
     uint32_t slot[kGridCandidates];
     uint16_t serial[kGridCandidates];  ///< low bits of Record::serial: detects a reused slot
-    /// Record position minus the cell centre, in units of the cell size / kOffsetSteps.
-    int16_t offset[kGridCandidates][3];
-    int8_t normal[kGridCandidates][3];  ///< unit normal times 127; zero for unused entries
+    /// Record position minus the cell centre, in units of the cell size / kOffsetSteps, axis
+    /// by axis (offset[axis][candidate]: the query's loop over candidates vectorises).
+    int16_t offset[3][kGridCandidates];
+    int8_t normal[3][kGridCandidates];  ///< unit normal times 127; zero for unused entries
 };
 static_assert(sizeof(CandidateList) == 64);
 

@@ -52,6 +52,12 @@ public:
     bool alive(uint32_t slot) const { return m_records[slot].alive; }
     const Record& record(uint32_t slot) const { return m_records[slot]; }
     Record& record(uint32_t slot) { return m_records[slot]; }
+    /// Starts loading record `slot` into the cache (batched queries read many at random).
+    void prefetchRecord(uint32_t slot) const {
+        const char* r = reinterpret_cast<const char*>(&m_records[slot]);
+        __builtin_prefetch(r);
+        __builtin_prefetch(r + sizeof(Record) - 1);
+    }
     /// Slots of all live records, ascending.
     std::vector<uint32_t> liveSlots() const;
 
