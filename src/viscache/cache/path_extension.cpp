@@ -87,22 +87,9 @@ bool PathExtender::exact(Vec3 x, Vec3 n, Vec3 dir, CachedHit* hit) const {
 }
 
 PathExtender::Candidate PathExtender::choose(Vec3 x, Vec3 n, Vec3 dir, float u) const {
-    uint32_t slots[3];
-    float weights[3];
-    Vec3 normals[3];
-    uint32_t serials[3];
-    size_t k = m_grid.weightedNearest(m_cache, x, n, 3, slots, weights, normals, serials);
-    // Only records whose hemisphere holds dir can answer; pick among them by w.
-    float total = 0.0f;
-    for (size_t i = 0; i < k; ++i) {
-        if (dot(normals[i], dir) < 0.0f) weights[i] = 0.0f;
-        total += weights[i];
-    }
+    // Only records whose hemisphere holds dir can answer; the grid picks among them by w.
     Candidate result;
-    if (!(total > 0.0f)) return result;
-    const size_t chosen = pickByWeight(weights, k, total, u);
-    result.slot = slots[chosen];
-    result.serial = serials[chosen];
+    if (!m_grid.pick(x, n, dir, u, &result.slot, &result.serial)) result.slot = kInvalidId;
     return result;
 }
 
@@ -135,7 +122,7 @@ void PathExtender::snapBatch(const Query* queries, size_t count, CachedHit* hits
     // then their texels. Each prefetch sits in a loop of its own: a prefetch that misses the
     // TLB holds its place in the reorder buffer until the page walk ends, and with a pick's
     // arithmetic between two of them only one or two walks would overlap.
-    constexpr size_t kBatch = 32;
+    constexpr size_t kBatch = 64;
     Candidate candidates[kBatch];
     Pick picks[kBatch];
     for (size_t begin = 0; begin < count; begin += kBatch) {

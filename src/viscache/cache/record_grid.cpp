@@ -28,7 +28,7 @@ RecordGrid::RecordGrid(const VisibilityCache& cache, float cellScale) {
     float largest = std::max({extent.x, extent.y, extent.z, 1e-6f});
     m_cell = std::max(cellScale * cache.scale(), largest / float(kMaxCellsPerAxis));
     m_invCell = 1.0f / m_cell;
-    m_scale = cache.scale();
+    m_invScale = 1.0f / cache.scale();
     m_lo = lo;
     for (int a = 0; a < 3; ++a) m_dims[a] = std::max(1, int(extent[a] * m_invCell) + 1);
     // In huge pages, like the maps: random lookups in megabytes of lists would otherwise
@@ -88,19 +88,14 @@ void RecordGrid::updateAround(const VisibilityCache& cache, Vec3 p, int radius) 
                 fillCell(cache, x, y, z);
 }
 
-size_t RecordGrid::weightedNearest(const VisibilityCache& cache, Vec3 p, Vec3 n, size_t k,
-                                   uint32_t* slots, float* weights, Vec3* normals,
-                                   uint32_t* serials) const {
-    (void)cache;
-    Vec3 centre;
-    const CandidateList& list = m_lists[cellOf(p, &centre) * 6 + normalBin(n)];
-    // w (SPEC 4, as queryWeight) for the candidates in one loop of lanes, from the copies the
-    // list holds: no branches and no calls, so it compiles to a few vector instructions
+[[gnu::always_inline]] inline void RecordGrid::laneWeights(const CandidateList& list, Vec3 centre, Vec3 p, Vec3 n, float* w,
+                             float* rnx, float* rny, float* rnz) const {
+    // w (SPEC 4, as queryWeight) for the candidates in loops of lanes, from the copies the
+    // list holds: no branches and no calls, so they compile to a few vector instructions
     // instead of four dependent chains of square roots and divisions.
-    const float invScale = 1.0f / m_scale, step = m_cell / kOffsetSteps, unit = 1.0f / 127.0f;
+    const float step = m_cell / kOffsetSteps, unit = 1.0f / 127.0f;
     const Vec3 origin = centre - p;  // candidate offset from p = origin + offset * step
-    alignas(16) float w[kGridCandidates], rnx[kGridCandidates], rny[kGridCandidates],
-        rnz[kGridCandidates], ox[kGridCandidates], oy[kGridCandidates], oz[kGridCandidates];
+    alignas(16) float ox[kGridCandidates], oy[kGridCandidates], oz[kGridCandidates];
     for (int i = 0; i < kGridCandidates; ++i) {
         ox[i] = origin.x + float(list.offset[0][i]) * step;
         oy[i] = origin.y + float(list.offset[1][i]) * step;
@@ -109,6 +104,7 @@ size_t RecordGrid::weightedNearest(const VisibilityCache& cache, Vec3 p, Vec3 n,
         rny[i] = float(list.normal[1][i]) * unit;
         rnz[i] = float(list.normal[2][i]) * unit;
     }
+    static_assert(kOrientationExponent == 4, "the lanes below raise the orientation to the 4th");
     for (int i = 0; i < kGridCandidates; ++i) {
         float d = std::sqrt(ox[i] * ox[i] + oy[i] * oy[i] + oz[i] * oz[i]);
         float c = n.x * rnx[i] + n.y * rny[i] + n.z * rnz[i];
@@ -117,20 +113,38 @@ size_t RecordGrid::weightedNearest(const VisibilityCache& cache, Vec3 p, Vec3 n,
         float along = std::abs(n.x * ox[i] + n.y * oy[i] + n.z * oz[i]);
         // At the record itself (d = 0) the offset is 0: spatial and surface-offset factors
         // are 1, as queryWeight has them.
-        float coincident = d * invScale <= 1e-6f ? 0.0f : 1.0f;
+        float apart = d * m_invScale <= 1e-6f ? 0.0f : 1.0f;
         float ratio = along / (d > 1e-30f ? d : 1e-30f);
-        float surfaceOffset = 1.0f - coincident * (ratio < 1.0f ? ratio : 1.0f);
-        float spatial = 1.0f / (1.0f + coincident * d * invScale);
+        float surfaceOffset = 1.0f - apart * (ratio < 1.0f ? ratio : 1.0f);
+        float spatial = 1.0f / (1.0f + apart * d * m_invScale);
         w[i] = c2 * c2 * spatial * surfaceOffset;
     }
-    static_assert(kOrientationExponent == 4, "the lanes above raise the orientation to the 4th");
-    // Rank by w, highest first and ties in list order (as insertByWeight), without branches:
-    // candidate i goes to the place of the candidates ranked above it.
+}
+
+namespace {
+
+/// Place of candidate i when ranked by w, highest first, ties in list order (as
+/// insertByWeight ranks them), without branches.
+inline int rankOf(const float* w, int i) {
+    int rank = 0;
+    for (int j = 0; j < kGridCandidates; ++j) rank += int(w[j] > w[i]) | int(j < i && w[j] == w[i]);
+    return rank;
+}
+
+}  // namespace
+
+size_t RecordGrid::weightedNearest(const VisibilityCache& cache, Vec3 p, Vec3 n, size_t k,
+                                   uint32_t* slots, float* weights, Vec3* normals,
+                                   uint32_t* serials) const {
+    (void)cache;
+    Vec3 centre;
+    const CandidateList& list = m_lists[cellOf(p, &centre) * 6 + normalBin(n)];
+    alignas(16) float w[kGridCandidates], rnx[kGridCandidates], rny[kGridCandidates],
+        rnz[kGridCandidates];
+    laneWeights(list, centre, p, n, w, rnx, rny, rnz);
     size_t count = 0;
     for (int i = 0; i < kGridCandidates; ++i) {
-        int rank = 0;
-        for (int j = 0; j < kGridCandidates; ++j)
-            rank += int(w[j] > w[i]) | int(j < i && w[j] == w[i]);
+        const int rank = rankOf(w, i);
         if (!(w[i] > 0.0f) || size_t(rank) >= k) continue;
         ++count;
         weights[rank] = w[i];
@@ -139,6 +153,43 @@ size_t RecordGrid::weightedNearest(const VisibilityCache& cache, Vec3 p, Vec3 n,
         if (serials) serials[rank] = list.serial[i];
     }
     return count;
+}
+
+bool RecordGrid::pick(Vec3 p, Vec3 n, Vec3 dir, float u, uint32_t* slot, uint32_t* serial) const {
+    Vec3 centre;
+    const CandidateList& list = m_lists[cellOf(p, &centre) * 6 + normalBin(n)];
+    alignas(16) float w[kGridCandidates], rnx[kGridCandidates], rny[kGridCandidates],
+        rnz[kGridCandidates];
+    laneWeights(list, centre, p, n, w, rnx, rny, rnz);
+    // The kPicked highest (ranked as rankOf ranks), and only those whose hemisphere holds
+    // dir, as masks over four lanes (GCC/Clang vector extensions): a path vertex's candidates
+    // are in random order, and branches on their ranks would mostly be mispredicted.
+    static_assert(kGridCandidates == 4, "one lane per candidate");
+    typedef float Lanes __attribute__((vector_size(16)));
+    typedef int32_t Masks __attribute__((vector_size(16)));
+    const Lanes W = {w[0], w[1], w[2], w[3]};
+    const Masks lane = {0, 1, 2, 3};
+    Masks rank = {0, 0, 0, 0};
+    for (int j = 0; j < kGridCandidates; ++j) {
+        const Lanes wj = {w[j], w[j], w[j], w[j]};
+        const Masks jj = {j, j, j, j};
+        rank -= (wj > W) | ((wj == W) & (jj < lane));  // comparisons give -1 where true
+    }
+    const Lanes faces = Lanes{rnx[0], rnx[1], rnx[2], rnx[3]} * dir.x +
+                        Lanes{rny[0], rny[1], rny[2], rny[3]} * dir.y +
+                        Lanes{rnz[0], rnz[1], rnz[2], rnz[3]} * dir.z;
+    const Masks keep = (rank < kPicked) & (faces >= 0.0f) & (W > 0.0f);
+    const Lanes e = (Lanes)((Masks)W & keep);
+    const float before[kGridCandidates] = {0.0f, e[0], e[0] + e[1], e[0] + e[1] + e[2]};
+    const float total = before[3] + e[3];
+    if (!(total > 0.0f)) return false;
+    // The candidate whose interval [before, before + e) of the running sum holds u * total.
+    const float target = u * total;
+    int chosen = 0;
+    for (int i = 1; i < kGridCandidates; ++i) chosen = e[i] > 0.0f && before[i] <= target ? i : chosen;
+    *slot = list.slot[chosen];
+    *serial = list.serial[chosen];
+    return true;
 }
 
 }  // namespace viscache

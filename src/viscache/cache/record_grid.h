@@ -64,14 +64,25 @@ public:
                            float* weights, Vec3* normals = nullptr,
                            uint32_t* serials = nullptr) const;
 
+    /// Candidates the pick below chooses among: as many as a query's records (SPEC 7).
+    static constexpr int kPicked = 3;
+    /// Picks one of the kPicked candidates with the highest w at (p, n) whose hemisphere holds
+    /// `dir`, with probability proportional to w, by `u` in [0, 1): weightedNearest and the
+    /// choice in one pass over the list. False if no such candidate has w > 0.
+    bool pick(Vec3 p, Vec3 n, Vec3 dir, float u, uint32_t* slot, uint32_t* serial) const;
+
     size_t cellCount() const { return m_lists.size() / 6; }
 
 private:
+    /// 0..5 for the axis directions +x, -x, +y, -y, +z, -z nearest n. Without branches:
+    /// path vertices' normals are random, and mispredicted jumps cost more than the selects.
     static int normalBin(Vec3 n) {
         float ax = std::abs(n.x), ay = std::abs(n.y), az = std::abs(n.z);
-        if (ax >= ay && ax >= az) return n.x >= 0 ? 0 : 1;
-        if (ay >= az) return n.y >= 0 ? 2 : 3;
-        return n.z >= 0 ? 4 : 5;
+        const int isX = int(ax >= ay) & int(ax >= az);
+        const int isY = (isX ^ 1) & int(ay >= az);
+        const int axis = isY + 2 * ((isX | isY) ^ 1);
+        const float along = isX ? n.x : isY ? n.y : n.z;
+        return 2 * axis + int(along < 0.0f);
     }
     size_t cellOf(Vec3 p, Vec3* centre = nullptr) const {
         int x = clamp(int((p.x - m_lo.x) * m_invCell), 0, m_dims[0] - 1);
@@ -84,12 +95,15 @@ private:
         return m_lo + Vec3(float(x) + 0.5f, float(y) + 0.5f, float(z) + 0.5f) * m_cell;
     }
     void fillCell(const VisibilityCache& cache, int x, int y, int z);
+    /// w of each candidate of `list` (of the cell at `centre`) for (p, n), and their normals.
+    void laneWeights(const CandidateList& list, Vec3 centre, Vec3 p, Vec3 n, float* w,
+                     float* rnx, float* rny, float* rnz) const;
 
     Vec3 m_lo;
     float m_cell = 1.0f, m_invCell = 1.0f;
     int m_dims[3] = {1, 1, 1};
     LargeArray<CandidateList> m_lists;
-    float m_scale = 1.0f;
+    float m_invScale = 1.0f;  // 1 / the cache's scale s
 };
 
 }  // namespace viscache
