@@ -35,6 +35,7 @@ add_executable(viscache_tests
     accel/embree_scene_test.cpp
     # cache
     cache/paraboloid_test.cpp
+    cache/texel_test.cpp
     cache/neighbours_test.cpp
     cache/correlation_test.cpp
     cache/refinement_test.cpp

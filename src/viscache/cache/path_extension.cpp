@@ -26,7 +26,7 @@ void PathExtender::fromTexel(uint32_t record, int32_t texel, Vec3 p, CachedHit* 
 }
 
 bool PathExtender::snapPicked(const Pick& pick, Vec3 dir, CachedHit* hit) const {
-    float t = float(m_cache.texels(pick.record)[pick.texel].distance);
+    float t = distanceValue(m_cache.texels(pick.record)[pick.texel].distance);
     if (std::isinf(t)) return false;
     fromTexel(pick.record, pick.texel, pick.p + dir * t, hit);
     return true;
@@ -43,7 +43,7 @@ bool PathExtender::march(uint32_t record, Vec3 x, Vec3 dir, CachedHit* hit) cons
         if (!(dist > 0.0f)) return false;
         *texel = m_cache.texelOf(record, toS / dist);
         if (*texel < 0) return false;  // below the record's horizon: no information
-        *depth = float(m_cache.texels(record)[*texel].distance);
+        *depth = distanceValue(m_cache.texels(record)[*texel].distance);
         return *depth <= dist;
     };
     const float ratio = std::pow(m_marchMax / m_marchMin, 1.0f / float(kMarchSteps - 1));

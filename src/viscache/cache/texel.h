@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <type_traits>
 
 #include "viscache/util/math.h"
@@ -55,10 +56,33 @@ inline void encodeOctahedral(Vec3 n, uint16_t out[2]) {
     out[1] = uint16_t(clamp(y * 0.5f + 0.5f, 0.0f, 1.0f) * 65535.0f + 0.5f);
 }
 
+/// The value of a stored distance, by bit manipulation: Imath's conversion reads a 256 KB
+/// table, which path extension's random texel reads keep evicting from the cache.
+inline float distanceValue(TexelDistance d) {
+    const uint16_t h = d.bits();
+    uint32_t bits = uint32_t(h & 0x7fff) << 13;  // exponent and mantissa, shifted into place
+    const uint32_t exponent = bits & (0x7c00u << 13);
+    bits += (127 - 15) << 23;  // rebias the exponent
+    float f;
+    if (exponent == (0x7c00u << 13)) {  // infinity or NaN: exponent all ones
+        bits += (128 - 16) << 23;
+        std::memcpy(&f, &bits, sizeof f);
+    } else if (exponent == 0) {  // zero or subnormal: renormalise through a float subtraction
+        bits += 1 << 23;
+        std::memcpy(&f, &bits, sizeof f);
+        f -= 6.103515625e-05f;  // 2^-14
+    } else {
+        std::memcpy(&f, &bits, sizeof f);
+    }
+    return h & 0x8000 ? -f : f;
+}
+
 /// Inverse of encodeOctahedral, not normalised: enough wherever only the side of the surface
 /// matters (the sign of a dot product), and cheaper.
 inline Vec3 decodeOctahedralDirection(const uint16_t in[2]) {
-    float x = float(in[0]) / 65535.0f * 2.0f - 1.0f, y = float(in[1]) / 65535.0f * 2.0f - 1.0f;
+    // Multiplications, not divisions by 65535: path extension decodes a normal per vertex.
+    constexpr float kScale = 2.0f / 65535.0f;
+    float x = float(in[0]) * kScale - 1.0f, y = float(in[1]) * kScale - 1.0f;
     Vec3 n(x, y, 1.0f - std::abs(x) - std::abs(y));
     if (n.z < 0) {
         n.x = (1.0f - std::abs(y)) * (x >= 0 ? 1.0f : -1.0f);
@@ -69,15 +93,8 @@ inline Vec3 decodeOctahedralDirection(const uint16_t in[2]) {
 
 /// Inverse of encodeOctahedral (unit length).
 inline Vec3 decodeOctahedral(const uint16_t in[2]) {
-    float x = float(in[0]) / 65535.0f * 2.0f - 1.0f, y = float(in[1]) / 65535.0f * 2.0f - 1.0f;
-    Vec3 n(x, y, 1.0f - std::abs(x) - std::abs(y));
-    if (n.z < 0) {
-        float ox = (1.0f - std::abs(y)) * (x >= 0 ? 1.0f : -1.0f);
-        float oy = (1.0f - std::abs(x)) * (y >= 0 ? 1.0f : -1.0f);
-        n.x = ox;
-        n.y = oy;
-    }
-    return normalize(n);
+    Vec3 n = decodeOctahedralDirection(in);
+    return n * (1.0f / length(n));
 }
 
 }  // namespace viscache
