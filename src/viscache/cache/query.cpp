@@ -44,19 +44,21 @@ uint32_t pickAnsweringRecord(const VisibilityCache& cache, const AssignedRecords
     return records.slot[pickByWeight(weights, size_t(records.count), total, u)];
 }
 
-void prefetchRecordSees(const VisibilityCache& cache, uint32_t slot, Vec3 target) {
+int recordSeesRows(const VisibilityCache& cache, uint32_t slot, Vec3 target, const Texel** rows) {
     const MapLayout& layout = cache.layout();
     const int R = layout.resolution();
     const Record& r = cache.record(slot);
     Vec3 local = r.frame.toLocal(target - r.p);
-    if (!(local.z > 0.0f)) return;
+    if (!(local.z > 0.0f)) return 0;
     // The two rows of mapSees' 2x2 texels (see there).
     Vec2 uv = paraboloid::fromDirection(normalize(local));
     int x = clamp(int((uv.x + 1.0f) * 0.5f * float(R)), 0, R - 1);
     int y = clamp(int((uv.y + 1.0f) * 0.5f * float(R) - 0.5f), 0, R - 2);
     const Texel* map = cache.texels(slot);
+    int count = 0;
     for (int row = y; row <= y + 1; ++row)
-        if (int32_t t = layout.index(x, row); t >= 0) __builtin_prefetch(&map[t]);
+        if (int32_t t = layout.index(x, row); t >= 0) rows[count++] = &map[t];
+    return count;
 }
 
 CachedVisibility cachedVisibilityBothEnds(const VisibilityCache& cache, Vec3 a, Vec3 aN, Vec3 b,

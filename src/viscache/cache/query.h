@@ -237,8 +237,9 @@ CachedVisibility cachedVisibility(const VisibilityCache& cache, Vec3 covered, Ve
 /// kInvalidId if none captures it.
 uint32_t pickAnsweringRecord(const VisibilityCache& cache, const AssignedRecords& records,
                              Vec3 target, float u);
-/// Starts loading the texels recordSees(cache, slot, target) will read.
-void prefetchRecordSees(const VisibilityCache& cache, uint32_t slot, Vec3 target);
+/// The (up to 2) texels starting the rows that recordSees(cache, slot, target) will read,
+/// for the caller to prefetch; returns how many. Reads the record.
+int recordSeesRows(const VisibilityCache& cache, uint32_t slot, Vec3 target, const Texel** rows);
 
 /// Visibility between two points that both lie where the cache has records (path vertices,
 /// or a VPL and a camera-visible shading point): the mean of cachedVisibility answered from

@@ -76,9 +76,10 @@ bool CacheBackend::cachedShadow(int bounce) const {
            m_settings.lookup != LookupMode::kOracle;
 }
 
-uint32_t CacheBackend::shadowRecord(const ShadowQuery& q, Vec3* target) const {
+uint32_t CacheBackend::shadowRecord(const ShadowQuery& q, const AssignedRecords& assigned,
+                                    Vec3* target) const {
     *target = q.p + q.wi * std::min(q.distance, m_farAway);
-    return pickAnsweringRecord(m_cache, assignRecords(m_cache, &m_grid, q.p, q.ng), *target, q.u);
+    return pickAnsweringRecord(m_cache, assigned, *target, q.u);
 }
 
 float CacheBackend::shadowAnswer(const ShadowQuery& q, uint32_t record, Vec3 target) const {
@@ -91,24 +92,45 @@ float CacheBackend::lightVisibility(Vec3 p, Vec3 ng, int bounce, Vec3 wi, float 
     const ShadowQuery q{p, ng, wi, bounce, distance, u};
     if (!cachedShadow(bounce)) return m_exact.lightVisibility(p, ng, bounce, wi, distance, u);
     Vec3 target;
-    const uint32_t record = shadowRecord(q, &target);
+    const uint32_t record = shadowRecord(q, assignRecords(m_cache, &m_grid, p, ng), &target);
     return shadowAnswer(q, record, target);
 }
 
 void CacheBackend::lightVisibilities(const ShadowQuery* queries, size_t count,
                                      float* visibility) const {
-    // Three passes, as for snapping: request the grid cells of every cached test, then pick
-    // each test's record and request its texels, then answer.
-    std::vector<uint32_t> record(count, kInvalidId);
-    std::vector<Vec3> targets(count);
-    for (size_t i = 0; i < count; ++i)
-        if (cachedShadow(queries[i].bounce)) m_grid.prefetch(queries[i].p, queries[i].ng);
-    for (size_t i = 0; i < count; ++i) {
-        if (!cachedShadow(queries[i].bounce)) continue;
-        record[i] = shadowRecord(queries[i], &targets[i]);
-        if (record[i] != kInvalidId) prefetchRecordSees(m_cache, record[i], targets[i]);
+    // Passes over groups of tests, as snapping does (see PathExtender::snapBatch): request
+    // the grid cells, then assign each test its records and request them, then pick the
+    // answering record and locate its texels, then request those, then answer. Prefetches
+    // run in loops of their own so that their page walks overlap.
+    constexpr size_t kBatch = 64;
+    AssignedRecords assigned[kBatch];
+    uint32_t record[kBatch];
+    Vec3 targets[kBatch];
+    const Texel* rows[kBatch][2];
+    int rowCount[kBatch];
+    for (size_t begin = 0; begin < count; begin += kBatch) {
+        const size_t n = std::min(kBatch, count - begin);
+        const ShadowQuery* q = queries + begin;
+        for (size_t i = 0; i < n; ++i)
+            if (cachedShadow(q[i].bounce)) m_grid.prefetch(q[i].p, q[i].ng);
+        for (size_t i = 0; i < n; ++i) {
+            assigned[i].count = 0;
+            if (cachedShadow(q[i].bounce)) assigned[i] = assignRecords(m_cache, &m_grid, q[i].p, q[i].ng);
+        }
+        for (size_t i = 0; i < n; ++i)
+            for (int k = 0; k < assigned[i].count; ++k) m_cache.prefetchRecord(assigned[i].slot[k]);
+        for (size_t i = 0; i < n; ++i) {
+            record[i] = kInvalidId;
+            rowCount[i] = 0;
+            if (!cachedShadow(q[i].bounce)) continue;
+            record[i] = shadowRecord(q[i], assigned[i], &targets[i]);
+            if (record[i] != kInvalidId) rowCount[i] = recordSeesRows(m_cache, record[i], targets[i], rows[i]);
+        }
+        for (size_t i = 0; i < n; ++i)
+            for (int k = 0; k < rowCount[i]; ++k) __builtin_prefetch(rows[i][k]);
+        for (size_t i = 0; i < n; ++i)
+            visibility[begin + i] = shadowAnswer(q[i], record[i], targets[i]);
     }
-    for (size_t i = 0; i < count; ++i) visibility[i] = shadowAnswer(queries[i], record[i], targets[i]);
 }
 
 }  // namespace viscache
