@@ -99,9 +99,10 @@ TEST(CacheQuery, AgreesWithExactRaysBetweenSurfacePointsOfTheCornellBox) {
     EXPECT_GE(agreeBoth, agree - n / 100);  // averaging both ends does not lose accuracy
 }
 
-// Path tracing asks one record per light sample, picked by w (pickAnsweringRecord): over
-// its random choice that answer must average to the w-weighted mean of the 3 records
-// (assignedVisibility), so the estimate is unbiased with respect to SPEC 7's query.
+// Path tracing asks one record per extension or light sample, picked by w among the 3
+// candidates with the highest w whose hemisphere holds the direction (RecordGrid::pick):
+// over its random choice the answer must average to their w-weighted mean, so the estimate
+// is unbiased with respect to SPEC 7's query.
 TEST(CacheQuery, OneRecordPickedByWeightAveragesToTheWeightedMean) {
     CornellCache c;
     const EmbreeScene& accel = c.accel;
@@ -116,19 +117,34 @@ TEST(CacheQuery, OneRecordPickedByWeightAveragesToTheWeightedMean) {
             !accel.intersect(camera.generateRay(rng.nextFloat() * 64, rng.nextFloat() * 64), &b))
             continue;
         Vec3 na = faceForward(a.ng, camera.position() - a.p);
-        AssignedRecords candidates = assignRecords(cache, &grid, a.p, na);
-        const float mean = assignedVisibility(cache, candidates, b.p);
-        if (mean < 0.0f) continue;
+        Vec3 dir = normalize(b.p - a.p);
+        // The expected mean from the ranked candidates (weightedNearest), by their weights.
+        uint32_t slots[3];
+        float weights[3];
+        Vec3 normals[3];
+        size_t k = grid.weightedNearest(cache, a.p, na, 3, slots, weights, normals);
+        double total = 0.0, mean = 0.0;
+        bool answered = true;
+        for (size_t i = 0; i < k; ++i) {
+            if (dot(normals[i], dir) < 0.0f) continue;  // the pick's hemisphere test
+            const float sees = recordSees(cache, slots[i], b.p);
+            answered = answered && sees >= 0.0f;
+            total += weights[i];
+            mean += weights[i] * sees;
+        }
+        if (!(total > 0.0) || !answered) continue;
+        mean /= total;
         // Stratified u: the average over the pick is exact up to the strata's width.
         constexpr int kStrata = 1000;
         double sum = 0.0;
-        for (int k = 0; k < kStrata; ++k) {
-            uint32_t slot = pickAnsweringRecord(cache, candidates, b.p, (k + 0.5f) / kStrata);
-            ASSERT_NE(slot, kInvalidId);
+        for (int s = 0; s < kStrata; ++s) {
+            uint32_t slot = kInvalidId, serial = 0;
+            ASSERT_TRUE(grid.pick(a.p, na, dir, (s + 0.5f) / kStrata, &slot, &serial));
+            ASSERT_TRUE(RecordGrid::candidateIsCurrent(cache, slot, serial));
             sum += recordSees(cache, slot, b.p);
         }
         EXPECT_NEAR(sum / kStrata, mean, 2e-3) << "pair " << compared;
-        partial += mean > 0.01f && mean < 0.99f;
+        partial += mean > 0.01 && mean < 0.99;
         ++compared;
     }
     EXPECT_GT(partial, 0);  // some pairs where the records disagree: the test has teeth

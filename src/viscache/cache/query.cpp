@@ -32,18 +32,6 @@ CachedVisibility cachedVisibility(const VisibilityCache& cache, Vec3 covered, Ve
     return result;
 }
 
-uint32_t pickAnsweringRecord(const VisibilityCache& cache, const AssignedRecords& records,
-                             Vec3 target, float u) {
-    float weights[kAssignedRecords], total = 0.0f;
-    for (int i = 0; i < records.count; ++i) {
-        const Record& r = cache.record(records.slot[i]);
-        weights[i] = dot(r.n, target - r.p) >= 0.0f ? records.weight[i] : 0.0f;  // as recordSees
-        total += weights[i];
-    }
-    if (!(total > 0.0f)) return kInvalidId;
-    return records.slot[pickByWeight(weights, size_t(records.count), total, u)];
-}
-
 int recordSeesRows(const VisibilityCache& cache, uint32_t slot, Vec3 target, const Texel** rows) {
     const MapLayout& layout = cache.layout();
     const int R = layout.resolution();

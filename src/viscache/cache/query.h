@@ -231,12 +231,6 @@ struct CachedVisibility {
 CachedVisibility cachedVisibility(const VisibilityCache& cache, Vec3 covered, Vec3 coveredN,
                                   Vec3 other, Vec3 otherN = {}, const RecordGrid* grid = nullptr);
 
-/// One of the assigned records whose map captures the direction to `target`, picked with
-/// probability proportional to w by `u` in [0, 1): its recordSees(target) is an unbiased
-/// estimate of assignedVisibility, at a third of the lookups (path tracing's light samples).
-/// kInvalidId if none captures it.
-uint32_t pickAnsweringRecord(const VisibilityCache& cache, const AssignedRecords& records,
-                             Vec3 target, float u);
 /// The (up to 2) texels starting the rows that recordSees(cache, slot, target) will read,
 /// for the caller to prefetch; returns how many. Reads the record.
 int recordSeesRows(const VisibilityCache& cache, uint32_t slot, Vec3 target, const Texel** rows);

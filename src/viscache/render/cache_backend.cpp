@@ -76,10 +76,12 @@ bool CacheBackend::cachedShadow(int bounce) const {
            m_settings.lookup != LookupMode::kOracle;
 }
 
-uint32_t CacheBackend::shadowRecord(const ShadowQuery& q, const AssignedRecords& assigned,
+uint32_t CacheBackend::shadowRecord(const ShadowQuery& q, uint32_t slot, uint32_t serial,
                                     Vec3* target) const {
     *target = q.p + q.wi * std::min(q.distance, m_farAway);
-    return pickAnsweringRecord(m_cache, assigned, *target, q.u);
+    // A slot reused since the grid copied it would answer from another place.
+    return slot != kInvalidId && RecordGrid::candidateIsCurrent(m_cache, slot, serial) ? slot
+                                                                                        : kInvalidId;
 }
 
 float CacheBackend::shadowAnswer(const ShadowQuery& q, uint32_t record, Vec3 target) const {
@@ -91,20 +93,21 @@ float CacheBackend::lightVisibility(Vec3 p, Vec3 ng, int bounce, Vec3 wi, float 
                                     float u) const {
     const ShadowQuery q{p, ng, wi, bounce, distance, u};
     if (!cachedShadow(bounce)) return m_exact.lightVisibility(p, ng, bounce, wi, distance, u);
+    uint32_t slot = kInvalidId, serial = 0;
+    if (!m_grid.pick(p, ng, wi, u, &slot, &serial)) slot = kInvalidId;
     Vec3 target;
-    const uint32_t record = shadowRecord(q, assignRecords(m_cache, &m_grid, p, ng), &target);
+    const uint32_t record = shadowRecord(q, slot, serial, &target);
     return shadowAnswer(q, record, target);
 }
 
 void CacheBackend::lightVisibilities(const ShadowQuery* queries, size_t count,
                                      float* visibility) const {
     // Passes over groups of tests, as snapping does (see PathExtender::snapBatch): request
-    // the grid cells, then assign each test its records and request them, then pick the
-    // answering record and locate its texels, then request those, then answer. Prefetches
-    // run in loops of their own so that their page walks overlap.
+    // the grid cells, then pick each test's record from its cell and request it, then locate
+    // the record's texels, then request those, then answer. Prefetches run in loops of their
+    // own so that their page walks overlap.
     constexpr size_t kBatch = 64;
-    AssignedRecords assigned[kBatch];
-    uint32_t record[kBatch];
+    uint32_t slot[kBatch], serial[kBatch], record[kBatch];
     Vec3 targets[kBatch];
     const Texel* rows[kBatch][2];
     int rowCount[kBatch];
@@ -114,22 +117,22 @@ void CacheBackend::lightVisibilities(const ShadowQuery* queries, size_t count,
         for (size_t i = 0; i < n; ++i)
             if (cachedShadow(q[i].bounce)) m_grid.prefetch(q[i].p, q[i].ng);
         for (size_t i = 0; i < n; ++i) {
-            assigned[i].count = 0;
-            if (cachedShadow(q[i].bounce)) assigned[i] = assignRecords(m_cache, &m_grid, q[i].p, q[i].ng);
+            slot[i] = kInvalidId;
+            if (cachedShadow(q[i].bounce) &&
+                !m_grid.pick(q[i].p, q[i].ng, q[i].wi, q[i].u, &slot[i], &serial[i]))
+                slot[i] = kInvalidId;
         }
         for (size_t i = 0; i < n; ++i)
-            for (int k = 0; k < assigned[i].count; ++k) m_cache.prefetchRecord(assigned[i].slot[k]);
+            if (slot[i] != kInvalidId) m_cache.prefetchRecord(slot[i]);
         for (size_t i = 0; i < n; ++i) {
-            record[i] = kInvalidId;
-            rowCount[i] = 0;
-            if (!cachedShadow(q[i].bounce)) continue;
-            record[i] = shadowRecord(q[i], assigned[i], &targets[i]);
-            if (record[i] != kInvalidId) rowCount[i] = recordSeesRows(m_cache, record[i], targets[i], rows[i]);
+            record[i] = shadowRecord(q[i], slot[i], serial[i], &targets[i]);
+            rowCount[i] = record[i] != kInvalidId
+                              ? recordSeesRows(m_cache, record[i], targets[i], rows[i])
+                              : 0;
         }
         for (size_t i = 0; i < n; ++i)
             for (int k = 0; k < rowCount[i]; ++k) __builtin_prefetch(rows[i][k]);
-        for (size_t i = 0; i < n; ++i)
-            visibility[begin + i] = shadowAnswer(q[i], record[i], targets[i]);
+        for (size_t i = 0; i < n; ++i) visibility[begin + i] = shadowAnswer(q[i], record[i], targets[i]);
     }
 }
 

@@ -3,7 +3,6 @@
 // extensions and shadow tests are answered by the visibility cache instead of the BVH.
 
 #include "viscache/cache/path_extension.h"
-#include "viscache/cache/query.h"
 #include "viscache/cache/record_grid.h"
 #include "viscache/render/visibility.h"
 
@@ -40,10 +39,11 @@ public:
 private:
     bool cached(int bounce, bool specular, Vec3 ng) const;  // extension through the cache?
     bool cachedShadow(int bounce) const;                    // light sample through the cache?
-    /// The record a cached light sample asks, picked by w among the records assigned to its
-    /// vertex (kInvalidId: none captures the light's direction), and the point it tests
-    /// (`target`: distant lights stand far away).
-    uint32_t shadowRecord(const ShadowQuery& q, const AssignedRecords& assigned, Vec3* target) const;
+    /// The record a cached light sample asks: the grid's pick (`slot`, `serial`: the one of
+    /// its vertex's 3 records with the highest w whose hemisphere holds the light's
+    /// direction, picked by w; kInvalidId for none), kInvalidId if that slot was reused; and
+    /// the point it tests (`target`: distant lights stand far away).
+    uint32_t shadowRecord(const ShadowQuery& q, uint32_t slot, uint32_t serial, Vec3* target) const;
     /// The record's answer, or an exact ray where it has none.
     float shadowAnswer(const ShadowQuery& q, uint32_t record, Vec3 target) const;
     /// The integrator's view of a cached vertex reached from `from`; credits the record.
