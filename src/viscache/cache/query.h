@@ -243,20 +243,13 @@ int recordSeesRows(const VisibilityCache& cache, uint32_t slot, Vec3 target, con
 CachedVisibility cachedVisibilityBothEnds(const VisibilityCache& cache, Vec3 a, Vec3 aN, Vec3 b,
                                           Vec3 bN);
 
-/// assignedVisibility for many targets: visibility[k] for target k (-1 where no record
-/// captures it); `utility[i]` (kAssignedRecords entries) is increased by the sum over targets
-/// of record i's normalised weight. Returns how many targets no record captured.
-inline int assignedVisibilityBatch(const VisibilityCache& cache, const AssignedRecords& records,
-                                   const TargetBatch& targets, float* visibility,
-                                   float* utility) {
-    alignas(64) float sees[kAssignedRecords][kMaxBatch];
-    for (int i = 0; i < records.count; ++i) {
-        const Record& r = cache.record(records.slot[i]);
-        mapSeesBatch(cache.layout(), cache.distanceMap(records.slot[i]), r.p, r.frame, targets,
-                     sees[i]);
-    }
+/// The second half of assignedVisibilityBatch, for callers that have the records' answers
+/// already: sees[i][k] is record i's mapSees answer for target k (-1: not captured).
+inline int combineAssignedAnswers(const AssignedRecords& records,
+                                  const float (*sees)[kMaxBatch], int count, float* visibility,
+                                  float* utility) {
     int uncaptured = 0;
-    for (int k = 0; k < targets.count; ++k) {
+    for (int k = 0; k < count; ++k) {
         float w[kAssignedRecords], total = 0.0f;
         for (int i = 0; i < records.count; ++i) {
             w[i] = sees[i][k] < 0.0f ? 0.0f : records.weight[i];  // not captured: weight 0
@@ -276,6 +269,21 @@ inline int assignedVisibilityBatch(const VisibilityCache& cache, const AssignedR
         visibility[k] = v;
     }
     return uncaptured;
+}
+
+/// assignedVisibility for many targets: visibility[k] for target k (-1 where no record
+/// captures it); `utility[i]` (kAssignedRecords entries) is increased by the sum over targets
+/// of record i's normalised weight. Returns how many targets no record captured.
+inline int assignedVisibilityBatch(const VisibilityCache& cache, const AssignedRecords& records,
+                                   const TargetBatch& targets, float* visibility,
+                                   float* utility) {
+    alignas(64) float sees[kAssignedRecords][kMaxBatch];
+    for (int i = 0; i < records.count; ++i) {
+        const Record& r = cache.record(records.slot[i]);
+        mapSeesBatch(cache.layout(), cache.distanceMap(records.slot[i]), r.p, r.frame, targets,
+                     sees[i]);
+    }
+    return combineAssignedAnswers(records, sees, targets.count, visibility, utility);
 }
 
 }  // namespace viscache

@@ -5,7 +5,12 @@
 #include <tbb/partitioner.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
+#include <array>
 #include <chrono>
+#include <cmath>
+#include <limits>
+#include <numeric>
 
 #include "viscache/render/film.h"
 #include "viscache/scene/lights/light_common.h"
@@ -98,6 +103,8 @@ void InstantRadiosity::beginPass(int pass) {
     vs.maxDepth = m_settings.maxDepth - 1;
     m_vpls = vs.maxDepth >= 1 ? traceVpls(m_accel, m_lightSampler, vs, hashSeed(m_seed, pass, 1))
                               : std::vector<Vpl>();
+    m_vplOrder.resize(m_vpls.size());
+    std::iota(m_vplOrder.begin(), m_vplOrder.end(), 0u);
     m_vplColor.resize(m_vpls.size());
     for (size_t i = 0; i < m_vpls.size(); ++i)
         m_vplColor[i] = m_vpls[i].lambertian ? m_vpls[i].power * m_vpls[i].albedo * kInvPi : Color();
@@ -122,6 +129,19 @@ void InstantRadiosity::beginPass(int pass) {
         tbb::parallel_for(size_t(0), m_vpls.size(), [&](size_t i) {
             m_records[i] = assignRecords(*m_cache, &m_refinement->grid(), m_vpls[i].p, m_vpls[i].ng);
         });
+        // VPLs that share records shade one after another, so that a tile's answers from a
+        // record are still held when the next VPL asks it (see RecordAnswers).
+        auto key = [&](uint32_t v) {
+            std::array<uint32_t, kAssignedRecords> k;
+            k.fill(kInvalidId);
+            std::copy(m_records[v].slot, m_records[v].slot + m_records[v].count, k.begin());
+            std::sort(k.begin(), k.end());
+            return k;
+        };
+        std::vector<std::array<uint32_t, kAssignedRecords>> keys(m_vpls.size());
+        for (uint32_t v = 0; v < m_vpls.size(); ++v) keys[v] = key(v);
+        std::sort(m_vplOrder.begin(), m_vplOrder.end(),
+                  [&](uint32_t a, uint32_t b) { return keys[a] < keys[b]; });
         t.assign = secondsSince(t0);
     }
     m_timings += t;
@@ -289,6 +309,46 @@ struct TileArrays {
     }
 };
 
+/// Records' answers (mapSees) for the pixels of one tile, held for the records of the last
+/// kEntries VPLs' assignments. A record's answer for a pixel does not depend on the VPL
+/// that asks, and VPLs near each other share records (bedroom: about 4200 assignments per
+/// frame name about 1500 records), so most answers are computed once per tile instead of
+/// once per VPL.
+struct RecordAnswers {
+    static constexpr int kEntries = 32;
+    uint32_t slot[kEntries];
+    uint64_t used[kEntries];
+    uint64_t clock = 0;
+    int pixels = 0;
+    std::vector<float> values;  // kEntries x pixels; NaN: not computed yet
+
+    void reset(int count) {
+        pixels = count;
+        values.resize(size_t(kEntries) * size_t(count));
+        std::fill(slot, slot + kEntries, kInvalidId);
+        std::fill(used, used + kEntries, uint64_t(0));
+        clock = 0;
+    }
+    /// The answers of record `s`: held ones, or a fresh row in place of the least recently
+    /// used (never one of the current VPL's records: those were just used).
+    float* of(uint32_t s) {
+        ++clock;
+        int victim = 0;
+        for (int e = 0; e < kEntries; ++e) {
+            if (slot[e] == s) {
+                used[e] = clock;
+                return &values[size_t(e) * size_t(pixels)];
+            }
+            if (used[e] < used[victim]) victim = e;
+        }
+        slot[victim] = s;
+        used[victim] = clock;
+        float* row = &values[size_t(victim) * size_t(pixels)];
+        std::fill(row, row + pixels, std::numeric_limits<float>::quiet_NaN());
+        return row;
+    }
+};
+
 }  // namespace
 
 void InstantRadiosity::shade(const ShadingPoint* points, int count, Color* out) const {
@@ -317,7 +377,14 @@ void InstantRadiosity::shade(const ShadingPoint* points, int count, Color* out) 
     alignas(64) float ax[kMaxBatch], ay[kMaxBatch], az[kMaxBatch], anx[kMaxBatch],
         any[kMaxBatch], anz[kMaxBatch], V[kMaxBatch];
 
-    for (size_t v = 0; v < m_vpls.size(); ++v) {
+    static thread_local RecordAnswers answers;
+    if (mode == VplVisibility::kCache) answers.reset(count);
+    alignas(64) float sees[kAssignedRecords][kMaxBatch];
+    alignas(64) float mx[kMaxBatch], my[kMaxBatch], mz[kMaxBatch], mnx[kMaxBatch],
+        mny[kMaxBatch], mnz[kMaxBatch], computed[kMaxBatch];
+    int missing[kMaxBatch];
+
+    for (const uint32_t v : m_vplOrder) {
         const Vpl& vpl = m_vpls[v];
         const float vx = vpl.p.x, vy = vpl.p.y, vz = vpl.p.z;
         const Vec3 vn = vpl.frame.n;
@@ -370,9 +437,30 @@ void InstantRadiosity::shade(const ShadingPoint* points, int count, Color* out) 
                 mapSeesBatch(*m_mapLayout, DistanceMap{&m_maps[v * texels], 1}, vpl.p, m_mapFrames[v], batch, V);
                 for (int k = 0; k < n; ++k) V[k] = std::max(0.0f, V[k]);
             } else {
+                // Each record's answers: those the tile's pixels still lack are computed in
+                // one batch, the rest were computed for an earlier VPL.
+                const AssignedRecords& records = m_records[v];
+                for (int r = 0; r < records.count; ++r) {
+                    const uint32_t slot = records.slot[r];
+                    float* held = answers.of(slot);
+                    int lacking = 0;
+                    for (int k = 0; k < n; ++k) {
+                        if (!std::isnan(held[act[k]])) continue;
+                        mx[lacking] = ax[k], my[lacking] = ay[k], mz[lacking] = az[k];
+                        mnx[lacking] = anx[k], mny[lacking] = any[k], mnz[lacking] = anz[k];
+                        missing[lacking++] = act[k];
+                    }
+                    if (lacking > 0) {
+                        const Record& rec = m_cache->record(slot);
+                        mapSeesBatch(m_cache->layout(), m_cache->distanceMap(slot), rec.p,
+                                     rec.frame, TargetBatch{mx, my, mz, mnx, mny, mnz, lacking},
+                                     computed);
+                        for (int j = 0; j < lacking; ++j) held[missing[j]] = computed[j];
+                    }
+                    for (int k = 0; k < n; ++k) sees[r][k] = held[act[k]];
+                }
                 // Records that do not capture a pixel's direction weigh 0; none: occluded.
-                uncaptured +=
-                    uint64_t(assignedVisibilityBatch(*m_cache, m_records[v], batch, V, utility));
+                uncaptured += uint64_t(combineAssignedAnswers(records, sees, n, V, utility));
                 for (int k = 0; k < n; ++k) V[k] = std::max(0.0f, V[k]);
             }
 
