@@ -58,6 +58,80 @@ TEST(InstantRadiosity, ModesAgreeWhenEveryVplIsVisible) {
                 ASSERT_FLOAT_EQ(images[m].pixels[i][k], images[0].pixels[i][k]) << "mode " << m;
 }
 
+TEST(InstantRadiosity, TilesShadeEachPixelAsItWouldBeShadedAlone) {
+    // renderPass shades tiles of pixels against each VPL, and in cache mode reuses a record's
+    // answers from pixel to pixel and VPL to VPL; samplePixel shades one pixel alone with
+    // the same kernel and nothing to reuse. Seeded alike, both must give the same light.
+    Scene scene = makeCornellBox();
+    EmbreeScene accel(scene);
+    const int size = 24;
+    PerspectiveCamera camera(scene.camera, size, size);
+    CacheConfig config;
+    config.capacity = 64;  // few records: VPLs share them
+    config.mapResolution = 32;
+    VisibilityCache cache(config);
+    CacheRefiner(accel, cache, 1).build(camera);
+    for (VplVisibility mode :
+         {VplVisibility::kExact, VplVisibility::kShadowMap, VplVisibility::kCache}) {
+        InstantRadiositySettings s;
+        s.vplPaths = 50;
+        s.maxDepth = 3;
+        s.visibility = mode;
+        s.mapResolution = 32;
+        InstantRadiosity ir(accel, camera, s, &cache, 7);
+        ir.beginPass(0);
+        Film film(size, size);
+        std::atomic<uint64_t> nonFinite{0};
+        const uint64_t seed = 11;
+        ASSERT_TRUE(ir.renderPass(0, seed, film, nonFinite));
+        const Image tiled = film.toImage();
+        double lit = 0.0;
+        for (int y = 0; y < size; ++y)
+            for (int x = 0; x < size; ++x) {
+                // The per-pixel stream renderPass draws: jitter, then the pixel's samples.
+                Rng rng(hashSeed(seed, uint64_t(y) * size + x, 0));
+                Vec2 jitter = rng.next2D();
+                Color alone = ir.samplePixel(float(x) + jitter.x, float(y) + jitter.y, rng);
+                const Color& t = tiled.pixels[size_t(y) * size + x];
+                for (int k = 0; k < 3; ++k)
+                    ASSERT_NEAR(t[k], alone[k], 1e-5f * std::max(1.0f, std::abs(alone[k])))
+                        << toString(mode) << " pixel " << x << "," << y;
+                lit += alone.average();
+            }
+        EXPECT_GT(lit, 0.0) << toString(mode);
+    }
+}
+
+TEST(InstantRadiosity, ReusedRecordAnswersAreTheAnswersAskedAnew) {
+    // Cache mode keeps a tile's record answers for the next VPLs that ask the same records;
+    // asking every record anew for every VPL must give the same image.
+    Scene scene = makeCornellBox();
+    EmbreeScene accel(scene);
+    const int size = 32;
+    PerspectiveCamera camera(scene.camera, size, size);
+    std::vector<Image> images;
+    for (bool reuse : {false, true}) {
+        CacheConfig config;
+        config.capacity = 64;  // few records: VPLs share them
+        config.mapResolution = 32;
+        VisibilityCache cache(config);
+        CacheRefiner(accel, cache, 1).build(camera);
+        InstantRadiositySettings s;
+        s.vplPaths = 100;
+        s.maxDepth = 3;
+        s.visibility = VplVisibility::kCache;
+        s.reuseRecordAnswers = reuse;
+        InstantRadiosity ir(accel, camera, s, &cache, 5);
+        images.push_back(render(ir, size, 3, 3));
+    }
+    double sum = 0;
+    for (const Color& c : images[0].pixels) sum += c.average();
+    EXPECT_GT(sum, 0.0);
+    for (size_t i = 0; i < images[0].pixels.size(); ++i)
+        for (int k = 0; k < 3; ++k)
+            ASSERT_FLOAT_EQ(images[1].pixels[i][k], images[0].pixels[i][k]) << "pixel " << i;
+}
+
 TEST(InstantRadiosity, VisibilityModesAgreeWithExactOnTheCornellBox) {
     // The shadow maps and the cache answer what exact rays do, up to their resolution: the
     // accumulated images are close (the boxes' shadows are large against a texel).

@@ -436,6 +436,10 @@ void InstantRadiosity::shade(const ShadingPoint* points, int count, Color* out) 
             } else if (mode == VplVisibility::kShadowMap) {
                 mapSeesBatch(*m_mapLayout, DistanceMap{&m_maps[v * texels], 1}, vpl.p, m_mapFrames[v], batch, V);
                 for (int k = 0; k < n; ++k) V[k] = std::max(0.0f, V[k]);
+            } else if (!m_settings.reuseRecordAnswers) {
+                uncaptured +=
+                    uint64_t(assignedVisibilityBatch(*m_cache, m_records[v], batch, V, utility));
+                for (int k = 0; k < n; ++k) V[k] = std::max(0.0f, V[k]);
             } else {
                 // Each record's answers: those the tile's pixels still lack are computed in
                 // one batch, the rest were computed for an earlier VPL.

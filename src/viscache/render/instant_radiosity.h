@@ -50,6 +50,9 @@ struct InstantRadiositySettings {
     float utilityDecay = 0.5f;  ///< cache mode: utility is multiplied by this per frame
     /// Tests: every VPL is visible from every pixel in front of it (no visibility queries).
     bool assumeVisible = false;
+    /// Cache mode: a tile keeps records' answers for the VPLs that ask them next (the
+    /// answers are the same; false asks every record anew, for tests and measurements).
+    bool reuseRecordAnswers = true;
 };
 
 /// Wall time of a frame's phases in seconds (summed over frames by the integrator).
