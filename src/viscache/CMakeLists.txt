@@ -82,7 +82,8 @@ target_link_libraries(viscache_lib
 set_target_properties(viscache_lib PROPERTIES OUTPUT_NAME viscache)
 
 # Instant radiosity's per-pixel loops (geometry terms, map projections in cache/query.h's
-# mapSeesBatch) vectorise only when floating-point comparisons and selects may not trap;
-# nothing in viscache reads floating-point exception flags.
+# mapSeesBatch) and the grid's candidate weights (RecordGrid::pick) vectorise only when
+# floating-point comparisons and selects may not trap; nothing in viscache reads
+# floating-point exception flags.
 set_source_files_properties(render/instant_radiosity.cpp cache/record_grid.cpp
     PROPERTIES COMPILE_OPTIONS -fno-trapping-math)

@@ -6,6 +6,7 @@
 #include "support/scene_factories.h"
 #include "viscache/accel/embree_scene.h"
 #include "viscache/cache/map_renderer.h"
+#include "viscache/cache/neighbours.h"
 #include "viscache/cache/record_grid.h"
 #include "viscache/cache/refinement.h"
 #include "viscache/scene/default_scenes.h"
@@ -227,6 +228,37 @@ TEST(CacheQuery, AssignRecordsFromTheGridMatchesTheKdTree) {
     }
     // The grid keeps the best candidates at cell centres: the best record mostly agrees.
     EXPECT_GT(double(same) / n, 0.8);
+}
+
+TEST(CacheQuery, GridWeightsAreTheQueryWeightsOfTheRecords) {
+    // The grid ranks its candidates from quantised copies of their positions and normals,
+    // in vector lanes; the weights must still be queryWeight of the records themselves.
+    Scene scene = makeCornellBox();
+    EmbreeScene accel(scene);
+    PerspectiveCamera camera(scene.camera, 32, 32);
+    CacheConfig config;
+    config.capacity = 200;
+    config.mapResolution = 16;
+    VisibilityCache cache(config);
+    CacheRefiner(accel, cache, 3).build(camera);
+    RecordGrid grid(cache);
+    Rng rng(4);
+    int checked = 0;
+    for (uint32_t slot : cache.liveSlots()) {
+        const Record& r = cache.record(slot);
+        Vec3 p = r.p + r.frame.t * ((rng.nextFloat() - 0.5f) * cache.scale()) +
+                 r.frame.b * ((rng.nextFloat() - 0.5f) * cache.scale());
+        uint32_t slots[3];
+        float weights[3];
+        size_t k = grid.weightedNearest(cache, p, r.n, 3, slots, weights);
+        for (size_t i = 0; i < k; ++i) {
+            const Record& c = cache.record(slots[i]);
+            const float exact = queryWeight(p, r.n, c.p, c.n, 1.0f / cache.scale());
+            EXPECT_NEAR(weights[i], exact, 0.02f + 0.02f * exact) << "record " << slots[i];
+            ++checked;
+        }
+    }
+    EXPECT_GT(checked, 100);
 }
 
 }  // namespace

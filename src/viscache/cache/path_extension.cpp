@@ -89,7 +89,7 @@ bool PathExtender::exact(Vec3 x, Vec3 n, Vec3 dir, CachedHit* hit) const {
 PathExtender::Candidate PathExtender::choose(Vec3 x, Vec3 n, Vec3 dir, float u) const {
     // Only records whose hemisphere holds dir can answer; the grid picks among them by w.
     Candidate result;
-    if (!m_grid.pick(x, n, dir, u, &result.slot, &result.serial)) result.slot = kInvalidId;
+    if (!m_grid.pick(x, n, dir, u, &result.slot, &result.serial)) return Candidate{};
     return result;
 }
 

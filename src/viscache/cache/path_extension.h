@@ -61,7 +61,7 @@ private:
     };
     /// The grid candidate a query picks (from the grid alone: no record is read).
     struct Candidate {
-        uint32_t slot = kInvalidId;  // kInvalidId: no candidate's hemisphere holds dir
+        uint32_t slot = kInvalidId;  // kInvalidId: no candidate with w > 0 holds dir
         uint32_t serial = 0;
     };
     Candidate choose(Vec3 x, Vec3 n, Vec3 dir, float u) const;

@@ -5,6 +5,9 @@
 
 namespace viscache {
 
+// Light samples pick among a vertex's records with RecordGrid::pick: as many as SPEC 7 assigns.
+static_assert(RecordGrid::kPicked == kAssignedRecords);
+
 AssignedRecords assignRecords(const VisibilityCache& cache, const RecordGrid* grid, Vec3 p,
                               Vec3 n) {
     AssignedRecords a;

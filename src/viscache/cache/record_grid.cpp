@@ -88,9 +88,9 @@ void RecordGrid::updateAround(const VisibilityCache& cache, Vec3 p, int radius) 
                 fillCell(cache, x, y, z);
 }
 
-[[gnu::always_inline]] inline void RecordGrid::laneWeights(const CandidateList& list, Vec3 centre, Vec3 p, Vec3 n, float* w,
+void RecordGrid::laneWeights(const CandidateList& list, Vec3 centre, Vec3 p, Vec3 n, float* w,
                              float* rnx, float* rny, float* rnz) const {
-    // w (SPEC 4, as queryWeight) for the candidates in loops of lanes, from the copies the
+    // w (SPEC 4, as queryWeight up to rounding) for the candidates in loops of lanes, from the copies the
     // list holds: no branches and no calls, so they compile to a few vector instructions
     // instead of four dependent chains of square roots and divisions.
     const float step = m_cell / kOffsetSteps, unit = 1.0f / 127.0f;
@@ -166,27 +166,28 @@ bool RecordGrid::pick(Vec3 p, Vec3 n, Vec3 dir, float u, uint32_t* slot, uint32_
     // are in random order, and branches on their ranks would mostly be mispredicted.
     static_assert(kGridCandidates == 4, "one lane per candidate");
     typedef float Lanes __attribute__((vector_size(16)));
-    typedef int32_t Masks __attribute__((vector_size(16)));
-    const Lanes W = {w[0], w[1], w[2], w[3]};
+    typedef int Masks __attribute__((vector_size(16)));
+    const Lanes weights = {w[0], w[1], w[2], w[3]};
     const Masks lane = {0, 1, 2, 3};
     Masks rank = {0, 0, 0, 0};
     for (int j = 0; j < kGridCandidates; ++j) {
         const Lanes wj = {w[j], w[j], w[j], w[j]};
         const Masks jj = {j, j, j, j};
-        rank -= (wj > W) | ((wj == W) & (jj < lane));  // comparisons give -1 where true
+        rank -= (wj > weights) | ((wj == weights) & (jj < lane));  // comparisons give -1 where true
     }
     const Lanes faces = Lanes{rnx[0], rnx[1], rnx[2], rnx[3]} * dir.x +
                         Lanes{rny[0], rny[1], rny[2], rny[3]} * dir.y +
                         Lanes{rnz[0], rnz[1], rnz[2], rnz[3]} * dir.z;
-    const Masks keep = (rank < kPicked) & (faces >= 0.0f) & (W > 0.0f);
-    const Lanes e = (Lanes)((Masks)W & keep);
+    const Masks keep = (rank < kPicked) & (faces >= 0.0f) & (weights > 0.0f);
+    const Lanes e = (Lanes)((Masks)weights & keep);
     const float before[kGridCandidates] = {0.0f, e[0], e[0] + e[1], e[0] + e[1] + e[2]};
     const float total = before[3] + e[3];
     if (!(total > 0.0f)) return false;
     // The candidate whose interval [before, before + e) of the running sum holds u * total.
     const float target = u * total;
-    int chosen = 0;
-    for (int i = 1; i < kGridCandidates; ++i) chosen = e[i] > 0.0f && before[i] <= target ? i : chosen;
+    int chosen = -1;
+    for (int i = 0; i < kGridCandidates; ++i)
+        chosen = e[i] > 0.0f && (chosen < 0 || before[i] <= target) ? i : chosen;
     *slot = list.slot[chosen];
     *serial = list.serial[chosen];
     return true;

@@ -96,7 +96,7 @@ private:
     }
     void fillCell(const VisibilityCache& cache, int x, int y, int z);
     /// w of each candidate of `list` (of the cell at `centre`) for (p, n), and their normals.
-    void laneWeights(const CandidateList& list, Vec3 centre, Vec3 p, Vec3 n, float* w,
+    [[gnu::always_inline]] inline void laneWeights(const CandidateList& list, Vec3 centre, Vec3 p, Vec3 n, float* w,
                      float* rnx, float* rny, float* rnz) const;
 
     Vec3 m_lo;

@@ -105,7 +105,7 @@ void CacheBackend::lightVisibilities(const ShadowQuery* queries, size_t count,
     // Passes over groups of tests, as snapping does (see PathExtender::snapBatch): request
     // the grid cells, then pick each test's record from its cell and request it, then locate
     // the record's texels, then request those, then answer. Prefetches run in loops of their
-    // own so that their page walks overlap.
+    // own so that their page walks overlap. The results equal lightVisibility's one by one.
     constexpr size_t kBatch = 64;
     uint32_t slot[kBatch], serial[kBatch], record[kBatch];
     Vec3 targets[kBatch];
@@ -118,6 +118,7 @@ void CacheBackend::lightVisibilities(const ShadowQuery* queries, size_t count,
             if (cachedShadow(q[i].bounce)) m_grid.prefetch(q[i].p, q[i].ng);
         for (size_t i = 0; i < n; ++i) {
             slot[i] = kInvalidId;
+            serial[i] = 0;
             if (cachedShadow(q[i].bounce) &&
                 !m_grid.pick(q[i].p, q[i].ng, q[i].wi, q[i].u, &slot[i], &serial[i]))
                 slot[i] = kInvalidId;

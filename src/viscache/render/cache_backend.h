@@ -39,10 +39,13 @@ public:
 private:
     bool cached(int bounce, bool specular, Vec3 ng) const;  // extension through the cache?
     bool cachedShadow(int bounce) const;                    // light sample through the cache?
-    /// The record a cached light sample asks: the grid's pick (`slot`, `serial`: the one of
-    /// its vertex's 3 records with the highest w whose hemisphere holds the light's
-    /// direction, picked by w; kInvalidId for none), kInvalidId if that slot was reused; and
-    /// the point it tests (`target`: distant lights stand far away).
+    /// The record a cached light sample asks: the grid's pick (`slot`, `serial`; kInvalidId
+    /// for none), one of the 3 highest-w candidates at the vertex whose hemisphere holds the
+    /// light's direction (by the grid's quantised normals), picked by w; kInvalidId if that
+    /// slot was reused since. Also the point it tests (`target`: distant lights stand far
+    /// away). A reused slot, or a map that misses the direction after all, is answered by an
+    /// exact ray (shadowAnswer): near a record's horizon and while refinement moves records
+    /// some answers are exact instead of cached, never wrong.
     uint32_t shadowRecord(const ShadowQuery& q, uint32_t slot, uint32_t serial, Vec3* target) const;
     /// The record's answer, or an exact ray where it has none.
     float shadowAnswer(const ShadowQuery& q, uint32_t record, Vec3 target) const;

@@ -378,7 +378,8 @@ void InstantRadiosity::shade(const ShadingPoint* points, int count, Color* out) 
         any[kMaxBatch], anz[kMaxBatch], V[kMaxBatch];
 
     static thread_local RecordAnswers answers;
-    if (mode == VplVisibility::kCache) answers.reset(count);
+    if (mode == VplVisibility::kCache && m_settings.reuseRecordAnswers && !assumeVisible)
+        answers.reset(count);
     alignas(64) float sees[kAssignedRecords][kMaxBatch];
     alignas(64) float mx[kMaxBatch], my[kMaxBatch], mz[kMaxBatch], mnx[kMaxBatch],
         mny[kMaxBatch], mnz[kMaxBatch], computed[kMaxBatch];
