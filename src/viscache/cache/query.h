@@ -245,9 +245,8 @@ CachedVisibility cachedVisibilityBothEnds(const VisibilityCache& cache, Vec3 a, 
 
 /// The second half of assignedVisibilityBatch, for callers that have the records' answers
 /// already: sees[i][k] is record i's mapSees answer for target k (-1: not captured).
-inline int combineAssignedAnswers(const AssignedRecords& records,
-                                  const float (*sees)[kMaxBatch], int count, float* visibility,
-                                  float* utility) {
+inline int combineAssignedAnswers(const AssignedRecords& records, const float (*sees)[kMaxBatch],
+                                  int count, float* visibility, float* utility) {
     int uncaptured = 0;
     for (int k = 0; k < count; ++k) {
         float w[kAssignedRecords], total = 0.0f;
@@ -275,8 +274,7 @@ inline int combineAssignedAnswers(const AssignedRecords& records,
 /// captures it); `utility[i]` (kAssignedRecords entries) is increased by the sum over targets
 /// of record i's normalised weight. Returns how many targets no record captured.
 inline int assignedVisibilityBatch(const VisibilityCache& cache, const AssignedRecords& records,
-                                   const TargetBatch& targets, float* visibility,
-                                   float* utility) {
+                                   const TargetBatch& targets, float* visibility, float* utility) {
     alignas(64) float sees[kAssignedRecords][kMaxBatch];
     for (int i = 0; i < records.count; ++i) {
         const Record& r = cache.record(records.slot[i]);

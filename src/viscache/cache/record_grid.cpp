@@ -90,8 +90,8 @@ void RecordGrid::updateAround(const VisibilityCache& cache, Vec3 p, int radius) 
 
 void RecordGrid::laneWeights(const CandidateList& list, Vec3 centre, Vec3 p, Vec3 n, float* w,
                              float* rnx, float* rny, float* rnz) const {
-    // w (SPEC 4, as queryWeight up to rounding) for the candidates in loops of lanes, from the copies the
-    // list holds: no branches and no calls, so they compile to a few vector instructions
+    // w (SPEC 4, as queryWeight up to rounding) for the candidates in loops of lanes, from the
+    // copies the list holds: no branches and no calls, so they compile to a few vector instructions
     // instead of four dependent chains of square roots and divisions.
     const float step = m_cell / kOffsetSteps, unit = 1.0f / 127.0f;
     const Vec3 origin = centre - p;  // candidate offset from p = origin + offset * step

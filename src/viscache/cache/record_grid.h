@@ -96,8 +96,9 @@ private:
     }
     void fillCell(const VisibilityCache& cache, int x, int y, int z);
     /// w of each candidate of `list` (of the cell at `centre`) for (p, n), and their normals.
-    [[gnu::always_inline]] inline void laneWeights(const CandidateList& list, Vec3 centre, Vec3 p, Vec3 n, float* w,
-                     float* rnx, float* rny, float* rnz) const;
+    [[gnu::always_inline]] inline void laneWeights(const CandidateList& list, Vec3 centre, Vec3 p,
+                                                   Vec3 n, float* w, float* rnx, float* rny,
+                                                   float* rnz) const;
 
     Vec3 m_lo;
     float m_cell = 1.0f, m_invCell = 1.0f;

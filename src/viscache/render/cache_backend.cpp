@@ -81,7 +81,7 @@ uint32_t CacheBackend::shadowRecord(const ShadowQuery& q, uint32_t slot, uint32_
     *target = q.p + q.wi * std::min(q.distance, m_farAway);
     // A slot reused since the grid copied it would answer from another place.
     return slot != kInvalidId && RecordGrid::candidateIsCurrent(m_cache, slot, serial) ? slot
-                                                                                        : kInvalidId;
+                                                                                       : kInvalidId;
 }
 
 float CacheBackend::shadowAnswer(const ShadowQuery& q, uint32_t record, Vec3 target) const {
@@ -133,7 +133,8 @@ void CacheBackend::lightVisibilities(const ShadowQuery* queries, size_t count,
         }
         for (size_t i = 0; i < n; ++i)
             for (int k = 0; k < rowCount[i]; ++k) __builtin_prefetch(rows[i][k]);
-        for (size_t i = 0; i < n; ++i) visibility[begin + i] = shadowAnswer(q[i], record[i], targets[i]);
+        for (size_t i = 0; i < n; ++i)
+            visibility[begin + i] = shadowAnswer(q[i], record[i], targets[i]);
     }
 }
 

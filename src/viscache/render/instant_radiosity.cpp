@@ -381,8 +381,8 @@ void InstantRadiosity::shade(const ShadingPoint* points, int count, Color* out) 
     if (mode == VplVisibility::kCache && m_settings.reuseRecordAnswers && !assumeVisible)
         answers.reset(count);
     alignas(64) float sees[kAssignedRecords][kMaxBatch];
-    alignas(64) float mx[kMaxBatch], my[kMaxBatch], mz[kMaxBatch], mnx[kMaxBatch],
-        mny[kMaxBatch], mnz[kMaxBatch], computed[kMaxBatch];
+    alignas(64) float mx[kMaxBatch], my[kMaxBatch], mz[kMaxBatch], mnx[kMaxBatch], mny[kMaxBatch],
+        mnz[kMaxBatch], computed[kMaxBatch];
     int missing[kMaxBatch];
 
     for (const uint32_t v : m_vplOrder) {

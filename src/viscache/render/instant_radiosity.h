@@ -127,7 +127,7 @@ private:
     std::vector<Color> m_vplColor;  // Lambertian VPLs: power * albedo / pi
 
     std::vector<Vpl> m_vpls;
-    std::vector<uint32_t> m_vplOrder;  // the order in which shade visits the VPLs
+    std::vector<uint32_t> m_vplOrder;    // the order in which shade visits the VPLs
     std::vector<ShadingPoint> m_points;  // per pixel, this frame
     IrTimings m_timings;
     int m_frames = 0;
