@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
         std::memset(static_cast<void*>(cache.texels(s)), 0, texels * sizeof(Texel));
         for (uint32_t t = 0; t < texels; ++t)
             std::memcpy(&cache.texels(s)[t].distance, &halfOne, sizeof(halfOne));
+        cache.syncDistances(s);
     }
     cache.removeRecord(hole);
     cache.record(a).neighbours[0] = b;

@@ -133,6 +133,12 @@ TEST_F(Persistence, LoadedCacheHoldsEveryRecordFieldAndTexel) {
         for (uint32_t n : rb.neighbours) linked += n != kInvalidId;
         ASSERT_EQ(std::memcmp(b->texels(s), a.texels(s), texels * sizeof(Texel)), 0)
             << "map of slot " << s;
+        // The distance copy visibility queries read follows the texels, in both caches (a:
+        // rendered by refinement, b: loaded).
+        for (uint32_t t = 0; t < texels; ++t) {
+            ASSERT_EQ(a.distanceMap(s)[int32_t(t)].bits(), a.texels(s)[t].distance.bits());
+            ASSERT_EQ(b->distanceMap(s)[int32_t(t)].bits(), b->texels(s)[t].distance.bits());
+        }
     }
     EXPECT_GT(linked, int(a.size()));  // links exist, so their equality means something
 }

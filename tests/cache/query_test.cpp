@@ -161,6 +161,7 @@ namespace {
 void fillMap(VisibilityCache& cache, uint32_t slot, float t) {
     Texel* texels = cache.texels(slot);
     for (uint32_t i = 0; i < cache.layout().texelCount(); ++i) texels[i].distance = TexelDistance(t);
+    cache.syncDistances(slot);
 }
 
 TEST(CacheQuery, AssignedWeightsAreNormalisedAndZeroWhereTheDirectionIsNotCaptured) {

@@ -33,7 +33,7 @@ MapRenderer::MapRenderer(const EmbreeScene& accel, const MapLayout& layout)
 
 void MapRenderer::renderRange(uint32_t slot, size_t begin, size_t end) const {
     const Record& r = m_cache->record(slot);
-    renderRange(r.p, r.frame, m_cache->texels(slot), nullptr, begin, end);
+    renderRange(r.p, r.frame, m_cache->texels(slot), m_cache->distances(slot), begin, end);
 }
 
 void MapRenderer::renderDistances(Vec3 p, const Frame& frame, TexelDistance* out) const {
@@ -62,6 +62,7 @@ void MapRenderer::renderRange(Vec3 p, const Frame& frame, Texel* texels,
             Texel& out = texels[texel];
             if (mesh[i] == kInvalidId) {
                 out.distance = Imath::half(kInfinity);
+                if (distances) distances[texel] = out.distance;
                 out.normal[0] = out.normal[1] = 0;
                 out.mesh = kNoTexelId;
                 out.u = out.v = 0.0f;
@@ -72,6 +73,7 @@ void MapRenderer::renderRange(Vec3 p, const Frame& frame, Texel* texels,
             m_accel.shadingAt(mesh[i], prim[i], bary[i], &ns, &uv);
             // Distances are measured from the record's point, not the offset origin.
             out.distance = Imath::half(t[i] + m_offset * m_localDirections[b + i].z);
+            if (distances) distances[texel] = out.distance;
             encodeOctahedral(ns, out.normal);
             out.mesh = uint16_t(mesh[i]);
             out.u = uv.x;

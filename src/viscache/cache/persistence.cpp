@@ -395,6 +395,7 @@ std::unique_ptr<VisibilityCache> loadCache(const std::string& path, const Scene&
         auto* t = reinterpret_cast<unsigned char*>(cache->texels(slot));
         std::memcpy(t, reader.texelBytes(), size_t(texels) * sizeof(Texel));
         toLittleEndianTexels(t, texels);
+        cache->syncDistances(slot);
     }
     for (uint32_t s : placeholders) cache->removeRecord(s);
     // A link to a slot that held no record when saved (never written by refinement, which

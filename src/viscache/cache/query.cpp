@@ -35,7 +35,8 @@ CachedVisibility cachedVisibility(const VisibilityCache& cache, Vec3 covered, Ve
     return result;
 }
 
-int recordSeesRows(const VisibilityCache& cache, uint32_t slot, Vec3 target, const Texel** rows) {
+int recordSeesRows(const VisibilityCache& cache, uint32_t slot, Vec3 target,
+                   const TexelDistance** rows) {
     const MapLayout& layout = cache.layout();
     const int R = layout.resolution();
     const Record& r = cache.record(slot);
@@ -45,10 +46,10 @@ int recordSeesRows(const VisibilityCache& cache, uint32_t slot, Vec3 target, con
     Vec2 uv = paraboloid::fromDirection(normalize(local));
     int x = clamp(int((uv.x + 1.0f) * 0.5f * float(R)), 0, R - 1);
     int y = clamp(int((uv.y + 1.0f) * 0.5f * float(R) - 0.5f), 0, R - 2);
-    const Texel* map = cache.texels(slot);
+    const DistanceMap map = cache.distanceMap(slot);
     int count = 0;
     for (int row = y; row <= y + 1; ++row)
-        if (int32_t t = layout.index(x, row); t >= 0) rows[count++] = &map[t];
+        if (int32_t t = layout.index(x, row); t >= 0) rows[count++] = &map.base[size_t(t) * map.stride];
     return count;
 }
 

@@ -231,9 +231,10 @@ struct CachedVisibility {
 CachedVisibility cachedVisibility(const VisibilityCache& cache, Vec3 covered, Vec3 coveredN,
                                   Vec3 other, Vec3 otherN = {}, const RecordGrid* grid = nullptr);
 
-/// The (up to 2) texels starting the rows that recordSees(cache, slot, target) will read,
+/// The (up to 2) distances starting the rows that recordSees(cache, slot, target) will read,
 /// for the caller to prefetch; returns how many. Reads the record.
-int recordSeesRows(const VisibilityCache& cache, uint32_t slot, Vec3 target, const Texel** rows);
+int recordSeesRows(const VisibilityCache& cache, uint32_t slot, Vec3 target,
+                   const TexelDistance** rows);
 
 /// Visibility between two points that both lie where the cache has records (path vertices,
 /// or a VPL and a camera-visible shading point): the mean of cachedVisibility answered from

@@ -33,6 +33,8 @@ VisibilityCache::VisibilityCache(const CacheConfig& config)
     // Uninitialised: pages are touched for the first time when maps are rendered.
     m_texelData = LargeArray<Texel>(size_t(config.capacity) * m_texels);
     m_texelData.touch([](size_t n, auto&& f) { tbb::parallel_for(size_t(0), n, f); });
+    m_distanceData = LargeArray<TexelDistance>(size_t(config.capacity) * m_texels);
+    m_distanceData.touch([](size_t n, auto&& f) { tbb::parallel_for(size_t(0), n, f); });
     m_utility.reset(new std::atomic<float>[config.capacity]);
     for (uint32_t i = 0; i < config.capacity; ++i) m_utility[i] = 0.0f;
     m_freeSlots.reserve(config.capacity);
@@ -41,8 +43,14 @@ VisibilityCache::VisibilityCache(const CacheConfig& config)
 
 size_t VisibilityCache::bytesPerRecord(int resolution) {
     MapLayout layout(resolution);
-    return size_t(layout.texelCount()) * sizeof(Texel) + sizeof(Record) +
+    return size_t(layout.texelCount()) * (sizeof(Texel) + sizeof(TexelDistance)) + sizeof(Record) +
            sizeof(std::atomic<float>);
+}
+
+void VisibilityCache::syncDistances(uint32_t slot) {
+    const Texel* from = texels(slot);
+    TexelDistance* to = distances(slot);
+    for (uint32_t t = 0; t < m_texels; ++t) to[t] = from[t].distance;
 }
 
 uint32_t VisibilityCache::capacityForBudget(size_t bytes, int resolution) {

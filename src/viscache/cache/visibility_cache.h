@@ -64,10 +64,16 @@ public:
     /// The maps' storage is not initialised: a slot's map is valid once it was rendered.
     Texel* texels(uint32_t slot) { return &m_texelData[size_t(slot) * m_texels]; }
     const Texel* texels(uint32_t slot) const { return &m_texelData[size_t(slot) * m_texels]; }
-    /// The distances of record `slot`'s map (inside its texels).
-    DistanceMap distanceMap(uint32_t slot) const {
-        return {&texels(slot)->distance, uint32_t(sizeof(Texel) / sizeof(TexelDistance))};
-    }
+    /// The distances of record `slot`'s map, as visibility queries read them: a copy of the
+    /// texels' distances, 2 bytes per texel, so that the many lookups into one map (instant
+    /// radiosity's pixels) stay in the core's cache. Whoever writes a slot's texels keeps
+    /// it in step: MapRenderer writes both, others call syncDistances.
+    DistanceMap distanceMap(uint32_t slot) const { return {&m_distanceData[size_t(slot) * m_texels], 1}; }
+    /// The distance copy of record `slot`, for writers of its texels.
+    TexelDistance* distances(uint32_t slot) { return &m_distanceData[size_t(slot) * m_texels]; }
+    /// Copies the distances of record `slot`'s texels into distanceMap(slot) (after writing
+    /// texels other than through MapRenderer: loading a file, tests).
+    void syncDistances(uint32_t slot);
 
     /// Packed texel of record `slot` that holds world direction `dir`, or -1 if the record's
     /// hemisphere does not capture it.
@@ -80,7 +86,7 @@ public:
     /// map saw nothing, negative if the direction is not captured.
     float distanceAlong(uint32_t slot, Vec3 dir) const {
         int32_t t = texelOf(slot, dir);
-        return t < 0 ? -1.0f : float(texels(slot)[t].distance);
+        return t < 0 ? -1.0f : distanceValue(m_distanceData[size_t(slot) * m_texels + size_t(t)]);
     }
 
     /// Up to k nearest live records to p (closest first).
@@ -108,6 +114,7 @@ private:
     uint32_t m_texels;
     std::vector<Record> m_records;
     LargeArray<Texel> m_texelData;  // capacity x texels, left uninitialised
+    LargeArray<TexelDistance> m_distanceData;  // capacity x texels: the distances again
     std::unique_ptr<std::atomic<float>[]> m_utility;
     std::vector<uint32_t> m_freeSlots;
     RecordIndex m_index;

@@ -109,7 +109,7 @@ void CacheBackend::lightVisibilities(const ShadowQuery* queries, size_t count,
     constexpr size_t kBatch = 64;
     uint32_t slot[kBatch], serial[kBatch], record[kBatch];
     Vec3 targets[kBatch];
-    const Texel* rows[kBatch][2];
+    const TexelDistance* rows[kBatch][2];
     int rowCount[kBatch];
     for (size_t begin = 0; begin < count; begin += kBatch) {
         const size_t n = std::min(kBatch, count - begin);
