@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "support/cache_config.h"
+#include "support/cornell_cache.h"
 #include "support/scene_factories.h"
 #include "viscache/accel/embree_scene.h"
 #include "viscache/cache/map_renderer.h"
@@ -61,12 +62,8 @@ TEST(CacheQuery, DirectionsBelowTheRecordAreNotCaptured) {
 }
 
 /// The Cornell box with a built cache of 400 records (64 x 64 maps), seen at 64 x 64.
-struct CornellCache {
-    Scene scene = makeCornellBox();
-    EmbreeScene accel{scene};
-    PerspectiveCamera camera{scene.camera, 64, 64};
-    VisibilityCache cache{test::cacheConfig(400, 64)};
-    CornellCache() { CacheRefiner(accel, cache, 7).build(camera); }
+struct CornellCache : test::CornellBoxCache {
+    CornellCache() : CornellBoxCache(64, 400, 64, 7) {}
 };
 
 TEST(CacheQuery, AgreesWithExactRaysBetweenSurfacePointsOfTheCornellBox) {
@@ -207,14 +204,8 @@ TEST(CacheQuery, AssignedWeightsAreNormalisedAndZeroWhereTheDirectionIsNotCaptur
 }
 
 TEST(CacheQuery, AssignRecordsFromTheGridMatchesTheKdTree) {
-    Scene scene = makeCornellBox();
-    EmbreeScene accel(scene);
-    PerspectiveCamera camera(scene.camera, 32, 32);
-    CacheConfig config;
-    config.capacity = 200;
-    config.mapResolution = 16;
-    VisibilityCache cache(config);
-    CacheRefiner(accel, cache, 3).build(camera);
+    test::CornellBoxCache c(32, 200, 16, 3);
+    const VisibilityCache& cache = c.cache;
     RecordGrid grid(cache);
     int same = 0, n = 0;
     for (uint32_t slot : cache.liveSlots()) {
@@ -234,14 +225,8 @@ TEST(CacheQuery, AssignRecordsFromTheGridMatchesTheKdTree) {
 TEST(CacheQuery, GridWeightsAreTheQueryWeightsOfTheRecords) {
     // The grid ranks its candidates from quantised copies of their positions and normals,
     // in vector lanes; the weights must still be queryWeight of the records themselves.
-    Scene scene = makeCornellBox();
-    EmbreeScene accel(scene);
-    PerspectiveCamera camera(scene.camera, 32, 32);
-    CacheConfig config;
-    config.capacity = 200;
-    config.mapResolution = 16;
-    VisibilityCache cache(config);
-    CacheRefiner(accel, cache, 3).build(camera);
+    test::CornellBoxCache c(32, 200, 16, 3);
+    const VisibilityCache& cache = c.cache;
     RecordGrid grid(cache);
     Rng rng(4);
     int checked = 0;

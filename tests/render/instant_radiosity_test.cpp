@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/cornell_cache.h"
+
 #include "viscache/accel/embree_scene.h"
 #include "viscache/analysis/image_metrics.h"
 #include "viscache/cache/refinement.h"
@@ -23,30 +25,29 @@ Image render(Integrator& integrator, int size, int passes, uint64_t seed) {
     return film.toImage();
 }
 
+InstantRadiositySettings settings(int vplPaths, int maxDepth, VplVisibility mode,
+                                  int mapResolution = 128) {
+    InstantRadiositySettings s;
+    s.vplPaths = vplPaths;
+    s.maxDepth = maxDepth;
+    s.visibility = mode;
+    s.mapResolution = mapResolution;
+    return s;
+}
+
 /// Per-channel means of b x b blocks.
 Image blockMeans(const Image& image, int b) { return boxDownsample(image, b); }
 
 TEST(InstantRadiosity, ModesAgreeWhenEveryVplIsVisible) {
     // With visibility forced to 1 nothing but the visibility source differs between the
     // modes, and they share VPLs, shading and pixel loops: the images must be identical.
-    Scene scene = makeCornellBox();
-    EmbreeScene accel(scene);
-    PerspectiveCamera camera(scene.camera, 24, 24);
-    CacheConfig config;
-    config.capacity = 64;
-    config.mapResolution = 32;
-    VisibilityCache cache(config);
-    CacheRefiner(accel, cache, 1).build(camera);
+    test::CornellBoxCache c(24, 64, 32, 1);
     std::vector<Image> images;
     for (VplVisibility mode :
          {VplVisibility::kExact, VplVisibility::kShadowMap, VplVisibility::kCache}) {
-        InstantRadiositySettings s;
-        s.vplPaths = 50;
-        s.maxDepth = 3;
-        s.visibility = mode;
-        s.mapResolution = 32;
+        InstantRadiositySettings s = settings(50, 3, mode, 32);
         s.assumeVisible = true;
-        InstantRadiosity ir(accel, camera, s, &cache, 7);
+        InstantRadiosity ir(c.accel, c.camera, s, &c.cache, 7);
         images.push_back(render(ir, 24, 2, 3));
     }
     double sum = 0;
@@ -62,23 +63,12 @@ TEST(InstantRadiosity, TilesShadeEachPixelAsItWouldBeShadedAlone) {
     // renderPass shades tiles of pixels against each VPL, and in cache mode reuses a record's
     // answers from pixel to pixel and VPL to VPL; samplePixel shades one pixel alone with
     // the same kernel and nothing to reuse. Seeded alike, both must give the same light.
-    Scene scene = makeCornellBox();
-    EmbreeScene accel(scene);
     const int size = 24;
-    PerspectiveCamera camera(scene.camera, size, size);
-    CacheConfig config;
-    config.capacity = 64;  // few records: VPLs share them
-    config.mapResolution = 32;
-    VisibilityCache cache(config);
-    CacheRefiner(accel, cache, 1).build(camera);
+    test::CornellBoxCache c(size, 64, 32, 1);  // few records: VPLs share them
     for (VplVisibility mode :
          {VplVisibility::kExact, VplVisibility::kShadowMap, VplVisibility::kCache}) {
-        InstantRadiositySettings s;
-        s.vplPaths = 50;
-        s.maxDepth = 3;
-        s.visibility = mode;
-        s.mapResolution = 32;
-        InstantRadiosity ir(accel, camera, s, &cache, 7);
+        InstantRadiositySettings s = settings(50, 3, mode, 32);
+        InstantRadiosity ir(c.accel, c.camera, s, &c.cache, 7);
         ir.beginPass(0);
         Film film(size, size);
         std::atomic<uint64_t> nonFinite{0};
@@ -105,23 +95,16 @@ TEST(InstantRadiosity, TilesShadeEachPixelAsItWouldBeShadedAlone) {
 TEST(InstantRadiosity, ReusedRecordAnswersAreTheAnswersAskedAnew) {
     // Cache mode keeps a tile's record answers for the next VPLs that ask the same records;
     // asking every record anew for every VPL must give the same image.
-    Scene scene = makeCornellBox();
-    EmbreeScene accel(scene);
     const int size = 32;
-    PerspectiveCamera camera(scene.camera, size, size);
     std::vector<Image> images;
     for (bool reuse : {false, true}) {
-        CacheConfig config;
-        config.capacity = 64;  // few records: VPLs share them
-        config.mapResolution = 32;
-        VisibilityCache cache(config);
-        CacheRefiner(accel, cache, 1).build(camera);
+        test::CornellBoxCache c(size, 64, 32, 1);  // few records: VPLs share them
         InstantRadiositySettings s;
         s.vplPaths = 100;
         s.maxDepth = 3;
         s.visibility = VplVisibility::kCache;
         s.reuseRecordAnswers = reuse;
-        InstantRadiosity ir(accel, camera, s, &cache, 5);
+        InstantRadiosity ir(c.accel, c.camera, s, &c.cache, 5);
         images.push_back(render(ir, size, 3, 3));
     }
     double sum = 0;
@@ -135,24 +118,13 @@ TEST(InstantRadiosity, ReusedRecordAnswersAreTheAnswersAskedAnew) {
 TEST(InstantRadiosity, VisibilityModesAgreeWithExactOnTheCornellBox) {
     // The shadow maps and the cache answer what exact rays do, up to their resolution: the
     // accumulated images are close (the boxes' shadows are large against a texel).
-    Scene scene = makeCornellBox();
-    EmbreeScene accel(scene);
     const int size = 32;
-    PerspectiveCamera camera(scene.camera, size, size);
-    CacheConfig config;
-    config.capacity = 400;
-    config.mapResolution = 64;
-    VisibilityCache cache(config);
-    CacheRefiner(accel, cache, 1).build(camera);
+    test::CornellBoxCache c(size, 400, 64, 1);
     std::vector<Image> images;
     for (VplVisibility mode :
          {VplVisibility::kExact, VplVisibility::kShadowMap, VplVisibility::kCache}) {
-        InstantRadiositySettings s;
-        s.vplPaths = 100;
-        s.maxDepth = 2;
-        s.visibility = mode;
-        s.mapResolution = 64;
-        InstantRadiosity ir(accel, camera, s, &cache, 5);
+        InstantRadiositySettings s = settings(100, 2, mode, 64);
+        InstantRadiosity ir(c.accel, c.camera, s, &c.cache, 5);
         images.push_back(render(ir, size, 4, 3));
     }
     for (size_t m = 1; m < images.size(); ++m) {
