@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include "support/cornell_cache.h"
-
 #include "viscache/accel/embree_scene.h"
 #include "viscache/analysis/image_metrics.h"
 #include "viscache/cache/refinement.h"
