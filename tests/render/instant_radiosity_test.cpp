@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "support/cornell_cache.h"
+#include "support/film_helpers.h"
 #include "viscache/accel/embree_scene.h"
 #include "viscache/analysis/image_metrics.h"
 #include "viscache/cache/refinement.h"
@@ -15,13 +16,7 @@ namespace viscache {
 namespace {
 
 Image render(Integrator& integrator, int size, int passes, uint64_t seed) {
-    Film film(size, size);
-    ProgressiveSettings ps;
-    ps.maxPasses = passes;
-    ps.seed = seed;
-    ps.showProgress = false;
-    renderProgressive(integrator, film, ps);
-    return film.toImage();
+    return test::renderPasses(integrator, size, size, passes, seed).toImage();
 }
 
 InstantRadiositySettings settings(int vplPaths, int maxDepth, VplVisibility mode,

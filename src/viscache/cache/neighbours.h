@@ -51,20 +51,6 @@ inline float queryWeight(Vec3 p, Vec3 n, Vec3 recordP, Vec3 recordN, float invSc
                                  invScale);
 }
 
-/// Index in [0, count) picked with probability weights[i] / total by `u` in [0, 1) (zero
-/// weights are never picked; `total` is their sum and must be positive).
-inline size_t pickByWeight(const float* weights, size_t count, float total, float u) {
-    float remaining = u * total;
-    size_t chosen = 0;
-    for (size_t i = 0; i < count; ++i) {
-        if (weights[i] <= 0.0f) continue;
-        chosen = i;
-        if (remaining < weights[i]) break;
-        remaining -= weights[i];
-    }
-    return chosen;
-}
-
 /// Inserts (w, id) into the `k` highest weights held in weights[0, count), highest first;
 /// returns the new count. Zero and negative weights are never kept.
 template <typename Id>

@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include "viscache/cache/neighbours.h"
 #include "viscache/util/frame.h"
 
 namespace viscache {

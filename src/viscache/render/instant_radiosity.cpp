@@ -163,8 +163,7 @@ bool InstantRadiosity::primaryVertex(float px, float py, Rng& rng, ShadingPoint*
         Vec3 wo = -ray.dir;
         if (hit.lightId != kInvalidId)
             sp->base += beta * m_scene.lights[hit.lightId]->emittedAt(hit.primId, hit.ng, wo);
-        const Material* material =
-            hit.materialId != kInvalidId ? m_scene.materials[hit.materialId].get() : nullptr;
+        const Material* material = m_scene.material(hit.materialId);
         if (!material) {
             ray.origin = m_accel.offsetOrigin(hit.p, hit.ng, ray.dir);
             continue;
@@ -268,8 +267,7 @@ Color InstantRadiosity::directLight(const ShadingPoint& sp, Rng& rng) const {
             }
         }
         if (chain == 0 && !firstSpecular) break;  // a diffuse vertex: no longer direct light
-        const Material* hm =
-            hit.materialId != kInvalidId ? m_scene.materials[hit.materialId].get() : nullptr;
+        const Material* hm = m_scene.material(hit.materialId);
         if (!hm) {
             ray.origin = m_accel.offsetOrigin(hit.p, hit.ng, ray.dir);
             continue;

@@ -122,8 +122,7 @@ void PathTracer::radianceBatch(const Ray* startRays, size_t count, Rng* rngs, Co
             }
             if (s.depth >= m_settings.maxDepth) continue;
 
-            const Material* material =
-                hit.materialId != kInvalidId ? m_scene.materials[hit.materialId].get() : nullptr;
+            const Material* material = m_scene.material(hit.materialId);
             if (!material) {
                 // An interface without a surface ("none"): continue straight on, no bounce.
                 if (++s.surfacePasses > 64) continue;

@@ -26,8 +26,7 @@ void tracePath(const EmbreeScene& accel, const LightSampler& lights, const VplSe
     for (int depth = 1, passes = 0; depth <= settings.maxDepth;) {
         SurfaceHit hit;
         if (!accel.intersect(ray, &hit)) return;
-        const Material* material =
-            hit.materialId != kInvalidId ? scene.materials[hit.materialId].get() : nullptr;
+        const Material* material = scene.material(hit.materialId);
         if (!material) {  // an interface without a surface: straight on
             if (++passes > 64) return;
             ray.origin = accel.offsetOrigin(hit.p, hit.ng, ray.dir);

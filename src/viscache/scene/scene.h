@@ -32,6 +32,11 @@ struct Scene {
     int pixelSamples = 16; ///< Sampler "pixelsamples" (a hint; the CLI sets the real count)
     std::string source;    ///< file it was loaded from, or "<builtin:NAME>"
 
+    /// The material `materialId` names, or null for kInvalidId (an interface without a
+    /// surface: rays pass straight through).
+    const Material* material(uint32_t materialId) const {
+        return materialId != kInvalidId ? materials[materialId].get() : nullptr;
+    }
     /// Axis-aligned bounds of all mesh vertices (empty scene: both zero).
     void bounds(Vec3& lo, Vec3& hi) const;
     /// Total number of triangles.

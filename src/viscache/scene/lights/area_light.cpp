@@ -59,13 +59,19 @@ AreaLight::AreaLight(const TriangleMesh& mesh)
     m_defaultFlip = m_triangles.empty() ? mesh.flipNormals : 2 * flipped > m_triangles.size();
 }
 
+Vec3 AreaLight::samplePoint(Vec2 u, const Triangle** triangle) const {
+    float uTri = 0;
+    const Triangle& t = m_triangles[m_byArea.sampleDiscrete(u.x, nullptr, &uTri)];
+    Vec2 b = sampleUniformTriangle(Vec2(uTri, u.y));
+    *triangle = &t;
+    return t.p0 * b.x + t.p1 * b.y + t.p2 * (1.0f - b.x - b.y);
+}
+
 std::optional<LightSample> AreaLight::sampleLi(Vec3 p, Vec2 u) const {
     if (!(m_area > 0)) return std::nullopt;
-    float uTri = 0;
-    size_t i = m_byArea.sampleDiscrete(u.x, nullptr, &uTri);
-    const Triangle& t = m_triangles[i];
-    Vec2 b = sampleUniformTriangle(Vec2(uTri, u.y));
-    Vec3 x = t.p0 * b.x + t.p1 * b.y + t.p2 * (1.0f - b.x - b.y);
+    const Triangle* tri = nullptr;
+    const Vec3 x = samplePoint(u, &tri);
+    const Triangle& t = *tri;
     std::optional<LightSample> s = detail::sampleTowards(p, x);
     if (!s) return std::nullopt;
     float cosLight = dot(t.n, -s->wi);
@@ -97,11 +103,9 @@ Color AreaLight::emittedAt(uint32_t primId, Vec3 ngUnflipped, Vec3 w) const {
 
 std::optional<EmissionSample> AreaLight::sampleLe(Vec2 uPos, Vec2 uDir) const {
     if (!(m_area > 0)) return std::nullopt;
-    float uTri = 0;
-    size_t i = m_byArea.sampleDiscrete(uPos.x, nullptr, &uTri);
-    const Triangle& t = m_triangles[i];
-    Vec2 b = sampleUniformTriangle(Vec2(uTri, uPos.y));
-    Vec3 n = t.n;
+    const Triangle* t = nullptr;
+    const Vec3 origin = samplePoint(uPos, &t);
+    Vec3 n = t->n;
     float sidePdf = 1.0f;
     if (m_twoSided) {
         // Reuse uDir.x for the side: the halves of [0,1) each cover the hemisphere.
@@ -116,7 +120,7 @@ std::optional<EmissionSample> AreaLight::sampleLe(Vec2 uPos, Vec2 uDir) const {
     Vec3 local = sampleCosineHemisphere(uDir);
     if (!(local.z > 0)) return std::nullopt;
     EmissionSample s;
-    s.origin = t.p0 * b.x + t.p1 * b.y + t.p2 * (1.0f - b.x - b.y);
+    s.origin = origin;
     s.dir = Frame::fromNormal(n).toWorld(local);
     s.pdfPos = 1.0f / m_area;
     s.pdfDir = sidePdf * cosineHemispherePdf(local.z);

@@ -61,6 +61,9 @@ public:
     };
 
 private:
+    /// A point uniform by area (a triangle picked by area with u.x, reused, then a point in
+    /// it), and the triangle it lies on: what sampleLi and sampleLe both start from.
+    Vec3 samplePoint(Vec2 u, const Triangle** triangle) const;
     bool emitsTowards(Vec3 orientedN, Vec3 w) const {
         return m_twoSided || dot(orientedN, w) > 0;
     }
