@@ -2,8 +2,11 @@
 
 #include <tbb/parallel_for.h>
 
+#include <emmintrin.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "viscache/cache/neighbours.h"
 
@@ -88,37 +91,65 @@ void RecordGrid::updateAround(const VisibilityCache& cache, Vec3 p, int radius) 
                 fillCell(cache, x, y, z);
 }
 
-void RecordGrid::laneWeights(const CandidateList& list, Vec3 centre, Vec3 p, Vec3 n, float* w,
-                             float* rnx, float* rny, float* rnz) const {
-    // w (SPEC 4, as queryWeight up to rounding) for the candidates in loops of lanes, from the
-    // copies the list holds: no branches and no calls, so they compile to a few vector instructions
-    // instead of four dependent chains of square roots and divisions.
+namespace {
+
+// Four lanes, one per candidate (GCC/Clang vector extensions; x86-64's SSE2 underneath).
+static_assert(kGridCandidates == 4, "one lane per candidate");
+typedef float Lanes __attribute__((vector_size(16)));
+typedef int32_t Masks __attribute__((vector_size(16)));  // comparisons give -1 where true
+typedef int16_t ShortLanes __attribute__((vector_size(8)));
+typedef int8_t ByteLanes __attribute__((vector_size(4)));
+
+Lanes splat(float x) { return Lanes{x, x, x, x}; }
+Lanes toLanes(const int16_t* values) {
+    ShortLanes v;
+    std::memcpy(&v, values, sizeof v);
+    return __builtin_convertvector(v, Lanes);
+}
+Lanes toLanes(const int8_t* values) {
+    ByteLanes v;
+    std::memcpy(&v, values, sizeof v);
+    return __builtin_convertvector(v, Lanes);
+}
+Lanes select(Masks m, Lanes a, Lanes b) { return (Lanes)((m & (Masks)a) | (~m & (Masks)b)); }
+
+}  // namespace
+
+/// w of the four candidates of a list and their (quantised) normals, lane by lane.
+struct RecordGrid::CandidateLanes {
+    Lanes w, nx, ny, nz;
+};
+
+RecordGrid::CandidateLanes RecordGrid::laneWeights(const CandidateList& list, Vec3 centre, Vec3 p,
+                                                   Vec3 n) const {
+    // w (SPEC 4, as queryWeight up to rounding) for the candidates in four lanes, from the
+    // copies the list holds: no branches, no calls and one division, instead of four
+    // dependent chains of square roots and divisions.
     const float step = m_cell / kOffsetSteps, unit = 1.0f / 127.0f;
     const Vec3 origin = centre - p;  // candidate offset from p = origin + offset * step
-    alignas(16) float ox[kGridCandidates], oy[kGridCandidates], oz[kGridCandidates];
-    for (int i = 0; i < kGridCandidates; ++i) {
-        ox[i] = origin.x + float(list.offset[0][i]) * step;
-        oy[i] = origin.y + float(list.offset[1][i]) * step;
-        oz[i] = origin.z + float(list.offset[2][i]) * step;
-        rnx[i] = float(list.normal[0][i]) * unit;
-        rny[i] = float(list.normal[1][i]) * unit;
-        rnz[i] = float(list.normal[2][i]) * unit;
-    }
+    const Lanes ox = splat(origin.x) + toLanes(list.offset[0]) * step;
+    const Lanes oy = splat(origin.y) + toLanes(list.offset[1]) * step;
+    const Lanes oz = splat(origin.z) + toLanes(list.offset[2]) * step;
+    CandidateLanes out;
+    out.nx = toLanes(list.normal[0]) * unit;
+    out.ny = toLanes(list.normal[1]) * unit;
+    out.nz = toLanes(list.normal[2]) * unit;
     static_assert(kOrientationExponent == 4, "the lanes below raise the orientation to the 4th");
-    for (int i = 0; i < kGridCandidates; ++i) {
-        float d = std::sqrt(ox[i] * ox[i] + oy[i] * oy[i] + oz[i] * oz[i]);
-        float c = n.x * rnx[i] + n.y * rny[i] + n.z * rnz[i];
-        c = c > 0.0f ? c : 0.0f;
-        float c2 = c * c;
-        float along = std::abs(n.x * ox[i] + n.y * oy[i] + n.z * oz[i]);
-        // At the record itself (d = 0) the offset is 0: spatial and surface-offset factors
-        // are 1, as queryWeight has them.
-        float apart = d * m_invScale <= 1e-6f ? 0.0f : 1.0f;
-        float ratio = along / (d > 1e-30f ? d : 1e-30f);
-        float surfaceOffset = 1.0f - apart * (ratio < 1.0f ? ratio : 1.0f);
-        float spatial = 1.0f / (1.0f + apart * d * m_invScale);
-        w[i] = c2 * c2 * spatial * surfaceOffset;
-    }
+    const Lanes d = (Lanes)_mm_sqrt_ps((__m128)(ox * ox + oy * oy + oz * oz));
+    Lanes c = out.nx * n.x + out.ny * n.y + out.nz * n.z;
+    c = select(c > 0.0f, c, splat(0.0f));
+    const Lanes c2 = c * c;
+    const Lanes signedAlong = ox * n.x + oy * n.y + oz * n.z;
+    const Lanes along = select(signedAlong < 0.0f, -signedAlong, signedAlong);
+    // surfaceOffset * spatial = (1 - min(along / d, 1)) / (1 + d / s)
+    //                         = (d - min(along, d)) / (d (1 + d / s)), one division.
+    // At the record itself (d = 0) the offset is 0: both factors are 1, as queryWeight has them.
+    const Masks apart = d * m_invScale > 1e-6f;
+    const Lanes num = d - select(along < d, along, d);
+    const Lanes den = d * (1.0f + d * m_invScale);
+    const Lanes factors = select(apart, num / select(apart, den, splat(1.0f)), splat(1.0f));
+    out.w = c2 * c2 * factors;
+    return out;
 }
 
 namespace {
@@ -139,9 +170,9 @@ size_t RecordGrid::weightedNearest(const VisibilityCache& cache, Vec3 p, Vec3 n,
     (void)cache;
     Vec3 centre;
     const CandidateList& list = m_lists[cellOf(p, &centre) * 6 + normalBin(n)];
-    alignas(16) float w[kGridCandidates], rnx[kGridCandidates], rny[kGridCandidates],
-        rnz[kGridCandidates];
-    laneWeights(list, centre, p, n, w, rnx, rny, rnz);
+    const CandidateLanes lanes = laneWeights(list, centre, p, n);
+    alignas(16) float w[kGridCandidates];
+    std::memcpy(w, &lanes.w, sizeof w);
     size_t count = 0;
     for (int i = 0; i < kGridCandidates; ++i) {
         const int rank = rankOf(w, i);
@@ -149,7 +180,7 @@ size_t RecordGrid::weightedNearest(const VisibilityCache& cache, Vec3 p, Vec3 n,
         ++count;
         weights[rank] = w[i];
         slots[rank] = list.slot[i];
-        if (normals) normals[rank] = Vec3(rnx[i], rny[i], rnz[i]);
+        if (normals) normals[rank] = Vec3(lanes.nx[i], lanes.ny[i], lanes.nz[i]);
         if (serials) serials[rank] = list.serial[i];
     }
     return count;
@@ -158,36 +189,34 @@ size_t RecordGrid::weightedNearest(const VisibilityCache& cache, Vec3 p, Vec3 n,
 bool RecordGrid::pick(Vec3 p, Vec3 n, Vec3 dir, float u, uint32_t* slot, uint32_t* serial) const {
     Vec3 centre;
     const CandidateList& list = m_lists[cellOf(p, &centre) * 6 + normalBin(n)];
-    alignas(16) float w[kGridCandidates], rnx[kGridCandidates], rny[kGridCandidates],
-        rnz[kGridCandidates];
-    laneWeights(list, centre, p, n, w, rnx, rny, rnz);
+    const CandidateLanes lanes = laneWeights(list, centre, p, n);
     // The kPicked highest (ranked as rankOf ranks), and only those whose hemisphere holds
-    // dir, as masks over four lanes (GCC/Clang vector extensions): a path vertex's candidates
-    // are in random order, and branches on their ranks would mostly be mispredicted.
-    static_assert(kGridCandidates == 4, "one lane per candidate");
-    typedef float Lanes __attribute__((vector_size(16)));
-    typedef int Masks __attribute__((vector_size(16)));
-    const Lanes weights = {w[0], w[1], w[2], w[3]};
+    // dir, as masks over the lanes: a path vertex's candidates are in random order, and
+    // branches on their ranks would mostly be mispredicted.
+    const Lanes weights = lanes.w;
     const Masks lane = {0, 1, 2, 3};
     Masks rank = {0, 0, 0, 0};
     for (int j = 0; j < kGridCandidates; ++j) {
-        const Lanes wj = {w[j], w[j], w[j], w[j]};
+        const Lanes wj = splat(weights[j]);
         const Masks jj = {j, j, j, j};
-        rank -= (wj > weights) | ((wj == weights) & (jj < lane));  // comparisons give -1 where true
+        rank -= (wj > weights) | ((wj == weights) & (jj < lane));
     }
-    const Lanes faces = Lanes{rnx[0], rnx[1], rnx[2], rnx[3]} * dir.x +
-                        Lanes{rny[0], rny[1], rny[2], rny[3]} * dir.y +
-                        Lanes{rnz[0], rnz[1], rnz[2], rnz[3]} * dir.z;
+    const Lanes faces = lanes.nx * dir.x + lanes.ny * dir.y + lanes.nz * dir.z;
     const Masks keep = (rank < kPicked) & (faces >= 0.0f) & (weights > 0.0f);
     const Lanes e = (Lanes)((Masks)weights & keep);
-    const float before[kGridCandidates] = {0.0f, e[0], e[0] + e[1], e[0] + e[1] + e[2]};
+    // Running sums before each lane: {0, e0, e0 + e1, e0 + e1 + e2}.
+    const Lanes zero = splat(0.0f);
+    const Lanes previous = __builtin_shufflevector(zero, e, 0, 4, 5, 6);        // {0, e0, e1, e2}
+    const Lanes pairs = previous + __builtin_shufflevector(zero, previous, 0, 4, 5, 6);
+    const Lanes before = pairs + __builtin_shufflevector(zero, pairs, 0, 1, 4, 5);
     const float total = before[3] + e[3];
     if (!(total > 0.0f)) return false;
-    // The candidate whose interval [before, before + e) of the running sum holds u * total.
-    const float target = u * total;
-    int chosen = -1;
-    for (int i = 0; i < kGridCandidates; ++i)
-        chosen = e[i] > 0.0f && (chosen < 0 || before[i] <= target) ? i : chosen;
+    // The candidate whose interval [before, before + e) of the running sum holds u * total:
+    // the last kept lane starting at or below it (the first kept lane starts at 0, so there
+    // is one).
+    const Masks holds = (e > 0.0f) & (before <= u * total);
+    const int bits = (holds[0] & 1) | (holds[1] & 2) | (holds[2] & 4) | (holds[3] & 8);
+    const int chosen = 31 - __builtin_clz(unsigned(bits));
     *slot = list.slot[chosen];
     *serial = list.serial[chosen];
     return true;

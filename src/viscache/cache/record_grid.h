@@ -95,10 +95,10 @@ private:
         return m_lo + Vec3(float(x) + 0.5f, float(y) + 0.5f, float(z) + 0.5f) * m_cell;
     }
     void fillCell(const VisibilityCache& cache, int x, int y, int z);
+    struct CandidateLanes;
     /// w of each candidate of `list` (of the cell at `centre`) for (p, n), and their normals.
-    [[gnu::always_inline]] inline void laneWeights(const CandidateList& list, Vec3 centre, Vec3 p,
-                                                   Vec3 n, float* w, float* rnx, float* rny,
-                                                   float* rnz) const;
+    [[gnu::always_inline]] inline CandidateLanes laneWeights(const CandidateList& list, Vec3 centre,
+                                                             Vec3 p, Vec3 n) const;
 
     Vec3 m_lo;
     float m_cell = 1.0f, m_invCell = 1.0f;
