@@ -97,19 +97,22 @@ namespace {
 static_assert(kGridCandidates == 4, "one lane per candidate");
 typedef float Lanes __attribute__((vector_size(16)));
 typedef int32_t Masks __attribute__((vector_size(16)));  // comparisons give -1 where true
-typedef int16_t ShortLanes __attribute__((vector_size(8)));
-typedef int8_t ByteLanes __attribute__((vector_size(4)));
 
 Lanes splat(float x) { return Lanes{x, x, x, x}; }
+// Sign extension by unpacking and arithmetic shifts: SSE2 has no packed conversion from
+// 16- or 8-bit integers, and GCC converts vector-extension lanes one scalar at a time.
 Lanes toLanes(const int16_t* values) {
-    ShortLanes v;
-    std::memcpy(&v, values, sizeof v);
-    return __builtin_convertvector(v, Lanes);
+    __m128i v = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(values));
+    v = _mm_srai_epi32(_mm_unpacklo_epi16(v, v), 16);
+    return (Lanes)_mm_cvtepi32_ps(v);
 }
 Lanes toLanes(const int8_t* values) {
-    ByteLanes v;
-    std::memcpy(&v, values, sizeof v);
-    return __builtin_convertvector(v, Lanes);
+    int32_t packed;
+    std::memcpy(&packed, values, sizeof packed);
+    __m128i v = _mm_cvtsi32_si128(packed);
+    v = _mm_unpacklo_epi8(v, v);
+    v = _mm_srai_epi32(_mm_unpacklo_epi16(v, v), 24);
+    return (Lanes)_mm_cvtepi32_ps(v);
 }
 Lanes select(Masks m, Lanes a, Lanes b) { return (Lanes)((m & (Masks)a) | (~m & (Masks)b)); }
 
