@@ -6,6 +6,7 @@
 
 #include <Imath/half.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -84,10 +85,12 @@ inline Vec3 decodeOctahedralDirection(const uint16_t in[2]) {
     constexpr float kScale = 2.0f / 65535.0f;
     float x = float(in[0]) * kScale - 1.0f, y = float(in[1]) * kScale - 1.0f;
     Vec3 n(x, y, 1.0f - std::abs(x) - std::abs(y));
-    if (n.z < 0) {
-        n.x = (1.0f - std::abs(y)) * (x >= 0 ? 1.0f : -1.0f);
-        n.y = (1.0f - std::abs(x)) * (y >= 0 ? 1.0f : -1.0f);
-    }
+    // The lower hemisphere's fold, (1 - |y|, 1 - |x|) with the signs of x and y, written as a
+    // shift by t = -z toward the axes (0 above the equator): no branch on the side, which a
+    // random texel's normal would mispredict half the time.
+    const float t = std::max(-n.z, 0.0f);
+    n.x -= std::copysign(t, x);
+    n.y -= std::copysign(t, y);
     return n;
 }
 
