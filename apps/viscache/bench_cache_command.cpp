@@ -18,6 +18,7 @@
 #include "viscache/cache/refinement.h"
 #include "viscache/util/error.h"
 #include "viscache/util/log.h"
+#include "viscache/util/threads.h"
 
 namespace viscache::cli {
 
@@ -87,10 +88,14 @@ int runBenchRefine(const BenchCacheOptions& o) {
         {"capacity", cache.capacity()},
         {"map_resolution", config.mapResolution},
         {"alpha", config.alpha},
-        {"threads", tbb::this_task_arena::max_concurrency()},
+        {"threads", workerThreads()},
         {"build_s", buildSeconds},
-        {"build_phases_s", {{"allocate", allocateSeconds}, {"distribute", build.distribute}, {"render_maps", build.renderMaps},
-                            {"link", build.link}, {"correlation", build.correlation}}},
+        {"build_phases_s",
+         {{"allocate", allocateSeconds},
+          {"distribute", build.distribute},
+          {"render_maps", build.renderMaps},
+          {"link", build.link},
+          {"correlation", build.correlation}}},
         {"steps", o.steps},
         {"failed_placements", failed},
         {"step_ms_median", median(stepMs)},
@@ -286,7 +291,7 @@ int runBenchThroughput(const BenchCacheOptions& o) {
         {"map_resolution", config.mapResolution},
         {"vertices", n},
         {"repetitions", o.repetitions},
-        {"threads", tbb::this_task_arena::max_concurrency()},
+        {"threads", workerThreads()},
         {"embree_mrays_s", mr / embree},
         {"cache_snap_mrays_s", mr / snap},
         {"cache_march_mrays_s", mr / march},

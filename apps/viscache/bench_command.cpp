@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <chrono>
-
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
@@ -14,6 +13,7 @@
 #include "viscache/analysis/ray_workload.h"
 #include "viscache/util/error.h"
 #include "viscache/util/log.h"
+#include "viscache/util/threads.h"
 
 namespace viscache::cli {
 
@@ -63,12 +63,13 @@ int runBenchRays(const BenchRaysOptions& o) {
         {"rays", n},
         {"hit_fraction", double(hits) / double(n)},
         {"repetitions", o.repetitions},
-        {"threads", tbb::this_task_arena::max_concurrency()},
+        {"threads", workerThreads()},
         {"embree_mrays_s", double(n) / med * 1e-6},
         {"seconds_median", med},
         {"seconds", seconds},
-        {"workload", "cosine-distributed secondary rays from camera-path vertices (bounces 1-3), "
-                     "closest hit with attributes"},
+        {"workload",
+         "cosine-distributed secondary rays from camera-path vertices (bounces 1-3), "
+         "closest hit with attributes"},
     };
     writeJsonReport(j, o.json);
     return 0;

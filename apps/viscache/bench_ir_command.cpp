@@ -16,6 +16,7 @@
 #include "viscache/render/progressive.h"
 #include "viscache/util/error.h"
 #include "viscache/util/log.h"
+#include "viscache/util/threads.h"
 
 namespace viscache::cli {
 
@@ -122,14 +123,14 @@ int runBenchIr(const BenchIrOptions& o) {
         {"scene", scene.source},
         {"width", camera.width()},
         {"height", camera.height()},
-        {"threads", tbb::this_task_arena::max_concurrency()},
+        {"threads", workerThreads()},
         {"vpl_paths_per_frame", o.ir.vpls},
         {"vpls_per_frame", vplsPerFrame},
         {"clamp", o.ir.clamp},
         {"max_depth", maxDepth},
         {"frames", o.frames},
-        {"reference", o.reference.empty() ? fmt::format("ir exact, {} frames", o.referenceFrames)
-                                          : o.reference},
+        {"reference",
+         o.reference.empty() ? fmt::format("ir exact, {} frames", o.referenceFrames) : o.reference},
         {"reference_s", referenceSeconds},
         {"map_resolution", o.cache.mapResolution},
         {"records", cache.size()},

@@ -18,6 +18,7 @@
 #include "viscache/render/progressive.h"
 #include "viscache/util/error.h"
 #include "viscache/util/log.h"
+#include "viscache/util/threads.h"
 
 namespace viscache::cli {
 
@@ -176,14 +177,10 @@ int runCompare(const CompareOptions& o) {
         if (stats.interrupted) break;
     }
     writeImage(sideBySide(images, errors), o.outDir + "/compare.png");
-    nlohmann::json j = {{"bench", "compare"},
-                        {"scene", setup->scene.source},
-                        {"time_s", o.time},
-                        {"width", camera.width()},
-                        {"height", camera.height()},
-                        {"threads", tbb::this_task_arena::max_concurrency()},
-                        {"reference", o.reference},
-                        {"results", results}};
+    nlohmann::json j = {{"bench", "compare"},        {"scene", setup->scene.source},
+                        {"time_s", o.time},          {"width", camera.width()},
+                        {"height", camera.height()}, {"threads", workerThreads()},
+                        {"reference", o.reference},  {"results", results}};
     writeJsonReport(j, o.json);
     return stop.load() ? interruptedExitCode() : 0;
 }

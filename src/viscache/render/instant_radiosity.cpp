@@ -16,6 +16,7 @@
 #include "viscache/scene/lights/light_common.h"
 #include "viscache/util/error.h"
 #include "viscache/util/sampling.h"
+#include "viscache/util/threads.h"
 
 namespace viscache {
 
@@ -523,7 +524,7 @@ bool InstantRadiosity::renderPass(int pass, uint64_t seed, Film& film,
     // Tiles of kTileSize^2 pixels, split further only to give every thread work.
     const int tilesX = (width + kTileSize - 1) / kTileSize, tilesY = (height + kTileSize - 1) / kTileSize;
     int split = 1;
-    const int threads = tbb::this_task_arena::max_concurrency();
+    const int threads = workerThreads();
     while (tilesX * tilesY * split * split < 2 * threads && kTileSize / (2 * split) >= 16) split *= 2;
     const int tile = kTileSize / split;
     tbb::parallel_for(
