@@ -1,7 +1,9 @@
 // The path tracer over the cached backend (SPEC 7-8): oracle mode must converge to `path`.
 #include <gtest/gtest.h>
+#include <tbb/parallel_for.h>
 
 #include <cmath>
+#include <mutex>
 #include <vector>
 
 #include "support/cache_config.h"
@@ -61,9 +63,51 @@ TEST(CachePath, SnapStaysCloseToPathAndCountsUtility) {
     Film exact = c.render(nullptr, 64, 6);
     Color a = meanOf(cached), b = meanOf(exact);
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(a[k], b[k], 0.15f * b[k]) << "channel " << k;
+    snap.flushUtility();  // lookups tally per thread until then
     float utility = 0.0f;
     for (uint32_t s : c.cache.liveSlots()) utility += c.cache.utility(s);
     EXPECT_GT(utility, 0.0f);
+}
+
+// SPEC 5: every cached vertex credits its record 1 / bounce. Lookups tally on the threads
+// that run them; after flushUtility the cache holds exactly those credits, from every thread.
+TEST(CachePath, FlushedUtilityIsOneOverBouncePerCachedVertex) {
+    CornellWithCache c;
+    CacheBackendSettings settings;
+    settings.fromBounce = 1;
+    CacheBackend backend(c.accel, c.cache, *c.grid, settings);
+    auto total = [&] {
+        double sum = 0.0;
+        for (uint32_t s : c.cache.liveSlots()) sum += c.cache.utility(s);
+        return sum;
+    };
+    const double before = total();
+    constexpr size_t kBatch = 512;
+    double expected = 0.0;
+    tbb::parallel_for(0, 64, [&](int b) {
+        Rng rng(hashSeed(11, uint64_t(b)));
+        std::vector<ExtensionQuery> queries(kBatch);
+        for (size_t i = 0; i < kBatch; ++i) {
+            // Points on the floor of the box, looking up into the room.
+            Vec3 p(0.05f + 0.45f * rng.nextFloat(), 0.0f, 0.05f + 0.45f * rng.nextFloat());
+            Vec3 dir = normalize(Vec3(rng.nextFloat() - 0.5f, 1.0f, rng.nextFloat() - 0.5f));
+            queries[i] = {p, Vec3(0, 1, 0), dir, 1 + int(i % 3), false, rng.nextFloat()};
+        }
+        std::vector<SurfaceHit> hits(kBatch);
+        std::unique_ptr<bool[]> found(new bool[kBatch]);
+        backend.nextVertices(queries.data(), kBatch, hits.data(), found.get());
+        double credit = 0.0;
+        for (size_t i = 0; i < kBatch; ++i)  // cached hits know no triangle; exact ones do
+            if (found[i] && hits[i].primId == kInvalidId) credit += 1.0 / queries[i].bounce;
+        static std::mutex m;
+        std::lock_guard<std::mutex> lock(m);
+        expected += credit;
+    });
+    EXPECT_GT(expected, 1000.0);
+    backend.flushUtility();
+    EXPECT_NEAR(total() - before, expected, 1e-4 * expected);
+    backend.flushUtility();  // nothing twice
+    EXPECT_NEAR(total() - before, expected, 1e-4 * expected);
 }
 
 }  // namespace

@@ -17,8 +17,26 @@ bool CacheBackend::cached(int bounce, bool specular, Vec3 ng) const {
     return bounce >= m_settings.fromBounce && !specular && lengthSquared(ng) > 0.0f;
 }
 
-void CacheBackend::toSurfaceHit(Vec3 from, int bounce, const CachedHit& c, SurfaceHit* hit) const {
-    if (c.record != kInvalidId) m_cache.addUtility(c.record, 1.0f / float(bounce));  // SPEC 5
+CacheBackend::~CacheBackend() { flushUtility(); }
+
+float* CacheBackend::tally() const {
+    std::vector<float>& t = m_tallies.local();
+    if (t.size() != m_cache.capacity()) t.assign(m_cache.capacity(), 0.0f);
+    return t.data();
+}
+
+void CacheBackend::flushUtility() {
+    for (std::vector<float>& t : m_tallies)
+        for (uint32_t slot = 0; slot < t.size(); ++slot)
+            if (t[slot] != 0.0f) {
+                m_cache.addUtility(slot, t[slot]);
+                t[slot] = 0.0f;
+            }
+}
+
+void CacheBackend::toSurfaceHit(Vec3 from, int bounce, const CachedHit& c, float* tally,
+                                SurfaceHit* hit) const {
+    if (c.record != kInvalidId) tally[c.record] += 1.0f / float(bounce);  // SPEC 5
     const Scene& scene = m_accel.scene();
     hit->t = distance(from, c.p);
     hit->p = c.p;
@@ -38,7 +56,7 @@ bool CacheBackend::nextVertex(Vec3 p, Vec3 ng, Vec3 dir, int bounce, bool specul
         return m_exact.nextVertex(p, ng, dir, bounce, specular, u, hit);
     CachedHit c;
     if (!m_extender.extend(p, ng, dir, u, m_settings.lookup, &c)) return false;
-    toSurfaceHit(p, bounce, c, hit);
+    toSurfaceHit(p, bounce, c, tally(), hit);
     return true;
 }
 
@@ -64,10 +82,12 @@ void CacheBackend::nextVertices(const ExtensionQuery* queries, size_t count, Sur
     std::vector<CachedHit> cachedHits(batch.size());
     std::unique_ptr<bool[]> cachedFound(new bool[batch.size()]);
     m_extender.snapBatch(batch.data(), batch.size(), cachedHits.data(), cachedFound.get());
+    float* credit = tally();
     for (size_t j = 0; j < batch.size(); ++j) {
         const uint32_t i = where[j];
         found[i] = cachedFound[j];
-        if (found[i]) toSurfaceHit(queries[i].p, queries[i].bounce, cachedHits[j], &hits[i]);
+        if (found[i])
+            toSurfaceHit(queries[i].p, queries[i].bounce, cachedHits[j], credit, &hits[i]);
     }
 }
 

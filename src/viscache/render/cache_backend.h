@@ -2,6 +2,10 @@
 // The cached visibility backend of `cache-path` (SPEC 7, paper 4.2): from bounce b on, path
 // extensions and shadow tests are answered by the visibility cache instead of the BVH.
 
+#include <tbb/enumerable_thread_specific.h>
+
+#include <vector>
+
 #include "viscache/cache/path_extension.h"
 #include "viscache/cache/record_grid.h"
 #include "viscache/render/visibility.h"
@@ -22,6 +26,14 @@ public:
     /// the cache changes).
     CacheBackend(const EmbreeScene& accel, VisibilityCache& cache, const RecordGrid& grid,
                      const CacheBackendSettings& settings);
+    /// Hands the utility still tallied to the cache (flushUtility).
+    ~CacheBackend() override;
+
+    /// Adds the utility that lookups credited since the last call to the cache's records.
+    /// Lookups tally it per thread, without atomics (an atomic add on a record shared with
+    /// other threads cost about a twentieth of the render); call this on one thread after
+    /// rendering and before the cache changes or its utility is read.
+    void flushUtility();
 
     bool nextVertex(Vec3 p, Vec3 ng, Vec3 dir, int bounce, bool specular, float u,
                     SurfaceHit* hit) const override;
@@ -49,8 +61,12 @@ private:
     uint32_t shadowRecord(const ShadowQuery& q, uint32_t slot, uint32_t serial, Vec3* target) const;
     /// The record's answer, or an exact ray where it has none.
     float shadowAnswer(const ShadowQuery& q, uint32_t record, Vec3 target) const;
-    /// The integrator's view of a cached vertex reached from `from`; credits the record.
-    void toSurfaceHit(Vec3 from, int bounce, const CachedHit& c, SurfaceHit* hit) const;
+    /// This thread's utility tally, one entry per cache slot.
+    float* tally() const;
+    /// The integrator's view of a cached vertex reached from `from`; credits the record in
+    /// `tally`.
+    void toSurfaceHit(Vec3 from, int bounce, const CachedHit& c, float* tally,
+                      SurfaceHit* hit) const;
 
     const EmbreeScene& m_accel;
     VisibilityCache& m_cache;
@@ -59,6 +75,7 @@ private:
     ExactVisibility m_exact;
     CacheBackendSettings m_settings;
     float m_farAway;  // stands in for the position of distant and infinite lights
+    mutable tbb::enumerable_thread_specific<std::vector<float>> m_tallies;
 };
 
 }  // namespace viscache

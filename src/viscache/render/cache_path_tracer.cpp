@@ -16,6 +16,7 @@ void CachePathTracer::beginPass(int pass) {
     using Clock = std::chrono::steady_clock;
     const auto t0 = Clock::now();
     const double passSeconds = std::chrono::duration<double>(t0 - m_passStart).count();
+    m_backend.flushUtility();  // refinement reads it (endPass normally did this already)
     if (pass > 0 && m_settings.refineSteps != 0) {
         int steps = m_settings.refineSteps;
         if (steps < 0)
@@ -23,6 +24,11 @@ void CachePathTracer::beginPass(int pass) {
         m_refinement.refine(pass, steps);
     }
     m_passStart = Clock::now();
+}
+
+void CachePathTracer::endPass(int pass) {
+    (void)pass;
+    m_backend.flushUtility();
 }
 
 }  // namespace viscache

@@ -33,6 +33,8 @@ public:
 
     /// Runs the refinement steps (from the second pass on) and refreshes the lookup grid.
     void beginPass(int pass) override;
+    /// Hands the pass's utility to the cache.
+    void endPass(int pass) override;
     Color samplePixel(float px, float py, Rng& rng) const override {
         return m_tracer.samplePixel(px, py, rng);
     }

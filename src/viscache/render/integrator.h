@@ -20,6 +20,9 @@ public:
     virtual ~Integrator() = default;
     /// Called between passes on one thread (later integrators refine their caches here).
     virtual void beginPass(int pass) { (void)pass; }
+    /// Called after each pass on one thread, before anyone reads what the pass left behind
+    /// (cache-path hands its lookups' utility to the cache here).
+    virtual void endPass(int pass) { (void)pass; }
     /// Integrators that shade whole frames at once (instant radiosity: many pixels against
     /// many VPLs, blocked) add one sample to every pixel of `film` for pass `pass` (pixel RNGs
     /// seeded from `seed`, the pixel and the pass) and return true; samples that are not

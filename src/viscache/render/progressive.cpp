@@ -69,6 +69,7 @@ RenderStats renderProgressive(Integrator& integrator, Film& film,
                         }
                 });
         }
+        integrator.endPass(pass);
         lastPassSeconds = elapsed() - passStart;
         stats.passes = pass + 1;
         double t = elapsed();
