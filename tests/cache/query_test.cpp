@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include "support/cache_config.h"
 #include "support/cornell_cache.h"
 #include "support/scene_factories.h"
@@ -268,6 +270,17 @@ TEST(CacheQuery, HalfBitsAtMostIsTheLargestHalfNotAbove) {
     EXPECT_EQ(detail::halfBitsAtMost(0.0f), 0);
     EXPECT_EQ(detail::halfBitsAtMost(-1.0f), 0);
     EXPECT_EQ(detail::halfBitsAtMost(1e6f), Imath::half(kInfinity).bits());
+}
+
+TEST(CacheQuery, HalfBitsAtMostSelectIsHalfBitsAtMost) {
+    // The batched lookups use the branchless form: it must give the same bits for every
+    // float, negative, subnormal, infinite and NaN ones included (every 97th bit pattern).
+    for (uint64_t b = 0; b <= 0xffffffffull; b += 97) {
+        const uint32_t bits = uint32_t(b);
+        float t;
+        std::memcpy(&t, &bits, sizeof t);
+        ASSERT_EQ(detail::halfBitsAtMostSelect(t), uint32_t(detail::halfBitsAtMost(t))) << bits;
+    }
 }
 
 }  // namespace

@@ -12,6 +12,13 @@ namespace viscache {
 /// Packed layout of the disc texels of an R x R paraboloid map.
 class MapLayout {
 public:
+    /// The stored texels of one row: [begin, end) in x, the first at packed index `offset`
+    /// (begin >= 0 and end <= R; empty rows have end <= begin).
+    struct Row {
+        int begin = 0, end = 0;
+        uint32_t offset = 0;
+    };
+
     explicit MapLayout(int resolution = 128);
 
     /// texelCount() of the layout of `resolution` (2..4096), without building it: a header
@@ -37,6 +44,8 @@ public:
         if (r.end <= r.begin) return -1;
         return int32_t(r.offset + uint32_t(clamp(ix, r.begin, r.end - 1) - r.begin));
     }
+    /// Row iy (0 <= iy < R).
+    const Row& row(int iy) const { return m_rows[iy]; }
     /// The texel (ix, iy) stored at packed index i, in the order maps are rendered.
     void texel(uint32_t i, int* ix, int* iy) const {
         *ix = m_texels[i] & 0xffff;
@@ -46,10 +55,6 @@ public:
     const std::vector<uint32_t>& renderOrder() const { return m_renderOrder; }
 
 private:
-    struct Row {
-        int begin = 0, end = 0;  // texels [begin, end) of the row are in the disc
-        uint32_t offset = 0;     // packed index of texel `begin`
-    };
     int m_resolution;
     uint32_t m_texelCount = 0;
     std::vector<Row> m_rows;

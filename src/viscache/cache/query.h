@@ -34,22 +34,40 @@ inline uint16_t halfBitsAtMost(float t) {
     return uint16_t((uint32_t(e) << 10) | ((bits >> 13) & 0x3ff));
 }
 
+/// halfBitsAtMost with selects instead of branches, for loops the compiler vectorises (the
+/// same bits for every t).
+inline uint32_t halfBitsAtMostSelect(float t) {
+    uint32_t bits;
+    std::memcpy(&bits, &t, sizeof bits);
+    const int e = int(bits >> 23) - 127 + 15;
+    uint32_t h = (uint32_t(e) << 10) | ((bits >> 13) & 0x3ffu);
+    h = e >= 31 ? 0x7c00u : h;
+    return t > 0.0f && e > 0 ? h : 0u;
+}
+
 /// Percentage-closer filtering over the 2x2 texels from (x0, y0) with bilinear weights
 /// (tx, ty): adds the weight of texels that see past the threshold to `visible` and of all
 /// stored texels to `total`.
 inline void filterTexels(const MapLayout& layout, DistanceMap map, int x0, int y0, float tx,
                          float ty, uint16_t thresholdBits, float* visible, float* total) {
-    const int R = layout.resolution();
-    for (int dy = 0; dy < 2; ++dy)
+    // Row by row: a row's stored span already bounds x (its begin >= 0, end <= R).
+    const unsigned R = unsigned(layout.resolution());
+    const float wx[2] = {1.0f - tx, tx};
+    for (int dy = 0; dy < 2; ++dy) {
+        const int iy = y0 + dy;
+        if (unsigned(iy) >= R) continue;
+        const MapLayout::Row& row = layout.row(iy);
+        const float wy = dy ? ty : 1.0f - ty;
         for (int dx = 0; dx < 2; ++dx) {
-            int ix = x0 + dx, iy = y0 + dy;
-            if (ix < 0 || iy < 0 || ix >= R || iy >= R) continue;
-            int32_t texel = layout.index(ix, iy);
-            if (texel < 0) continue;
-            float w = (dx ? tx : 1.0f - tx) * (dy ? ty : 1.0f - ty);
+            const int ix = x0 + dx;
+            if (ix < row.begin || ix >= row.end) continue;
+            const float w = wx[dx] * wy;
             *total += w;
-            *visible += map[texel].bits() >= thresholdBits ? w : 0.0f;
+            *visible += map[int32_t(row.offset + uint32_t(ix - row.begin))].bits() >= thresholdBits
+                            ? w
+                            : 0.0f;
         }
+    }
 }
 
 }  // namespace detail
@@ -119,11 +137,13 @@ inline void mapSeesBatch(const MapLayout& layout, DistanceMap map, Vec3 origin,
                          const Frame& frame, const TargetBatch& targets, float* out) {
     const int R = layout.resolution();
     const float halfR = 0.5f * float(R), invR4 = 4.0f / float(R);
-    alignas(64) float fxs[kMaxBatch], fys[kMaxBatch], thresholds[kMaxBatch];
+    alignas(64) float txs[kMaxBatch], tys[kMaxBatch];
+    alignas(64) int32_t x0s[kMaxBatch], y0s[kMaxBatch];
+    alignas(64) uint32_t thresholdBits[kMaxBatch];
     alignas(64) float status[kMaxBatch];  // 1: look up, 0: at the origin (visible), -1: not captured
     const int n = targets.count;
     // Value selects only (no std::min/max references, no division under a branch), so the
-    // loop has no control flow and vectorises.
+    // loop has no control flow and vectorises: everything up to the texel reads.
     auto maxf = [](float a, float b) { return a > b ? a : b; };
     auto minf = [](float a, float b) { return a < b ? a : b; };
     for (int k = 0; k < n; ++k) {
@@ -142,9 +162,15 @@ inline void mapSeesBatch(const MapLayout& layout, DistanceMap map, Vec3 origin,
         float c = std::abs(targets.nx[k] * ox + targets.ny[k] * oy + targets.nz[k] * oz) * inv;
         // c = 0 gives kMaxSlope, as in mapSees.
         float slope = minf(kMaxSlope, std::sqrt(maxf(0.0f, 1.0f - c * c)) / maxf(c, 1e-30f));
-        thresholds[k] = dist * (1.0f - kDepthBias) - dist * texelAngle * slope;
-        fxs[k] = (u + 1.0f) * halfR - 0.5f;
-        fys[k] = (v + 1.0f) * halfR - 0.5f;
+        thresholdBits[k] =
+            detail::halfBitsAtMostSelect(dist * (1.0f - kDepthBias) - dist * texelAngle * slope);
+        float fx = (u + 1.0f) * halfR - 0.5f, fy = (v + 1.0f) * halfR - 0.5f;
+        // fx, fy >= -0.5: truncation after +1 is floor, without a libm call.
+        int32_t x0 = int32_t(fx + 1.0f) - 1, y0 = int32_t(fy + 1.0f) - 1;
+        x0s[k] = x0;
+        y0s[k] = y0;
+        txs[k] = fx - float(x0);
+        tys[k] = fy - float(y0);
         float sign = lz < 0.0f ? -1.0f : 1.0f;
         status[k] = dist > 0.0f ? sign : 0.0f;
     }
@@ -153,20 +179,16 @@ inline void mapSeesBatch(const MapLayout& layout, DistanceMap map, Vec3 origin,
             out[k] = status[k] == 0.0f ? 1.0f : -1.0f;
             continue;
         }
-        const uint16_t thresholdBits = detail::halfBitsAtMost(thresholds[k]);
-        float fx = fxs[k], fy = fys[k];
-        // fx, fy >= -0.5: truncation after +1 is floor, without a libm call.
-        int x0 = int(fx + 1.0f) - 1, y0 = int(fy + 1.0f) - 1;
-        float tx = fx - float(x0), ty = fy - float(y0);
+        const uint16_t bits = uint16_t(thresholdBits[k]);
         float visible = 0.0f, total = 0.0f;
-        detail::filterTexels(layout, map, x0, y0, tx, ty, thresholdBits, &visible, &total);
+        detail::filterTexels(layout, map, x0s[k], y0s[k], txs[k], tys[k], bits, &visible, &total);
         if (total > 0.0f) {
             out[k] = visible / total;
         } else {  // at the very rim: the nearest stored texel alone (as mapSees)
             Vec3 local = frame.toLocal(
                 normalize(Vec3(targets.x[k], targets.y[k], targets.z[k]) - origin));
             int32_t texel = layout.indexOf(local);
-            out[k] = texel < 0 ? -1.0f : float(map[texel].bits() >= thresholdBits);
+            out[k] = texel < 0 ? -1.0f : float(map[texel].bits() >= bits);
         }
     }
 }
