@@ -64,11 +64,15 @@ void CacheBackend::nextVertices(const ExtensionQuery* queries, size_t count, Sur
                                 bool* found) const {
     if (m_settings.lookup != LookupMode::kSnap)
         return VisibilityBackend::nextVertices(queries, count, hits, found);
-    // Exact ones at once; the cached ones gathered into one snap batch.
-    std::vector<PathExtender::Query> batch;
-    std::vector<uint32_t> where;
-    batch.reserve(count);
-    where.reserve(count);
+    // Exact ones at once; the cached ones gathered into one snap batch. The scratch arrays
+    // live on the thread: this runs once per bounce of every tile.
+    static thread_local std::vector<PathExtender::Query> batch;
+    static thread_local std::vector<uint32_t> where;
+    static thread_local std::vector<CachedHit> cachedHits;
+    static thread_local std::unique_ptr<bool[]> cachedFound;
+    static thread_local size_t foundCapacity = 0;
+    batch.clear();
+    where.clear();
     for (size_t i = 0; i < count; ++i) {
         const ExtensionQuery& q = queries[i];
         if (cached(q.bounce, q.specular, q.ng)) {
@@ -79,8 +83,11 @@ void CacheBackend::nextVertices(const ExtensionQuery* queries, size_t count, Sur
         }
     }
     if (batch.empty()) return;
-    std::vector<CachedHit> cachedHits(batch.size());
-    std::unique_ptr<bool[]> cachedFound(new bool[batch.size()]);
+    cachedHits.resize(batch.size());
+    if (foundCapacity < batch.size()) {
+        cachedFound.reset(new bool[batch.size()]);
+        foundCapacity = batch.size();
+    }
     m_extender.snapBatch(batch.data(), batch.size(), cachedHits.data(), cachedFound.get());
     float* credit = tally();
     for (size_t j = 0; j < batch.size(); ++j) {
