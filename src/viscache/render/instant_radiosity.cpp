@@ -44,6 +44,19 @@ double secondsSince(Clock::time_point t) {
 /// Specular (or pass-through) vertices followed from the camera before giving up.
 constexpr int kMaxSpecularChain = 8;
 
+/// The bits of x, y and z (10 each) interleaved: cells close in space get close codes.
+uint32_t mortonCode(uint32_t x, uint32_t y, uint32_t z) {
+    auto spread = [](uint32_t v) {
+        v &= 0x3ffu;
+        v = (v | (v << 16)) & 0x030000ffu;
+        v = (v | (v << 8)) & 0x0300f00fu;
+        v = (v | (v << 4)) & 0x030c30c3u;
+        v = (v | (v << 2)) & 0x09249249u;
+        return v;
+    };
+    return spread(x) | (spread(y) << 1) | (spread(z) << 2);
+}
+
 }  // namespace
 
 std::string toString(VplVisibility v) {
@@ -131,15 +144,22 @@ void InstantRadiosity::beginPass(int pass) {
             m_records[i] = assignRecords(*m_cache, &m_refinement->grid(), m_vpls[i].p, m_vpls[i].ng);
         });
         // VPLs that share records shade one after another, so that a tile's answers from a
-        // record are still held when the next VPL asks it (see RecordAnswers).
+        // record are still held when the next VPL asks it (see RecordAnswers): in Morton
+        // order of cells about the cache's scale (neighbouring VPLs share records), and by
+        // their record triples within a cell.
+        const Vec3 lo = m_accel.boundsMin();
+        const float invCell = 1.0f / std::max(m_cache->scale(), 1e-6f);
         auto key = [&](uint32_t v) {
-            std::array<uint32_t, kAssignedRecords> k;
-            k.fill(kInvalidId);
-            std::copy(m_records[v].slot, m_records[v].slot + m_records[v].count, k.begin());
-            std::sort(k.begin(), k.end());
-            return k;
+            std::array<uint32_t, kAssignedRecords> slots;
+            slots.fill(kInvalidId);
+            std::copy(m_records[v].slot, m_records[v].slot + m_records[v].count, slots.begin());
+            std::sort(slots.begin(), slots.end());
+            const Vec3 c = (m_vpls[v].p - lo) * invCell;
+            auto axis = [](float x) { return uint32_t(std::clamp(x, 0.0f, 1023.0f)); };
+            return std::make_pair(mortonCode(axis(c.x), axis(c.y), axis(c.z)), slots);
         };
-        std::vector<std::array<uint32_t, kAssignedRecords>> keys(m_vpls.size());
+        std::vector<std::pair<uint32_t, std::array<uint32_t, kAssignedRecords>>> keys(
+            m_vpls.size());
         for (uint32_t v = 0; v < m_vpls.size(); ++v) keys[v] = key(v);
         std::sort(m_vplOrder.begin(), m_vplOrder.end(),
                   [&](uint32_t a, uint32_t b) { return keys[a] < keys[b]; });
