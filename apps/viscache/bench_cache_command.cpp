@@ -1,6 +1,5 @@
 // `viscache bench refine` and `viscache bench visibility`: the visibility cache measured.
 #include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <chrono>

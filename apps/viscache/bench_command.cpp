@@ -1,6 +1,5 @@
 // `viscache bench ...`: measurements printed as JSON, baselines measured in the same run.
 #include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <chrono>

@@ -1,7 +1,6 @@
 // `viscache bench ir`: instant radiosity with the three visibility modes at equal VPLs
 // (paper 4.1, Figures 6 and 7): frame times, their breakdown, and the error of each mode's
 // accumulated image against a converged `ir` image with exact visibility.
-#include <tbb/task_arena.h>
 
 #include <chrono>
 

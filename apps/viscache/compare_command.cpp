@@ -1,6 +1,5 @@
 // `viscache compare`: integrators (path, cache-path from bounce 1 and 2, ir with each
 // visibility mode) at equal wall time.
-#include <tbb/task_arena.h>
 
 #include <chrono>
 #include <filesystem>
@@ -64,9 +63,9 @@ std::vector<Run> parseIntegrators(const std::string& list) {
             r.visibility = *parseVplVisibility(item.substr(3));
             r.name = "ir-" + item.substr(3);
         } else {
-            throw Error("--integrators: unknown method " + item +
-                        " (available: path, cache-path-b1, cache-path-b2, ir:exact, "
-                        "ir:shadowmap, ir:cache)");
+            throw UsageError("--integrators: unknown method " + item +
+                             " (available: path, cache-path-b1, cache-path-b2, ir:exact, "
+                             "ir:shadowmap, ir:cache)");
         }
         runs.push_back(r);
     }

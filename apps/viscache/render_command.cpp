@@ -68,8 +68,8 @@ int runRender(const RenderOptions& o) {
     const std::atomic<bool>& stop = installInterruptHandlers();
     auto threads = applyCommonOptions(o.common);
     if (o.integrator != "path" && o.integrator != "cache-path" && o.integrator != "ir")
-        throw Error("--integrator " + o.integrator +
-                    ": unknown integrator (available: path, cache-path, ir)");
+        throw UsageError("--integrator " + o.integrator +
+                         ": unknown integrator (available: path, cache-path, ir)");
     auto [exrPath, pngPath] = outputPaths(o.out);
 
     auto setup = openScene(o.scene, o.common, o.res);

@@ -532,6 +532,17 @@ std::vector<Case> cases() {
                  {"--threads"}});
     t.push_back(
         {"UnknownOption", {{"bad.pbrt", kGoodScene}}, render({"--sppp", "4"}), 2, {"--sppp"}});
+    t.push_back({"UnknownIntegrator",
+                 {{"bad.pbrt", kGoodScene}},
+                 render({"--integrator", "bdpt"}),
+                 2,
+                 {"--integrator bdpt: unknown integrator"}});
+    t.push_back({"CompareUnknownMethod",
+                 {{"bad.pbrt", kGoodScene}},
+                 {"compare", "{dir}/bad.pbrt", "--time", "1", "--integrators", "path,bdpt",
+                  "--quiet", "--out-dir", "{dir}/cmp", "--json", "{dir}/cmp.json"},
+                 2,
+                 {"--integrators: unknown method bdpt"}});
     t.push_back({"CacheMemoryMalformed",
                  {},
                  {"cache", "build", "--cache-memory", "12Q", "--quiet", "--out", "{dir}/x.vcache"},
