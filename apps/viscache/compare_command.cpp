@@ -108,6 +108,8 @@ Image sideBySide(const std::vector<Image>& top, const std::vector<Image>& below)
 
 int runCompare(const CompareOptions& o) {
     auto threads = applyCommonOptions(o.common);
+    // A mistyped method is a usage error before any work or output directory.
+    const std::vector<Run> runs = parseIntegrators(o.integrators);
     auto setup = openScene(o.scene, o.common, o.res);
     const PerspectiveCamera& camera = *setup->camera;
     std::filesystem::create_directories(o.outDir);
@@ -117,7 +119,6 @@ int runCompare(const CompareOptions& o) {
 
     PathTracerSettings pathSettings;
     pathSettings.maxDepth = o.maxDepth >= 0 ? o.maxDepth : setup->scene.maxDepth;
-    const std::vector<Run> runs = parseIntegrators(o.integrators);
     nlohmann::json results = nlohmann::json::object();
     std::vector<Image> images, errors;
     double pathRelMse = 0;

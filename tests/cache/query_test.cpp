@@ -274,13 +274,22 @@ TEST(CacheQuery, HalfBitsAtMostIsTheLargestHalfNotAbove) {
 
 TEST(CacheQuery, HalfBitsAtMostSelectIsHalfBitsAtMost) {
     // The batched lookups use the branchless form: it must give the same bits for every
-    // float, negative, subnormal, infinite and NaN ones included (every 97th bit pattern).
-    for (uint64_t b = 0; b <= 0xffffffffull; b += 97) {
-        const uint32_t bits = uint32_t(b);
+    // float: every 97th bit pattern, and the special values and boundaries by name.
+    auto same = [](uint32_t bits) {
         float t;
         std::memcpy(&t, &bits, sizeof t);
-        ASSERT_EQ(detail::halfBitsAtMostSelect(t), uint32_t(detail::halfBitsAtMost(t))) << bits;
-    }
+        return detail::halfBitsAtMostSelect(t) == uint32_t(detail::halfBitsAtMost(t));
+    };
+    for (uint64_t b = 0; b <= 0xffffffffull; b += 97) ASSERT_TRUE(same(uint32_t(b))) << b;
+    const uint32_t special[] = {
+        0x00000000u, 0x80000000u,               // +0, -0
+        0x7f800000u, 0xff800000u,               // +inf, -inf
+        0x7fc00000u, 0xffc00000u,               // NaNs
+        0x00000001u, 0x007fffffu,               // float subnormals
+        0x38800000u, 0x387fffffu,               // 2^-14 (smallest normal half) and just below
+        0x477fe000u, 0x477fffffu, 0x47800000u,  // 65504 (largest half), above, 2^16
+    };
+    for (uint32_t bits : special) EXPECT_TRUE(same(bits)) << bits;
 }
 
 }  // namespace

@@ -3,11 +3,11 @@
 #include <tbb/parallel_for.h>
 
 #include <cmath>
-#include <mutex>
 #include <vector>
 
 #include "support/cache_config.h"
 #include "support/film_helpers.h"
+#include "viscache/cache/path_extension.h"
 #include "viscache/cache/refinement.h"
 #include "viscache/render/cache_backend.h"
 #include "viscache/render/cache_path_tracer.h"
@@ -70,21 +70,15 @@ TEST(CachePath, SnapStaysCloseToPathAndCountsUtility) {
 }
 
 // SPEC 5: every cached vertex credits its record 1 / bounce. Lookups tally on the threads
-// that run them; after flushUtility the cache holds exactly those credits, from every thread.
+// that run them; after flushUtility each record holds exactly its credits, from every thread.
 TEST(CachePath, FlushedUtilityIsOneOverBouncePerCachedVertex) {
     CornellWithCache c;
     CacheBackendSettings settings;
     settings.fromBounce = 1;
     CacheBackend backend(c.accel, c.cache, *c.grid, settings);
-    auto total = [&] {
-        double sum = 0.0;
-        for (uint32_t s : c.cache.liveSlots()) sum += c.cache.utility(s);
-        return sum;
-    };
-    const double before = total();
+    constexpr int kBatches = 64;
     constexpr size_t kBatch = 512;
-    double expected = 0.0;
-    tbb::parallel_for(0, 64, [&](int b) {
+    auto queriesOf = [](int b) {
         Rng rng(hashSeed(11, uint64_t(b)));
         std::vector<ExtensionQuery> queries(kBatch);
         for (size_t i = 0; i < kBatch; ++i) {
@@ -93,21 +87,42 @@ TEST(CachePath, FlushedUtilityIsOneOverBouncePerCachedVertex) {
             Vec3 dir = normalize(Vec3(rng.nextFloat() - 0.5f, 1.0f, rng.nextFloat() - 0.5f));
             queries[i] = {p, Vec3(0, 1, 0), dir, 1 + int(i % 3), false, rng.nextFloat()};
         }
+        return queries;
+    };
+    // What each record must gain: the records that answer the same lookups one thread
+    // asks directly (BVH fallbacks answer without a record and earn nothing).
+    PathExtender extender(c.accel, c.cache, *c.grid);
+    std::vector<double> expected(c.cache.capacity(), 0.0), before(c.cache.capacity(), 0.0);
+    double credited = 0.0;
+    for (int b = 0; b < kBatches; ++b) {
+        const std::vector<ExtensionQuery> queries = queriesOf(b);
+        std::vector<PathExtender::Query> asked(kBatch);
+        for (size_t i = 0; i < kBatch; ++i)
+            asked[i] = {queries[i].p, queries[i].ng, queries[i].dir, queries[i].u};
+        std::vector<CachedHit> hits(kBatch);
+        std::unique_ptr<bool[]> found(new bool[kBatch]);
+        extender.snapBatch(asked.data(), kBatch, hits.data(), found.get());
+        for (size_t i = 0; i < kBatch; ++i)
+            if (found[i] && hits[i].record != kInvalidId) {
+                expected[hits[i].record] += 1.0 / queries[i].bounce;
+                credited += 1.0 / queries[i].bounce;
+            }
+    }
+    EXPECT_GT(credited, 1000.0);
+    for (uint32_t s : c.cache.liveSlots()) before[s] = c.cache.utility(s);
+
+    tbb::parallel_for(0, kBatches, [&](int b) {
+        const std::vector<ExtensionQuery> queries = queriesOf(b);
         std::vector<SurfaceHit> hits(kBatch);
         std::unique_ptr<bool[]> found(new bool[kBatch]);
         backend.nextVertices(queries.data(), kBatch, hits.data(), found.get());
-        double credit = 0.0;
-        for (size_t i = 0; i < kBatch; ++i)  // cached hits know no triangle; exact ones do
-            if (found[i] && hits[i].primId == kInvalidId) credit += 1.0 / queries[i].bounce;
-        static std::mutex m;
-        std::lock_guard<std::mutex> lock(m);
-        expected += credit;
     });
-    EXPECT_GT(expected, 1000.0);
     backend.flushUtility();
-    EXPECT_NEAR(total() - before, expected, 1e-4 * expected);
     backend.flushUtility();  // nothing twice
-    EXPECT_NEAR(total() - before, expected, 1e-4 * expected);
+    for (uint32_t s : c.cache.liveSlots()) {
+        const double gained = double(c.cache.utility(s)) - before[s];
+        ASSERT_NEAR(gained, expected[s], 1e-4 * (1.0 + expected[s])) << "record " << s;
+    }
 }
 
 }  // namespace

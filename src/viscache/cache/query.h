@@ -164,7 +164,10 @@ inline void mapSeesBatch(const MapLayout& layout, DistanceMap map, Vec3 origin,
         float slope = minf(kMaxSlope, std::sqrt(maxf(0.0f, 1.0f - c * c)) / maxf(c, 1e-30f));
         thresholdBits[k] =
             detail::halfBitsAtMostSelect(dist * (1.0f - kDepthBias) - dist * texelAngle * slope);
-        float fx = (u + 1.0f) * halfR - 0.5f, fy = (v + 1.0f) * halfR - 0.5f;
+        // In [-0.5, R - 0.5] for captured directions; the clamp also keeps the conversion
+        // below defined for targets that are not looked up (NaN coordinates among them).
+        float fx = minf(maxf((u + 1.0f) * halfR - 0.5f, -0.5f), 2.0f * halfR);
+        float fy = minf(maxf((v + 1.0f) * halfR - 0.5f, -0.5f), 2.0f * halfR);
         // fx, fy >= -0.5: truncation after +1 is floor, without a libm call.
         int32_t x0 = int32_t(fx + 1.0f) - 1, y0 = int32_t(fy + 1.0f) - 1;
         x0s[k] = x0;

@@ -207,7 +207,7 @@ bool RecordGrid::pick(Vec3 p, Vec3 n, Vec3 dir, float u, uint32_t* slot, uint32_
     const Lanes faces = lanes.nx * dir.x + lanes.ny * dir.y + lanes.nz * dir.z;
     const Masks keep = (rank < kPicked) & (faces >= 0.0f) & (weights > 0.0f);
     const Lanes e = (Lanes)((Masks)weights & keep);
-    // Running sums before each lane: {0, e0, e0 + e1, e0 + e1 + e2}.
+    // Running sums before each lane: {0, e0, e0 + e1, e0 + e1 + e2} up to rounding.
     const Lanes zero = splat(0.0f);
     const Lanes previous = __builtin_shufflevector(zero, e, 0, 4, 5, 6);        // {0, e0, e1, e2}
     const Lanes pairs = previous + __builtin_shufflevector(zero, previous, 0, 4, 5, 6);
@@ -215,9 +215,11 @@ bool RecordGrid::pick(Vec3 p, Vec3 n, Vec3 dir, float u, uint32_t* slot, uint32_
     const float total = before[3] + e[3];
     if (!(total > 0.0f)) return false;
     // The candidate whose interval [before, before + e) of the running sum holds u * total:
-    // the last kept lane starting at or below it (the first kept lane starts at 0, so there
-    // is one).
-    const Masks holds = (e > 0.0f) & (before <= u * total);
+    // the last kept lane starting at or below it. The first kept lane starts at exactly 0,
+    // so with the target clamped at 0 (also for a NaN u) there is one and bits != 0.
+    const float scaled = u * total;
+    const float target = scaled > 0.0f ? scaled : 0.0f;
+    const Masks holds = (e > 0.0f) & (before <= target);
     const int bits = (holds[0] & 1) | (holds[1] & 2) | (holds[2] & 4) | (holds[3] & 8);
     const int chosen = 31 - __builtin_clz(unsigned(bits));
     *slot = list.slot[chosen];
