@@ -157,11 +157,17 @@ RecordGrid::CandidateLanes RecordGrid::laneWeights(const CandidateList& list, Ve
 
 namespace {
 
-/// Place of candidate i when ranked by w, highest first, ties in list order (as
-/// insertByWeight ranks them), without branches.
-inline int rankOf(const float* w, int i) {
-    int rank = 0;
-    for (int j = 0; j < kGridCandidates; ++j) rank += int(w[j] > w[i]) | int(j < i && w[j] == w[i]);
+/// Place of each candidate when ranked by w, highest first, ties in list order (as
+/// insertByWeight ranks them), as lanes and without branches: a path vertex's candidates
+/// are in random order, and branches on their ranks would mostly be mispredicted.
+Masks laneRanks(Lanes w) {
+    const Masks lane = {0, 1, 2, 3};
+    Masks rank = {0, 0, 0, 0};
+    for (int j = 0; j < kGridCandidates; ++j) {
+        const Lanes wj = splat(w[j]);
+        const Masks jj = {j, j, j, j};
+        rank -= (wj > w) | ((wj == w) & (jj < lane));
+    }
     return rank;
 }
 
@@ -174,14 +180,13 @@ size_t RecordGrid::weightedNearest(const VisibilityCache& cache, Vec3 p, Vec3 n,
     Vec3 centre;
     const CandidateList& list = m_lists[cellOf(p, &centre) * 6 + normalBin(n)];
     const CandidateLanes lanes = laneWeights(list, centre, p, n);
-    alignas(16) float w[kGridCandidates];
-    std::memcpy(w, &lanes.w, sizeof w);
+    const Masks ranks = laneRanks(lanes.w);
     size_t count = 0;
     for (int i = 0; i < kGridCandidates; ++i) {
-        const int rank = rankOf(w, i);
-        if (!(w[i] > 0.0f) || size_t(rank) >= k) continue;
+        const int rank = ranks[i];
+        if (!(lanes.w[i] > 0.0f) || size_t(rank) >= k) continue;
         ++count;
-        weights[rank] = w[i];
+        weights[rank] = lanes.w[i];
         slots[rank] = list.slot[i];
         if (normals) normals[rank] = Vec3(lanes.nx[i], lanes.ny[i], lanes.nz[i]);
         if (serials) serials[rank] = list.serial[i];
@@ -193,17 +198,9 @@ bool RecordGrid::pick(Vec3 p, Vec3 n, Vec3 dir, float u, uint32_t* slot, uint32_
     Vec3 centre;
     const CandidateList& list = m_lists[cellOf(p, &centre) * 6 + normalBin(n)];
     const CandidateLanes lanes = laneWeights(list, centre, p, n);
-    // The kPicked highest (ranked as rankOf ranks), and only those whose hemisphere holds
-    // dir, as masks over the lanes: a path vertex's candidates are in random order, and
-    // branches on their ranks would mostly be mispredicted.
+    // The kPicked highest, and only those whose hemisphere holds dir, as masks over the lanes.
     const Lanes weights = lanes.w;
-    const Masks lane = {0, 1, 2, 3};
-    Masks rank = {0, 0, 0, 0};
-    for (int j = 0; j < kGridCandidates; ++j) {
-        const Lanes wj = splat(weights[j]);
-        const Masks jj = {j, j, j, j};
-        rank -= (wj > weights) | ((wj == weights) & (jj < lane));
-    }
+    const Masks rank = laneRanks(weights);
     const Lanes faces = lanes.nx * dir.x + lanes.ny * dir.y + lanes.nz * dir.z;
     const Masks keep = (rank < kPicked) & (faces >= 0.0f) & (weights > 0.0f);
     const Lanes e = (Lanes)((Masks)weights & keep);
