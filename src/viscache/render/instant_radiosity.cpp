@@ -8,6 +8,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <numeric>
 
@@ -312,18 +313,37 @@ Color InstantRadiosity::directLight(const ShadingPoint& sp, Rng& rng) const {
 
 namespace {
 
-/// A tile's pixels as structure of arrays, reused by each thread from tile to tile.
+/// Four floats (or comparison masks: -1 where true) for the dense loops over a tile's pixels:
+/// one SSE register, the portable build's widest.
+typedef float Lanes __attribute__((vector_size(16)));
+typedef int32_t LaneMasks __attribute__((vector_size(16)));
+constexpr int kLanes = 4;
+inline Lanes loadLanes(const float* p) {
+    Lanes v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+}
+inline void storeLanes(float* p, Lanes v) { std::memcpy(p, &v, sizeof v); }
+inline float laneSum(Lanes v) {
+    float s = 0.0f;
+    for (int l = 0; l < kLanes; ++l) s += v[l];
+    return s;
+}
+
+/// A tile's pixels as structure of arrays, reused by each thread from tile to tile; padded
+/// to whole lanes with pixels at the origin with zero normals (their G is 0).
 struct TileArrays {
-    std::vector<float> px, py, pz, nx, ny, nz, gx, gy, gz, G, dr, dg, db;
+    std::vector<float> px, py, pz, nx, ny, nz, gx, gy, gz, G, GV, dr, dg, db, lambertian;
     std::vector<Color> glossy;
-    std::vector<int> active;
-    std::vector<uint8_t> lambertian;
+    std::vector<int> active, glossyPixels;
+    std::vector<uint8_t> litChunks;  // per RecordAnswers::kChunk pixels: some pixel is lit
     void resize(size_t n) {
-        for (auto* v : {&px, &py, &pz, &nx, &ny, &nz, &gx, &gy, &gz, &G, &dr, &dg, &db})
-            v->resize(n);
+        for (auto* v :
+             {&px, &py, &pz, &nx, &ny, &nz, &gx, &gy, &gz, &G, &GV, &dr, &dg, &db, &lambertian})
+            v->assign(n, 0.0f);
         glossy.resize(n);
         active.resize(n);
-        lambertian.resize(n);
+        glossyPixels.clear();
     }
 };
 
@@ -331,77 +351,88 @@ struct TileArrays {
 /// kEntries VPLs' assignments. A record's answer for a pixel does not depend on the VPL
 /// that asks, and VPLs near each other share records (bedroom: about 4200 assignments per
 /// frame name about 1500 records), so most answers are computed once per tile instead of
-/// once per VPL.
+/// once per VPL. Answers are computed in chunks of kChunk pixels, the chunks some VPL lights:
+/// whole rows would hold half as many answers again as are asked; single pixels would cost
+/// gathers in the loops that combine the rows.
 struct RecordAnswers {
     static constexpr int kEntries = 32;
+    static constexpr int kChunk = 16;
     uint32_t slot[kEntries];
     uint64_t used[kEntries];
     uint64_t clock = 0;
     int pixels = 0;
-    std::vector<float> values;  // kEntries x pixels; NaN: not computed yet
+    std::vector<float> values;  // kEntries x pixels; finite (0 until computed)
+    std::vector<uint8_t> done;  // kEntries x pixels / kChunk: chunk computed
 
+    /// `count`: a multiple of kChunk.
     void reset(int count) {
         pixels = count;
-        values.resize(size_t(kEntries) * size_t(count));
+        values.assign(size_t(kEntries) * size_t(count), 0.0f);
+        done.assign(size_t(kEntries) * size_t(count / kChunk), 0);
         std::fill(slot, slot + kEntries, kInvalidId);
         std::fill(used, used + kEntries, uint64_t(0));
         clock = 0;
     }
-    /// The answers of record `s`: held ones, or a fresh row in place of the least recently
-    /// used (never one of the current VPL's records: those were just used).
-    float* of(uint32_t s) {
+    /// Entry of record `s`: a held one, or that of the least recently used record, emptied
+    /// (never one of the current VPL's records: those were just used).
+    int of(uint32_t s) {
         ++clock;
         int victim = 0;
         for (int e = 0; e < kEntries; ++e) {
             if (slot[e] == s) {
                 used[e] = clock;
-                return &values[size_t(e) * size_t(pixels)];
+                return e;
             }
             if (used[e] < used[victim]) victim = e;
         }
         slot[victim] = s;
         used[victim] = clock;
-        float* row = &values[size_t(victim) * size_t(pixels)];
-        std::fill(row, row + pixels, std::numeric_limits<float>::quiet_NaN());
-        return row;
+        std::fill_n(chunksDone(victim), pixels / kChunk, uint8_t(0));
+        return victim;
     }
+    float* row(int e) { return &values[size_t(e) * size_t(pixels)]; }
+    uint8_t* chunksDone(int e) { return &done[size_t(e) * size_t(pixels / kChunk)]; }
 };
 
 }  // namespace
 
 void InstantRadiosity::shade(const ShadingPoint* points, int count, Color* out) const {
-    // Structure of arrays for the loops over a tile's pixels, which the compiler vectorises.
+    // Structure of arrays for the loops over a tile's pixels, which run in lanes.
     static thread_local TileArrays a;
-    a.resize(size_t(count));
+    constexpr int kChunk = RecordAnswers::kChunk;
+    static_assert(kChunk % kLanes == 0);
+    const int padded = (count + kChunk - 1) / kChunk * kChunk;
+    a.resize(size_t(padded));
     for (int i = 0; i < count; ++i) {
         const ShadingPoint& s = points[i];
         a.px[i] = s.p.x, a.py[i] = s.p.y, a.pz[i] = s.p.z;
         a.nx[i] = s.ns.x, a.ny[i] = s.ns.y, a.nz[i] = s.ns.z;
         a.gx[i] = s.ng.x, a.gy[i] = s.ng.y, a.gz[i] = s.ng.z;
-        a.dr[i] = a.dg[i] = a.db[i] = 0.0f;  // Lambertian pixels: sum of VPL light * G V
-        a.glossy[i] = Color();               // other pixels: sum of f_x f_y Phi G V
-        a.lambertian[i] = s.lambertian;
+        a.glossy[i] = Color();  // other pixels: sum of f_x f_y Phi G V (dr, dg, db: of G V)
+        a.lambertian[i] = s.lambertian ? 1.0f : 0.0f;
+        if (!s.lambertian) a.glossyPixels.push_back(i);
     }
     const float* px = a.px.data(); const float* py = a.py.data(); const float* pz = a.pz.data();
     const float* nx = a.nx.data(); const float* ny = a.ny.data(); const float* nz = a.nz.data();
     const float* gx = a.gx.data(); const float* gy = a.gy.data(); const float* gz = a.gz.data();
     float* G = a.G.data();
+    float* GV = a.GV.data();  // G times visibility, 0 where not lit
+    float *dr = a.dr.data(), *dg = a.dg.data(), *db = a.db.data();
+    const float* lam = a.lambertian.data();
     int* active = a.active.data();
+    a.litChunks.resize(size_t(padded / kChunk));
+    uint8_t* litChunks = a.litChunks.data();
     const float minD2 = m_minDistanceSquared;
     const VplVisibility mode = m_settings.visibility;
     const bool assumeVisible = m_settings.assumeVisible;
+    const bool cacheRows = mode == VplVisibility::kCache && !assumeVisible;
     const size_t texels = m_mapLayout ? m_mapLayout->texelCount() : 0;
     uint64_t uncaptured = 0;
     alignas(64) float ax[kMaxBatch], ay[kMaxBatch], az[kMaxBatch], anx[kMaxBatch],
         any[kMaxBatch], anz[kMaxBatch], V[kMaxBatch];
 
     static thread_local RecordAnswers answers;
-    if (mode == VplVisibility::kCache && m_settings.reuseRecordAnswers && !assumeVisible)
-        answers.reset(count);
-    alignas(64) float sees[kAssignedRecords][kMaxBatch];
-    alignas(64) float mx[kMaxBatch], my[kMaxBatch], mz[kMaxBatch], mnx[kMaxBatch], mny[kMaxBatch],
-        mnz[kMaxBatch], computed[kMaxBatch];
-    int missing[kMaxBatch];
+    if (cacheRows) answers.reset(padded);
 
     for (const uint32_t v : m_vplOrder) {
         const Vpl& vpl = m_vpls[v];
@@ -410,7 +441,7 @@ void InstantRadiosity::shade(const ShadingPoint* points, int count, Color* out) 
         const float vnx = vn.x, vny = vn.y, vnz = vn.z;
         const float vgx = vpl.ng.x, vgy = vpl.ng.y, vgz = vpl.ng.z;
         // Clamped geometry term, zero where either side faces away.
-        for (int i = 0; i < count; ++i) {
+        for (int i = 0; i < padded; ++i) {
             float dx = vx - px[i], dy = vy - py[i], dz = vz - pz[i];
             float d2 = dx * dx + dy * dy + dz * dz;
             float cx = nx[i] * dx + ny[i] * dy + nz[i] * dz;
@@ -421,104 +452,158 @@ void InstantRadiosity::shade(const ShadingPoint* points, int count, Color* out) 
             // cos_x cos_y / d^2 = (n_x . d)(n_y . -d) / d^4 before clamping d^2 from below.
             G[i] = front ? cx * cy / (d2 * std::max(d2, minD2)) : 0.0f;
         }
-        int lit = 0;
-        for (int i = 0; i < count; ++i)
-            if (G[i] > 0.0f) active[lit++] = i;
         const Color c = m_vplColor[v];
         const Material* vm = vpl.lambertian ? nullptr : m_scene.materials[vpl.materialId].get();
         float utility[kAssignedRecords] = {};
 
-        // The lit pixels in batches, packed for the lookups' vectorised loops. Large tiles
-        // matter here: each VPL's map (or its records' maps) is fetched from memory once
-        // per tile, and the fetches, not the arithmetic, bound the lookups.
-        for (int b0 = 0; b0 < lit; b0 += kMaxBatch) {
-            const int n = std::min(kMaxBatch, lit - b0);
-            const int* act = active + b0;
-            for (int k = 0; k < n; ++k) {
-                int i = act[k];
-                ax[k] = px[i], ay[k] = py[i], az[k] = pz[i];
-                anx[k] = gx[i], any[k] = gy[i], anz[k] = gz[i];
+        if (cacheRows) {
+            // Cache mode: whole rows of the records' answers, combined in lanes.
+            if (!m_settings.reuseRecordAnswers) answers.reset(padded);
+            const AssignedRecords& records = m_records[v];
+            const float* rows[kAssignedRecords] = {};
+            float weight[kAssignedRecords] = {};
+            const int chunks = padded / kChunk;
+            for (int ch = 0; ch < chunks; ++ch) {
+                bool any = false;
+                for (int i = ch * kChunk; i < (ch + 1) * kChunk; ++i) any |= G[i] > 0.0f;
+                litChunks[ch] = any;
             }
-            const TargetBatch batch{ax, ay, az, anx, any, anz, n};
-            if (assumeVisible) {
-                for (int k = 0; k < n; ++k) V[k] = 1.0f;
-            } else if (mode == VplVisibility::kExact) {
-                for (int k = 0; k < n; ++k) {
-                    Vec3 x(ax[k], ay[k], az[k]), g(anx[k], any[k], anz[k]);
-                    Vec3 d = vpl.p - x;
-                    float dist = length(d);
-                    Vec3 dir = d / dist;
-                    Ray r{m_accel.offsetOrigin(x, g, dir), dir, 0.0f,
-                          dist * (1.0f - 1e-3f) - m_accel.epsilon()};
-                    V[k] = r.tMax <= 0.0f || !m_accel.occluded(r) ? 1.0f : 0.0f;
+            for (int r = 0; r < records.count; ++r) {
+                const uint32_t slot = records.slot[r];
+                const int e = answers.of(slot);
+                float* row = answers.row(e);
+                uint8_t* done = answers.chunksDone(e);
+                const Record& rec = m_cache->record(slot);
+                // Runs of lit chunks not computed yet, a batch each.
+                for (int ch = 0; ch < chunks;) {
+                    if (!litChunks[ch] || done[ch]) {
+                        ++ch;
+                        continue;
+                    }
+                    const int first = ch;
+                    while (ch < chunks && litChunks[ch] && !done[ch] &&
+                           (ch - first + 1) * kChunk <= kMaxBatch)
+                        done[ch++] = 1;
+                    const int b0 = first * kChunk, n = (ch - first) * kChunk;
+                    mapSeesBatch(
+                        m_cache->layout(), m_cache->distanceMap(slot), rec.p, rec.frame,
+                        TargetBatch{px + b0, py + b0, pz + b0, gx + b0, gy + b0, gz + b0, n},
+                        row + b0);
                 }
-            } else if (mode == VplVisibility::kShadowMap) {
-                mapSeesBatch(*m_mapLayout, DistanceMap{&m_maps[v * texels], 1}, vpl.p, m_mapFrames[v], batch, V);
-                for (int k = 0; k < n; ++k) V[k] = std::max(0.0f, V[k]);
-            } else if (!m_settings.reuseRecordAnswers) {
-                uncaptured +=
-                    uint64_t(assignedVisibilityBatch(*m_cache, m_records[v], batch, V, utility));
-                for (int k = 0; k < n; ++k) V[k] = std::max(0.0f, V[k]);
+                rows[r] = row;
+                weight[r] = records.weight[r];
+            }
+            // Absent records weigh 0 (any row stands in); none at all: nothing captures.
+            for (int r = records.count; r < kAssignedRecords; ++r) rows[r] = rows[0];
+            if (records.count == 0) {
+                for (int i = 0; i < padded; ++i) uncaptured += G[i] > 0.0f ? 1 : 0;
+                std::fill(GV, GV + padded, 0.0f);
             } else {
-                // Each record's answers: those the tile's pixels still lack are computed in
-                // one batch, the rest were computed for an earlier VPL.
-                const AssignedRecords& records = m_records[v];
-                for (int r = 0; r < records.count; ++r) {
-                    const uint32_t slot = records.slot[r];
-                    float* held = answers.of(slot);
-                    int lacking = 0;
-                    for (int k = 0; k < n; ++k) {
-                        if (!std::isnan(held[act[k]])) continue;
-                        mx[lacking] = ax[k], my[lacking] = ay[k], mz[lacking] = az[k];
-                        mnx[lacking] = anx[k], mny[lacking] = any[k], mnz[lacking] = anz[k];
-                        missing[lacking++] = act[k];
-                    }
-                    if (lacking > 0) {
-                        const Record& rec = m_cache->record(slot);
-                        mapSeesBatch(m_cache->layout(), m_cache->distanceMap(slot), rec.p,
-                                     rec.frame, TargetBatch{mx, my, mz, mnx, mny, mnz, lacking},
-                                     computed);
-                        for (int j = 0; j < lacking; ++j) held[missing[j]] = computed[j];
-                    }
-                    for (int k = 0; k < n; ++k) sees[r][k] = held[act[k]];
+                // As combineAssignedAnswers: records that do not capture a pixel's direction
+                // weigh 0; the normalised weights of lit pixels are the records' utility.
+                const Lanes zero = {}, one = zero + 1.0f;
+                const Lanes w0 = zero + weight[0], w1 = zero + weight[1], w2 = zero + weight[2];
+                Lanes u0 = zero, u1 = zero, u2 = zero;
+                LaneMasks lost = {};
+                for (int i = 0; i < padded; i += kLanes) {
+                    const Lanes s0 = loadLanes(rows[0] + i), s1 = loadLanes(rows[1] + i),
+                                s2 = loadLanes(rows[2] + i), g = loadLanes(G + i);
+                    const Lanes c0 = s0 < zero ? zero : w0, c1 = s1 < zero ? zero : w1,
+                                c2 = s2 < zero ? zero : w2;
+                    const Lanes total = c0 + c1 + c2;
+                    const LaneMasks captured = total > zero, lit = g > zero;
+                    const Lanes inv = captured ? one / total : zero;
+                    const Lanes n0 = c0 * inv, n1 = c1 * inv, n2 = c2 * inv;
+                    u0 += lit ? n0 : zero;
+                    u1 += lit ? n1 : zero;
+                    u2 += lit ? n2 : zero;
+                    lost -= lit & ~captured;
+                    const Lanes gv = g * (n0 * s0 + n1 * s1 + n2 * s2);
+                    storeLanes(GV + i, gv > zero ? gv : zero);
                 }
-                // Records that do not capture a pixel's direction weigh 0; none: occluded.
-                uncaptured += uint64_t(combineAssignedAnswers(records, sees, n, V, utility));
-                for (int k = 0; k < n; ++k) V[k] = std::max(0.0f, V[k]);
+                utility[0] = laneSum(u0), utility[1] = laneSum(u1), utility[2] = laneSum(u2);
+                for (int l = 0; l < kLanes; ++l) uncaptured += uint64_t(lost[l]);
             }
-
-            for (int k = 0; k < n; ++k) {
-                int i = act[k];
-                float gv = G[i] * V[k];
-                if (!(gv > 0.0f)) continue;
-                if (a.lambertian[i] && vpl.lambertian) {
-                    a.dr[i] += c.r * gv;
-                    a.dg[i] += c.g * gv;
-                    a.db[i] += c.b * gv;
-                    continue;
+        } else {
+            // Exact rays and shadow maps: only the lit pixels are asked, packed in batches
+            // for the lookups' vectorised loops.
+            int lit = 0;
+            for (int i = 0; i < padded; ++i) {
+                GV[i] = 0.0f;
+                if (G[i] > 0.0f) active[lit++] = i;
+            }
+            for (int b0 = 0; b0 < lit; b0 += kMaxBatch) {
+                const int n = std::min(kMaxBatch, lit - b0);
+                const int* act = active + b0;
+                for (int k = 0; k < n; ++k) {
+                    int i = act[k];
+                    ax[k] = px[i], ay[k] = py[i], az[k] = pz[i];
+                    anx[k] = gx[i], any[k] = gy[i], anz[k] = gz[i];
                 }
-                // Glossy on either end: evaluate the BSDFs for this pair.
+                if (assumeVisible) {
+                    for (int k = 0; k < n; ++k) V[k] = 1.0f;
+                } else if (mode == VplVisibility::kExact) {
+                    for (int k = 0; k < n; ++k) {
+                        Vec3 x(ax[k], ay[k], az[k]), g(anx[k], any[k], anz[k]);
+                        Vec3 d = vpl.p - x;
+                        float dist = length(d);
+                        Vec3 dir = d / dist;
+                        Ray r{m_accel.offsetOrigin(x, g, dir), dir, 0.0f,
+                              dist * (1.0f - 1e-3f) - m_accel.epsilon()};
+                        V[k] = r.tMax <= 0.0f || !m_accel.occluded(r) ? 1.0f : 0.0f;
+                    }
+                } else {
+                    mapSeesBatch(*m_mapLayout, DistanceMap{&m_maps[v * texels], 1}, vpl.p,
+                                 m_mapFrames[v], TargetBatch{ax, ay, az, anx, any, anz, n}, V);
+                }
+                for (int k = 0; k < n; ++k) {
+                    const float gv = G[act[k]] * std::max(0.0f, V[k]);
+                    GV[act[k]] = gv > 0.0f ? gv : 0.0f;
+                }
+            }
+        }
+
+        if (vpl.lambertian) {
+            // Lambertian pairs in lanes (GV is 0 where unlit, lam 0 for glossy pixels); a
+            // glossy pixel evaluates its BSDF for the pair.
+            for (int i = 0; i < padded; ++i) {
+                const float gv = GV[i] * lam[i];
+                dr[i] += c.r * gv;
+                dg[i] += c.g * gv;
+                db[i] += c.b * gv;
+            }
+            for (const int i : a.glossyPixels) {
+                const float gv = GV[i];
+                if (!(gv > 0.0f)) continue;
                 const ShadingPoint& s = points[i];
-                Vec3 dir = normalize(vpl.p - s.p);
-                Color fy =
-                    vm ? vm->eval(vpl.uv, vpl.woLocal, vpl.frame.toLocal(-dir)) * vpl.power : c;
-                if (a.lambertian[i]) {
-                    a.dr[i] += fy.r * gv;
-                    a.dg[i] += fy.g * gv;
-                    a.db[i] += fy.b * gv;
+                const Vec3 dir = normalize(vpl.p - s.p);
+                a.glossy[i] += s.material->eval(s.uv, s.woLocal, s.frame.toLocal(dir)) * c * gv;
+            }
+        } else {
+            // A glossy VPL: its BSDF for every lit pixel.
+            for (int i = 0; i < count; ++i) {
+                const float gv = GV[i];
+                if (!(gv > 0.0f)) continue;
+                const ShadingPoint& s = points[i];
+                const Vec3 dir = normalize(vpl.p - s.p);
+                const Color fy = vm->eval(vpl.uv, vpl.woLocal, vpl.frame.toLocal(-dir)) * vpl.power;
+                if (lam[i] > 0.0f) {
+                    dr[i] += fy.r * gv;
+                    dg[i] += fy.g * gv;
+                    db[i] += fy.b * gv;
                 } else {
                     a.glossy[i] += s.material->eval(s.uv, s.woLocal, s.frame.toLocal(dir)) * fy * gv;
                 }
             }
         }
         // Utility: the normalised weights with which each record answered (SPEC 5).
-        if (mode == VplVisibility::kCache && !assumeVisible)
+        if (cacheRows)
             for (int r = 0; r < m_records[v].count; ++r)
                 if (utility[r] > 0.0f) m_cache->addUtility(m_records[v].slot[r], utility[r]);
     }
     if (uncaptured) m_uncaptured.fetch_add(uncaptured, std::memory_order_relaxed);
     for (int i = 0; i < count; ++i)
-        out[i] = points[i].diffuse * Color(a.dr[i], a.dg[i], a.db[i]) + points[i].beta * a.glossy[i];
+        out[i] = points[i].diffuse * Color(dr[i], dg[i], db[i]) + points[i].beta * a.glossy[i];
 }
 
 bool InstantRadiosity::renderPass(int pass, uint64_t seed, Film& film,
