@@ -3,6 +3,7 @@
 // accumulated image against a converged `ir` image with exact visibility.
 
 #include <chrono>
+#include <filesystem>
 
 #include "cache_options.h"
 #include "commands.h"
@@ -52,6 +53,8 @@ int runBenchIr(const BenchIrOptions& o) {
     const EmbreeScene& accel = *setup->accel;
     const PerspectiveCamera& camera = *setup->camera;
     const int maxDepth = o.maxDepth >= 0 ? o.maxDepth : scene.maxDepth;
+    // Before any rendering: a folder that cannot be made fails now, not after the reference.
+    if (!o.outDir.empty()) std::filesystem::create_directories(o.outDir);
     const std::atomic<bool>& stop = installInterruptHandlers();
     InstantRadiositySettings base =
         irSettings(o.ir, maxDepth, o.cache.mapResolution, o.refineSteps);
