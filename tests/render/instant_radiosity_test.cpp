@@ -6,6 +6,7 @@
 #include "support/film_helpers.h"
 #include "viscache/accel/embree_scene.h"
 #include "viscache/analysis/image_metrics.h"
+#include "viscache/cache/record_grid.h"
 #include "viscache/cache/refinement.h"
 #include "viscache/render/film.h"
 #include "viscache/render/path_tracer.h"
@@ -84,6 +85,51 @@ TEST(InstantRadiosity, TilesShadeEachPixelAsItWouldBeShadedAlone) {
             }
         EXPECT_GT(lit, 0.0) << toString(mode);
     }
+}
+
+TEST(InstantRadiosity, CacheUtilityIsEachRecordsNormalisedWeightOverLitPairs) {
+    // Cache mode: every pixel-VPL pair with a positive geometry term adds to each of the
+    // VPL's records the weight it answered with, normalised over the records that capture
+    // the direction (SPEC 5). The expected sums come from the public queries, pair by pair:
+    // the VPL's records from a grid of our own over the same cache (the integrator builds
+    // one alike before its first frame), their weights from assignedVisibility, the pixel's
+    // point from a camera ray of our own (the Cornell box's walls are Lambertian).
+    test::CornellBoxCache c(24, 64, 32, 1);
+    InstantRadiosity ir(c.accel, c.camera, settings(50, 3, VplVisibility::kCache, 32), &c.cache, 7);
+    ir.beginPass(0);
+    c.cache.decayUtility(0.0f);
+    const RecordGrid grid(c.cache);
+    std::vector<double> expected(c.cache.capacity(), 0.0);
+    const std::pair<float, float> pixels[] = {{12.5f, 12.5f}, {3.5f, 20.5f}, {20.5f, 6.5f}};
+    for (auto [px, py] : pixels) {
+        SurfaceHit hit;
+        Ray ray = c.camera.generateRay(px, py);
+        ASSERT_TRUE(c.accel.intersect(ray, &hit));
+        Vec3 ng = dot(ray.dir, hit.ng) > 0 ? -hit.ng : hit.ng;
+        Vec3 ns = dot(ray.dir, hit.ng) > 0 ? -hit.ns : hit.ns;
+        for (const Vpl& vpl : ir.vpls()) {
+            Vec3 d = vpl.p - hit.p;
+            if (!(dot(ns, d) > 0 && dot(ng, d) > 0 && dot(vpl.frame.n, d) < 0 &&
+                  dot(vpl.ng, d) < 0))
+                continue;
+            AssignedRecords records = assignRecords(c.cache, &grid, vpl.p, vpl.ng);
+            float normalized[kAssignedRecords];
+            assignedVisibility(c.cache, records, hit.p, ng, normalized);
+            for (int i = 0; i < records.count; ++i) expected[records.slot[i]] += normalized[i];
+        }
+        Rng rng(1);
+        ir.samplePixel(px, py, rng);
+    }
+    double total = 0;
+    int credited = 0;
+    for (uint32_t slot = 0; slot < c.cache.capacity(); ++slot) {
+        EXPECT_NEAR(c.cache.utility(slot), expected[slot], 1e-4 * std::max(1.0, expected[slot]))
+            << "record " << slot;
+        total += expected[slot];
+        credited += expected[slot] > 0;
+    }
+    EXPECT_GT(total, 10.0);
+    EXPECT_GT(credited, 3);
 }
 
 TEST(InstantRadiosity, ReusedRecordAnswersAreTheAnswersAskedAnew) {
