@@ -6,7 +6,9 @@
 
 #include "support/bsdf_test_util.h"
 #include "viscache/scene/fresnel.h"
+#include "viscache/scene/lobe_mix.h"
 #include "viscache/scene/materials.h"
+#include "viscache/scene/mix_material.h"
 #include "viscache/scene/textures.h"
 #include "viscache/util/rng.h"
 #include "viscache/util/sampling.h"
@@ -403,6 +405,37 @@ TEST(MaterialFresnel, DielectricLimits) {
     EXPECT_NEAR(frDielectric(-1, 1.5f), 0.04f, 1e-6f);
     Color c = frConductor(1, Color(1.5f), Color(0));  // k = 0: a dielectric
     EXPECT_NEAR(c.r, 0.04f, 1e-5f);
+}
+
+TEST(Material, LobesEvaluateAsEvalDoes) {
+    // Instant radiosity builds a glossy pixel's lobes once and evaluates them for every VPL:
+    // they must give eval's value exactly, at the uv they were built for (a checkerboard
+    // kd tells two uvs apart). A mix of materials is not one set of lobes and says so.
+    UvMapping tiles;
+    tiles.su = tiles.sv = 4;
+    auto checker = std::make_shared<CheckerboardTexture<Color>>(
+        grey(0.9f), rgb(Color(0.1f, 0.5f, 0.2f)), tiles);
+    std::vector<Case> cases = smoothCases();
+    cases.push_back({"textured substrate",
+                     std::make_shared<SubstrateMaterial>(checker, grey(0.3f), rough(0.2f))});
+    cases.push_back({"mirror", std::make_shared<MirrorMaterial>(grey(0.9f))});
+    Rng rng(5);
+    for (const Case& c : cases) {
+        for (Vec2 uv : {Vec2(0.1f, 0.1f), Vec2(0.3f, 0.1f)}) {
+            for (Vec3 wo : outgoing(c.bothSides)) {
+                LobeMix mix(!c.material->isTransmissive());
+                ASSERT_TRUE(c.material->lobes(uv, wo, &mix)) << c.name;
+                for (int i = 0; i < 50; ++i) {
+                    Vec3 wi = sampleUniformSphere(rng.next2D());
+                    Color expected = c.material->eval(uv, wo, wi), got = mix.eval(wo, wi);
+                    for (int k = 0; k < 3; ++k) ASSERT_EQ(got[k], expected[k]) << c.name;
+                }
+            }
+        }
+    }
+    MixMaterial blend(matte(0.5f), substrate(0.5f, 0.5f, 0.1f, 0.1f), grey(0.5f));
+    LobeMix mix(true);
+    EXPECT_FALSE(blend.lobes(kUv, direction(0.8f, 0.3f), &mix));
 }
 
 TEST(Material, LambertianAlbedoIsWhatEvalReturns) {

@@ -10,10 +10,13 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <new>
 #include <numeric>
+#include <optional>
 
 #include "viscache/render/film.h"
 #include "viscache/scene/lights/light_common.h"
+#include "viscache/scene/lobe_mix.h"
 #include "viscache/util/error.h"
 #include "viscache/util/sampling.h"
 #include "viscache/util/threads.h"
@@ -337,6 +340,12 @@ struct TileArrays {
     std::vector<Color> glossy;
     std::vector<int> active, glossyPixels;
     std::vector<uint8_t> litChunks;  // per RecordAnswers::kChunk pixels: some pixel is lit
+    /// Room for a LobeMix (built in place: its lobes point into it, so it never moves).
+    struct LobeMixStorage {
+        alignas(LobeMix) std::byte bytes[sizeof(LobeMix)];
+    };
+    std::vector<LobeMixStorage> lobeStorage;  // per glossy pixel
+    std::vector<const LobeMix*> lobes;        // per pixel: its BSDF's lobes, null if none
     void resize(size_t n) {
         for (auto* v :
              {&px, &py, &pz, &nx, &ny, &nz, &gx, &gy, &gz, &G, &GV, &dr, &dg, &db, &lambertian})
@@ -412,6 +421,20 @@ void InstantRadiosity::shade(const ShadingPoint* points, int count, Color* out) 
         a.lambertian[i] = s.lambertian ? 1.0f : 0.0f;
         if (!s.lambertian) a.glossyPixels.push_back(i);
     }
+    // Glossy pixels' BSDFs are evaluated for every VPL: their textures once per frame.
+    a.lobeStorage.resize(a.glossyPixels.size());
+    a.lobes.assign(size_t(padded), nullptr);
+    for (size_t g = 0; g < a.glossyPixels.size(); ++g) {
+        const ShadingPoint& s = points[a.glossyPixels[g]];
+        auto* mix = new (a.lobeStorage[g].bytes) LobeMix(!s.material->isTransmissive());
+        if (s.material->lobes(s.uv, s.woLocal, mix)) a.lobes[size_t(a.glossyPixels[g])] = mix;
+    }
+    auto pixelBsdf = [&](int i, Vec3 wi) {
+        const ShadingPoint& s = points[i];
+        const Vec3 wiLocal = s.frame.toLocal(wi);
+        const LobeMix* mix = a.lobes[size_t(i)];
+        return mix ? mix->eval(s.woLocal, wiLocal) : s.material->eval(s.uv, s.woLocal, wiLocal);
+    };
     const float* px = a.px.data(); const float* py = a.py.data(); const float* pz = a.pz.data();
     const float* nx = a.nx.data(); const float* ny = a.ny.data(); const float* nz = a.nz.data();
     const float* gx = a.gx.data(); const float* gy = a.gy.data(); const float* gz = a.gz.data();
@@ -454,6 +477,11 @@ void InstantRadiosity::shade(const ShadingPoint* points, int count, Color* out) 
         }
         const Color c = m_vplColor[v];
         const Material* vm = vpl.lambertian ? nullptr : m_scene.materials[vpl.materialId].get();
+        std::optional<LobeMix> vplLobes;  // a glossy VPL's BSDF, evaluated for every lit pixel
+        if (vm) {
+            vplLobes.emplace(!vm->isTransmissive());
+            if (!vm->lobes(vpl.uv, vpl.woLocal, &*vplLobes)) vplLobes.reset();
+        }
         float utility[kAssignedRecords] = {};
 
         if (cacheRows) {
@@ -575,24 +603,24 @@ void InstantRadiosity::shade(const ShadingPoint* points, int count, Color* out) 
             for (const int i : a.glossyPixels) {
                 const float gv = GV[i];
                 if (!(gv > 0.0f)) continue;
-                const ShadingPoint& s = points[i];
-                const Vec3 dir = normalize(vpl.p - s.p);
-                a.glossy[i] += s.material->eval(s.uv, s.woLocal, s.frame.toLocal(dir)) * c * gv;
+                a.glossy[i] += pixelBsdf(i, normalize(vpl.p - points[i].p)) * c * gv;
             }
         } else {
             // A glossy VPL: its BSDF for every lit pixel.
             for (int i = 0; i < count; ++i) {
                 const float gv = GV[i];
                 if (!(gv > 0.0f)) continue;
-                const ShadingPoint& s = points[i];
-                const Vec3 dir = normalize(vpl.p - s.p);
-                const Color fy = vm->eval(vpl.uv, vpl.woLocal, vpl.frame.toLocal(-dir)) * vpl.power;
+                const Vec3 dir = normalize(vpl.p - points[i].p);
+                const Vec3 wiLocal = vpl.frame.toLocal(-dir);
+                const Color fy = (vplLobes ? vplLobes->eval(vpl.woLocal, wiLocal)
+                                           : vm->eval(vpl.uv, vpl.woLocal, wiLocal)) *
+                                 vpl.power;
                 if (lam[i] > 0.0f) {
                     dr[i] += fy.r * gv;
                     dg[i] += fy.g * gv;
                     db[i] += fy.b * gv;
                 } else {
-                    a.glossy[i] += s.material->eval(s.uv, s.woLocal, s.frame.toLocal(dir)) * fy * gv;
+                    a.glossy[i] += pixelBsdf(i, dir) * fy * gv;
                 }
             }
         }

@@ -14,6 +14,10 @@ public:
     Color eval(Vec2 uv, Vec3 wo, Vec3 wi) const final;
     float pdf(Vec2 uv, Vec3 wo, Vec3 wi) const final;
     std::optional<BsdfSample> sample(Vec2 uv, Vec3 wo, float uLobe, Vec2 u) const final;
+    bool lobes(Vec2 uv, Vec3 wo, LobeMix* mix) const final {
+        addLobes(uv, wo, *mix);
+        return true;
+    }
 
 protected:
     /// Adds the lobes at `uv` to `mix`. Selection weights may depend on wo (never on wi).

@@ -10,6 +10,8 @@
 
 namespace viscache {
 
+class LobeMix;
+
 /// One BSDF sample. `f` is the BSDF value (without the cosine); throughput is updated with
 /// f * |cos(wi)| / pdf. For delta lobes `specular` is true, pdf is the discrete probability of
 /// choosing that lobe, and f holds the delta's weight divided by |cos(wi)|.
@@ -40,6 +42,16 @@ public:
     virtual bool lambertian(Vec2 uv, Color* albedo) const {
         (void)uv;
         (void)albedo;
+        return false;
+    }
+    /// Builds the BSDF at (uv, wo) into `mix`, constructed with opaque = !isTransmissive(), so
+    /// that mix->eval(wo, wi) is eval(uv, wo, wi) without evaluating textures for every wi
+    /// (instant radiosity evaluates a pixel's BSDF for every VPL). False if the material is
+    /// not made of lobes: then call eval.
+    virtual bool lobes(Vec2 uv, Vec3 wo, LobeMix* mix) const {
+        (void)uv;
+        (void)wo;
+        (void)mix;
         return false;
     }
     /// True if it transmits light (the shading normal must then not flip wo into the
