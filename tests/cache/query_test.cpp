@@ -256,29 +256,22 @@ namespace viscache {
 namespace {
 
 TEST(CacheQuery, HalfBitsAtMostIsTheLargestHalfNotAbove) {
-    Rng rng(9);
-    for (int i = 0; i < 20000; ++i) {
-        float t = std::exp(rng.nextFloat() * 20.0f - 9.0f);  // 1e-4 .. 6e4
-        uint16_t bits = detail::halfBitsAtMost(t);
-        Imath::half h;
-        h.setBits(bits);
-        ASSERT_LE(float(h), t);
-        Imath::half next;
-        next.setBits(uint16_t(bits + 1));
-        ASSERT_GT(float(next), t) << t;
-    }
-    EXPECT_EQ(detail::halfBitsAtMost(0.0f), 0);
-    EXPECT_EQ(detail::halfBitsAtMost(-1.0f), 0);
-    EXPECT_EQ(detail::halfBitsAtMost(1e6f), Imath::half(kInfinity).bits());
-}
-
-TEST(CacheQuery, HalfBitsAtMostSelectIsHalfBitsAtMost) {
-    // The batched lookups use the branchless form: it must give the same bits for every
-    // float: every 97th bit pattern, and the special values and boundaries by name.
-    auto same = [](uint32_t bits) {
+    // Stored distances are compared with it as bits. Against Imath's conversion (nearest,
+    // stepped down where it rounded up): the largest half not above t for t in [2^-14, 2^16),
+    // 0 below that and for t <= 0 or NaN, +inf from 2^16 on. Every 97th float bit pattern,
+    // then the special values and boundaries by name.
+    auto expected = [](float t) -> uint32_t {
+        if (!(t >= 0x1p-14f)) return 0;
+        if (t >= 65536.0f) return Imath::half(kInfinity).bits();
+        Imath::half h(t);
+        uint16_t b = h.bits();
+        if (float(h) > t) --b;
+        return b;
+    };
+    auto same = [&](uint32_t bits) {
         float t;
         std::memcpy(&t, &bits, sizeof t);
-        return detail::halfBitsAtMostSelect(t) == uint32_t(detail::halfBitsAtMost(t));
+        return detail::halfBitsAtMost(t) == expected(t);
     };
     for (uint64_t b = 0; b <= 0xffffffffull; b += 97) ASSERT_TRUE(same(uint32_t(b))) << b;
     const uint32_t special[] = {
@@ -287,9 +280,12 @@ TEST(CacheQuery, HalfBitsAtMostSelectIsHalfBitsAtMost) {
         0x7fc00000u, 0xffc00000u,               // NaNs
         0x00000001u, 0x007fffffu,               // float subnormals
         0x38800000u, 0x387fffffu,               // 2^-14 (smallest normal half) and just below
+        0x3f800000u, 0x3f800001u, 0x3f7fffffu,  // 1 and its neighbours
         0x477fe000u, 0x477fffffu, 0x47800000u,  // 65504 (largest half), above, 2^16
     };
     for (uint32_t bits : special) EXPECT_TRUE(same(bits)) << bits;
+    EXPECT_EQ(detail::halfBitsAtMost(1e6f), 0x7c00u);
+    EXPECT_EQ(detail::halfBitsAtMost(1.0f), 0x3c00u);
 }
 
 }  // namespace

@@ -22,21 +22,11 @@ inline constexpr float kMaxSlope = 4.0f;
 namespace detail {
 
 /// The bits of the largest half float not above t >= 0 (0 for t below the smallest normal
-/// half, +inf beyond the largest finite one). Non-negative halves order like their bits, so
-/// comparing stored distances with it needs no half-to-float conversion (Imath's goes through
-/// a 256 KB table, which instant radiosity's millions of lookups would keep evicting).
-inline uint16_t halfBitsAtMost(float t) {
-    uint32_t bits;
-    std::memcpy(&bits, &t, sizeof bits);
-    int e = int(bits >> 23) - 127 + 15;
-    if (!(t > 0.0f) || e <= 0) return 0;
-    if (e >= 31) return 0x7c00;
-    return uint16_t((uint32_t(e) << 10) | ((bits >> 13) & 0x3ff));
-}
-
-/// halfBitsAtMost with selects instead of branches, for loops the compiler vectorises (the
-/// same bits for every t).
-inline uint32_t halfBitsAtMostSelect(float t) {
+/// half, +inf from 2^16 on, 0 for t <= 0 and NaN). Non-negative halves order like their
+/// bits, so comparing stored distances with it needs no half-to-float conversion (Imath's
+/// goes through a 256 KB table, which instant radiosity's millions of lookups would keep
+/// evicting). Selects, not branches: the batched lookups compute it in a vectorised loop.
+inline uint32_t halfBitsAtMost(float t) {
     uint32_t bits;
     std::memcpy(&bits, &t, sizeof bits);
     const int e = int(bits >> 23) - 127 + 15;
@@ -105,7 +95,7 @@ inline float mapSees(const MapLayout& layout, DistanceMap map, Vec3 origin,
     float threshold = dist * (1.0f - kDepthBias) - dist * texelAngle * slope;
     // A texel sees the target when its distance is at least the threshold (rounded down to a
     // half: a tolerance of under 0.1% more).
-    const uint16_t thresholdBits = detail::halfBitsAtMost(threshold);
+    const uint16_t thresholdBits = uint16_t(detail::halfBitsAtMost(threshold));
 
     // Bilinear weights over the 2x2 texels whose centres surround the direction.
     float fx = (uv.x + 1.0f) * 0.5f * float(R) - 0.5f, fy = (uv.y + 1.0f) * 0.5f * float(R) - 0.5f;
@@ -163,7 +153,7 @@ inline void mapSeesBatch(const MapLayout& layout, DistanceMap map, Vec3 origin,
         // c = 0 gives kMaxSlope, as in mapSees.
         float slope = minf(kMaxSlope, std::sqrt(maxf(0.0f, 1.0f - c * c)) / maxf(c, 1e-30f));
         thresholdBits[k] =
-            detail::halfBitsAtMostSelect(dist * (1.0f - kDepthBias) - dist * texelAngle * slope);
+            detail::halfBitsAtMost(dist * (1.0f - kDepthBias) - dist * texelAngle * slope);
         // In [-0.5, R - 0.5] for captured directions; the clamp also keeps the conversion
         // below defined for targets that are not looked up (NaN coordinates among them).
         float fx = minf(maxf((u + 1.0f) * halfR - 0.5f, -0.5f), 2.0f * halfR);
