@@ -392,11 +392,12 @@ std::vector<Case> cases() {
                  1,
                  {"bad.pbrt:5:22:", "multiple of 3"}});
     // ---- PLY files -------------------------------------------------------------------
+    // The index 5 is on line 13 (9 header lines, 3 vertices), column 7.
     t.push_back({"PlyIndexOutOfRange",
                  {pbrt(kPlyShape), {"mesh.ply", kPlyHead + kPlyVertices + "3 0 1 5\n"}},
                  render(),
                  1,
-                 {"bad.pbrt:5:1:", "mesh.ply", "out of range"}});
+                 {"bad.pbrt:5:1:", "mesh.ply:13:7:", "out of range"}});
     t.push_back({"PlyCountLargerThanData",
                  {pbrt(kPlyShape),
                   {"mesh.ply",
@@ -414,7 +415,7 @@ std::vector<Case> cases() {
                    "end_header\n"}},
                  render(),
                  1,
-                 {"bad.pbrt:5:1:", "mesh.ply", "int128"}});
+                 {"bad.pbrt:5:1:", "mesh.ply:4:", "int128"}});
     t.push_back({"PlyTruncatedBinary",
                  {pbrt(kPlyShape),
                   {"mesh.ply",

@@ -178,6 +178,52 @@ TEST(Ply, IndexOutOfRangeIsAnError) {
     EXPECT_NE(msg.find("vertex index 5 out of range (5 vertices)"), std::string::npos) << msg;
 }
 
+/// "mesh.ply:L:C:" of the first character of `token`'s last occurrence in `data`.
+std::string placeOf(const std::string& data, const std::string& token) {
+    size_t at = data.rfind(token);
+    size_t lineStart = data.rfind('\n', at);
+    lineStart = lineStart == std::string::npos ? 0 : lineStart + 1;
+    long line = 1 + std::count(data.begin(), data.begin() + long(at), '\n');
+    return "mesh.ply:" + std::to_string(line) + ":" + std::to_string(at - lineStart + 1) + ":";
+}
+
+TEST(Ply, ErrorsNameTheLineOrByte) {
+    // Ascii values by line and column, header lines by line, binary values by byte offset:
+    // each expected place is found in the input itself.
+    std::string index(kAsciiQuad);
+    index.replace(index.rfind("3 2 3 4"), 7, "3 2 3 55");
+    EXPECT_NE(
+        errorOf(index).find(placeOf(index, "55") + " element 'face' entry 1: vertex index 55"),
+        std::string::npos)
+        << errorOf(index);
+    std::string value(kAsciiQuad);
+    value.replace(value.find("1 1 0  0 0 1"), 1, "x1");
+    EXPECT_NE(
+        errorOf(value).find(placeOf(value, "x1") + " element 'vertex' entry 2: invalid value"),
+        std::string::npos)
+        << errorOf(value);
+    const std::string header =
+        "ply\nformat ascii 1.0\nelement vertex 1\nproperty half x\nend_header\n";
+    EXPECT_NE(errorOf(header).find("mesh.ply:4: element 'vertex': unsupported property type"),
+              std::string::npos)
+        << errorOf(header);
+
+    std::string binary =
+        "ply\nformat binary_little_endian 1.0\nelement vertex 3\n"
+        "property float x\nproperty float y\nproperty float z\n"
+        "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
+    for (int i = 0; i < 9; ++i) put(binary, 0.0f);
+    put<uint8_t>(binary, 3);
+    put<int32_t>(binary, 0);
+    const size_t badAt = binary.size();
+    put<int32_t>(binary, 7);
+    put<int32_t>(binary, 1);
+    EXPECT_NE(errorOf(binary).find("vertex index 7 out of range (3 vertices) (at byte " +
+                                   std::to_string(badAt) + ")"),
+              std::string::npos)
+        << errorOf(binary);
+}
+
 TEST(Ply, NegativeIndexIsAnError) {
     std::string data(kAsciiQuad);
     data.replace(data.rfind("3 2 3 4"), 7, "3 2 -3 4");

@@ -85,6 +85,7 @@ public:
 
     bool read(PlyType t, double& out) {
         size_t n = sizeOf(t);
+        m_last = m_pos;
         if (m_data.size() - m_pos < n) return false;
         unsigned char b[8];
         std::memcpy(b, m_data.data() + m_pos, n);
@@ -107,23 +108,32 @@ public:
         return itemBytes == 0 || count <= (m_data.size() - m_pos) / itemBytes;
     }
     size_t remaining() const { return m_data.size() - m_pos; }
+    /// Offset in the body of the value read last (or of the end, if it was cut off).
+    size_t lastOffset() const { return m_last; }
 
 private:
     std::string_view m_data;
-    size_t m_pos = 0;
+    size_t m_pos = 0, m_last = 0;
     bool m_big;
 };
 
 /// Whitespace-separated ascii values.
 class AsciiReader {
 public:
-    explicit AsciiReader(std::string_view data) : m_data(data) {}
+    /// `firstLine`: the file's line number where `data` begins.
+    AsciiReader(std::string_view data, int firstLine) : m_data(data), m_line(firstLine) {}
 
     /// False at the end of data; throws via `bad` for values that are not numbers of type t.
     bool read(PlyType t, double& out, bool& bad) {
         bad = false;
-        while (m_pos < m_data.size() && std::isspace(static_cast<unsigned char>(m_data[m_pos])))
+        while (m_pos < m_data.size() && std::isspace(static_cast<unsigned char>(m_data[m_pos]))) {
+            if (m_data[m_pos] == '\n') {
+                ++m_line;
+                m_lineStart = m_pos + 1;
+            }
             ++m_pos;
+        }
+        m_column = int(m_pos - m_lineStart) + 1;
         if (m_pos >= m_data.size()) return false;
         size_t start = m_pos;
         while (m_pos < m_data.size() && !std::isspace(static_cast<unsigned char>(m_data[m_pos])))
@@ -146,25 +156,30 @@ public:
         return valuesPerItem == 0 || count <= (m_data.size() - m_pos + 1) / (2 * valuesPerItem);
     }
     size_t remaining() const { return m_data.size() - m_pos; }
+    /// Line and column of the value read last (or of the end, if there was none).
+    int line() const { return m_line; }
+    int column() const { return m_column; }
 
 private:
     std::string_view m_data;
-    size_t m_pos = 0;
+    size_t m_pos = 0, m_lineStart = 0;
+    int m_line, m_column = 1;
 };
 
 struct Header {
     PlyFormat format = PlyFormat::Ascii;
     std::vector<PlyElement> elements;
     size_t bodyOffset = 0;
+    int bodyLine = 0;  ///< line number of the body's first line (ascii)
 };
 
 Header parseHeader(std::string_view data, const std::string& name) {
-    auto fail = [&](const std::string& what) -> Error {
-        return Error(SourceLocation{name, 0, 0}, what);
-    };
     Header h;
     size_t pos = 0;
     int lineNo = 0;
+    auto fail = [&](const std::string& what) -> Error {
+        return Error(SourceLocation{name, lineNo, 0}, what);
+    };
     bool sawFormat = false;
     while (true) {
         if (pos >= data.size()) throw fail("truncated PLY header (no end_header)");
@@ -185,6 +200,7 @@ Header parseHeader(std::string_view data, const std::string& name) {
         if (key == "end_header") {
             if (!sawFormat) throw fail("PLY header has no format line");
             h.bodyOffset = pos;
+            h.bodyLine = lineNo + 1;
             return h;
         }
         if (key == "format") {
@@ -201,11 +217,10 @@ Header parseHeader(std::string_view data, const std::string& name) {
             words >> e.name >> count;
             auto res = std::from_chars(count.data(), count.data() + count.size(), e.count);
             if (e.name.empty() || res.ec != std::errc() || res.ptr != count.data() + count.size())
-                throw fail(fmt::format("header line {}: malformed element line '{}'", lineNo, line));
+                throw fail(fmt::format("malformed element line '{}'", line));
             h.elements.push_back(std::move(e));
         } else if (key == "property") {
-            if (h.elements.empty())
-                throw fail(fmt::format("header line {}: property before any element", lineNo));
+            if (h.elements.empty()) throw fail("property before any element");
             PlyElement& e = h.elements.back();
             PlyProperty p;
             std::string type;
@@ -226,11 +241,10 @@ Header parseHeader(std::string_view data, const std::string& name) {
                     throw fail(fmt::format("element '{}': unsupported property type '{}'",
                                            e.name, type));
             }
-            if (p.name.empty())
-                throw fail(fmt::format("header line {}: property without a name", lineNo));
+            if (p.name.empty()) throw fail("property without a name");
             e.properties.push_back(std::move(p));
         } else {
-            throw fail(fmt::format("header line {}: unknown keyword '{}'", lineNo, key));
+            throw fail(fmt::format("unknown keyword '{}'", key));
         }
     }
 }
@@ -254,9 +268,17 @@ struct Source {
     const PlyElement* element = nullptr;
     uint64_t entry = 0;
 
+    size_t bodyOffset = 0;  // where the body starts in the file
+
+    /// Names the line and column of the value read last (ascii) or its byte offset (binary).
     Error error(const std::string& what) const {
-        return Error(SourceLocation{file, 0, 0},
-                     fmt::format("element '{}' entry {}: {}", element->name, entry, what));
+        const std::string message =
+            fmt::format("element '{}' entry {}: {}", element->name, entry, what);
+        if constexpr (std::is_same_v<Reader, AsciiReader>)
+            return Error(SourceLocation{file, reader.line(), reader.column()}, message);
+        else
+            return Error(SourceLocation{file, 0, 0},
+                         fmt::format("{} (at byte {})", message, bodyOffset + reader.lastOffset()));
     }
     double read(PlyType t) {
         double v = 0;
@@ -294,6 +316,7 @@ template <typename Reader>
 PlyMesh readBody(Reader& reader, const Header& h, const std::string& name, bool binary) {
     PlyMesh mesh;
     Source<Reader> src{reader, name};
+    src.bodyOffset = h.bodyOffset;
     auto fail = [&](const std::string& what) { return Error(SourceLocation{name, 0, 0}, what); };
     bool sawVertex = false;
     size_t skippedPolygons = 0;
@@ -371,6 +394,11 @@ PlyMesh readBody(Reader& reader, const Header& h, const std::string& name, bool 
                     for (uint64_t j = 0; j < n; ++j) {
                         double idx = src.read(p.type);
                         if (idx < 0) throw src.error(fmt::format("negative vertex index {}", idx));
+                        // Vertices read already (the usual order): name the entry's place.
+                        if (sawVertex && idx >= double(mesh.positions.size()))
+                            throw src.error(
+                                fmt::format("vertex index {} out of range ({} vertices)", idx,
+                                            mesh.positions.size()));
                         poly.push_back(uint32_t(idx));
                     }
                     if (poly.size() < 3) {
@@ -412,7 +440,7 @@ PlyMesh parsePly(std::string_view data, const std::string& name) {
     Header h = parseHeader(data, name);
     std::string_view body = data.substr(h.bodyOffset);
     if (h.format == PlyFormat::Ascii) {
-        AsciiReader reader(body);
+        AsciiReader reader(body, h.bodyLine);
         return readBody(reader, h, name, false);
     }
     BinaryReader reader(body, h.format == PlyFormat::BinaryBigEndian);
