@@ -190,23 +190,17 @@ std::string placeOf(const std::string& data, const std::string& token) {
 TEST(Ply, ErrorsNameTheLineOrByte) {
     // Ascii values by line and column, header lines by line, binary values by byte offset:
     // each expected place is found in the input itself.
+    auto expectError = [](const std::string& data, const std::string& text) {
+        EXPECT_NE(errorOf(data).find(text), std::string::npos) << errorOf(data);
+    };
     std::string index(kAsciiQuad);
     index.replace(index.rfind("3 2 3 4"), 7, "3 2 3 55");
-    EXPECT_NE(
-        errorOf(index).find(placeOf(index, "55") + " element 'face' entry 1: vertex index 55"),
-        std::string::npos)
-        << errorOf(index);
+    expectError(index, placeOf(index, "55") + " element 'face' entry 1: vertex index 55");
     std::string value(kAsciiQuad);
     value.replace(value.find("1 1 0  0 0 1"), 1, "x1");
-    EXPECT_NE(
-        errorOf(value).find(placeOf(value, "x1") + " element 'vertex' entry 2: invalid value"),
-        std::string::npos)
-        << errorOf(value);
-    const std::string header =
-        "ply\nformat ascii 1.0\nelement vertex 1\nproperty half x\nend_header\n";
-    EXPECT_NE(errorOf(header).find("mesh.ply:4: element 'vertex': unsupported property type"),
-              std::string::npos)
-        << errorOf(header);
+    expectError(value, placeOf(value, "x1") + " element 'vertex' entry 2: invalid value");
+    expectError("ply\nformat ascii 1.0\nelement vertex 1\nproperty half x\nend_header\n",
+                "mesh.ply:4: element 'vertex': unsupported property type");
 
     std::string binary =
         "ply\nformat binary_little_endian 1.0\nelement vertex 3\n"
@@ -218,10 +212,8 @@ TEST(Ply, ErrorsNameTheLineOrByte) {
     const size_t badAt = binary.size();
     put<int32_t>(binary, 7);
     put<int32_t>(binary, 1);
-    EXPECT_NE(errorOf(binary).find("vertex index 7 out of range (3 vertices) (at byte " +
-                                   std::to_string(badAt) + ")"),
-              std::string::npos)
-        << errorOf(binary);
+    expectError(binary,
+                "vertex index 7 out of range (3 vertices) (at byte " + std::to_string(badAt) + ")");
 }
 
 TEST(Ply, NegativeIndexIsAnError) {
