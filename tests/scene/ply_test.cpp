@@ -216,6 +216,14 @@ TEST(Ply, ErrorsNameTheLineOrByte) {
                 "vertex index 7 out of range (3 vertices) (at byte " + std::to_string(badAt) + ")");
 }
 
+TEST(Ply, FacesOfTwoVerticesAreSkippedWhateverTheirIndices) {
+    // A face that is skipped (fewer than 3 vertices) is not checked, vertices first or not.
+    std::string data(kAsciiQuad);
+    data.replace(data.rfind("3 2 3 4"), 7, "2 2 9");
+    PlyMesh m = parsePly(data, "mesh.ply");
+    EXPECT_EQ(m.indices, (std::vector<uint32_t>{0, 1, 2, 0, 2, 3}));
+}
+
 TEST(Ply, NegativeIndexIsAnError) {
     std::string data(kAsciiQuad);
     data.replace(data.rfind("3 2 3 4"), 7, "3 2 -3 4");

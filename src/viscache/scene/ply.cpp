@@ -5,11 +5,13 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <climits>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <type_traits>
 
@@ -108,7 +110,7 @@ public:
         return itemBytes == 0 || count <= (m_data.size() - m_pos) / itemBytes;
     }
     size_t remaining() const { return m_data.size() - m_pos; }
-    /// Offset in the body of the value read last (or of the end, if it was cut off).
+    /// Offset in the body where the value read last starts (cut off or not).
     size_t lastOffset() const { return m_last; }
 
 private:
@@ -128,12 +130,12 @@ public:
         bad = false;
         while (m_pos < m_data.size() && std::isspace(static_cast<unsigned char>(m_data[m_pos]))) {
             if (m_data[m_pos] == '\n') {
-                ++m_line;
+                m_line += m_line < INT_MAX ? 1 : 0;
                 m_lineStart = m_pos + 1;
             }
             ++m_pos;
         }
-        m_column = int(m_pos - m_lineStart) + 1;
+        m_column = int(std::min<size_t>(m_pos - m_lineStart, INT_MAX - 1)) + 1;
         if (m_pos >= m_data.size()) return false;
         size_t start = m_pos;
         while (m_pos < m_data.size() && !std::isspace(static_cast<unsigned char>(m_data[m_pos])))
@@ -391,20 +393,23 @@ PlyMesh readBody(Reader& reader, const Header& h, const std::string& name, bool 
                         continue;
                     }
                     poly.clear();
+                    // Vertices read already (the usual order): an index out of range is
+                    // reported at its place, if its face is used (3 or more vertices).
+                    std::optional<Error> outOfRange;
                     for (uint64_t j = 0; j < n; ++j) {
                         double idx = src.read(p.type);
                         if (idx < 0) throw src.error(fmt::format("negative vertex index {}", idx));
-                        // Vertices read already (the usual order): name the entry's place.
-                        if (sawVertex && idx >= double(mesh.positions.size()))
-                            throw src.error(
-                                fmt::format("vertex index {} out of range ({} vertices)", idx,
-                                            mesh.positions.size()));
+                        if (sawVertex && !outOfRange && idx >= double(mesh.positions.size()))
+                            outOfRange =
+                                src.error(fmt::format("vertex index {} out of range ({} vertices)",
+                                                      idx, mesh.positions.size()));
                         poly.push_back(uint32_t(idx));
                     }
                     if (poly.size() < 3) {
                         ++skippedPolygons;
                         continue;
                     }
+                    if (outOfRange) throw *outOfRange;
                     // Quads become (0 1 2) (0 2 3); larger convex polygons fan the same way.
                     for (size_t j = 1; j + 1 < poly.size(); ++j) {
                         mesh.indices.push_back(poly[0]);
