@@ -310,7 +310,7 @@ TEST(CacheQuery, BatchedLookupsAnswerAsSingleOnes) {
     float x[kMaxBatch], y[kMaxBatch], z[kMaxBatch], nx[kMaxBatch], ny[kMaxBatch], nz[kMaxBatch];
     for (int round = 0; round < 20; ++round) {
         const Record& r = cache.record(live[rng.nextUint() % live.size()]);
-        const int n = 200;
+        const int n = 200 + round % 4;  // the combining lanes' tail too
         for (int k = 0; k < n; ++k) {
             Vec3 d = sampleUniformSphere(rng.next2D());
             Vec3 p = r.p + d * (0.05f + rng.nextFloat());
@@ -334,6 +334,34 @@ TEST(CacheQuery, BatchedLookupsAnswerAsSingleOnes) {
         }
         for (int i = 0; i < kAssignedRecords; ++i)
             EXPECT_NEAR(utility[i], expectedUtility[i], 1e-3f * (1.0f + expectedUtility[i]));
+
+        // With a mask (instant radiosity's lit pixels): utility and the uncaptured count
+        // over the masked-in targets only, the visibility of every target unchanged.
+        float sees[kAssignedRecords][kMaxBatch + kCombineLanes] = {};
+        const float* rows[kAssignedRecords] = {sees[0], sees[1], sees[2]};
+        float lit[kMaxBatch + kCombineLanes] = {}, masked[kMaxBatch + kCombineLanes];
+        float maskedUtility[kAssignedRecords] = {}, expectedMasked[kAssignedRecords] = {};
+        int expectedUncaptured = 0;
+        for (int i = 0; i < records.count; ++i) {
+            const Record& ri = cache.record(records.slot[i]);
+            mapSeesBatch(cache.layout(), cache.distanceMap(records.slot[i]), ri.p, ri.frame, batch,
+                         sees[i]);
+        }
+        for (int k = 0; k < n; ++k) {
+            lit[k] = rng.nextFloat() < 0.5f ? 1.0f : 0.0f;
+            Vec3 p(x[k], y[k], z[k]), nn(nx[k], ny[k], nz[k]);
+            float w[kAssignedRecords];
+            float expected = assignedVisibility(cache, records, p, nn, w);
+            if (lit[k] > 0.0f) {
+                for (int i = 0; i < kAssignedRecords; ++i) expectedMasked[i] += w[i];
+                expectedUncaptured += expected < 0.0f;
+            }
+        }
+        const int uncaptured = combineAssignedAnswers(records, rows, lit, n, masked, maskedUtility);
+        EXPECT_EQ(uncaptured, expectedUncaptured);
+        for (int k = 0; k < n; ++k) EXPECT_NEAR(masked[k], vis[k], 1e-6f) << k;
+        for (int i = 0; i < kAssignedRecords; ++i)
+            EXPECT_NEAR(maskedUtility[i], expectedMasked[i], 1e-3f * (1.0f + expectedMasked[i]));
     }
 }
 

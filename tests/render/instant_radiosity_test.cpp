@@ -132,6 +132,23 @@ TEST(InstantRadiosity, CacheUtilityIsEachRecordsNormalisedWeightOverLitPairs) {
     EXPECT_GT(credited, 3);
 }
 
+TEST(InstantRadiosity, TilesWithNothingToShadeStayBlack) {
+    // Turned around, the Cornell box's camera sees nothing: every tile reaches the shading
+    // kernel with no pixel (a case that once indexed empty answer rows). The image is black
+    // in every mode.
+    test::CornellBoxCache c(16, 64, 32, 1);
+    CameraDesc away = c.scene.camera;
+    away.cameraToWorld = away.cameraToWorld * Transform::rotate(180.0, Vec3(0, 1, 0));
+    PerspectiveCamera camera(away, 16, 16);
+    for (VplVisibility mode :
+         {VplVisibility::kExact, VplVisibility::kShadowMap, VplVisibility::kCache}) {
+        InstantRadiosity ir(c.accel, camera, settings(50, 3, mode, 32), &c.cache, 7);
+        Image image = render(ir, 16, 2, 3);
+        for (const Color& p : image.pixels) ASSERT_EQ(p.average(), 0.0f) << toString(mode);
+        EXPECT_GT(ir.totalVpls(), 0u) << toString(mode);
+    }
+}
+
 TEST(InstantRadiosity, ReusedRecordAnswersAreTheAnswersAskedAnew) {
     // Cache mode keeps a tile's record answers for the next VPLs that ask the same records;
     // asking every record anew for every VPL must give the same image.

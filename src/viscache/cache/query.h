@@ -259,45 +259,96 @@ int recordSeesRows(const VisibilityCache& cache, uint32_t slot, Vec3 target,
 CachedVisibility cachedVisibilityBothEnds(const VisibilityCache& cache, Vec3 a, Vec3 aN, Vec3 b,
                                           Vec3 bN);
 
+namespace detail {
+/// Four floats (or comparison masks: -1 where true) for combineAssignedAnswers' loop: one
+/// SSE register, the portable build's widest (GCC vector extensions).
+typedef float Lanes __attribute__((vector_size(16)));
+typedef int32_t LaneMasks __attribute__((vector_size(16)));
+inline Lanes loadLanes(const float* p) {
+    Lanes v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+}
+inline void storeLanes(float* p, Lanes v) { std::memcpy(p, &v, sizeof v); }
+}  // namespace detail
+
+/// Targets combineAssignedAnswers takes at once, in its lanes.
+inline constexpr int kCombineLanes = 4;
+
 /// The second half of assignedVisibilityBatch, for callers that have the records' answers
-/// already: sees[i][k] is record i's mapSees answer for target k (-1: not captured).
-inline int combineAssignedAnswers(const AssignedRecords& records, const float (*sees)[kMaxBatch],
+/// already: sees[i][k] is record i's mapSees answer for target k (-1: not captured), for
+/// i < records.count. visibility[k] is the w-weighted mean of the answers of the records
+/// that capture target k (a record that does not weighs 0), -1 where none does.
+/// `utility[i]` grows by the sum of record i's normalised weights over the targets, and the
+/// count of targets no record captures is returned; targets with lit[k] <= 0 count for
+/// neither (`lit` may be null: all count). In lanes of kCombineLanes: sees and lit must be
+/// readable and visibility writable up to `count` rounded up to a multiple of it (entries
+/// past `count` are ignored).
+inline int combineAssignedAnswers(const AssignedRecords& records,
+                                  const float* const sees[kAssignedRecords], const float* lit,
                                   int count, float* visibility, float* utility) {
-    int uncaptured = 0;
-    for (int k = 0; k < count; ++k) {
-        float w[kAssignedRecords], total = 0.0f;
-        for (int i = 0; i < records.count; ++i) {
-            w[i] = sees[i][k] < 0.0f ? 0.0f : records.weight[i];  // not captured: weight 0
-            total += w[i];
+    using detail::Lanes, detail::LaneMasks;
+    const Lanes zero = {}, one = zero + 1.0f;
+    const LaneMasks laneIndex = {0, 1, 2, 3};
+    LaneMasks lost = {};
+    if (records.count == 0) {
+        for (int k = 0; k < count; k += kCombineLanes) {
+            const LaneMasks counts = (laneIndex + k) < count;
+            lost -= lit ? counts & (detail::loadLanes(lit + k) > zero) : counts;
+            detail::storeLanes(visibility + k, zero - 1.0f);
         }
-        if (!(total > 0.0f)) {
-            visibility[k] = -1.0f;
-            ++uncaptured;
-            continue;
-        }
-        const float inv = 1.0f / total;
-        float v = 0.0f;
-        for (int i = 0; i < records.count; ++i) {
-            if (w[i] > 0.0f) v += w[i] * inv * sees[i][k];
-            utility[i] += w[i] * inv;
-        }
-        visibility[k] = v;
+        return lost[0] + lost[1] + lost[2] + lost[3];
     }
-    return uncaptured;
+    // Absent records weigh 0; any row stands in for their answers.
+    const float* s[kAssignedRecords];
+    float weight[kAssignedRecords];
+    for (int i = 0; i < kAssignedRecords; ++i) {
+        s[i] = i < records.count ? sees[i] : sees[0];
+        weight[i] = i < records.count ? records.weight[i] : 0.0f;
+    }
+    const Lanes w0 = zero + weight[0], w1 = zero + weight[1], w2 = zero + weight[2];
+    Lanes u0 = zero, u1 = zero, u2 = zero;
+    for (int k = 0; k < count; k += kCombineLanes) {
+        const Lanes s0 = detail::loadLanes(s[0] + k), s1 = detail::loadLanes(s[1] + k),
+                    s2 = detail::loadLanes(s[2] + k);
+        const Lanes c0 = s0 < zero ? zero : w0, c1 = s1 < zero ? zero : w1,
+                    c2 = s2 < zero ? zero : w2;
+        const Lanes total = c0 + c1 + c2;
+        const LaneMasks captured = total > zero;
+        LaneMasks counts = (laneIndex + k) < count;
+        if (lit) counts &= detail::loadLanes(lit + k) > zero;
+        const Lanes inv = captured ? one / total : zero;
+        const Lanes n0 = c0 * inv, n1 = c1 * inv, n2 = c2 * inv;
+        u0 += counts ? n0 : zero;
+        u1 += counts ? n1 : zero;
+        u2 += counts ? n2 : zero;
+        lost -= counts & ~captured;
+        detail::storeLanes(visibility + k, captured ? n0 * s0 + n1 * s1 + n2 * s2 : zero - 1.0f);
+    }
+    const Lanes u[kAssignedRecords] = {u0, u1, u2};
+    for (int i = 0; i < records.count; ++i) utility[i] += u[i][0] + u[i][1] + u[i][2] + u[i][3];
+    return lost[0] + lost[1] + lost[2] + lost[3];
 }
 
 /// assignedVisibility for many targets: visibility[k] for target k (-1 where no record
 /// captures it); `utility[i]` (kAssignedRecords entries) is increased by the sum over targets
 /// of record i's normalised weight. Returns how many targets no record captured.
+/// `visibility` must have room for targets.count rounded up to kCombineLanes.
 inline int assignedVisibilityBatch(const VisibilityCache& cache, const AssignedRecords& records,
                                    const TargetBatch& targets, float* visibility, float* utility) {
     alignas(64) float sees[kAssignedRecords][kMaxBatch];
+    const float* rows[kAssignedRecords] = {sees[0], sees[1], sees[2]};
     for (int i = 0; i < records.count; ++i) {
         const Record& r = cache.record(records.slot[i]);
         mapSeesBatch(cache.layout(), cache.distanceMap(records.slot[i]), r.p, r.frame, targets,
                      sees[i]);
+        // The lanes past the last target read defined values.
+        std::fill(sees[i] + targets.count,
+                  sees[i] + std::min(kMaxBatch, (targets.count + kCombineLanes - 1) /
+                                                    kCombineLanes * kCombineLanes),
+                  0.0f);
     }
-    return combineAssignedAnswers(records, sees, targets.count, visibility, utility);
+    return combineAssignedAnswers(records, rows, nullptr, targets.count, visibility, utility);
 }
 
 }  // namespace viscache

@@ -316,27 +316,12 @@ Color InstantRadiosity::directLight(const ShadingPoint& sp, Rng& rng) const {
 
 namespace {
 
-/// Four floats (or comparison masks: -1 where true) for the dense loops over a tile's pixels:
-/// one SSE register, the portable build's widest.
-typedef float Lanes __attribute__((vector_size(16)));
-typedef int32_t LaneMasks __attribute__((vector_size(16)));
-constexpr int kLanes = 4;
-inline Lanes loadLanes(const float* p) {
-    Lanes v;
-    std::memcpy(&v, p, sizeof v);
-    return v;
-}
-inline void storeLanes(float* p, Lanes v) { std::memcpy(p, &v, sizeof v); }
-inline float laneSum(Lanes v) {
-    float s = 0.0f;
-    for (int l = 0; l < kLanes; ++l) s += v[l];
-    return s;
-}
-
 /// A tile's pixels as structure of arrays, reused by each thread from tile to tile; padded
-/// to whole lanes with pixels at the origin with zero normals (their G is 0).
+/// to whole chunks (RecordAnswers::kChunk) with pixels at the origin with zero normals
+/// (their G is 0).
 struct TileArrays {
-    std::vector<float> px, py, pz, nx, ny, nz, gx, gy, gz, G, GV, dr, dg, db, lambertian;
+    std::vector<float> px, py, pz, nx, ny, nz, gx, gy, gz, G, GV, visibility, dr, dg, db,
+        lambertian;
     std::vector<Color> glossy;
     std::vector<int> active, glossyPixels;
     std::vector<uint8_t> litChunks;  // per RecordAnswers::kChunk pixels: some pixel is lit
@@ -347,8 +332,8 @@ struct TileArrays {
     std::vector<LobeMixStorage> lobeStorage;  // per glossy pixel
     std::vector<const LobeMix*> lobes;        // per pixel: its BSDF's lobes, null if none
     void resize(size_t n) {
-        for (auto* v :
-             {&px, &py, &pz, &nx, &ny, &nz, &gx, &gy, &gz, &G, &GV, &dr, &dg, &db, &lambertian})
+        for (auto* v : {&px, &py, &pz, &nx, &ny, &nz, &gx, &gy, &gz, &G, &GV, &visibility, &dr, &dg,
+                        &db, &lambertian})
             v->assign(n, 0.0f);
         glossy.resize(n);
         active.resize(n);
@@ -365,6 +350,7 @@ struct TileArrays {
 /// gathers in the loops that combine the rows.
 struct RecordAnswers {
     static constexpr int kEntries = 32;
+    static_assert(kEntries > kAssignedRecords, "a VPL's records must never evict each other");
     static constexpr int kChunk = 16;
     uint32_t slot[kEntries];
     uint64_t used[kEntries];
@@ -380,6 +366,14 @@ struct RecordAnswers {
         done.assign(size_t(kEntries) * size_t(count / kChunk), 0);
         std::fill(slot, slot + kEntries, kInvalidId);
         std::fill(used, used + kEntries, uint64_t(0));
+        clock = 0;
+    }
+    /// Holds nothing (the answers stay, finite; a chunk is computed before a lit pixel of it
+    /// reads them).
+    void forget() {
+        std::fill(slot, slot + kEntries, kInvalidId);
+        std::fill(used, used + kEntries, uint64_t(0));
+        std::fill(done.begin(), done.end(), uint8_t(0));
         clock = 0;
     }
     /// Entry of record `s`: a held one, or that of the least recently used record, emptied
@@ -409,7 +403,7 @@ void InstantRadiosity::shade(const ShadingPoint* points, int count, Color* out) 
     // Structure of arrays for the loops over a tile's pixels, which run in lanes.
     static thread_local TileArrays a;
     constexpr int kChunk = RecordAnswers::kChunk;
-    static_assert(kChunk % kLanes == 0);
+    static_assert(kChunk % kCombineLanes == 0);
     const int padded = (count + kChunk - 1) / kChunk * kChunk;
     a.resize(size_t(padded));
     for (int i = 0; i < count; ++i) {
@@ -454,8 +448,10 @@ void InstantRadiosity::shade(const ShadingPoint* points, int count, Color* out) 
     alignas(64) float ax[kMaxBatch], ay[kMaxBatch], az[kMaxBatch], anx[kMaxBatch],
         any[kMaxBatch], anz[kMaxBatch], V[kMaxBatch];
 
+    if (count == 0) return;
     static thread_local RecordAnswers answers;
     if (cacheRows) answers.reset(padded);
+    const int chunks = padded / kChunk;
 
     for (const uint32_t v : m_vplOrder) {
         const Vpl& vpl = m_vpls[v];
@@ -475,6 +471,15 @@ void InstantRadiosity::shade(const ShadingPoint* points, int count, Color* out) 
             // cos_x cos_y / d^2 = (n_x . d)(n_y . -d) / d^4 before clamping d^2 from below.
             G[i] = front ? cx * cy / (d2 * std::max(d2, minD2)) : 0.0f;
         }
+        // A VPL that lights none of the tile's pixels asks nothing (and evicts no answers).
+        bool anyLit = false;
+        for (int ch = 0; ch < chunks; ++ch) {
+            bool lit = false;
+            for (int i = ch * kChunk; i < (ch + 1) * kChunk; ++i) lit |= G[i] > 0.0f;
+            litChunks[ch] = lit;
+            anyLit |= lit;
+        }
+        if (!anyLit) continue;
         const Color c = m_vplColor[v];
         const Material* vm = vpl.lambertian ? nullptr : m_scene.materials[vpl.materialId].get();
         std::optional<LobeMix> vplLobes;  // a glossy VPL's BSDF, evaluated for every lit pixel
@@ -485,17 +490,10 @@ void InstantRadiosity::shade(const ShadingPoint* points, int count, Color* out) 
         float utility[kAssignedRecords] = {};
 
         if (cacheRows) {
-            // Cache mode: whole rows of the records' answers, combined in lanes.
-            if (!m_settings.reuseRecordAnswers) answers.reset(padded);
+            // Cache mode: the records' answers for the lit chunks, combined over the tile.
+            if (!m_settings.reuseRecordAnswers) answers.forget();
             const AssignedRecords& records = m_records[v];
             const float* rows[kAssignedRecords] = {};
-            float weight[kAssignedRecords] = {};
-            const int chunks = padded / kChunk;
-            for (int ch = 0; ch < chunks; ++ch) {
-                bool any = false;
-                for (int i = ch * kChunk; i < (ch + 1) * kChunk; ++i) any |= G[i] > 0.0f;
-                litChunks[ch] = any;
-            }
             for (int r = 0; r < records.count; ++r) {
                 const uint32_t slot = records.slot[r];
                 const int e = answers.of(slot);
@@ -519,38 +517,13 @@ void InstantRadiosity::shade(const ShadingPoint* points, int count, Color* out) 
                         row + b0);
                 }
                 rows[r] = row;
-                weight[r] = records.weight[r];
             }
-            // Absent records weigh 0 (any row stands in); none at all: nothing captures.
-            for (int r = records.count; r < kAssignedRecords; ++r) rows[r] = rows[0];
-            if (records.count == 0) {
-                for (int i = 0; i < padded; ++i) uncaptured += G[i] > 0.0f ? 1 : 0;
-                std::fill(GV, GV + padded, 0.0f);
-            } else {
-                // As combineAssignedAnswers: records that do not capture a pixel's direction
-                // weigh 0; the normalised weights of lit pixels are the records' utility.
-                const Lanes zero = {}, one = zero + 1.0f;
-                const Lanes w0 = zero + weight[0], w1 = zero + weight[1], w2 = zero + weight[2];
-                Lanes u0 = zero, u1 = zero, u2 = zero;
-                LaneMasks lost = {};
-                for (int i = 0; i < padded; i += kLanes) {
-                    const Lanes s0 = loadLanes(rows[0] + i), s1 = loadLanes(rows[1] + i),
-                                s2 = loadLanes(rows[2] + i), g = loadLanes(G + i);
-                    const Lanes c0 = s0 < zero ? zero : w0, c1 = s1 < zero ? zero : w1,
-                                c2 = s2 < zero ? zero : w2;
-                    const Lanes total = c0 + c1 + c2;
-                    const LaneMasks captured = total > zero, lit = g > zero;
-                    const Lanes inv = captured ? one / total : zero;
-                    const Lanes n0 = c0 * inv, n1 = c1 * inv, n2 = c2 * inv;
-                    u0 += lit ? n0 : zero;
-                    u1 += lit ? n1 : zero;
-                    u2 += lit ? n2 : zero;
-                    lost -= lit & ~captured;
-                    const Lanes gv = g * (n0 * s0 + n1 * s1 + n2 * s2);
-                    storeLanes(GV + i, gv > zero ? gv : zero);
-                }
-                utility[0] = laneSum(u0), utility[1] = laneSum(u1), utility[2] = laneSum(u2);
-                for (int l = 0; l < kLanes; ++l) uncaptured += uint64_t(lost[l]);
+            // Unlit pixels (G = 0) read answers of chunks not computed: finite, and unused.
+            float* vis = a.visibility.data();
+            uncaptured += uint64_t(combineAssignedAnswers(records, rows, G, padded, vis, utility));
+            for (int i = 0; i < padded; ++i) {
+                const float gv = G[i] * std::max(0.0f, vis[i]);
+                GV[i] = gv > 0.0f ? gv : 0.0f;
             }
         } else {
             // Exact rays and shadow maps: only the lit pixels are asked, packed in batches
