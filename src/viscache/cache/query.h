@@ -8,6 +8,7 @@
 
 #include "viscache/cache/visibility_cache.h"
 #include "viscache/util/frame.h"
+#include "viscache/util/lanes.h"
 
 namespace viscache {
 
@@ -259,21 +260,8 @@ int recordSeesRows(const VisibilityCache& cache, uint32_t slot, Vec3 target,
 CachedVisibility cachedVisibilityBothEnds(const VisibilityCache& cache, Vec3 a, Vec3 aN, Vec3 b,
                                           Vec3 bN);
 
-namespace detail {
-/// Four floats (or comparison masks: -1 where true) for combineAssignedAnswers' loop: one
-/// SSE register, the portable build's widest (GCC vector extensions).
-typedef float Lanes __attribute__((vector_size(16)));
-typedef int32_t LaneMasks __attribute__((vector_size(16)));
-inline Lanes loadLanes(const float* p) {
-    Lanes v;
-    std::memcpy(&v, p, sizeof v);
-    return v;
-}
-inline void storeLanes(float* p, Lanes v) { std::memcpy(p, &v, sizeof v); }
-}  // namespace detail
-
 /// Targets combineAssignedAnswers takes at once, in its lanes.
-inline constexpr int kCombineLanes = 4;
+inline constexpr int kCombineLanes = kLanes;
 
 /// The second half of assignedVisibilityBatch, for callers that have the records' answers
 /// already: sees[i][k] is record i's mapSees answer for target k (-1: not captured), for
@@ -287,15 +275,14 @@ inline constexpr int kCombineLanes = 4;
 inline int combineAssignedAnswers(const AssignedRecords& records,
                                   const float* const sees[kAssignedRecords], const float* lit,
                                   int count, float* visibility, float* utility) {
-    using detail::Lanes, detail::LaneMasks;
     const Lanes zero = {}, one = zero + 1.0f;
     const LaneMasks laneIndex = {0, 1, 2, 3};
     LaneMasks lost = {};
     if (records.count == 0) {
         for (int k = 0; k < count; k += kCombineLanes) {
             const LaneMasks counts = (laneIndex + k) < count;
-            lost -= lit ? counts & (detail::loadLanes(lit + k) > zero) : counts;
-            detail::storeLanes(visibility + k, zero - 1.0f);
+            lost -= lit ? counts & (loadLanes(lit + k) > zero) : counts;
+            storeLanes(visibility + k, zero - 1.0f);
         }
         return lost[0] + lost[1] + lost[2] + lost[3];
     }
@@ -309,21 +296,20 @@ inline int combineAssignedAnswers(const AssignedRecords& records,
     const Lanes w0 = zero + weight[0], w1 = zero + weight[1], w2 = zero + weight[2];
     Lanes u0 = zero, u1 = zero, u2 = zero;
     for (int k = 0; k < count; k += kCombineLanes) {
-        const Lanes s0 = detail::loadLanes(s[0] + k), s1 = detail::loadLanes(s[1] + k),
-                    s2 = detail::loadLanes(s[2] + k);
+        const Lanes s0 = loadLanes(s[0] + k), s1 = loadLanes(s[1] + k), s2 = loadLanes(s[2] + k);
         const Lanes c0 = s0 < zero ? zero : w0, c1 = s1 < zero ? zero : w1,
                     c2 = s2 < zero ? zero : w2;
         const Lanes total = c0 + c1 + c2;
         const LaneMasks captured = total > zero;
         LaneMasks counts = (laneIndex + k) < count;
-        if (lit) counts &= detail::loadLanes(lit + k) > zero;
+        if (lit) counts &= loadLanes(lit + k) > zero;
         const Lanes inv = captured ? one / total : zero;
         const Lanes n0 = c0 * inv, n1 = c1 * inv, n2 = c2 * inv;
         u0 += counts ? n0 : zero;
         u1 += counts ? n1 : zero;
         u2 += counts ? n2 : zero;
         lost -= counts & ~captured;
-        detail::storeLanes(visibility + k, captured ? n0 * s0 + n1 * s1 + n2 * s2 : zero - 1.0f);
+        storeLanes(visibility + k, captured ? n0 * s0 + n1 * s1 + n2 * s2 : zero - 1.0f);
     }
     const Lanes u[kAssignedRecords] = {u0, u1, u2};
     for (int i = 0; i < records.count; ++i) utility[i] += u[i][0] + u[i][1] + u[i][2] + u[i][3];

@@ -1,14 +1,14 @@
 #include "viscache/cache/record_grid.h"
 
-#include <tbb/parallel_for.h>
-
 #include <emmintrin.h>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 
 #include "viscache/cache/neighbours.h"
+#include "viscache/util/lanes.h"
 
 namespace viscache {
 
@@ -93,12 +93,9 @@ void RecordGrid::updateAround(const VisibilityCache& cache, Vec3 p, int radius) 
 
 namespace {
 
-// Four lanes, one per candidate (GCC/Clang vector extensions; x86-64's SSE2 underneath).
-static_assert(kGridCandidates == 4, "one lane per candidate");
-typedef float Lanes __attribute__((vector_size(16)));
-typedef int32_t Masks __attribute__((vector_size(16)));  // comparisons give -1 where true
+// Four lanes, one per candidate (util/lanes.h).
+static_assert(kGridCandidates == kLanes, "one lane per candidate");
 
-Lanes splat(float x) { return Lanes{x, x, x, x}; }
 // Sign extension by unpacking and arithmetic shifts: SSE2 has no packed conversion from
 // 16- or 8-bit integers, and GCC converts vector-extension lanes one scalar at a time.
 Lanes toLanes(const int16_t* values) {
@@ -114,7 +111,6 @@ Lanes toLanes(const int8_t* values) {
     v = _mm_srai_epi32(_mm_unpacklo_epi16(v, v), 24);
     return (Lanes)_mm_cvtepi32_ps(v);
 }
-Lanes select(Masks m, Lanes a, Lanes b) { return (Lanes)((m & (Masks)a) | (~m & (Masks)b)); }
 
 }  // namespace
 
@@ -147,7 +143,7 @@ RecordGrid::CandidateLanes RecordGrid::laneWeights(const CandidateList& list, Ve
     // surfaceOffset * spatial = (1 - min(along / d, 1)) / (1 + d / s)
     //                         = (d - min(along, d)) / (d (1 + d / s)), one division.
     // At the record itself (d = 0) the offset is 0: both factors are 1, as queryWeight has them.
-    const Masks apart = d * m_invScale > 1e-6f;
+    const LaneMasks apart = d * m_invScale > 1e-6f;
     const Lanes num = d - select(along < d, along, d);
     const Lanes den = d * (1.0f + d * m_invScale);
     const Lanes factors = select(apart, num / select(apart, den, splat(1.0f)), splat(1.0f));
@@ -160,12 +156,12 @@ namespace {
 /// Place of each candidate when ranked by w, highest first, ties in list order (as
 /// insertByWeight ranks them), as lanes and without branches: a path vertex's candidates
 /// are in random order, and branches on their ranks would mostly be mispredicted.
-Masks laneRanks(Lanes w) {
-    const Masks lane = {0, 1, 2, 3};
-    Masks rank = {0, 0, 0, 0};
+LaneMasks laneRanks(Lanes w) {
+    const LaneMasks lane = {0, 1, 2, 3};
+    LaneMasks rank = {0, 0, 0, 0};
     for (int j = 0; j < kGridCandidates; ++j) {
         const Lanes wj = splat(w[j]);
-        const Masks jj = {j, j, j, j};
+        const LaneMasks jj = {j, j, j, j};
         rank -= (wj > w) | ((wj == w) & (jj < lane));
     }
     return rank;
@@ -180,7 +176,7 @@ size_t RecordGrid::weightedNearest(const VisibilityCache& cache, Vec3 p, Vec3 n,
     Vec3 centre;
     const CandidateList& list = m_lists[cellOf(p, &centre) * 6 + normalBin(n)];
     const CandidateLanes lanes = laneWeights(list, centre, p, n);
-    const Masks ranks = laneRanks(lanes.w);
+    const LaneMasks ranks = laneRanks(lanes.w);
     size_t count = 0;
     for (int i = 0; i < kGridCandidates; ++i) {
         const int rank = ranks[i];
@@ -200,10 +196,10 @@ bool RecordGrid::pick(Vec3 p, Vec3 n, Vec3 dir, float u, uint32_t* slot, uint32_
     const CandidateLanes lanes = laneWeights(list, centre, p, n);
     // The kPicked highest, and only those whose hemisphere holds dir, as masks over the lanes.
     const Lanes weights = lanes.w;
-    const Masks rank = laneRanks(weights);
+    const LaneMasks rank = laneRanks(weights);
     const Lanes faces = lanes.nx * dir.x + lanes.ny * dir.y + lanes.nz * dir.z;
-    const Masks keep = (rank < kPicked) & (faces >= 0.0f) & (weights > 0.0f);
-    const Lanes e = (Lanes)((Masks)weights & keep);
+    const LaneMasks keep = (rank < kPicked) & (faces >= 0.0f) & (weights > 0.0f);
+    const Lanes e = (Lanes)((LaneMasks)weights & keep);
     // Running sums before each lane: {0, e0, e0 + e1, e0 + e1 + e2} up to rounding.
     const Lanes zero = splat(0.0f);
     const Lanes previous = __builtin_shufflevector(zero, e, 0, 4, 5, 6);        // {0, e0, e1, e2}
@@ -216,7 +212,7 @@ bool RecordGrid::pick(Vec3 p, Vec3 n, Vec3 dir, float u, uint32_t* slot, uint32_
     // so with the target clamped at 0 (also for a NaN u) there is one and bits != 0.
     const float scaled = u * total;
     const float target = scaled > 0.0f ? scaled : 0.0f;
-    const Masks holds = (e > 0.0f) & (before <= target);
+    const LaneMasks holds = (e > 0.0f) & (before <= target);
     const int bits = (holds[0] & 1) | (holds[1] & 2) | (holds[2] & 4) | (holds[3] & 8);
     const int chosen = 31 - __builtin_clz(unsigned(bits));
     *slot = list.slot[chosen];
