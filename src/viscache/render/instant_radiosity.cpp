@@ -356,7 +356,7 @@ struct RecordAnswers {
     uint64_t used[kEntries];
     uint64_t clock = 0;
     int pixels = 0;
-    std::vector<float> values;  // kEntries x pixels; finite (0 until computed)
+    std::vector<float> values;  // kEntries x pixels; finite (0, or answers computed before)
     std::vector<uint8_t> done;  // kEntries x pixels / kChunk: chunk computed
 
     /// `count`: a multiple of kChunk.
@@ -393,13 +393,41 @@ struct RecordAnswers {
         std::fill_n(chunksDone(victim), pixels / kChunk, uint8_t(0));
         return victim;
     }
-    float* row(int e) { return &values[size_t(e) * size_t(pixels)]; }
+    /// Record `slot`'s answers for the tile's pixels `tile` (count = pixels), computed where
+    /// they are missing in the chunks marked in `litChunks`, in runs of up to kMaxBatch.
+    const float* answersFor(const VisibilityCache& cache, uint32_t slot, const TargetBatch& tile,
+                            const uint8_t* litChunks) {
+        const int e = of(slot);
+        float* answers = &values[size_t(e) * size_t(pixels)];
+        uint8_t* computed = chunksDone(e);
+        const Record& rec = cache.record(slot);
+        const int chunks = pixels / kChunk;
+        for (int ch = 0; ch < chunks;) {
+            if (!litChunks[ch] || computed[ch]) {
+                ++ch;
+                continue;
+            }
+            const int first = ch;
+            while (ch < chunks && litChunks[ch] && !computed[ch] &&
+                   (ch - first + 1) * kChunk <= kMaxBatch)
+                computed[ch++] = 1;
+            const int b0 = first * kChunk;
+            mapSeesBatch(cache.layout(), cache.distanceMap(slot), rec.p, rec.frame,
+                         TargetBatch{tile.x + b0, tile.y + b0, tile.z + b0, tile.nx + b0,
+                                     tile.ny + b0, tile.nz + b0, (ch - first) * kChunk},
+                         answers + b0);
+        }
+        return answers;
+    }
+
+private:
     uint8_t* chunksDone(int e) { return &done[size_t(e) * size_t(pixels / kChunk)]; }
 };
 
 }  // namespace
 
 void InstantRadiosity::shade(const ShadingPoint* points, int count, Color* out) const {
+    if (count == 0) return;  // a tile of background
     // Structure of arrays for the loops over a tile's pixels, which run in lanes.
     static thread_local TileArrays a;
     constexpr int kChunk = RecordAnswers::kChunk;
@@ -448,7 +476,6 @@ void InstantRadiosity::shade(const ShadingPoint* points, int count, Color* out) 
     alignas(64) float ax[kMaxBatch], ay[kMaxBatch], az[kMaxBatch], anx[kMaxBatch],
         any[kMaxBatch], anz[kMaxBatch], V[kMaxBatch];
 
-    if (count == 0) return;
     static thread_local RecordAnswers answers;
     if (cacheRows) answers.reset(padded);
     const int chunks = padded / kChunk;
@@ -494,30 +521,9 @@ void InstantRadiosity::shade(const ShadingPoint* points, int count, Color* out) 
             if (!m_settings.reuseRecordAnswers) answers.forget();
             const AssignedRecords& records = m_records[v];
             const float* rows[kAssignedRecords] = {};
-            for (int r = 0; r < records.count; ++r) {
-                const uint32_t slot = records.slot[r];
-                const int e = answers.of(slot);
-                float* row = answers.row(e);
-                uint8_t* done = answers.chunksDone(e);
-                const Record& rec = m_cache->record(slot);
-                // Runs of lit chunks not computed yet, a batch each.
-                for (int ch = 0; ch < chunks;) {
-                    if (!litChunks[ch] || done[ch]) {
-                        ++ch;
-                        continue;
-                    }
-                    const int first = ch;
-                    while (ch < chunks && litChunks[ch] && !done[ch] &&
-                           (ch - first + 1) * kChunk <= kMaxBatch)
-                        done[ch++] = 1;
-                    const int b0 = first * kChunk, n = (ch - first) * kChunk;
-                    mapSeesBatch(
-                        m_cache->layout(), m_cache->distanceMap(slot), rec.p, rec.frame,
-                        TargetBatch{px + b0, py + b0, pz + b0, gx + b0, gy + b0, gz + b0, n},
-                        row + b0);
-                }
-                rows[r] = row;
-            }
+            const TargetBatch tile{px, py, pz, gx, gy, gz, padded};
+            for (int r = 0; r < records.count; ++r)
+                rows[r] = answers.answersFor(*m_cache, records.slot[r], tile, litChunks);
             // Unlit pixels (G = 0) read answers of chunks not computed: finite, and unused.
             float* vis = a.visibility.data();
             uncaptured += uint64_t(combineAssignedAnswers(records, rows, G, padded, vis, utility));
