@@ -70,6 +70,32 @@ TEST(EmbreeScene, StreamAgreesWithSingleRays) {
     }
 }
 
+// Shadow rays from many points towards one (instant radiosity's per-VPL batches), some
+// of them ending before the wall they point at, answered as single occlusion rays do.
+TEST(EmbreeScene, OcclusionStreamAgreesWithSingleRays) {
+    Scene scene = makeCornellBox();
+    EmbreeScene accel(scene);
+    Rng rng(5);
+    const Vec3 target(0.278f, 0.5f, 0.28f);
+    std::vector<Ray> rays;
+    for (int i = 0; i < 700; ++i) {
+        Vec3 d = sampleUniformSphere(rng.next2D());
+        rays.push_back(Ray{target + d * 0.3f, -d, 0.0f, 0.6f * rng.nextFloat()});
+    }
+    int blockedCount = 0;
+    for (bool coherent : {false, true}) {
+        std::unique_ptr<bool[]> blocked(new bool[rays.size()]);
+        accel.occludedStream(rays.data(), rays.size(), blocked.get(), coherent);
+        for (size_t i = 0; i < rays.size(); ++i) {
+            ASSERT_EQ(blocked[i], accel.occluded(rays[i])) << i;
+            blockedCount += blocked[i];
+        }
+    }
+    // Both answers occur, or agreeing would prove little.
+    EXPECT_GT(blockedCount, 50);
+    EXPECT_LT(blockedCount, 2 * int(rays.size()) - 50);
+}
+
 TEST(EmbreeScene, EveryRayFromInsideTheClosedBoxHits) {
     Scene scene = makeCornellBox();
     EmbreeScene accel(scene);

@@ -154,6 +154,22 @@ bool EmbreeScene::occluded(const Ray& ray) const {
     return r.tfar < 0.0f;  // Embree sets tfar to -inf on a hit
 }
 
+void EmbreeScene::occludedStream(const Ray* rays, size_t count, bool* blocked,
+                                 bool coherent) const {
+    constexpr size_t kChunk = 256;
+    RTCRay buffer[kChunk];
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags =
+        coherent ? RTC_INTERSECT_CONTEXT_FLAG_COHERENT : RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+    for (size_t begin = 0; begin < count; begin += kChunk) {
+        size_t n = std::min(kChunk, count - begin);
+        for (size_t i = 0; i < n; ++i) buffer[i] = toRtcRay(rays[begin + i]);
+        rtcOccluded1M(m_impl->scene, &context, buffer, unsigned(n), sizeof(RTCRay));
+        for (size_t i = 0; i < n; ++i) blocked[begin + i] = buffer[i].tfar < 0.0f;
+    }
+}
+
 void EmbreeScene::intersectDistances(const Ray* rays, size_t count, float* t, uint32_t* meshId,
                                      uint32_t* primId, Vec2* bary, bool coherent) const {
     constexpr size_t kChunk = 256;

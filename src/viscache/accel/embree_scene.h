@@ -37,6 +37,9 @@ public:
     bool intersect(const Ray& ray, SurfaceHit* hit) const;
     /// True if anything blocks the segment origin + t dir, t in (tMin, tMax).
     bool occluded(const Ray& ray) const;
+    /// occluded() for `count` rays traced together as a stream: blocked[i] for rays[i]
+    /// (`coherent`: as for intersectStream; a tile's shadow rays towards one point are).
+    void occludedStream(const Ray* rays, size_t count, bool* blocked, bool coherent) const;
 
     /// Closest hits of `count` rays traced together as a stream (`coherent`: rays share an
     /// origin or direction, e.g. one paraboloid map; Embree then uses packet traversal).

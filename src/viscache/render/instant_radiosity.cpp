@@ -475,6 +475,8 @@ void InstantRadiosity::shade(const ShadingPoint* points, int count, Color* out) 
     uint64_t uncaptured = 0;
     alignas(64) float ax[kMaxBatch], ay[kMaxBatch], az[kMaxBatch], anx[kMaxBatch],
         any[kMaxBatch], anz[kMaxBatch], V[kMaxBatch];
+    Ray rays[kMaxBatch];  // exact mode
+    bool blocked[kMaxBatch];
 
     static thread_local RecordAnswers answers;
     if (cacheRows) answers.reset(padded);
@@ -550,15 +552,19 @@ void InstantRadiosity::shade(const ShadingPoint* points, int count, Color* out) 
                 if (assumeVisible) {
                     for (int k = 0; k < n; ++k) V[k] = 1.0f;
                 } else if (mode == VplVisibility::kExact) {
+                    // One stream per batch: the rays share their end, so Embree traces
+                    // them in packets.
                     for (int k = 0; k < n; ++k) {
                         Vec3 x(ax[k], ay[k], az[k]), g(anx[k], any[k], anz[k]);
                         Vec3 d = vpl.p - x;
                         float dist = length(d);
                         Vec3 dir = d / dist;
-                        Ray r{m_accel.offsetOrigin(x, g, dir), dir, 0.0f,
-                              dist * (1.0f - 1e-3f) - m_accel.epsilon()};
-                        V[k] = r.tMax <= 0.0f || !m_accel.occluded(r) ? 1.0f : 0.0f;
+                        rays[k] = Ray{m_accel.offsetOrigin(x, g, dir), dir, 0.0f,
+                                      dist * (1.0f - 1e-3f) - m_accel.epsilon()};
                     }
+                    m_accel.occludedStream(rays, size_t(n), blocked, true);
+                    for (int k = 0; k < n; ++k)
+                        V[k] = rays[k].tMax <= 0.0f || !blocked[k] ? 1.0f : 0.0f;
                 } else {
                     mapSeesBatch(*m_mapLayout, DistanceMap{&m_maps[v * texels], 1}, vpl.p,
                                  m_mapFrames[v], TargetBatch{ax, ay, az, anx, any, anz, n}, V);
