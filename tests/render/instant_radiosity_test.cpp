@@ -12,6 +12,8 @@
 #include "viscache/render/path_tracer.h"
 #include "viscache/render/progressive.h"
 #include "viscache/scene/default_scenes.h"
+#include "viscache/scene/lights/point_light.h"
+#include "viscache/scene/lights/spot_light.h"
 
 namespace viscache {
 namespace {
@@ -192,11 +194,10 @@ TEST(InstantRadiosity, VisibilityModesAgreeWithExactOnTheCornellBox) {
     }
 }
 
-TEST(InstantRadiositySlow, ExactConvergesToOneBounceOfPathTracing) {
-    // maxDepth 2: direct light plus one bounce of indirect light, in both integrators. The
-    // only bias left in ir is the clamped geometry term, small on the Cornell box (VPLs
-    // within 1% of the scene radius of a pixel: its corners).
-    Scene scene = makeCornellBox();
+/// ir with exact visibility against `path`, both with direct light plus one bounce
+/// (maxDepth 2). The only bias left in ir is the clamped geometry term, small on the Cornell
+/// box (VPLs within 1% of the scene radius of a pixel: its corners).
+void expectExactConvergesToOneBounce(const Scene& scene) {
     EmbreeScene accel(scene);
     const int size = 32;
     PerspectiveCamera camera(scene.camera, size, size);
@@ -227,6 +228,29 @@ TEST(InstantRadiositySlow, ExactConvergesToOneBounceOfPathTracing) {
     EXPECT_LT(d.relMse, 2e-3);
     // The indirect bounce adds light: the comparison above is not direct light alone.
     EXPECT_GT(e.meanImage.average(), 1.05 * d.meanImage.average());
+}
+
+TEST(InstantRadiositySlow, ExactConvergesToOneBounceOfPathTracing) {
+    expectExactConvergesToOneBounce(makeCornellBox());
+}
+
+// Point and spot lights deposit VPLs too: their indirect light must not go missing.
+TEST(InstantRadiositySlow, PointAndSpotLightsLightThroughVpls) {
+    Scene scene = makeCornellBox();
+    for (TriangleMesh& m : scene.meshes)  // the area light's quad stays, dark
+        if (m.lightId != kInvalidId) {
+            m.lightId = kInvalidId;
+            m.emission = Color();
+        }
+    scene.lights.clear();
+    scene.lights.push_back(std::make_unique<PointLight>(Vec3(0.278f, 0.4f, 0.28f), Color(0.06f)));
+    // Towards the floor's left half, so the red wall sees its light by VPLs only.
+    const Transform spot =
+        Transform::lookAt(Vec3(0.278f, 0.5f, 0.2f), Vec3(0.42f, 0.0f, 0.28f), Vec3(0, 0, 1))
+            .inverse();
+    scene.lights.push_back(std::make_unique<SpotLight>(spot, Color(0.2f), 35.0f, 10.0f));
+    scene.finalize();
+    expectExactConvergesToOneBounce(scene);
 }
 
 }  // namespace

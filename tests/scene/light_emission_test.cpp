@@ -1,4 +1,5 @@
-// Light::sampleLe: the rays instant radiosity traces from area, distant and infinite lights.
+// Light::sampleLe: the rays instant radiosity traces from area, distant, infinite, point and
+// spot lights.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,6 +8,8 @@
 #include "viscache/scene/lights/area_light.h"
 #include "viscache/scene/lights/distant_light.h"
 #include "viscache/scene/lights/infinite_light.h"
+#include "viscache/scene/lights/point_light.h"
+#include "viscache/scene/lights/spot_light.h"
 #include "viscache/util/rng.h"
 #include "viscache/util/transform.h"
 
@@ -124,6 +127,55 @@ TEST(LightEmission, ConstantInfiniteLightFluxIsRadianceTimesSphereTimesDisc) {
     // Le = 0.5 from every direction: flux through the disc pi R^2 integrated over 4 pi.
     EXPECT_NEAR(sum / N, 0.5 * 4 * kPi * kPi * 9, 1e-2);
     EXPECT_LT(length(meanDir / float(N)), 0.03f);
+}
+
+TEST(LightEmission, PointLightRaysLeaveUniformlyWithItsFlux) {
+    const Vec3 position(1, 2, 3);
+    const Color I(2.0f, 1.0f, 0.5f);
+    PointLight light(position, I);
+    const int N = 100000;
+    Rng rng(7);
+    Vec3 meanDir;
+    double upper = 0, flux = 0;
+    for (int i = 0; i < N; ++i) {
+        auto e = light.sampleLe(rng.next2D(), rng.next2D());
+        ASSERT_TRUE(e);
+        EXPECT_EQ(e->origin, position);
+        EXPECT_NEAR(length(e->dir), 1.0f, 1e-5f);
+        meanDir += e->dir;
+        upper += e->dir.y > 0.5f;  // the cap above 60 degrees from +y: a quarter of the sphere
+        flux += e->weight.r;
+    }
+    EXPECT_LT(length(meanDir / float(N)), 0.01f);
+    EXPECT_NEAR(upper / N, 0.25, 0.005);
+    // The flux of an isotropic source of intensity I is 4 pi I.
+    EXPECT_NEAR(flux / N, 4.0 * kPi * I.r, 1e-3 * 4.0 * kPi * I.r);
+}
+
+TEST(LightEmission, SpotLightRaysStayInTheConeAndCarryItsFlux) {
+    // Pointing down -y from (0, 5, 0): a 30 degree cone with a 10 degree soft edge.
+    const Transform toWorld =
+        Transform::lookAt(Vec3(0, 5, 0), Vec3(0, 0, 0), Vec3(0, 0, 1)).inverse();
+    const Color I(3.0f);
+    const float total = 30.0f, delta = 10.0f;
+    SpotLight light(toWorld, I, total, delta);
+    const double cosTotal = std::cos(total * kPi / 180),
+                 cosStart = std::cos((total - delta) * kPi / 180);
+    const int N = 200000;
+    Rng rng(11);
+    double flux = 0;
+    for (int i = 0; i < N; ++i) {
+        auto e = light.sampleLe(rng.next2D(), rng.next2D());
+        if (!e) continue;  // the very rim of the cone carries nothing
+        EXPECT_NEAR(e->origin.y, 5.0f, 1e-5f);
+        ASSERT_GE(-e->dir.y, cosTotal - 1e-5) << "outside the cone";
+        flux += e->weight.g;
+    }
+    // Integral of I falloff over the sphere: full inside the inner cone, the quartic
+    // (cos - cos total)^4 / (cos start - cos total)^4 across the edge, whose integral over
+    // cos is a fifth of the edge's width.
+    const double expected = 2 * kPi * I.g * ((1 - cosStart) + (cosStart - cosTotal) / 5);
+    EXPECT_NEAR(flux / N, expected, 0.01 * expected);
 }
 
 }  // namespace

@@ -57,9 +57,10 @@ public:
         return emitted(ngUnflipped, w);
     }
     /// Samples a ray leaving the light, cosine-weighted about the emitting normal for area
-    /// lights; distant and infinite lights start their rays on a disc of the scene's bounding
-    /// radius facing the direction (needs preprocess). `uPos`, `uDir` in [0,1)^2. nullopt
-    /// where the light cannot be sampled this way (point and spot lights, no area).
+    /// lights, uniform over the sphere (point) or the cone (spot) from a point light's
+    /// position; distant and infinite lights start their rays on a disc of the scene's
+    /// bounding radius facing the direction (needs preprocess). `uPos`, `uDir` in [0,1)^2.
+    /// nullopt where the light cannot be sampled this way (no area, no power).
     virtual std::optional<EmissionSample> sampleLe(Vec2 uPos, Vec2 uDir) const {
         (void)uPos;
         (void)uDir;

@@ -13,6 +13,16 @@ std::optional<LightSample> PointLight::sampleLi(Vec3 p, Vec2) const {
     return s;
 }
 
+std::optional<EmissionSample> PointLight::sampleLe(Vec2, Vec2 uDir) const {
+    EmissionSample e;
+    e.origin = m_position;
+    e.dir = sampleUniformSphere(uDir);
+    e.pdfPos = 1.0f;  // a delta in position
+    e.pdfDir = uniformSpherePdf();
+    e.weight = m_intensity / e.pdfDir;
+    return e;
+}
+
 float PointLight::power() const { return 4.0f * kPi * m_intensity.luminance(); }
 
 }  // namespace viscache

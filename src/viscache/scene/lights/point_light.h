@@ -12,6 +12,8 @@ public:
     PointLight(Vec3 position, Color intensity) : m_position(position), m_intensity(intensity) {}
 
     std::optional<LightSample> sampleLi(Vec3 p, Vec2 u) const override;
+    /// A uniform direction from the position; each ray carries the flux 4 pi I.
+    std::optional<EmissionSample> sampleLe(Vec2 uPos, Vec2 uDir) const override;
     /// Always 0: no direction sampled by a BSDF can hit a point.
     float pdfLi(Vec3, Vec3, Vec3, Vec3) const override { return 0.0f; }
     bool isDelta() const override { return true; }

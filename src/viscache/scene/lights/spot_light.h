@@ -17,6 +17,8 @@ public:
               float coneDeltaDeg);
 
     std::optional<LightSample> sampleLi(Vec3 p, Vec2 u) const override;
+    /// A uniform direction inside the cone (as pbrt-v3), weighted by the falloff.
+    std::optional<EmissionSample> sampleLe(Vec2 uPos, Vec2 uDir) const override;
     /// Always 0: delta light.
     float pdfLi(Vec3, Vec3, Vec3, Vec3) const override { return 0.0f; }
     bool isDelta() const override { return true; }
@@ -29,7 +31,7 @@ public:
     Vec3 position() const { return m_position; }
 
 private:
-    Transform m_worldToSpot;
+    Transform m_spotToWorld, m_worldToSpot;
     Vec3 m_position;
     Color m_intensity;
     float m_cosTotalWidth;
