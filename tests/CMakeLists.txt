@@ -45,6 +45,7 @@ add_executable(viscache_tests
     cache/path_extension_test.cpp
     # render
     render/path_tracer_test.cpp
+    render/progressive_test.cpp
     render/cornell_box_test.cpp
     render/cache_path_test.cpp
     render/instant_radiosity_test.cpp

@@ -17,6 +17,7 @@
 #include "viscache/render/progressive.h"
 #include "viscache/util/error.h"
 #include "viscache/util/log.h"
+#include "viscache/util/progress.h"
 #include "viscache/util/threads.h"
 
 namespace viscache::cli {
@@ -73,6 +74,18 @@ std::vector<Run> parseIntegrators(const std::string& list) {
     return runs;
 }
 
+/// A method's integrator and film, kept for the whole comparison.
+struct Method {
+    Run run;
+    std::unique_ptr<VisibilityCache> cache;
+    std::unique_ptr<Integrator> integrator;
+    std::unique_ptr<Film> film;
+    double setupSeconds = 0;     // cache build and integrator construction
+    double renderSeconds = 0;    // passes so far
+    double lastPassSeconds = 0;  // predicts the next pass
+    int passes = 0;
+};
+
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t) {
     return std::chrono::duration<double>(Clock::now() - t).count();
@@ -119,46 +132,88 @@ int runCompare(const CompareOptions& o) {
 
     PathTracerSettings pathSettings;
     pathSettings.maxDepth = o.maxDepth >= 0 ? o.maxDepth : setup->scene.maxDepth;
-    nlohmann::json results = nlohmann::json::object();
-    std::vector<Image> images, errors;
-    double pathRelMse = 0;
+
+    // Every method is set up first (its setup counts towards its time), then they render
+    // in turns of one pass each until each has used its time: a change of the host's speed
+    // during the comparison (other load, frequency) then slows every method alike.
+    std::vector<Method> methods;
     for (const Run& run : runs) {
-        // Everything a method needs before its first pass counts towards its time.
+        Method m{run};
         const auto t0 = Clock::now();
-        std::unique_ptr<VisibilityCache> cache;
-        std::unique_ptr<Integrator> integrator;
         if (run.fromBounce > 0 || (run.ir && run.visibility == VplVisibility::kCache)) {
-            cache = std::make_unique<VisibilityCache>(cacheConfig(o.cache));
-            CacheRefiner(*setup->accel, *cache, o.seed).build(camera);
+            m.cache = std::make_unique<VisibilityCache>(cacheConfig(o.cache));
+            CacheRefiner(*setup->accel, *m.cache, o.seed).build(camera);
         }
         if (run.ir) {
             InstantRadiositySettings is =
                 irSettings(o.ir, pathSettings.maxDepth, o.cache.mapResolution, 1);
             is.visibility = run.visibility;
-            integrator = std::make_unique<InstantRadiosity>(*setup->accel, camera, is,
-                                                            cache.get(), o.seed);
+            m.integrator = std::make_unique<InstantRadiosity>(*setup->accel, camera, is,
+                                                              m.cache.get(), o.seed);
         } else if (run.fromBounce == 0) {
-            integrator = std::make_unique<PathTracer>(*setup->accel, camera, pathSettings);
+            m.integrator = std::make_unique<PathTracer>(*setup->accel, camera, pathSettings);
         } else {
             CachePathSettings cs;
             cs.path = pathSettings;
             cs.backend.fromBounce = run.fromBounce;
-            integrator = std::make_unique<CachePathTracer>(*setup->accel, camera, *cache, cs, o.seed);
+            m.integrator =
+                std::make_unique<CachePathTracer>(*setup->accel, camera, *m.cache, cs, o.seed);
         }
-        const double setupSeconds = secondsSince(t0);
-        ProgressiveSettings ps;
-        ps.maxPasses = 0;
-        ps.timeLimit = std::max(1e-3, o.time - setupSeconds);
-        ps.seed = o.seed;
-        Film film(camera.width(), camera.height());
-        RenderStats stats = renderProgressive(*integrator, film, ps, &stop);
-        Image image = film.toImage();
+        m.setupSeconds = secondsSince(t0);
+        m.film = std::make_unique<Film>(camera.width(), camera.height());
+        methods.push_back(std::move(m));
+        if (stop.load()) break;
+    }
+    const auto renderStart = Clock::now();
+    ProgressBar progress("compare", 0, o.time * double(methods.size()), !o.common.quiet);
+    bool interrupted = stop.load();
+    for (bool any = true; any && !interrupted;) {
+        any = false;
+        for (Method& m : methods) {
+            // The first pass always runs, so every method has an image; a pass predicted to
+            // end past the method's time is not begun.
+            if (m.passes > 0 && m.setupSeconds + m.renderSeconds + m.lastPassSeconds > o.time)
+                continue;
+            ProgressiveSettings ps;
+            ps.maxPasses = 1;
+            ps.firstPass = m.passes;
+            ps.seed = o.seed;
+            ps.showProgress = false;
+            RenderStats stats = renderProgressive(*m.integrator, *m.film, ps, &stop);
+            m.passes += stats.passes;
+            m.renderSeconds += stats.seconds;
+            m.lastPassSeconds = stats.seconds;
+            any = true;
+            if (stats.interrupted) {
+                interrupted = true;
+                break;
+            }
+        }
+        double used = 0;
+        int passes = 0;
+        for (const Method& m : methods) {
+            used += m.setupSeconds + m.renderSeconds;
+            passes += m.passes;
+        }
+        progress.update(passes, used, double(passes) / std::max(1e-9, secondsSince(renderStart)),
+                        "passes");
+    }
+    progress.finish();
+
+    nlohmann::json results = nlohmann::json::object();
+    std::vector<Image> images, errors;
+    double pathRelMse = 0;
+    for (const Method& m : methods) {
+        const Run& run = m.run;
+        Image image = m.film->toImage();
         writeImage(image, o.outDir + "/" + run.name + ".exr",
-                   {{"viscache:integrator", run.name}, {"viscache:spp", std::to_string(stats.passes)}});
-        nlohmann::json r = {{"spp", stats.passes},
-                            {"render_s", stats.seconds},
-                            {"setup_s", setupSeconds},
-                            {"total_s", setupSeconds + stats.seconds}};
+                   {{"viscache:integrator", run.name},
+                    {"viscache:spp", std::to_string(m.passes)},
+                    {"viscache:interrupted", interrupted ? "1" : "0"}});
+        nlohmann::json r = {{"spp", m.passes},
+                            {"render_s", m.renderSeconds},
+                            {"setup_s", m.setupSeconds},
+                            {"total_s", m.setupSeconds + m.renderSeconds}};
         if (reference) {
             ImageErrors e = compareImages(image, *reference);
             r["relmse"] = e.relMse;
@@ -170,17 +225,17 @@ int runCompare(const CompareOptions& o) {
                                                     : boxDownsample(*reference,
                                                                     reference->width / image.width)));
         }
-        info("{}: {} spp in {:.2f} s (+{:.2f} s before the first pass)", run.name, stats.passes,
-             stats.seconds, setupSeconds);
+        info("{}: {} spp in {:.2f} s (+{:.2f} s before the first pass)", run.name, m.passes,
+             m.renderSeconds, m.setupSeconds);
         results[run.name] = r;
         images.push_back(std::move(image));
-        if (stats.interrupted) break;
     }
     writeImage(sideBySide(images, errors), o.outDir + "/compare.png");
-    nlohmann::json j = {{"bench", "compare"},        {"scene", setup->scene.source},
-                        {"time_s", o.time},          {"width", camera.width()},
-                        {"height", camera.height()}, {"threads", workerThreads()},
-                        {"reference", o.reference},  {"results", results}};
+    nlohmann::json j = {{"bench", "compare"},         {"scene", setup->scene.source},
+                        {"time_s", o.time},           {"width", camera.width()},
+                        {"height", camera.height()},  {"threads", workerThreads()},
+                        {"reference", o.reference},   {"interleaved", true},
+                        {"interrupted", interrupted}, {"results", results}};
     writeJsonReport(j, o.json);
     return stop.load() ? interruptedExitCode() : 0;
 }

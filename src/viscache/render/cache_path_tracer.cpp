@@ -13,22 +13,22 @@ CachePathTracer::CachePathTracer(const EmbreeScene& accel, const PerspectiveCame
       m_tracer(accel, camera, settings.path, &m_backend) {}
 
 void CachePathTracer::beginPass(int pass) {
-    using Clock = std::chrono::steady_clock;
-    const auto t0 = Clock::now();
-    const double passSeconds = std::chrono::duration<double>(t0 - m_passStart).count();
     m_backend.flushUtility();  // refinement reads it (endPass normally did this already)
     if (pass > 0 && m_settings.refineSteps != 0) {
         int steps = m_settings.refineSteps;
         if (steps < 0)
-            steps = std::clamp(int(kRefineShare * passSeconds / m_refinement.stepSeconds()), 1, 256);
+            steps = std::clamp(int(kRefineShare * m_lastPassSeconds / m_refinement.stepSeconds()),
+                               1, 256);
         m_refinement.refine(pass, steps);
     }
-    m_passStart = Clock::now();
+    m_passStart = std::chrono::steady_clock::now();
 }
 
 void CachePathTracer::endPass(int pass) {
     (void)pass;
     m_backend.flushUtility();
+    m_lastPassSeconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - m_passStart).count();
 }
 
 }  // namespace viscache

@@ -52,6 +52,9 @@ private:
     CacheBackend m_backend;
     PathTracer m_tracer;
     std::chrono::steady_clock::time_point m_passStart;
+    // The last pass's own time (not the wall time between passes: `compare` renders other
+    // methods in between), which sizes the default refinement.
+    double m_lastPassSeconds = 0.0;
 };
 
 }  // namespace viscache

@@ -28,15 +28,15 @@ RenderStats renderProgressive(Integrator& integrator, Film& film,
                          settings.showProgress);
     double lastPassSeconds = 0.0;
 
-    for (int pass = 0; settings.maxPasses <= 0 || pass < settings.maxPasses; ++pass) {
+    for (int done = 0; settings.maxPasses <= 0 || done < settings.maxPasses; ++done) {
+        const int pass = settings.firstPass + done;
         if (stop && stop->load()) {
             stats.interrupted = true;
             break;
         }
         // Equal-time comparisons must not overrun: a pass predicted to end past the limit is
         // not started (the first pass always runs, so there is an image).
-        if (settings.timeLimit > 0 && pass > 0 &&
-            elapsed() + lastPassSeconds > settings.timeLimit)
+        if (settings.timeLimit > 0 && done > 0 && elapsed() + lastPassSeconds > settings.timeLimit)
             break;
         const double passStart = elapsed();
         if (settings.beforePass) settings.beforePass(pass, film);
@@ -71,7 +71,7 @@ RenderStats renderProgressive(Integrator& integrator, Film& film,
         }
         integrator.endPass(pass);
         lastPassSeconds = elapsed() - passStart;
-        stats.passes = pass + 1;
+        stats.passes = done + 1;
         double t = elapsed();
         progress.update(stats.passes, t, double(stats.passes) * width * height / t, "samples");
     }

@@ -14,6 +14,9 @@ namespace viscache {
 /// When to stop and how to seed.
 struct ProgressiveSettings {
     int maxPasses = 16;       ///< samples per pixel (0: no limit, then timeLimit must be set)
+    /// Index of the first pass (its seeds, beginPass): a render continued in several calls
+    /// (`compare` interleaves its methods pass by pass) numbers on from the passes it has.
+    int firstPass = 0;
     double timeLimit = 0.0;   ///< seconds (0: none); a pass that would overrun it is not begun
     uint64_t seed = 0;        ///< the same seed gives the same image
     int tileSize = 16;        ///< square tiles handed to worker threads
@@ -25,7 +28,7 @@ struct ProgressiveSettings {
 
 /// What a render did.
 struct RenderStats {
-    int passes = 0;            ///< completed passes = samples per pixel
+    int passes = 0;            ///< passes completed by this call = samples per pixel added
     double seconds = 0.0;      ///< wall time of the passes
     bool interrupted = false;  ///< stopped by a stop request (SIGINT/SIGTERM)
     uint64_t nonFinite = 0;    ///< samples discarded because they were NaN or infinite
