@@ -32,14 +32,19 @@ void expectSameFilms(const Film& a, const Film& b) {
             ASSERT_EQ(a.pixel(x, y), b.pixel(x, y)) << x << "," << y;
 }
 
+/// The Cornell box at 16 x 16 pixels with a path tracer.
+class Progressive : public ::testing::Test {
+protected:
+    static constexpr int size = 16;
+    Scene scene = makeCornellBox();
+    EmbreeScene accel{scene};
+    PerspectiveCamera camera{scene.camera, size, size};
+    PathTracer path{accel, camera, PathTracerSettings{}};
+};
+
 // `compare` renders its methods in turns of one pass: continuing a render pass by pass must
 // give the image of one render of all passes, for per-sample and frame integrators alike.
-TEST(Progressive, ARenderContinuedPassByPassEqualsOneRender) {
-    Scene scene = makeCornellBox();
-    EmbreeScene accel(scene);
-    const int size = 16;
-    PerspectiveCamera camera(scene.camera, size, size);
-    PathTracer path(accel, camera, PathTracerSettings{});
+TEST_F(Progressive, ARenderContinuedPassByPassEqualsOneRender) {
     expectSameFilms(renderInCalls(path, size, 1, 6), renderInCalls(path, size, 6, 1));
 
     InstantRadiositySettings is;
@@ -50,12 +55,7 @@ TEST(Progressive, ARenderContinuedPassByPassEqualsOneRender) {
 
 // Without firstPass every call would repeat pass 0's samples: the continued image would be
 // the first pass's, not an average of independent ones.
-TEST(Progressive, ContinuedPassesDrawNewSamples) {
-    Scene scene = makeCornellBox();
-    EmbreeScene accel(scene);
-    const int size = 16;
-    PerspectiveCamera camera(scene.camera, size, size);
-    PathTracer path(accel, camera, PathTracerSettings{});
+TEST_F(Progressive, ContinuedPassesDrawNewSamples) {
     Film once = renderInCalls(path, size, 1, 1), twice = renderInCalls(path, size, 2, 1);
     int differ = 0;
     for (int y = 0; y < size; ++y)
