@@ -120,6 +120,7 @@ add_test(NAME cli_bench_ir_writes_its_images
     COMMAND sh -c "set -e; rm -rf \"$1/cli_bench_ir\"
         \"$0\" bench ir --res 24x24 --frames 1 --reference-frames 2 --vpls 20 --records 50 --map-res 16 --quiet --out-dir \"$1/cli_bench_ir/images\" --json \"$1/cli_bench_ir/report.json\"
         for m in reference exact shadowmap cache; do test -s \"$1/cli_bench_ir/images/ir-$m.exr\"; done
-        grep -q '\"speedup_cache_vs_shadowmap\"' \"$1/cli_bench_ir/report.json\""
+        grep -q '\"speedup_cache_vs_shadowmap\"' \"$1/cli_bench_ir/report.json\"
+        grep -q '\"speedup_bound_vs_shadowmap\"' \"$1/cli_bench_ir/report.json\""
         $<TARGET_FILE:viscache> ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(cli_bench_ir_writes_its_images PROPERTIES LABELS fast)

@@ -60,9 +60,11 @@ int runBenchIr(const BenchIrOptions& o) {
         irSettings(o.ir, maxDepth, o.cache.mapResolution, o.refineSteps);
 
     auto render = [&](VplVisibility mode, VisibilityCache* cache, int frames, uint64_t seed,
-                      IrTimings* timings, double* seconds, double* vplsPerFrame) {
+                      IrTimings* timings, double* seconds, double* vplsPerFrame,
+                      bool assumeVisible = false) {
         InstantRadiositySettings s = base;
         s.visibility = mode;
+        s.assumeVisible = assumeVisible;
         InstantRadiosity ir(accel, camera, s, cache, seed);
         ProgressiveSettings ps;
         ps.maxPasses = frames;
@@ -120,6 +122,17 @@ int runBenchIr(const BenchIrOptions& o) {
                        {"rmse", e.rmse}};
     }
 
+    // The same frames with every VPL visible: shading without any visibility work, the
+    // floor of every mode's frame time in this renderer (and so a bound on the speedups).
+    IrTimings visibleTimings;
+    double visibleSeconds = 0;
+    render(VplVisibility::kExact, nullptr, o.frames, o.seed, &visibleTimings, &visibleSeconds,
+           nullptr, /*assumeVisible=*/true);
+    const double visibleMs = 1e3 * visibleSeconds / o.frames;
+    info("all visible: {:.1f} ms per frame (no visibility work)", visibleMs);
+    modes["all_visible"] = {{"frame_ms", visibleMs},
+                            {"phases_ms", timingsMs(visibleTimings, o.frames)}};
+
     nlohmann::json j = {
         {"bench", "ir"},
         {"scene", scene.source},
@@ -143,6 +156,8 @@ int runBenchIr(const BenchIrOptions& o) {
         {"frame_ms_cache", frameMs[2]},
         {"speedup_cache_vs_shadowmap", frameMs[1] / frameMs[2]},
         {"speedup_cache_vs_exact", frameMs[0] / frameMs[2]},
+        {"frame_ms_all_visible", visibleMs},
+        {"speedup_bound_vs_shadowmap", frameMs[1] / visibleMs},
         {"relmse_exact", relMse[0]},
         {"relmse_shadowmap", relMse[1]},
         {"relmse_cache", relMse[2]},
