@@ -164,6 +164,7 @@ int runCompare(const CompareOptions& o) {
         methods.push_back(std::move(m));
         if (stop.load()) break;
     }
+    info("{} methods set up; they render in turns of one pass, {} s each", methods.size(), o.time);
     const auto renderStart = Clock::now();
     ProgressBar progress("compare", 0, o.time * double(methods.size()), !o.common.quiet);
     bool interrupted = stop.load();
@@ -208,8 +209,13 @@ int runCompare(const CompareOptions& o) {
         Image image = m.film->toImage();
         writeImage(image, o.outDir + "/" + run.name + ".exr",
                    {{"viscache:integrator", run.name},
-                    {"viscache:spp", std::to_string(m.passes)},
-                    {"viscache:interrupted", interrupted ? "1" : "0"}});
+                    {"viscache:scene", setup->scene.source},
+                    {"viscache:spp", std::to_string(m.film->samplesPerPixel())},
+                    {"viscache:passes", std::to_string(m.passes)},
+                    {"viscache:render_time_s", fmt::format("{:.3f}", m.renderSeconds)},
+                    {"viscache:seed", std::to_string(o.seed)},
+                    {"viscache:interrupted", interrupted ? "true" : "false"}});
+        writeImage(image, o.outDir + "/" + run.name + ".png");
         nlohmann::json r = {{"spp", m.passes},
                             {"render_s", m.renderSeconds},
                             {"setup_s", m.setupSeconds},

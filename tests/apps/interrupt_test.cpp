@@ -75,6 +75,19 @@ TEST(Interrupt, SigintStopsACachePathRender) {
     expectSavedImage(dir / "c.exr", "cache-path");
 }
 
+// compare holds every method's film while they take turns: a stop saves all of them.
+TEST(Interrupt, SigintDuringCompareSavesEveryMethodsImage) {
+    const fs::path dir = freshTempDirForCurrentTest();
+    auto child = start(
+        dir, {"compare", "--integrators", "path,cache-path-b1,ir:cache", "--records", "50",
+              "--map-res", "8", "--vpls", "8", "--time", "1000", "--res", "16x16", "--threads", "1",
+              "--out-dir", (dir / "cmp").string(), "--json", (dir / "cmp.json").string()});
+    expectStopsWith(*child, "methods set up", SIGINT, 130);
+    for (const char* name : {"path", "cache-path-b1", "ir-cache"})
+        expectSavedImage(dir / "cmp" / (std::string(name) + ".exr"), name);
+    EXPECT_TRUE(fs::exists(dir / "cmp" / "compare.png"));
+}
+
 TEST(Interrupt, SecondSignalExitsAtOnceWithoutWaitingForThePass) {
     const fs::path dir = freshTempDirForCurrentTest();
     // One pass of 2048 x 2048 pixels on one thread takes seconds: the first signal waits for
