@@ -71,6 +71,7 @@ add_library(viscache_lib
     render/frame_refinement.cpp
     render/vpl.cpp
     render/instant_radiosity.cpp
+    render/record_answers.cpp
     # analysis
     analysis/image_metrics.cpp
     analysis/ray_workload.cpp
@@ -85,5 +86,6 @@ set_target_properties(viscache_lib PROPERTIES OUTPUT_NAME viscache)
 # mapSeesBatch) and the grid's candidate weights (RecordGrid::pick) vectorise only when
 # floating-point comparisons and selects may not trap; nothing in viscache reads
 # floating-point exception flags.
-set_source_files_properties(render/instant_radiosity.cpp cache/record_grid.cpp
+set_source_files_properties(render/instant_radiosity.cpp render/record_answers.cpp
+    cache/record_grid.cpp
     PROPERTIES COMPILE_OPTIONS -fno-trapping-math)

@@ -15,6 +15,7 @@
 #include <optional>
 
 #include "viscache/render/film.h"
+#include "viscache/render/record_answers.h"
 #include "viscache/scene/lights/light_common.h"
 #include "viscache/scene/lobe_mix.h"
 #include "viscache/util/error.h"
@@ -339,89 +340,6 @@ struct TileArrays {
         active.resize(n);
         glossyPixels.clear();
     }
-};
-
-/// Records' answers (mapSees) for the pixels of one tile, held for the records of the last
-/// kEntries VPLs' assignments. A record's answer for a pixel does not depend on the VPL
-/// that asks, and VPLs near each other share records (bedroom: about 4200 assignments per
-/// frame name about 1500 records), so most answers are computed once per tile instead of
-/// once per VPL. Answers are computed in chunks of kChunk pixels, the chunks some VPL lights:
-/// whole rows would hold half as many answers again as are asked; single pixels would cost
-/// gathers in the loops that combine the rows.
-struct RecordAnswers {
-    static constexpr int kEntries = 32;
-    static_assert(kEntries > kAssignedRecords, "a VPL's records must never evict each other");
-    static constexpr int kChunk = 16;
-    uint32_t slot[kEntries];
-    uint64_t used[kEntries];
-    uint64_t clock = 0;
-    int pixels = 0;
-    std::vector<float> values;  // kEntries x pixels; finite (0, or answers computed before)
-    std::vector<uint8_t> done;  // kEntries x pixels / kChunk: chunk computed
-
-    /// `count`: a multiple of kChunk.
-    void reset(int count) {
-        pixels = count;
-        values.assign(size_t(kEntries) * size_t(count), 0.0f);
-        done.assign(size_t(kEntries) * size_t(count / kChunk), 0);
-        std::fill(slot, slot + kEntries, kInvalidId);
-        std::fill(used, used + kEntries, uint64_t(0));
-        clock = 0;
-    }
-    /// Holds nothing (the answers stay, finite; a chunk is computed before a lit pixel of it
-    /// reads them).
-    void forget() {
-        std::fill(slot, slot + kEntries, kInvalidId);
-        std::fill(used, used + kEntries, uint64_t(0));
-        std::fill(done.begin(), done.end(), uint8_t(0));
-        clock = 0;
-    }
-    /// Entry of record `s`: a held one, or that of the least recently used record, emptied
-    /// (never one of the current VPL's records: those were just used).
-    int of(uint32_t s) {
-        ++clock;
-        int victim = 0;
-        for (int e = 0; e < kEntries; ++e) {
-            if (slot[e] == s) {
-                used[e] = clock;
-                return e;
-            }
-            if (used[e] < used[victim]) victim = e;
-        }
-        slot[victim] = s;
-        used[victim] = clock;
-        std::fill_n(chunksDone(victim), pixels / kChunk, uint8_t(0));
-        return victim;
-    }
-    /// Record `slot`'s answers for the tile's pixels `tile` (count = pixels), computed where
-    /// they are missing in the chunks marked in `litChunks`, in runs of up to kMaxBatch.
-    const float* answersFor(const VisibilityCache& cache, uint32_t slot, const TargetBatch& tile,
-                            const uint8_t* litChunks) {
-        const int e = of(slot);
-        float* answers = &values[size_t(e) * size_t(pixels)];
-        uint8_t* computed = chunksDone(e);
-        const Record& rec = cache.record(slot);
-        const int chunks = pixels / kChunk;
-        for (int ch = 0; ch < chunks;) {
-            if (!litChunks[ch] || computed[ch]) {
-                ++ch;
-                continue;
-            }
-            const int first = ch;
-            while (ch < chunks && litChunks[ch] && !computed[ch] &&
-                   (ch - first + 1) * kChunk <= kMaxBatch)
-                computed[ch++] = 1;
-            const int b0 = first * kChunk;
-            mapSeesBatch(cache.layout(), cache.distanceMap(slot), rec.p, rec.frame,
-                         TargetBatch{tile.x + b0, tile.y + b0, tile.z + b0, tile.nx + b0,
-                                     tile.ny + b0, tile.nz + b0, (ch - first) * kChunk},
-                         answers + b0);
-        }
-        return answers;
-    }
-
-private:
-    uint8_t* chunksDone(int e) { return &done[size_t(e) * size_t(pixels / kChunk)]; }
 };
 
 }  // namespace
