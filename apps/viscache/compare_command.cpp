@@ -1,6 +1,7 @@
 // `viscache compare`: integrators (path, cache-path from bounce 1 and 2, ir with each
 // visibility mode) at equal wall time.
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <sstream>
@@ -17,6 +18,7 @@
 #include "viscache/render/progressive.h"
 #include "viscache/util/error.h"
 #include "viscache/util/log.h"
+#include "viscache/util/memory.h"
 #include "viscache/util/progress.h"
 #include "viscache/util/threads.h"
 
@@ -133,6 +135,19 @@ int runCompare(const CompareOptions& o) {
     PathTracerSettings pathSettings;
     pathSettings.maxDepth = o.maxDepth >= 0 ? o.maxDepth : setup->scene.maxDepth;
 
+    // The methods' caches are all held at once: together they must fit, checked before
+    // the first is built (each cache checks only itself).
+    const CacheConfig config = cacheConfig(o.cache);
+    const auto cached = std::count_if(runs.begin(), runs.end(), [](const Run& r) {
+        return r.fromBounce > 0 || (r.ir && r.visibility == VplVisibility::kCache);
+    });
+    if (cached > 1)
+        requireMemory(double(cached) * double(config.capacity) *
+                          double(VisibilityCache::bytesPerRecord(config.mapResolution)),
+                      fmt::format("compare: a cache for each of its {} cached methods ({} records "
+                                  "each)",
+                                  cached, config.capacity));
+
     // Every method is set up first (its setup counts towards its time), then they render
     // in turns of one pass each until each has used its time: a change of the host's speed
     // during the comparison (other load, frequency) then slows every method alike.
@@ -141,7 +156,7 @@ int runCompare(const CompareOptions& o) {
         Method m{run};
         const auto t0 = Clock::now();
         if (run.fromBounce > 0 || (run.ir && run.visibility == VplVisibility::kCache)) {
-            m.cache = std::make_unique<VisibilityCache>(cacheConfig(o.cache));
+            m.cache = std::make_unique<VisibilityCache>(config);
             CacheRefiner(*setup->accel, *m.cache, o.seed).build(camera);
         }
         if (run.ir) {

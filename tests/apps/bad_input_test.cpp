@@ -16,6 +16,7 @@
 
 #include "support/process.h"
 #include "support/temp_files.h"
+#include "viscache/util/memory.h"
 
 namespace viscache::test {
 namespace {
@@ -568,6 +569,24 @@ std::string substitute(std::string s, const std::string& dir) {
 }
 
 class BadInput : public testing::TestWithParam<Case> {};
+
+// compare holds one cache per cached method: two caches that fit alone but not together
+// are refused before either is built, naming what asked for them.
+TEST(BadInputCompare, CachesThatDoNotFitTogetherAreRefusedFirst) {
+    const fs::path dir = freshTempDirForCurrentTest();
+    const size_t each = size_t(0.6 * double(physicalMemoryBytes()));
+    ProcessResult r = runProcess(
+        {viscacheBinary(), "compare", "--integrators", "path,cache-path-b1,cache-path-b2",
+         "--cache-memory", std::to_string(each), "--time", "1", "--res", "8x8", "--quiet",
+         "--out-dir", (dir / "cmp").string(), "--json", (dir / "cmp.json").string()},
+        dir / "stderr.txt");
+    ASSERT_FALSE(r.timedOut);
+    ASSERT_EQ(r.signal, 0);
+    EXPECT_EQ(r.exitCode, 1) << r.stderrText;
+    EXPECT_NE(r.stderrText.find("a cache for each of its 2 cached methods"), std::string::npos)
+        << r.stderrText;
+    EXPECT_FALSE(fs::exists(dir / "cmp.json"));
+}
 
 TEST_P(BadInput, ExitStatusAndMessage) {
     const Case& c = GetParam();
