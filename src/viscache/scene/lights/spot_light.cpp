@@ -10,8 +10,7 @@ float cosDegrees(float deg) { return std::cos(deg * (kPi / 180.0f)); }
 
 SpotLight::SpotLight(const Transform& spotToWorld, Color intensity, float coneAngleDeg,
                      float coneDeltaDeg)
-    : m_spotToWorld(spotToWorld),
-      m_worldToSpot(spotToWorld.inverse()),
+    : m_worldToSpot(spotToWorld.inverse()),
       m_position(spotToWorld.applyPoint(Vec3(0, 0, 0))),
       m_intensity(intensity),
       m_cosTotalWidth(cosDegrees(coneAngleDeg)),
@@ -38,7 +37,8 @@ std::optional<LightSample> SpotLight::sampleLi(Vec3 p, Vec2) const {
 std::optional<EmissionSample> SpotLight::sampleLe(Vec2, Vec2 uDir) const {
     EmissionSample e;
     e.origin = m_position;
-    e.dir = normalize(m_spotToWorld.applyVector(sampleUniformCone(uDir, m_cosTotalWidth)));
+    e.dir =
+        normalize(m_worldToSpot.inverse().applyVector(sampleUniformCone(uDir, m_cosTotalWidth)));
     e.pdfPos = 1.0f;  // a delta in position
     e.pdfDir = uniformConePdf(m_cosTotalWidth);
     e.weight = m_intensity * (falloff(e.dir) / e.pdfDir);

@@ -31,7 +31,7 @@ public:
     Vec3 position() const { return m_position; }
 
 private:
-    Transform m_spotToWorld, m_worldToSpot;
+    Transform m_worldToSpot;  // keeps spot-to-world as its inverse
     Vec3 m_position;
     Color m_intensity;
     float m_cosTotalWidth;
