@@ -47,6 +47,10 @@ struct Run {
     int fromBounce = 0;      // cache-path: the bounce the cache takes over; 0: not cache-path
     bool ir = false;
     VplVisibility visibility = VplVisibility::kExact;
+    /// cache-path and ir with cache visibility build a visibility cache of their own.
+    bool needsCache() const {
+        return fromBounce > 0 || (ir && visibility == VplVisibility::kCache);
+    }
 };
 
 /// Parses "path,cache-path-b1,cache-path-b2,ir:exact,ir:shadowmap,ir:cache".
@@ -138,9 +142,8 @@ int runCompare(const CompareOptions& o) {
     // The methods' caches are all held at once: together they must fit, checked before
     // the first is built (each cache checks only itself).
     const CacheConfig config = cacheConfig(o.cache);
-    const auto cached = std::count_if(runs.begin(), runs.end(), [](const Run& r) {
-        return r.fromBounce > 0 || (r.ir && r.visibility == VplVisibility::kCache);
-    });
+    const auto cached =
+        std::count_if(runs.begin(), runs.end(), [](const Run& r) { return r.needsCache(); });
     if (cached > 1)
         requireMemory(double(cached) * double(config.capacity) *
                           double(VisibilityCache::bytesPerRecord(config.mapResolution)),
@@ -153,9 +156,10 @@ int runCompare(const CompareOptions& o) {
     // during the comparison (other load, frequency) then slows every method alike.
     std::vector<Method> methods;
     for (const Run& run : runs) {
-        Method m{run};
+        Method m;
+        m.run = run;
         const auto t0 = Clock::now();
-        if (run.fromBounce > 0 || (run.ir && run.visibility == VplVisibility::kCache)) {
+        if (run.needsCache()) {
             m.cache = std::make_unique<VisibilityCache>(config);
             CacheRefiner(*setup->accel, *m.cache, o.seed).build(camera);
         }
