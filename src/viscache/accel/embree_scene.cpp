@@ -24,6 +24,15 @@ void errorCallback(void*, RTCError code, const char* message) {
     (void)message;
 }
 
+/// The context of a ray stream: `coherent` lets Embree trace it in packets.
+RTCIntersectContext streamContext(bool coherent) {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags =
+        coherent ? RTC_INTERSECT_CONTEXT_FLAG_COHERENT : RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+    return context;
+}
+
 RTCRay toRtcRay(const Ray& ray) {
     RTCRay r;
     r.org_x = ray.origin.x;
@@ -158,10 +167,7 @@ void EmbreeScene::occludedStream(const Ray* rays, size_t count, bool* blocked,
                                  bool coherent) const {
     constexpr size_t kChunk = 256;
     RTCRay buffer[kChunk];
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    context.flags =
-        coherent ? RTC_INTERSECT_CONTEXT_FLAG_COHERENT : RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+    RTCIntersectContext context = streamContext(coherent);
     for (size_t begin = 0; begin < count; begin += kChunk) {
         size_t n = std::min(kChunk, count - begin);
         for (size_t i = 0; i < n; ++i) buffer[i] = toRtcRay(rays[begin + i]);
@@ -174,10 +180,7 @@ void EmbreeScene::intersectDistances(const Ray* rays, size_t count, float* t, ui
                                      uint32_t* primId, Vec2* bary, bool coherent) const {
     constexpr size_t kChunk = 256;
     RTCRayHit buffer[kChunk];
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    context.flags = coherent ? RTC_INTERSECT_CONTEXT_FLAG_COHERENT
-                             : RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+    RTCIntersectContext context = streamContext(coherent);
     for (size_t begin = 0; begin < count; begin += kChunk) {
         size_t n = std::min(kChunk, count - begin);
         for (size_t i = 0; i < n; ++i) buffer[i] = toRtcRayHit(rays[begin + i]);
