@@ -57,5 +57,26 @@ TEST(ImageMetrics, NonFinitePixelsAreCounted) {
     EXPECT_EQ(compareImages(a, constant(2, 1, Color(1.0f))).nonFinite, 1);
 }
 
+TEST(ImageMetrics, BlockMeansKeepBiasAndAverageNoiseAway) {
+    // Alternating +-0.5 around the reference is pure noise: it cancels in 2x2 means. A
+    // constant offset of 0.1 is bias: it stays. The ragged last column and row are cut off
+    // (a 5x3 image holds two whole 2x2 blocks), so their large error does not count.
+    Image reference = constant(5, 3, Color(1.0f));
+    Image noisy = reference, biased = reference;
+    for (int y = 0; y < 3; ++y)
+        for (int x = 0; x < 5; ++x) {
+            noisy.at(x, y) = Color((x + y) % 2 ? 1.5f : 0.5f);
+            biased.at(x, y) = Color(1.1f);
+        }
+    noisy.at(4, 0) = noisy.at(0, 2) = Color(100.0f);
+    EXPECT_GT(compareImages(noisy, reference).relMse, 0.2);
+    EXPECT_NEAR(compareBlockMeans(noisy, reference, 2).relMse, 0.0, 1e-12);
+    EXPECT_NEAR(compareBlockMeans(biased, reference, 2).relMse, 0.01 / 1.01, 1e-6);
+    EXPECT_EQ(cropToMultiple(reference, 2).width, 4);
+    EXPECT_EQ(cropToMultiple(reference, 2).height, 2);
+    EXPECT_THROW(compareBlockMeans(noisy, reference, 4), Error);  // not one whole block
+    EXPECT_THROW(compareBlockMeans(noisy, constant(4, 2, Color()), 2), Error);
+}
+
 }  // namespace
 }  // namespace viscache

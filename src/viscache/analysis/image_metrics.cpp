@@ -30,6 +30,29 @@ Image boxDownsample(const Image& image, int factor) {
     return out;
 }
 
+Image cropToMultiple(const Image& image, int factor) {
+    if (factor <= 0 || image.width < factor || image.height < factor)
+        throw Error("cannot cut " + std::to_string(factor) + "x" + std::to_string(factor) +
+                    " blocks from a " + std::to_string(image.width) + "x" +
+                    std::to_string(image.height) + " image");
+    Image out;
+    out.width = image.width / factor * factor;
+    out.height = image.height / factor * factor;
+    out.pixels.reserve(size_t(out.width) * out.height);
+    for (int y = 0; y < out.height; ++y)
+        for (int x = 0; x < out.width; ++x) out.pixels.push_back(image.at(x, y));
+    return out;
+}
+
+ImageErrors compareBlockMeans(const Image& image, const Image& reference, int block) {
+    if (image.width != reference.width || image.height != reference.height)
+        throw Error("block means need images of one size: " + std::to_string(image.width) + "x" +
+                    std::to_string(image.height) + " and " + std::to_string(reference.width) +
+                    "x" + std::to_string(reference.height));
+    return compareImages(boxDownsample(cropToMultiple(image, block), block),
+                         boxDownsample(cropToMultiple(reference, block), block));
+}
+
 namespace {
 
 int scaleFactor(int large, int small) { return small > 0 && large % small == 0 ? large / small : 0; }

@@ -22,4 +22,14 @@ ImageErrors compareImages(const Image& image, const Image& reference, float clam
 /// Averages `factor` x `factor` blocks (width and height must be divisible by it).
 Image boxDownsample(const Image& image, int factor);
 
+/// The top-left part of `image` whose sides are multiples of `factor` (an Error if the
+/// image is smaller than one block).
+Image cropToMultiple(const Image& image, int factor);
+
+/// compareImages on `block` x `block` means of both images (each first cropped to whole
+/// blocks): averaging divides the noise's variance by block^2 and leaves the bias, so
+/// this separates a biased method's error from its noise (`viscache diff --blocks`).
+/// The images must have the same size.
+ImageErrors compareBlockMeans(const Image& image, const Image& reference, int block);
+
 }  // namespace viscache
