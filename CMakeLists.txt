@@ -33,6 +33,9 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
+# SIMD kernels with runtime dispatch: compiled for every x86-64 target, the best one picked
+# on the user's CPU, so the portable default build runs AVX2 or AVX-512 code where it can.
+find_package(hwy REQUIRED)
 
 add_compile_options(-Wall -Wextra)
 # Math functions need not set errno (nothing reads it): lets sqrt and friends vectorise.

@@ -3,4 +3,4 @@ find_package(benchmark REQUIRED)
 add_executable(viscache_bench
     rays_bench.cpp
 )
-target_link_libraries(viscache_bench PRIVATE viscache_lib benchmark::benchmark_main)
+target_link_libraries(viscache_bench PRIVATE viscache_lib benchmark::benchmark)

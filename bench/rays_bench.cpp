@@ -9,6 +9,7 @@
 #include "viscache/analysis/ray_workload.h"
 #include "viscache/scene/default_scenes.h"
 #include "viscache/scene/scene_loader.h"
+#include "viscache/util/simd.h"
 
 namespace {
 
@@ -50,3 +51,13 @@ void BM_IncoherentClosestHit_Bedroom(benchmark::State& state) {
 BENCHMARK(BM_IncoherentClosestHit_Bedroom)->Unit(benchmark::kNanosecond);
 
 }  // namespace
+
+// Benchmark's own main, with the SIMD target the kernels dispatch to in the report's context.
+int main(int argc, char** argv) {
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+    benchmark::AddCustomContext("isa", viscache::simdTarget());
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}

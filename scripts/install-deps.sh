@@ -11,6 +11,7 @@ packages=(
     libimath-dev           # half floats (the cache stores distances as halves)
     libassimp-dev          # OBJ/PLY/glTF meshes
     libnanoflann-dev       # kd-trees
+    libhwy-dev             # Google Highway: SIMD kernels with runtime dispatch
     libcli11-dev nlohmann-json3-dev libfmt-dev
     libgtest-dev libgmock-dev libbenchmark-dev
     clang libclang-rt-14-dev  # clang++ and libFuzzer + its sanitizer runtimes (scripts/fuzz.sh)

@@ -17,3 +17,4 @@ add_executable(viscache
     json_report.cpp
 )
 target_link_libraries(viscache PRIVATE viscache_lib CLI11::CLI11)
+target_compile_definitions(viscache PRIVATE VISCACHE_VERSION="${PROJECT_VERSION}")

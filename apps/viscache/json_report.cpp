@@ -7,10 +7,13 @@
 
 #include "viscache/util/error.h"
 #include "viscache/util/log.h"
+#include "viscache/util/simd.h"
 
 namespace viscache::cli {
 
-void writeJsonReport(const nlohmann::json& report, const std::string& path) {
+void writeJsonReport(const nlohmann::json& reportIn, const std::string& path) {
+    nlohmann::json report = reportIn;
+    report["isa"] = simdTarget();
     if (path.empty() || path == "-") {
         fmt::print("{}\n", report.dump(2));
         return;

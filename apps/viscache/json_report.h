@@ -8,7 +8,8 @@
 
 namespace viscache::cli {
 
-/// Writes `report` to `path` (standard output for "" or "-"); Error if it cannot.
+/// Writes `report` to `path` (standard output for "" or "-"); Error if it cannot. Adds
+/// `isa`, the SIMD target the kernels ran on (simdTarget), to every report.
 void writeJsonReport(const nlohmann::json& report, const std::string& path);
 
 /// The p-quantile (0..1) of `values` with linear interpolation (0 for an empty list).

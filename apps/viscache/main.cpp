@@ -4,10 +4,14 @@
 
 #include "commands.h"
 #include "viscache/util/error.h"
+#include "viscache/util/simd.h"
 
 int main(int argc, char** argv) {
     CLI::App app{"viscache: a renderer that caches visibility for fast indirect illumination"};
     app.require_subcommand(1);
+    app.set_version_flag("--version", [] {
+        return "viscache " VISCACHE_VERSION " (SIMD kernels: " + viscache::simdTarget() + ")";
+    });
     int exitCode = 0;
     viscache::cli::addRenderCommand(app, exitCode);
     viscache::cli::addDiffCommand(app, exitCode);

@@ -6,6 +6,7 @@ add_library(viscache_lib
     util/transform.cpp
     util/progress.cpp
     util/distribution.cpp
+    util/simd.cpp
     # scene: parsing (tokenizer -> parser -> builder)
     scene/tokenizer.cpp
     scene/params.cpp
@@ -27,6 +28,8 @@ add_library(viscache_lib
     scene/texture_factory.cpp
     scene/microfacet.cpp
     scene/lobe_mix.cpp
+    scene/bxdf.cpp
+    scene/bxdf_lanes.cpp
     scene/diffuse_bxdf.cpp
     scene/microfacet_bxdf.cpp
     scene/specular_bxdf.cpp
@@ -71,6 +74,8 @@ add_library(viscache_lib
     render/frame_refinement.cpp
     render/vpl.cpp
     render/instant_radiosity.cpp
+    render/ir_shading.cpp
+    render/ir_lanes.cpp
     render/record_answers.cpp
     # analysis
     analysis/image_metrics.cpp
@@ -79,13 +84,14 @@ add_library(viscache_lib
 target_include_directories(viscache_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(viscache_lib
     PUBLIC fmt::fmt TBB::tbb nlohmann_json::nlohmann_json PkgConfig::IMATH
-    PRIVATE embree PkgConfig::OIIO assimp::assimp nanoflann::nanoflann Threads::Threads)
+    PRIVATE embree PkgConfig::OIIO assimp::assimp nanoflann::nanoflann Threads::Threads hwy::hwy)
 set_target_properties(viscache_lib PROPERTIES OUTPUT_NAME viscache)
 
 # Instant radiosity's per-pixel loops (geometry terms, map projections in cache/query.h's
 # mapSeesBatch) and the grid's candidate weights (RecordGrid::pick) vectorise only when
 # floating-point comparisons and selects may not trap; nothing in viscache reads
 # floating-point exception flags.
-set_source_files_properties(render/instant_radiosity.cpp render/record_answers.cpp
+set_source_files_properties(render/instant_radiosity.cpp render/ir_shading.cpp
+    render/record_answers.cpp
     cache/record_grid.cpp
     PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
