@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "viscache/scene/default_scenes.h"
 #include "viscache/util/rng.h"
 #include "viscache/util/sampling.h"
@@ -35,6 +37,35 @@ TEST(EmbreeScene, ClosestHitReportsPositionNormalsAndUv) {
     EXPECT_NEAR(hit.ns.z, 1.0f, 1e-6f);
     EXPECT_EQ(hit.materialId, 3u);
     EXPECT_EQ(hit.primId, 1u);  // the (0,2,3) triangle holds the upper-left half
+}
+
+TEST(EmbreeScene, ShadowRaysReachGrazingTargetsUnblockedAndStopAtBlockers) {
+    // A large quad, scaled up from the unit one, seen from a point 0.05 above it whose
+    // surface faces it (the outside of a window wall facing a light quad behind it):
+    // targets on the quad at grazing angles are visible, whatever the origin's offset.
+    Scene scene = unitQuadScene();
+    for (Vec3& p : scene.meshes[0].positions) p = p * 20.0f - Vec3(10, 10, 0);
+    EmbreeScene accel(scene);
+    const Vec3 p(0, 0, 0.05f), ng(0, 0, -1);
+    Rng rng(5);
+    int blockedAlongDir = 0;
+    for (int i = 0; i < 200; ++i) {
+        const float angle = 6.2831853f * rng.nextFloat(), reach = 1.0f + 8.0f * rng.nextFloat();
+        const Vec3 target(reach * std::cos(angle), reach * std::sin(angle), 0.0f);
+        const float dist = length(target - p);
+        const Ray shadow = accel.shadowRay(p, ng, (target - p) / dist, dist);
+        ASSERT_FALSE(accel.occluded(shadow)) << "target " << target.x << " " << target.y;
+        // The naive ray, along dir from the offset origin, meets the quad inside the margin.
+        const Vec3 dir = (target - p) / dist;
+        blockedAlongDir += accel.occluded(
+            Ray{accel.offsetOrigin(p, ng, dir), dir, 0.0f, dist * (1 - 1e-4f) - accel.epsilon()});
+    }
+    EXPECT_GT(blockedAlongDir, 100);  // the scene tells the two apart
+    // A target beyond the quad (below it) is blocked by it; one beside p is not.
+    const Vec3 below(1, 1, -1);
+    EXPECT_TRUE(accel.occluded(accel.shadowRay(p, ng, normalize(below - p), length(below - p))));
+    const Vec3 beside(1, 1, 0.05f);
+    EXPECT_FALSE(accel.occluded(accel.shadowRay(p, ng, normalize(beside - p), length(beside - p))));
 }
 
 TEST(EmbreeScene, MissAndOcclusionRespectTheInterval) {

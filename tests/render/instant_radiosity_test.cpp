@@ -12,6 +12,8 @@
 #include "viscache/render/path_tracer.h"
 #include "viscache/render/progressive.h"
 #include "viscache/scene/default_scenes.h"
+#include "viscache/scene/load_context.h"
+#include "viscache/scene/material_factory.h"
 #include "viscache/scene/lights/point_light.h"
 #include "viscache/scene/lights/spot_light.h"
 
@@ -232,6 +234,29 @@ void expectExactConvergesToOneBounce(const Scene& scene) {
 
 TEST(InstantRadiositySlow, ExactConvergesToOneBounceOfPathTracing) {
     expectExactConvergesToOneBounce(makeCornellBox());
+}
+
+// Glossy pixels and glossy VPLs go through their BSDFs in lanes (LobeMix::evalBatch), a
+// batch of pairs at a time: the Cornell box's white walls as a substrate and its tall block
+// as a rough metal must still converge to path tracing's one bounce.
+TEST(InstantRadiositySlow, GlossySurfacesConvergeToOneBounceOfPathTracing) {
+    Scene scene = makeCornellBox();
+    ParamSet substrate;
+    substrate.add(Param{"rgb", "Kd", {0.6f, 0.58f, 0.55f}, {}, {}, {}, false});
+    substrate.add(Param{"rgb", "Ks", {0.3f, 0.3f, 0.3f}, {}, {}, {}, false});
+    substrate.add(Param{"float", "uroughness", {0.25f}, {}, {}, {}, false});
+    substrate.add(Param{"float", "vroughness", {0.25f}, {}, {}, {}, false});
+    substrate.add(Param{"bool", "remaproughness", {}, {}, {false}, {}, false});
+    ParamSet metal;
+    metal.add(Param{"float", "roughness", {0.3f}, {}, {}, {}, false});
+    metal.add(Param{"bool", "remaproughness", {}, {}, {false}, {}, false});
+    const uint32_t glossy = uint32_t(scene.materials.size());
+    scene.materials.push_back(makeMaterial("substrate", substrate, NamedTextures{}, LoadContext{}));
+    scene.materials.push_back(makeMaterial("metal", metal, NamedTextures{}, LoadContext{}));
+    scene.meshes[0].materialId = glossy;      // floor, ceiling, back wall
+    scene.meshes[4].materialId = glossy + 1;  // the tall block
+    scene.finalize();
+    expectExactConvergesToOneBounce(scene);
 }
 
 // Point and spot lights deposit VPLs too: their indirect light must not go missing.

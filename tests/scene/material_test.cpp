@@ -438,6 +438,40 @@ TEST(Material, LobesEvaluateAsEvalDoes) {
     EXPECT_FALSE(blend.lobes(kUv, direction(0.8f, 0.3f), &mix));
 }
 
+TEST(Material, BatchedLobesEvaluateAsEvalDoes) {
+    // Instant radiosity evaluates a pixel's lobes for a batch of VPL directions in lanes
+    // (LobeMix::evalBatch): each direction's value is eval's, up to the rounding of another
+    // order of operations. Directions cover the sphere (below the surface, grazing, the
+    // mirror direction), so every branch of the scalar code is met.
+    std::vector<Case> cases = smoothCases();
+    cases.push_back({"plastic smooth", plastic(0.5f, 0.5f, 0.0f)});
+    cases.push_back({"mirror", std::make_shared<MirrorMaterial>(grey(0.9f))});
+    Rng rng(9);
+    constexpr int n = 4 * kBsdfLanes;
+    float x[n], y[n], z[n], r[n], g[n], b[n];
+    for (const Case& c : cases) {
+        for (Vec3 wo : outgoing(c.bothSides)) {
+            LobeMix mix(!c.material->isTransmissive());
+            ASSERT_TRUE(c.material->lobes(kUv, wo, &mix)) << c.name;
+            for (int k = 0; k < n; ++k) {
+                Vec3 wi = sampleUniformSphere(rng.next2D());
+                if (k == 0) wi = Vec3(-wo.x, -wo.y, wo.z);  // the mirror direction
+                if (k == 1) wi = normalize(Vec3(wi.x, wi.y, 0.0f));  // grazing
+                x[k] = wi.x, y[k] = wi.y, z[k] = wi.z;
+                r[k] = g[k] = b[k] = -1.0f;  // overwritten
+            }
+            mix.evalBatch(wo, DirectionBatch{x, y, z, n}, ColorBatch{r, g, b});
+            for (int k = 0; k < n; ++k) {
+                const Color expected = mix.eval(wo, Vec3(x[k], y[k], z[k]));
+                const Color got(r[k], g[k], b[k]);
+                for (int ch = 0; ch < 3; ++ch)
+                    ASSERT_NEAR(got[ch], expected[ch], 1e-5f * std::max(1.0f, expected[ch]))
+                        << c.name << " direction " << k << " channel " << ch;
+            }
+        }
+    }
+}
+
 TEST(Material, LambertianAlbedoIsWhatEvalReturns) {
     // Instant radiosity shades pairs of Lambertian surfaces from the albedo alone: it must be
     // exactly the non-delta part of eval, and only claimed where the BSDF is Lambertian.

@@ -2,6 +2,7 @@
 // The ray tracing kernel: the only part of viscache that talks to Embree (rtc* calls live in
 // embree_scene.cpp alone, as Mitsuba 3 does, so a move to Embree 4 touches one file).
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -64,6 +65,21 @@ public:
     /// Origin for a ray leaving the surface at `p` (normal `ng`) in direction `dir`.
     Vec3 offsetOrigin(Vec3 p, Vec3 ng, Vec3 dir) const {
         return p + ng * (dot(ng, dir) >= 0 ? m_epsilon : -m_epsilon);
+    }
+    /// Shadow ray from the surface at `p` (normal `ng`) towards the point `distance` along
+    /// unit `dir` (kInfinity: a direction only), stopping `relativeMargin` of the way and
+    /// epsilon() short of it. The ray is aimed from its offset origin at the point itself,
+    /// not along `dir`: offset sideways, a ray along `dir` would meet the target's surface
+    /// epsilon() / cos earlier, and at a grazing cosine that is inside the margin, so a
+    /// light quad seen at a grazing angle would shadow its own sample.
+    Ray shadowRay(Vec3 p, Vec3 ng, Vec3 dir, float distance, float relativeMargin = 1e-4f) const {
+        const Vec3 origin = offsetOrigin(p, ng, dir);
+        if (!std::isfinite(distance)) return Ray{origin, dir, 0.0f, kInfinity};
+        const Vec3 toTarget = p + dir * distance - origin;
+        const float length = viscache::length(toTarget);
+        if (!(length > 0.0f)) return Ray{origin, dir, 0.0f, 0.0f};
+        return Ray{origin, toTarget / length, 0.0f,
+                   length * (1.0f - relativeMargin) - m_epsilon};
     }
     const Scene& scene() const { return m_scene; }
     Vec3 boundsMin() const { return m_lo; }

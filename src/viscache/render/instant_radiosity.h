@@ -16,6 +16,7 @@
 #include "viscache/render/integrator.h"
 #include "viscache/render/vpl.h"
 #include "viscache/scene/camera.h"
+#include "viscache/util/frame.h"
 
 namespace viscache {
 
@@ -101,12 +102,42 @@ public:
     /// Cache mode: pixel-VPL queries no assigned record captured (counted as occluded).
     uint64_t uncapturedQueries() const { return m_uncaptured.load(); }
 
-    struct ShadingPoint;
+    /// The first diffuse or glossy vertex of a pixel's camera path in a frame, and what the
+    /// camera sees besides the VPLs' light (emission on the way, direct light).
+    struct ShadingPoint {
+        Vec3 p, ng, ns;  ///< normals on the side the camera sees
+        Frame frame;
+        Vec3 woLocal;
+        Vec2 uv;
+        const Material* material = nullptr;  ///< null: nothing to light from VPLs
+        Color beta;      ///< throughput of the specular chain from the camera
+        Color diffuse;   ///< Lambertian: beta * albedo / pi
+        bool lambertian = false;
+        Color base;      ///< emission seen and direct light
+    };
 
 private:
+    /// A tile's pixels as structure of arrays, and what its VPL loop accumulates
+    /// (render/ir_shading.cpp).
+    struct Tile;
+
     bool primaryVertex(float px, float py, Rng& rng, ShadingPoint* sp) const;
-    void shade(const ShadingPoint* points, int count, Color* out) const;
     Color directLight(const ShadingPoint& sp, Rng& rng) const;
+    /// Indirect light of `count` pixels (a tile) from every VPL of the frame, VPLs in the
+    /// outer loop; out[i] for points[i].
+    void shade(const ShadingPoint* points, int count, Color* out) const;
+    /// One VPL's G times visibility (tile.GV) from the cache's records (their answers held
+    /// in the tile's memo); returns the lit pixels no record captured.
+    uint64_t cacheVisibility(uint32_t v, Tile& tile) const;
+    /// The same from exact rays (one occlusion stream per batch of lit pixels) ...
+    void rayVisibility(uint32_t v, Tile& tile) const;
+    /// ... from the VPL's shadow map ...
+    void shadowMapVisibility(uint32_t v, Tile& tile) const;
+    /// ... or with every VPL taken as visible (InstantRadiositySettings::assumeVisible).
+    void allVisible(Tile& tile) const;
+    /// VPL v's light, weighted by tile.GV, added to the tile's sums (Lambertian pixels in
+    /// lanes; glossy pixels and glossy VPLs through their BSDFs).
+    void addVplLight(uint32_t v, const ShadingPoint* points, int count, Tile& tile) const;
 
     const EmbreeScene& m_accel;
     const Scene& m_scene;

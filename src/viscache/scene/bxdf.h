@@ -4,6 +4,7 @@
 
 #include <optional>
 
+#include "viscache/scene/bxdf_lanes.h"
 #include "viscache/scene/material.h"
 
 namespace viscache {
@@ -24,6 +25,9 @@ public:
     virtual std::optional<BsdfSample> sample(Vec3 wo, float uc, Vec2 u) const = 0;
     /// True if the lobe is a Dirac delta (mirror, smooth glass, pass-through).
     virtual bool isDelta() const = 0;
+    /// Adds eval(wo, wi[k]) to out[k] for every direction of the batch: one call per
+    /// direction here, lanes in the lobes that instant radiosity meets most (bxdf_lanes.h).
+    virtual void evalBatch(Vec3 wo, const DirectionBatch& wi, ColorBatch out) const;
 
 protected:
     Bxdf() = default;

@@ -10,6 +10,9 @@ class LambertBxdf final : public Bxdf {
 public:
     explicit LambertBxdf(Color r) : m_r(r) {}
     Color eval(Vec3 wo, Vec3 wi) const override;
+    void evalBatch(Vec3 wo, const DirectionBatch& wi, ColorBatch out) const override {
+        lanes::lambert(m_r, wo, wi, out);
+    }
     float pdf(Vec3 wo, Vec3 wi) const override;
     std::optional<BsdfSample> sample(Vec3 wo, float uc, Vec2 u) const override;
     bool isDelta() const override { return false; }

@@ -14,6 +14,10 @@ public:
     FresnelBlendBxdf(Color rd, Color rs, TrowbridgeReitz distribution)
         : m_rd(rd), m_rs(rs), m_distribution(distribution) {}
     Color eval(Vec3 wo, Vec3 wi) const override;
+    void evalBatch(Vec3 wo, const DirectionBatch& wi, ColorBatch out) const override {
+        lanes::fresnelBlend(m_rd, m_rs, m_distribution.alphaX(), m_distribution.alphaY(), wo, wi,
+                            out);
+    }
     float pdf(Vec3 wo, Vec3 wi) const override;
     std::optional<BsdfSample> sample(Vec3 wo, float uc, Vec2 u) const override;
     bool isDelta() const override { return false; }

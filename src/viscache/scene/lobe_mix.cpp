@@ -1,5 +1,7 @@
 #include "viscache/scene/lobe_mix.h"
 
+#include <algorithm>
+
 namespace viscache {
 
 Color LobeMix::eval(Vec3 wo, Vec3 wi) const {
@@ -8,6 +10,18 @@ Color LobeMix::eval(Vec3 wo, Vec3 wi) const {
     for (int i = 0; i < m_count; ++i)
         if (!m_lobes[i]->isDelta()) f += m_lobes[i]->eval(wo, wi);
     return f;
+}
+
+void LobeMix::evalBatch(Vec3 wo, const DirectionBatch& wi, ColorBatch out) const {
+    std::fill(out.r, out.r + wi.count, 0.0f);
+    std::fill(out.g, out.g + wi.count, 0.0f);
+    std::fill(out.b, out.b + wi.count, 0.0f);
+    if (m_opaque && wo.z <= 0) return;
+    for (int i = 0; i < m_count; ++i)
+        if (!m_lobes[i]->isDelta()) m_lobes[i]->evalBatch(wo, wi, out);
+    if (!m_opaque) return;
+    for (int k = 0; k < wi.count; ++k)
+        if (!(wi.z[k] > 0)) out.r[k] = out.g[k] = out.b[k] = 0.0f;
 }
 
 float LobeMix::pdf(Vec3 wo, Vec3 wi) const {

@@ -39,6 +39,8 @@ public:
     int lobeCount() const { return m_count; }
     /// Sum of the non-delta lobes' values.
     Color eval(Vec3 wo, Vec3 wi) const;
+    /// eval(wo, wi[k]) into out[k] (overwritten) for a batch of directions, in lanes.
+    void evalBatch(Vec3 wo, const DirectionBatch& wi, ColorBatch out) const;
     /// Mixture density of the non-delta lobes (selection probability times lobe pdf).
     float pdf(Vec3 wo, Vec3 wi) const;
     /// Picks a lobe with `uLobe` (re-used, rescaled, for the lobe's own discrete choice) and

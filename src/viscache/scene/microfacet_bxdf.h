@@ -14,6 +14,10 @@ public:
     MicrofacetReflectionBxdf(Color r, TrowbridgeReitz distribution, Fresnel fresnel)
         : m_r(r), m_distribution(distribution), m_fresnel(fresnel) {}
     Color eval(Vec3 wo, Vec3 wi) const override;
+    void evalBatch(Vec3 wo, const DirectionBatch& wi, ColorBatch out) const override {
+        lanes::microfacetReflection(m_r, m_distribution.alphaX(), m_distribution.alphaY(),
+                                    m_fresnel, wo, wi, out);
+    }
     float pdf(Vec3 wo, Vec3 wi) const override;
     std::optional<BsdfSample> sample(Vec3 wo, float uc, Vec2 u) const override;
     bool isDelta() const override { return false; }

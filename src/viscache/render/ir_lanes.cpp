@@ -1,0 +1,100 @@
+// Compiled once per Highway target (foreach_target.h re-includes this file); the exported
+// functions dispatch to the best target of the CPU they run on.
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "viscache/render/ir_lanes.cpp"
+#include <hwy/foreach_target.h>  // IWYU pragma: keep
+#include <hwy/highway.h>
+
+#include "viscache/render/ir_lanes.h"
+
+HWY_BEFORE_NAMESPACE();
+namespace viscache {
+namespace HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+bool GeometryTerms(const TileGeometry& tile, const VplGeometry& vpl, float minD2, float* G,
+                   uint8_t* lit) {
+    const hn::ScalableTag<float> d;
+    const size_t N = hn::Lanes(d);
+    const auto vx = hn::Set(d, vpl.p.x), vy = hn::Set(d, vpl.p.y), vz = hn::Set(d, vpl.p.z);
+    const auto nx = hn::Set(d, vpl.n.x), ny = hn::Set(d, vpl.n.y), nz = hn::Set(d, vpl.n.z);
+    const auto gx = hn::Set(d, vpl.ng.x), gy = hn::Set(d, vpl.ng.y), gz = hn::Set(d, vpl.ng.z);
+    const auto zero = hn::Zero(d), clampD2 = hn::Set(d, minD2);
+    bool any = false;
+    for (int c = 0; c * kIrChunk < tile.count; ++c) {
+        auto litMask = hn::Lt(zero, zero);  // all false
+        for (size_t i = size_t(c) * kIrChunk; i < size_t(c + 1) * kIrChunk; i += N) {
+            const auto dx = hn::Sub(vx, hn::LoadU(d, tile.px + i));
+            const auto dy = hn::Sub(vy, hn::LoadU(d, tile.py + i));
+            const auto dz = hn::Sub(vz, hn::LoadU(d, tile.pz + i));
+            const auto d2 = hn::Add(hn::Add(hn::Mul(dx, dx), hn::Mul(dy, dy)), hn::Mul(dz, dz));
+            const auto cx = hn::Add(hn::Add(hn::Mul(hn::LoadU(d, tile.nx + i), dx),
+                                            hn::Mul(hn::LoadU(d, tile.ny + i), dy)),
+                                    hn::Mul(hn::LoadU(d, tile.nz + i), dz));
+            const auto cgx = hn::Add(hn::Add(hn::Mul(hn::LoadU(d, tile.gx + i), dx),
+                                             hn::Mul(hn::LoadU(d, tile.gy + i), dy)),
+                                     hn::Mul(hn::LoadU(d, tile.gz + i), dz));
+            const auto cy = hn::Neg(hn::Add(hn::Add(hn::Mul(nx, dx), hn::Mul(ny, dy)), hn::Mul(nz, dz)));
+            const auto cgy = hn::Neg(hn::Add(hn::Add(hn::Mul(gx, dx), hn::Mul(gy, dy)), hn::Mul(gz, dz)));
+            const auto front = hn::And(hn::And(hn::Gt(cx, zero), hn::Gt(cgx, zero)),
+                                       hn::And(hn::Gt(cy, zero), hn::Gt(cgy, zero)));
+            // cos_x cos_y / d^2 = (n_x . d)(n_y . -d) / d^4 before clamping d^2 from below.
+            const auto g = hn::Div(hn::Mul(cx, cy), hn::Mul(d2, hn::Max(d2, clampD2)));
+            const auto value = hn::IfThenElseZero(front, g);
+            hn::StoreU(value, d, G + i);
+            litMask = hn::Or(litMask, hn::Gt(value, zero));
+        }
+        lit[c] = !hn::AllFalse(d, litMask);
+        any |= lit[c] != 0;
+    }
+    return any;
+}
+
+void VisibleGeometry(const float* G, const float* V, int count, float* GV) {
+    const hn::ScalableTag<float> d;
+    const auto zero = hn::Zero(d);
+    for (size_t i = 0; i < size_t(count); i += hn::Lanes(d)) {
+        const auto gv = hn::Mul(hn::LoadU(d, G + i), hn::Max(zero, hn::LoadU(d, V + i)));
+        hn::StoreU(hn::IfThenElseZero(hn::Gt(gv, zero), gv), d, GV + i);
+    }
+}
+
+void AccumulateWeighted(const float* GV, const float* weight, Color colour, int count, float* r,
+                        float* g, float* b) {
+    const hn::ScalableTag<float> d;
+    const auto cr = hn::Set(d, colour.r), cg = hn::Set(d, colour.g), cb = hn::Set(d, colour.b);
+    for (size_t i = 0; i < size_t(count); i += hn::Lanes(d)) {
+        const auto gv = hn::Mul(hn::LoadU(d, GV + i), hn::LoadU(d, weight + i));
+        hn::StoreU(hn::Add(hn::LoadU(d, r + i), hn::Mul(cr, gv)), d, r + i);
+        hn::StoreU(hn::Add(hn::LoadU(d, g + i), hn::Mul(cg, gv)), d, g + i);
+        hn::StoreU(hn::Add(hn::LoadU(d, b + i), hn::Mul(cb, gv)), d, b + i);
+    }
+}
+
+}  // namespace HWY_NAMESPACE
+}  // namespace viscache
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace viscache {
+
+HWY_EXPORT(GeometryTerms);
+HWY_EXPORT(VisibleGeometry);
+HWY_EXPORT(AccumulateWeighted);
+
+bool geometryTerms(const TileGeometry& tile, const VplGeometry& vpl, float minDistanceSquared,
+                   float* G, uint8_t* lit) {
+    return HWY_DYNAMIC_DISPATCH(GeometryTerms)(tile, vpl, minDistanceSquared, G, lit);
+}
+
+void visibleGeometry(const float* G, const float* V, int count, float* GV) {
+    HWY_DYNAMIC_DISPATCH(VisibleGeometry)(G, V, count, GV);
+}
+
+void accumulateWeighted(const float* GV, const float* weight, Color colour, int count, float* r,
+                        float* g, float* b) {
+    HWY_DYNAMIC_DISPATCH(AccumulateWeighted)(GV, weight, colour, count, r, g, b);
+}
+
+}  // namespace viscache
+#endif

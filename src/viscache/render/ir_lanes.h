@@ -1,0 +1,44 @@
+#pragma once
+// The lane kernels of instant radiosity's tile shading (InstantRadiosity::shade): loops over
+// a tile's pixels for one VPL, in Highway vectors as wide as the CPU has (dynamic dispatch,
+// util/simd.h). Arrays hold one float per pixel and are padded to a whole number of chunks
+// of kIrChunk pixels, which every target's vector width divides.
+
+#include <cstdint>
+
+#include "viscache/util/math.h"
+
+namespace viscache {
+
+/// Pixels per chunk: the unit of the lit-chunk flags and of the arrays' padding.
+inline constexpr int kIrChunk = 16;
+
+/// A tile's shading points as structure of arrays: positions, shading normals and
+/// geometric normals, `count` entries (a multiple of kIrChunk).
+struct TileGeometry {
+    const float *px, *py, *pz, *nx, *ny, *nz, *gx, *gy, *gz;
+    int count;
+};
+
+/// A VPL as the geometry term sees it: position, shading and geometric normal.
+struct VplGeometry {
+    Vec3 p, n, ng;
+};
+
+/// The clamped geometry term of each pixel towards the VPL, zero where either side faces
+/// away: G = cos_x cos_y / (d^2 max(d^2, minDistanceSquared)) with cos_x = n_x . d and
+/// cos_y = -n_y . d for d = y - x unnormalised (both geometric normals must agree).
+/// lit[c] tells whether chunk c has a pixel with G > 0; returns whether any has.
+bool geometryTerms(const TileGeometry& tile, const VplGeometry& vpl, float minDistanceSquared,
+                   float* G, uint8_t* lit);
+
+/// GV[i] = G[i] * max(0, V[i]), 0 where that is not positive (or NaN): G times the
+/// visibility, for `count` pixels (a multiple of kIrChunk).
+void visibleGeometry(const float* G, const float* V, int count, float* GV);
+
+/// Adds colour * GV[i] * weight[i] to (r, g, b)[i]: a Lambertian VPL's light on Lambertian
+/// pixels (weight 1 for them, 0 for the others), `count` a multiple of kIrChunk.
+void accumulateWeighted(const float* GV, const float* weight, Color colour, int count, float* r,
+                        float* g, float* b);
+
+}  // namespace viscache
