@@ -225,8 +225,8 @@ int runBenchThroughput(const BenchCacheOptions& o) {
         makeCameraPathVertices(accel, *setup->camera, o.pairs, hashSeed(o.seed, 0x7e1));
     const size_t n = vertices.size();
     if (n == 0) throw Error("bench throughput: no camera ray hits the scene");
-    std::vector<uint8_t> embreeHit(n), snapHit(n), marchHit(n);
-    std::vector<Vec3> embreeP(n), snapP(n);
+    std::vector<uint8_t> embreeHit(n), marchHit(n);
+    std::vector<Vec3> embreeP(n);
 
     // Embree: closest hit with the attributes an integrator needs (position, shading normal,
     // material, uv), as EmbreeScene::intersect always computes them.
@@ -249,7 +249,7 @@ int runBenchThroughput(const BenchCacheOptions& o) {
                     // Record choice from a per-vertex hash: no RNG state in the timed loop.
                     float u = float(hashSeed(i) >> 40) * 0x1p-24f;
                     found[i] = extender.extend(v.p, v.n, v.next, u, mode, &hit);
-                    if (where) (*where)[i] = hit.p;
+                    if (where) (*where)[i] = hit.surface.p;
                 }
             });
         });
@@ -261,27 +261,37 @@ int runBenchThroughput(const BenchCacheOptions& o) {
                       float(hashSeed(i) >> 40) * 0x1p-24f};
     std::vector<CachedHit> snapHits(n);
     std::unique_ptr<bool[]> snapFound(new bool[n]);
-    double snap = medianSeconds(o.repetitions, [&] {
-        tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 4096), [&](const auto& r) {
-            extender.snapBatch(&queries[r.begin()], r.size(), &snapHits[r.begin()],
-                               &snapFound[r.begin()]);
+    // Seconds per batched snap of every vertex, and how the snaps went: the fraction that an
+    // exact ray answered (no record captured the direction, or the check refused the
+    // vertex), and of those both found, the fraction within 5% of the exact hit's distance
+    // of it (information, not a speed figure).
+    struct SnapRun {
+        double seconds, exactFraction, within5;
+    };
+    auto snapRun = [&](bool paper) {
+        SnapRun run;
+        run.seconds = medianSeconds(o.repetitions, [&] {
+            tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 4096), [&](const auto& r) {
+                extender.snapBatch(&queries[r.begin()], r.size(), &snapHits[r.begin()],
+                                   &snapFound[r.begin()], paper);
+            });
         });
-    });
-    size_t snapFallbacks = 0;  // found by an exact ray: no record near the vertex captured it
-    for (size_t i = 0; i < n; ++i) {
-        snapHit[i] = snapFound[i];
-        snapP[i] = snapHits[i].p;
-        snapFallbacks += snapFound[i] && snapHits[i].record == kInvalidId;
-    }
-    double march = cached(LookupMode::kMarch, marchHit, nullptr);
-
-    // How close snapped vertices land to the exact ones (information, not a speed figure).
-    size_t bothHit = 0, within = 0;
-    for (size_t i = 0; i < n; ++i)
-        if (embreeHit[i] && snapHit[i]) {
+        size_t exact = 0, bothHit = 0, within = 0;
+        for (size_t i = 0; i < n; ++i) {
+            exact += snapFound[i] && snapHits[i].record == kInvalidId;
+            if (!embreeHit[i] || !snapFound[i]) continue;
             ++bothHit;
-            within += distance(embreeP[i], snapP[i]) < 0.05f * distance(vertices[i].p, embreeP[i]) + 1e-3f;
+            within += distance(embreeP[i], snapHits[i].surface.p) <
+                      0.05f * distance(vertices[i].p, embreeP[i]) + 1e-3f;
         }
+        run.exactFraction = double(exact) / double(n);
+        run.within5 = bothHit ? double(within) / double(bothHit) : 0.0;
+        return run;
+    };
+    const SnapRun paper = snapRun(true);
+    const SnapRun checked = snapRun(false);
+    const double snap = checked.seconds;
+    double march = cached(LookupMode::kMarch, marchHit, nullptr);
     const double mr = double(n) * 1e-6;
     nlohmann::json j = {
         {"bench", "throughput"},
@@ -297,8 +307,18 @@ int runBenchThroughput(const BenchCacheOptions& o) {
         {"ratio_snap", embree / snap},
         {"ratio_march", embree / march},
         {"grid_cells", grid.cellCount()},
-        {"snap_bvh_fallback_fraction", double(snapFallbacks) / double(n)},
-        {"snap_within_5_percent_of_exact", bothHit ? double(within) / double(bothHit) : 0.0},
+        // Thread time per lookup (each of the threads answers its share): what `render
+        // --stats` measures inside cache-path as lookup_ns.
+        {"lookup_ns",
+         {{"snap", 1e3 * workerThreads() / (mr / snap)},
+          {"snap_paper", 1e3 * workerThreads() / (mr / paper.seconds)},
+          {"embree", 1e3 * workerThreads() / (mr / embree)}}},
+        {"snap_bvh_fallback_fraction", checked.exactFraction},
+        {"snap_within_5_percent_of_exact", checked.within5},
+        {"cache_snap_paper_mrays_s", mr / paper.seconds},
+        {"ratio_snap_paper", embree / paper.seconds},
+        {"snap_paper_bvh_fallback_fraction", paper.exactFraction},
+        {"snap_paper_within_5_percent_of_exact", paper.within5},
         {"workload",
          "camera-path vertices (bounces 1-3) and their cosine-sampled directions; "
          "every method returns position, shading normal, material and uv"},

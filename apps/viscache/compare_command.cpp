@@ -45,6 +45,7 @@ struct CompareOptions {
 struct Run {
     std::string name;        // output file stem and JSON key
     int fromBounce = 0;      // cache-path: the bounce the cache takes over; 0: not cache-path
+    LookupMode lookup = LookupMode::kSnap;  // cache-path: checked snap, or the paper's
     bool ir = false;
     VplVisibility visibility = VplVisibility::kExact;
     /// cache-path and ir with cache visibility build a visibility cache of their own.
@@ -53,7 +54,8 @@ struct Run {
     }
 };
 
-/// Parses "path,cache-path-b1,cache-path-b2,ir:exact,ir:shadowmap,ir:cache".
+/// Parses "path,cache-path-b1,cache-path-b2,ir:exact,ir:shadowmap,ir:cache"; a cache-path
+/// method with "-paper" snaps as the paper does (LookupMode::kSnapPaper).
 std::vector<Run> parseIntegrators(const std::string& list) {
     std::vector<Run> runs;
     std::stringstream in(list);
@@ -65,13 +67,17 @@ std::vector<Run> parseIntegrators(const std::string& list) {
         if (item == "path") {
         } else if (item == "cache-path-b1" || item == "cache-path-b2") {
             r.fromBounce = item.back() - '0';
+        } else if (item == "cache-path-b1-paper" || item == "cache-path-b2-paper") {
+            r.fromBounce = item[std::string("cache-path-b").size()] - '0';
+            r.lookup = LookupMode::kSnapPaper;
         } else if (item.rfind("ir:", 0) == 0 && parseVplVisibility(item.substr(3))) {
             r.ir = true;
             r.visibility = *parseVplVisibility(item.substr(3));
             r.name = "ir-" + item.substr(3);
         } else {
             throw UsageError("--integrators: unknown method " + item +
-                             " (available: path, cache-path-b1, cache-path-b2, ir:exact, "
+                             " (available: path, cache-path-b1, cache-path-b2, "
+                             "cache-path-b1-paper, cache-path-b2-paper, ir:exact, "
                              "ir:shadowmap, ir:cache)");
         }
         runs.push_back(r);
@@ -175,6 +181,7 @@ int runCompare(const CompareOptions& o) {
             CachePathSettings cs;
             cs.path = pathSettings;
             cs.backend.fromBounce = run.fromBounce;
+            cs.backend.lookup = run.lookup;
             m.integrator =
                 std::make_unique<CachePathTracer>(*setup->accel, camera, *m.cache, cs, o.seed);
         }
@@ -285,7 +292,8 @@ void addCompareCommand(CLI::App& app, int& exitCode) {
         ->check(CLI::Range(0, 100000));
     cmd->add_option("--seed", o->seed, "Random seed");
     cmd->add_option("--integrators", o->integrators,
-                    "Comma-separated methods: path, cache-path-b1, cache-path-b2, ir:exact, "
+                    "Comma-separated methods: path, cache-path-b1, cache-path-b2 (-paper: the "
+                    "paper's unchecked snap), ir:exact, "
                     "ir:shadowmap, ir:cache (images DIR/NAME.exr, ir as ir-exact.exr ...)")
         ->capture_default_str();
     addCacheOptions(*cmd, o->cache);

@@ -19,6 +19,7 @@
 #include "viscache/scene/camera_path.h"
 #include "viscache/util/error.h"
 #include "viscache/util/log.h"
+#include "viscache/util/simd.h"
 
 namespace viscache::cli {
 
@@ -48,9 +49,10 @@ struct RenderOptions {
 
 LookupMode parseLookup(const std::string& s) {
     if (s == "snap") return LookupMode::kSnap;
+    if (s == "snap-paper") return LookupMode::kSnapPaper;
     if (s == "march") return LookupMode::kMarch;
     if (s == "oracle") return LookupMode::kOracle;
-    throw Error("--lookup " + s + ": expected snap, march or oracle");
+    throw Error("--lookup " + s + ": expected snap, snap-paper, march or oracle");
 }
 
 /// The EXR and PNG paths for --out (whichever it names, the other goes beside it).
@@ -185,7 +187,22 @@ int runRender(const RenderOptions& o) {
             {"output", exrPath},
             {"cache_s", cacheSeconds},
             {"refine_s", cachePath ? cachePath->refineSeconds() : 0.0},
+            {"isa", simdTarget()},
         };
+        if (cachePath) {
+            // Thread time per cached lookup inside this render, against bench throughput's
+            // lookup_ns (the same lookups on their own).
+            const LookupStats l = cachePath->lookupStats();
+            auto perLookup = [](double seconds, uint64_t n) { return n ? 1e9 * seconds / double(n) : 0.0; };
+            auto share = [](uint64_t part, uint64_t n) { return n ? double(part) / double(n) : 0.0; };
+            j["lookup_ns"] = {{"extension", perLookup(l.extensionSeconds, l.extensions)},
+                              {"light_sample", perLookup(l.lightSeconds, l.lightSamples)}};
+            j["lookups"] = {{"extensions", l.extensions},
+                            {"extensions_exact_fraction", share(l.extensionsExact, l.extensions)},
+                            {"light_samples", l.lightSamples},
+                            {"light_samples_exact_fraction", share(l.lightSamplesExact, l.lightSamples)},
+                            {"seconds", l.extensionSeconds + l.lightSeconds}};
+        }
         if (ir) {
             const IrTimings& t = ir->timings();
             j["ir"] = {{"visibility", toString(ir->settings().visibility)},
@@ -232,8 +249,10 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
                     "cache-path: path extensions from this bounce on use the cache")
         ->check(CLI::Range(1, 2))
         ->capture_default_str();
-    cmd->add_option("--lookup", o->lookup, "cache-path: snap, march or oracle (exact rays)")
-        ->check(CLI::IsMember({"snap", "march", "oracle"}))
+    cmd->add_option("--lookup", o->lookup,
+                    "cache-path: snap (checked by the record's map), snap-paper (the paper's, "
+                    "unchecked), march or oracle (exact rays)")
+        ->check(CLI::IsMember({"snap", "snap-paper", "march", "oracle"}))
         ->capture_default_str();
     cmd->add_option("--cache-shadow-rays", o->cacheShadowRays,
                     "cache-path: light samples of cached vertices use the cache")

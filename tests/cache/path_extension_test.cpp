@@ -50,10 +50,10 @@ TEST(PathExtension, SnapAtTheRecordFindsTheExactHit) {
             extender.extend(Vec3(0, 0, 0), Vec3(0, 1, 0), dir, 0.5f, LookupMode::kOracle, &exact);
         ASSERT_EQ(s, e);  // the room is closed: both always hit
         ASSERT_NE(snapped.record, kInvalidId);
-        float d = distance(Vec3(0, 0, 0), exact.p);
+        float d = distance(Vec3(0, 0, 0), exact.surface.p);
         // A texel spans at most 4 / R radians: the snapped point is within a few texels.
-        close += distance(snapped.p, exact.p) < 0.1f * d;
-        EXPECT_EQ(snapped.materialId, exact.materialId);
+        close += distance(snapped.surface.p, exact.surface.p) < 0.1f * d;
+        EXPECT_EQ(snapped.surface.materialId, exact.surface.materialId);
         ++n;
     }
     EXPECT_GT(double(close) / n, 0.97);
@@ -74,17 +74,73 @@ TEST(PathExtension, MarchCorrectsTheParallaxOfSnap) {
         ASSERT_TRUE(extender.extend(x, Vec3(0, 1, 0), dir, 0.5f, LookupMode::kOracle, &exact));
         bool m = extender.extend(x, Vec3(0, 1, 0), dir, 0.5f, LookupMode::kMarch, &marched);
         extender.extend(x, Vec3(0, 1, 0), dir, 0.5f, LookupMode::kSnap, &snapped);
-        float d = distance(x, exact.p);
+        float d = distance(x, exact.surface.p);
         if (m) {
-            marchError += distance(marched.p, exact.p) / d;
-            marchClose += distance(marched.p, exact.p) < 0.1f * d;
+            marchError += distance(marched.surface.p, exact.surface.p) / d;
+            marchClose += distance(marched.surface.p, exact.surface.p) < 0.1f * d;
         }
-        snapError += distance(snapped.p, exact.p) / d;
+        snapError += distance(snapped.surface.p, exact.surface.p) / d;
         ++n;
     }
     // Rays the record cannot see (behind the box) may miss; most are found, and closer.
     EXPECT_GT(double(marchClose) / n, 0.85);
     EXPECT_LT(marchError, snapError);
+}
+
+// Away from the record, the checked snap lands where x's own ray meets the surface (the
+// room's faces are planes), and on the side x sees: the paper's snap (the record's view
+// along d) is off by the parallax and by the texel's quantisation of d.
+TEST(PathExtension, CheckedSnapFindsTheHitOfTheRayFromX) {
+    RoomWithRecord room;
+    PathExtender extender(room.accel, room.cache, *room.grid);
+    Rng rng(5);
+    const Vec3 x(0.3f, 0.0f, 0.2f);
+    int checkedClose = 0, paperClose = 0, inFront = 0, n = 0;
+    for (int i = 0; i < 2000; ++i) {
+        Vec3 dir = Frame::fromNormal(Vec3(0, 1, 0)).toWorld(sampleCosineHemisphere(rng.next2D()));
+        CachedHit checked, paper, exact;
+        ASSERT_TRUE(extender.extend(x, Vec3(0, 1, 0), dir, 0.5f, LookupMode::kOracle, &exact));
+        ASSERT_TRUE(extender.extend(x, Vec3(0, 1, 0), dir, 0.5f, LookupMode::kSnap, &checked));
+        ASSERT_TRUE(extender.extend(x, Vec3(0, 1, 0), dir, 0.5f, LookupMode::kSnapPaper, &paper));
+        const float d = distance(x, exact.surface.p);
+        checkedClose += distance(checked.surface.p, exact.surface.p) < 0.01f * d;
+        paperClose += distance(paper.surface.p, exact.surface.p) < 0.01f * d;
+        // On x's side of the surface: a shadow ray from the vertex does not start inside it.
+        inFront += dot(checked.surface.p - exact.surface.p, dir) <= 0.0f;
+        ++n;
+    }
+    // Rays that clip the box's top edge between two checked points stay wrong (3% here).
+    EXPECT_GT(double(checkedClose) / n, 0.93);
+    EXPECT_GT(double(inFront) / n, 0.9);
+    EXPECT_LT(double(paperClose) / n, 0.5);
+}
+
+// Where x's ray meets a surface the record does not see there (the box hides it, or the
+// plane it would extend ends at an edge), the check hands the query to an exact ray.
+TEST(PathExtension, CheckedSnapFallsBackToExactRaysWhereTheRecordSeesOtherwise) {
+    RoomWithRecord room;
+    PathExtender extender(room.accel, room.cache, *room.grid);
+    // Just beside the box's side, looking past its top edge from below: the record at the
+    // origin sees the box's side there, x sees the wall behind it over the box.
+    const Vec3 x(0.45f, 0.0f, 0.0f);
+    int exactAnswers = 0, wrong = 0, paperWrong = 0, n = 0;
+    Rng rng(6);
+    for (int i = 0; i < 500; ++i) {
+        Vec3 dir = Frame::fromNormal(Vec3(0, 1, 0)).toWorld(sampleCosineHemisphere(rng.next2D()));
+        CachedHit checked, paper, exact;
+        ASSERT_TRUE(extender.extend(x, Vec3(0, 1, 0), dir, 0.5f, LookupMode::kOracle, &exact));
+        ASSERT_TRUE(extender.extend(x, Vec3(0, 1, 0), dir, 0.5f, LookupMode::kSnap, &checked));
+        ASSERT_TRUE(extender.extend(x, Vec3(0, 1, 0), dir, 0.5f, LookupMode::kSnapPaper, &paper));
+        exactAnswers += checked.record == kInvalidId;
+        wrong += distance(checked.surface.p, exact.surface.p) > 0.05f * distance(x, exact.surface.p);
+        paperWrong += distance(paper.surface.p, exact.surface.p) > 0.05f * distance(x, exact.surface.p);
+
+        ++n;
+    }
+    EXPECT_GT(exactAnswers, n / 10);
+    // Rays that clip the box's edge between two checked points stay wrong (5% here).
+    EXPECT_LT(double(wrong) / n, 0.08);
+    EXPECT_LT(wrong * 10, paperWrong);
 }
 
 }  // namespace

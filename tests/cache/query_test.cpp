@@ -50,6 +50,42 @@ TEST(CacheQuery, RecordSeesWhatAnExactRayFromItSees) {
     EXPECT_GT(double(agree) / n, 0.98);
 }
 
+TEST(CacheQuery, AWindowFrameJustInFrontOfALightBlocksItByItsMesh) {
+    // A record on the floor, a light slab 3 m above it and a frame 1-3 cm below the light
+    // over its half x < 0: closer to the light than any depth tolerance tells apart (1% of
+    // the distance and more towards the rim), but another mesh (SPEC 7).
+    Scene scene = test::makeBoxScene({{Vec3(-5, -0.1f, -5), Vec3(5, 0, 5)},
+                                      {Vec3(-1, 3.0f, -1), Vec3(1, 3.02f, 1)},
+                                      {Vec3(-1.2f, 2.97f, -1.2f), Vec3(0, 2.99f, 1.2f)}},
+                                     Vec3(0, 1, 4), Vec3(0, 0, 0), /*emissive=*/1);
+    ASSERT_EQ(scene.meshes[1].lightId, 0u);
+    EmbreeScene accel(scene);
+    CacheConfig config;
+    config.capacity = 1;
+    VisibilityCache cache(config);
+    const Vec3 origin(0.3f, 0, 0.2f);
+    uint32_t r = cache.addRecord(origin, Vec3(0, 1, 0));
+    MapRenderer(accel, cache).render(r);
+    Rng rng(3);
+    int agreeMesh = 0, agreeDepth = 0, n = 0;
+    for (int i = 0; i < 2000; ++i) {
+        // Light samples on the slab's lower face, away from the frame's edge by a texel or so.
+        Vec3 target(rng.nextFloat() * 1.9f - 0.95f, 3.0f, rng.nextFloat() * 1.9f - 0.95f);
+        if (std::abs(target.x) < 0.05f) continue;
+        Vec3 d = target - origin;
+        float len = length(d);
+        bool exact = !accel.occluded(Ray{origin + Vec3(0, 1e-4f, 0), d / len, 0.0f, len * 0.999f});
+        float byMesh = recordReachesMesh(cache, r, target, 1);
+        ASSERT_GE(byMesh, 0.0f);
+        agreeMesh += (byMesh >= 0.5f) == exact;
+        agreeDepth += (recordSees(cache, r, target) >= 0.5f) == exact;
+        ++n;
+    }
+    EXPECT_GT(double(agreeMesh) / n, 0.98);
+    // The depth test sees through the frame: half the targets are wrong there.
+    EXPECT_LT(double(agreeDepth) / n, 0.7);
+}
+
 TEST(CacheQuery, DirectionsBelowTheRecordAreNotCaptured) {
     Scene scene = makeCornellBox();
     EmbreeScene accel(scene);

@@ -45,7 +45,8 @@ TriangleMesh makeBoxMesh(Vec3 lo, Vec3 hi) {
     return box;
 }
 
-Scene makeBoxScene(const std::vector<std::pair<Vec3, Vec3>>& boxes, Vec3 eye, Vec3 target) {
+Scene makeBoxScene(const std::vector<std::pair<Vec3, Vec3>>& boxes, Vec3 eye, Vec3 target,
+                   int emissive) {
     Scene scene;
     scene.source = "<test:boxes>";
     ParamSet params;
@@ -55,6 +56,12 @@ Scene makeBoxScene(const std::vector<std::pair<Vec3, Vec3>>& boxes, Vec3 eye, Ve
         TriangleMesh m = makeBoxMesh(lo, hi);
         m.materialId = 0;
         m.name = "box";
+        if (int(scene.meshes.size()) == emissive) {
+            m.emission = Color(1.0f);
+            m.twoSidedEmission = true;
+            scene.lights.push_back(makeAreaLight(m));
+            m.lightId = uint32_t(scene.lights.size() - 1);
+        }
         scene.meshes.push_back(std::move(m));
     }
     scene.camera.cameraToWorld = Transform::lookAt(eye, target, Vec3(0, 1, 0)).inverse();

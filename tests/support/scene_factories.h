@@ -17,7 +17,9 @@ Scene makeFurnaceBox(float albedo, float Le);
 TriangleMesh makeBoxMesh(Vec3 lo, Vec3 hi);
 
 /// A grey matte scene of the given boxes (for cache tests), with a camera at `eye` looking
-/// at `target`, finalized.
-Scene makeBoxScene(const std::vector<std::pair<Vec3, Vec3>>& boxes, Vec3 eye, Vec3 target);
+/// at `target`, finalized. Box `emissive` (if in range) is a two-sided area light of
+/// radiance 1.
+Scene makeBoxScene(const std::vector<std::pair<Vec3, Vec3>>& boxes, Vec3 eye, Vec3 target,
+                   int emissive = -1);
 
 }  // namespace viscache::test

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "viscache/cache/paraboloid.h"
 #include "viscache/util/frame.h"
 
 namespace viscache {
@@ -12,23 +13,95 @@ PathExtender::PathExtender(const EmbreeScene& accel, const VisibilityCache& cach
     float diagonal = length(accel.boundsMax() - accel.boundsMin());
     m_marchMin = std::max(1e-4f * diagonal, 4.0f * accel.epsilon());
     m_marchMax = diagonal;
+    // The angle one texel spans at the map's centre (the widest: 4 / R radians).
+    m_texelAngle = 4.0f / float(cache.layout().resolution());
 }
 
 void PathExtender::fromTexel(uint32_t record, int32_t texel, Vec3 p, CachedHit* hit) const {
     const Texel& t = m_cache.texels(record)[texel];
-    hit->p = p;
-    hit->ns = decodeOctahedral(t.normal);
-    hit->uv = Vec2(t.u, t.v);
-    hit->meshId = t.mesh == kNoTexelId ? kInvalidId : t.mesh;
-    hit->materialId = t.mesh == kNoTexelId ? kInvalidId : m_accel.scene().meshes[t.mesh].materialId;
+    SurfaceHit& s = hit->surface;
+    s.p = p;
+    s.ns = decodeOctahedral(t.normal);
+    s.ng = s.ns;
+    s.uv = Vec2(t.u, t.v);
+    s.primId = kInvalidId;
+    if (t.mesh == kNoTexelId) {
+        s.meshId = s.materialId = s.lightId = kInvalidId;
+    } else {
+        const TriangleMesh& mesh = m_accel.scene().meshes[t.mesh];
+        s.meshId = t.mesh;
+        s.materialId = mesh.materialId;
+        s.lightId = mesh.lightId;
+    }
     hit->record = record;
 }
 
-bool PathExtender::snapPicked(const Pick& pick, Vec3 dir, CachedHit* hit) const {
+bool PathExtender::snapPaper(const Pick& pick, Vec3 dir, CachedHit* hit) const {
     float t = distanceValue(m_cache.texels(pick.record)[pick.texel].distance);
     if (std::isinf(t)) return false;
     fromTexel(pick.record, pick.texel, pick.p + dir * t, hit);
     return true;
+}
+
+PathExtender::Snap PathExtender::planeSnap(const Pick& pick, Vec3 x, Vec3 dir,
+                                           CachedHit* hit) const {
+    Snap s;
+    const float t = distanceValue(m_cache.texels(pick.record)[pick.texel].distance);
+    if (std::isinf(t)) {
+        s.state = Snap::kEscaped;
+        return s;
+    }
+    fromTexel(pick.record, pick.texel, pick.p, hit);
+    // The surface point the texel's ray found, and the plane through it.
+    const Vec3 q = pick.p + pick.texelDir * t;
+    const Vec3 n = hit->surface.ns;
+    const float cosine = dot(dir, n);
+    // Where the ray meets that plane, if it does so near q: farther away the plane says
+    // little about the surface (a grazing ray, or one that passes the texel's surface).
+    // The bound grows with the parallax and with the texel's footprint.
+    if (!(std::abs(cosine) > kMinPlaneCosine)) return s;
+    const float along = dot(q - x, n) / cosine;
+    const Vec3 p = x + dir * along;
+    const float reach =
+        kPlaneReach * (distance(x, pick.p) + t * m_texelAngle) / std::abs(cosine);
+    if (!(along > 0.0f) || lengthSquared(p - q) > reach * reach) return s;
+    const Vec3 toP = p - pick.p;
+    s.distance = length(toP);
+    if (!(s.distance > 0.0f) || dot(toP, m_cache.record(pick.record).n) < 0.0f) return s;
+    s.check = texelTowards(m_cache.record(pick.record), toP / s.distance, &s.checkDir);
+    if (s.check < 0) return s;
+    // Off the plane by the distance's rounding (relative 2^-11 for a half), towards x.
+    s.p = p + n * (cosine < 0.0f ? 1.0f : -1.0f) * (t * kHalfRounding);
+    s.state = Snap::kCheck;
+    float at[kRayCheckPoints];
+    const int points = rayCheckPoints(pick.p, x, dir, along, m_texelAngle, at);
+    s.points = pointChecks(m_cache, pick.record, x, dir, at, points, s.pointChecks);
+    return s;
+}
+
+bool PathExtender::confirm(const Pick& pick, const Snap& snap, CachedHit* hit) const {
+    if (snap.check != pick.texel) {
+        // The texel towards the vertex must see a surface through it: the vertex lies on the
+        // plane of what that texel saw (another mesh of the same plane, or a curved
+        // surface's continuation), and its payload is this texel's.
+        const Texel& seen = m_cache.texels(pick.record)[snap.check];
+        const float t = distanceValue(seen.distance);
+        if (std::isinf(t)) return false;
+        const Vec3 q = pick.p + snap.checkDir * t;
+        fromTexel(pick.record, snap.check, snap.p, hit);
+        if (!(std::abs(dot(snap.p - q, hit->surface.ns)) <= kCheckTolerance * snap.distance))
+            return false;
+    }
+    if (!pointsFree(m_cache, pick.record, snap.pointChecks, snap.points)) return false;
+    hit->surface.p = snap.p;
+    return true;
+}
+
+bool PathExtender::snap(const Pick& pick, Vec3 x, Vec3 n, Vec3 dir, CachedHit* hit) const {
+    const Snap s = planeSnap(pick, x, dir, hit);
+    if (s.state == Snap::kEscaped) return false;
+    if (s.state == Snap::kCheck && confirm(pick, s, hit)) return true;
+    return exact(x, n, dir, hit);
 }
 
 bool PathExtender::march(uint32_t record, Vec3 x, Vec3 dir, CachedHit* hit) const {
@@ -76,11 +149,7 @@ bool PathExtender::march(uint32_t record, Vec3 x, Vec3 dir, CachedHit* hit) cons
 bool PathExtender::exact(Vec3 x, Vec3 n, Vec3 dir, CachedHit* hit) const {
     SurfaceHit h;
     if (!m_accel.intersect(Ray{m_accel.offsetOrigin(x, n, dir), dir}, &h)) return false;
-    hit->p = h.p;
-    hit->ns = h.ns;
-    hit->uv = h.uv;
-    hit->materialId = h.materialId;
-    hit->meshId = h.meshId;
+    hit->surface = h;
     hit->record = kInvalidId;
     return true;
 }
@@ -92,6 +161,20 @@ PathExtender::Candidate PathExtender::choose(Vec3 x, Vec3 n, Vec3 dir, float u) 
     return result;
 }
 
+int32_t PathExtender::texelTowards(const Record& r, Vec3 dir, Vec3* centre) const {
+    const Vec3 local = r.frame.toLocal(dir);
+    const MapLayout& layout = m_cache.layout();
+    const int R = layout.resolution();
+    int ix, iy;
+    paraboloid::texelOf(Vec3(local.x, local.y, std::max(local.z, 0.0f)), R, &ix, &iy);
+    const MapLayout::Row& row = layout.row(iy);
+    if (row.end <= row.begin) return -1;
+    // As MapLayout::indexOf: a direction just inside the rim takes its row's nearest texel.
+    ix = clamp(ix, row.begin, row.end - 1);
+    *centre = r.frame.toWorld(paraboloid::toDirection(paraboloid::texelCentre(ix, iy, R)));
+    return int32_t(row.offset + uint32_t(ix - row.begin));
+}
+
 PathExtender::Pick PathExtender::locate(Candidate candidate, Vec3 dir) const {
     Pick result;
     // A slot reused since the grid copied it would answer from another place.
@@ -101,8 +184,7 @@ PathExtender::Pick PathExtender::locate(Candidate candidate, Vec3 dir) const {
     const Record& r = m_cache.record(candidate.slot);
     result.record = candidate.slot;
     result.p = r.p;
-    Vec3 local = r.frame.toLocal(dir);
-    result.texel = m_cache.layout().indexOf(Vec3(local.x, local.y, std::max(local.z, 0.0f)));
+    result.texel = texelTowards(r, dir, &result.texelDir);
     return result;
 }
 
@@ -111,11 +193,15 @@ bool PathExtender::extend(Vec3 x, Vec3 n, Vec3 dir, float u, LookupMode mode,
     if (mode == LookupMode::kOracle) return exact(x, n, dir, hit);
     Pick p = locate(choose(x, n, dir, u), dir);
     if (p.record == kInvalidId || p.texel < 0) return exact(x, n, dir, hit);
-    return mode == LookupMode::kSnap ? snapPicked(p, dir, hit) : march(p.record, x, dir, hit);
+    switch (mode) {
+        case LookupMode::kSnap: return snap(p, x, n, dir, hit);
+        case LookupMode::kSnapPaper: return snapPaper(p, dir, hit);
+        default: return march(p.record, x, dir, hit);
+    }
 }
 
-void PathExtender::snapBatch(const Query* queries, size_t count, CachedHit* hits,
-                             bool* found) const {
+void PathExtender::snapBatch(const Query* queries, size_t count, CachedHit* hits, bool* found,
+                             bool paper) const {
     // Passes over groups of queries, each starting the memory reads the next one needs, so
     // that a group's misses are in flight together: grid cells, then the chosen records,
     // then their texels. Each prefetch sits in a loop of its own: a prefetch that misses the
@@ -124,6 +210,7 @@ void PathExtender::snapBatch(const Query* queries, size_t count, CachedHit* hits
     constexpr size_t kBatch = 64;
     Candidate candidates[kBatch];
     Pick picks[kBatch];
+    Snap snaps[kBatch];
     for (size_t begin = 0; begin < count; begin += kBatch) {
         const size_t n = std::min(kBatch, count - begin);
         for (size_t i = 0; i < n; ++i) {
@@ -140,12 +227,41 @@ void PathExtender::snapBatch(const Query* queries, size_t count, CachedHit* hits
         for (size_t i = 0; i < n; ++i)
             if (picks[i].record != kInvalidId && picks[i].texel >= 0)
                 __builtin_prefetch(&m_cache.texels(picks[i].record)[picks[i].texel]);
+        if (paper) {
+            for (size_t i = 0; i < n; ++i) {
+                const Query& q = queries[begin + i];
+                found[begin + i] = picks[i].record == kInvalidId || picks[i].texel < 0
+                                       ? exact(q.x, q.n, q.dir, &hits[begin + i])
+                                       : snapPaper(picks[i], q.dir, &hits[begin + i]);
+            }
+            continue;
+        }
         for (size_t i = 0; i < n; ++i) {
             const Query& q = queries[begin + i];
-            if (picks[i].record == kInvalidId || picks[i].texel < 0)
-                found[begin + i] = exact(q.x, q.n, q.dir, &hits[begin + i]);
-            else
-                found[begin + i] = snapPicked(picks[i], q.dir, &hits[begin + i]);
+            snaps[i] = picks[i].record == kInvalidId || picks[i].texel < 0
+                           ? Snap{}
+                           : planeSnap(picks[i], q.x, q.dir, &hits[begin + i]);
+        }
+        for (size_t i = 0; i < n; ++i) {
+            if (snaps[i].state != Snap::kCheck) continue;
+            __builtin_prefetch(&m_cache.texels(picks[i].record)[snaps[i].check]);
+            const DistanceMap map = m_cache.distanceMap(picks[i].record);
+            for (int k = 0; k < snaps[i].points; ++k)
+                __builtin_prefetch(&map.base[size_t(snaps[i].pointChecks[k].texel)]);
+        }
+        for (size_t i = 0; i < n; ++i) {
+            const Query& q = queries[begin + i];
+            CachedHit* hit = &hits[begin + i];
+            switch (snaps[i].state) {
+                case Snap::kEscaped: found[begin + i] = false; break;
+                case Snap::kCheck:
+                    if (confirm(picks[i], snaps[i], hit)) {
+                        found[begin + i] = true;
+                        break;
+                    }
+                    [[fallthrough]];
+                case Snap::kExact: found[begin + i] = exact(q.x, q.n, q.dir, hit); break;
+            }
         }
     }
 }

@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "viscache/accel/embree_scene.h"
+#include "viscache/cache/query.h"
 #include "viscache/cache/record_grid.h"
 #include "viscache/cache/visibility_cache.h"
 
@@ -12,19 +13,21 @@ namespace viscache {
 
 /// How a cached path extension finds the next vertex.
 enum class LookupMode {
-    kSnap,    ///< next vertex = p_r + t_r(d) d, from the record picked near x
-    kMarch,   ///< march the true ray from x through the record's distance height field
-    kOracle,  ///< an exact Embree ray (separates the cache's bias from integrator bugs)
+    /// Where x's ray meets the plane of the surface the record saw along d, confirmed by
+    /// the record's map (PathExtender::snapBatch); an exact ray where it is not.
+    kSnap,
+    kSnapPaper,  ///< the paper's snap: next vertex = p_r + t_r(d) d, never checked
+    kMarch,      ///< march the true ray from x through the record's distance height field
+    kOracle,     ///< an exact Embree ray (separates the cache's bias from integrator bugs)
 };
 
-/// The next path vertex as the cache reports it.
+/// The next path vertex as the cache reports it: the surface, and the record that found it.
+/// A vertex read from a texel knows its mesh but not its triangle (primId kInvalidId), and
+/// its stored shading normal (not flipped) stands in for the geometric one; a vertex that
+/// an exact ray found (record kInvalidId) has all of SurfaceHit's fields.
 struct CachedHit {
-    Vec3 p;                            ///< position
-    Vec3 ns;                           ///< unit shading normal (as stored: not flipped)
-    Vec2 uv;
-    uint32_t materialId = kInvalidId;  ///< Scene::materials index
-    uint32_t meshId = kInvalidId;      ///< Scene::meshes index (emission)
-    uint32_t record = kInvalidId;      ///< record that answered (kInvalidId: oracle/BVH)
+    SurfaceHit surface;            ///< t is left to the caller, who knows where the path was
+    uint32_t record = kInvalidId;  ///< record that answered (kInvalidId: oracle/BVH)
 };
 
 /// Answers path extensions from a cache and its candidate grid.
@@ -44,20 +47,46 @@ public:
         Vec3 x, n, dir;
         float u;
     };
-    /// Snaps `count` queries at once. Lookups are split in two passes, choosing records and
-    /// prefetching their texels first, so the random reads of many queries overlap instead
-    /// of waiting for memory one at a time. found[i] is false where query i escapes.
-    void snapBatch(const Query* queries, size_t count, CachedHit* hits, bool* found) const;
+    /// Snaps `count` queries at once (kSnap, or kSnapPaper with `paper`). Lookups go in
+    /// passes over groups, each prefetching what the next reads (grid cells, records,
+    /// texels, the check's texels), so the random reads of many queries overlap instead of
+    /// waiting for memory one at a time. found[i] is false where query i escapes.
+    ///
+    /// kSnap's vertex lies where the query's own ray meets the plane of the surface that the
+    /// picked texel saw (its point and stored normal), not at the record's distance along d
+    /// from the record (kSnapPaper): on planar surfaces that removes the parallax between x
+    /// and the record and the quantisation of d to the texel's direction, which put the
+    /// paper's vertex off the surface (often behind it, where every shadow ray from it is
+    /// blocked). The record's map then checks the vertex: the record's texel towards it
+    /// must see a surface whose plane holds it, and nothing in front of the points of the ray
+    /// from x where occluders near x would hide the vertex from x but not from the record
+    /// (rayCheckPoints). Where it does not
+    /// (the plane ends at an edge, or x and the record see different surfaces), or the ray
+    /// meets the plane nowhere near the texel's point, an exact ray answers. The vertex is
+    /// lifted off the plane by the half-float distance's rounding, on x's side.
+    void snapBatch(const Query* queries, size_t count, CachedHit* hits, bool* found,
+                   bool paper = false) const;
 
     /// Steps of the march along the ray (geometric in t) before the bisection.
     static constexpr int kMarchSteps = 48;
+    /// Snapping meets the texel's plane only where the ray is steeper than this to it.
+    static constexpr float kMinPlaneCosine = 0.05f;
+    /// ... and only this many times its parallax and footprint away from the texel's point.
+    static constexpr float kPlaneReach = 4.0f;
+    /// How far the vertex may lie off the checking texel's plane, relative to its distance
+    /// from the record: the half-float distances' rounding, and the curvature of a surface
+    /// over about a texel.
+    static constexpr float kCheckTolerance = 0.01f;
+    /// Largest relative rounding of a half-float distance (half of its 2^-10 ulp).
+    static constexpr float kHalfRounding = 1.0f / 2048.0f;
 
 private:
     /// The record picked for a query and the texel of its map along the query's direction.
     struct Pick {
         uint32_t record = kInvalidId;  // kInvalidId: no record captures the direction
         int32_t texel = -1;
-        Vec3 p;  // the record's position
+        Vec3 p;         // the record's position
+        Vec3 texelDir;  // world direction of the texel's centre: the ray its map rendered
     };
     /// The grid candidate a query picks (from the grid alone: no record is read).
     struct Candidate {
@@ -65,9 +94,32 @@ private:
         uint32_t serial = 0;
     };
     Candidate choose(Vec3 x, Vec3 n, Vec3 dir, float u) const;
+    /// The texel of record r's map holding world direction dir (-1: none), and the world
+    /// direction of its centre.
+    int32_t texelTowards(const Record& r, Vec3 dir, Vec3* centre) const;
     /// The candidate's record and texel along dir (no record if the slot was reused).
     Pick locate(Candidate candidate, Vec3 dir) const;
-    bool snapPicked(const Pick& pick, Vec3 dir, CachedHit* hit) const;
+    /// A snap before its check: the vertex on the query's ray and the texel that checks it.
+    struct Snap {
+        enum State : uint8_t { kEscaped, kExact, kCheck } state = kExact;
+        int32_t check = -1;  // texel of the picked record's map towards p
+        Vec3 checkDir;       // its centre's direction
+        Vec3 p;              // the vertex, on the query's ray (kCheck)
+        float distance = 0;  // from the record to p
+        int points = 0;      // points of the ray from x to p the map checks too
+        PointCheck pointChecks[kRayCheckPoints];
+    };
+    /// The paper's snap (kSnapPaper): false where the texel saw nothing.
+    bool snapPaper(const Pick& pick, Vec3 dir, CachedHit* hit) const;
+    /// kSnap's first half: reads the picked texel (its payload goes into `hit`), meets its
+    /// plane with the ray from x along dir and finds the texel that checks the vertex, the
+    /// one towards it from the record.
+    Snap planeSnap(const Pick& pick, Vec3 x, Vec3 dir, CachedHit* hit) const;
+    /// kSnap's second half: true if the check's texel confirms the vertex (then `hit` gets
+    /// its position, and the check's payload); false where an exact ray must answer.
+    bool confirm(const Pick& pick, const Snap& snap, CachedHit* hit) const;
+    /// kSnap for one query.
+    bool snap(const Pick& pick, Vec3 x, Vec3 n, Vec3 dir, CachedHit* hit) const;
     bool march(uint32_t record, Vec3 x, Vec3 dir, CachedHit* hit) const;
     bool exact(Vec3 x, Vec3 n, Vec3 dir, CachedHit* hit) const;
     void fromTexel(uint32_t record, int32_t texel, Vec3 p, CachedHit* hit) const;
@@ -76,6 +128,7 @@ private:
     const VisibilityCache& m_cache;
     const RecordGrid& m_grid;
     float m_marchMin, m_marchMax;
+    float m_texelAngle;  // radians one texel spans at the map's centre
 };
 
 }  // namespace viscache

@@ -35,8 +35,8 @@ CachedVisibility cachedVisibility(const VisibilityCache& cache, Vec3 covered, Ve
     return result;
 }
 
-int recordSeesRows(const VisibilityCache& cache, uint32_t slot, Vec3 target,
-                   const TexelDistance** rows) {
+int recordLookupRows(const VisibilityCache& cache, uint32_t slot, Vec3 target, bool texels,
+                     const void** rows) {
     const MapLayout& layout = cache.layout();
     const int R = layout.resolution();
     const Record& r = cache.record(slot);
@@ -49,7 +49,9 @@ int recordSeesRows(const VisibilityCache& cache, uint32_t slot, Vec3 target,
     const DistanceMap map = cache.distanceMap(slot);
     int count = 0;
     for (int row = y; row <= y + 1; ++row)
-        if (int32_t t = layout.index(x, row); t >= 0) rows[count++] = &map.base[size_t(t) * map.stride];
+        if (int32_t t = layout.index(x, row); t >= 0)
+            rows[count++] = texels ? static_cast<const void*>(&cache.texels(slot)[t])
+                                   : static_cast<const void*>(&map.base[size_t(t) * map.stride]);
     return count;
 }
 

@@ -187,6 +187,111 @@ inline void mapSeesBatch(const MapLayout& layout, DistanceMap map, Vec3 origin,
     }
 }
 
+/// How far the light sample `target` on mesh `lightMesh` is reached from record `slot`, in
+/// [0, 1] (SPEC 7's shadow test of cached vertices towards area lights): over the 2x2
+/// texels around the direction, with bilinear weights, a texel reaches the light where it
+/// sees the light's own mesh, or a surface not nearer than the target. No depth bias: the
+/// mesh tells a window frame just in front of a light quad from the quad, which a tolerance
+/// relative to the distance cannot. Negative if the map does not capture the direction.
+inline float recordReachesMesh(const VisibilityCache& cache, uint32_t slot, Vec3 target,
+                               uint32_t lightMesh) {
+    const Record& r = cache.record(slot);
+    const Vec3 offset = target - r.p;
+    const float dist = length(offset);
+    if (!(dist > 0.0f)) return 1.0f;
+    const Vec3 local = r.frame.toLocal(offset / dist);
+    if (local.z < 0.0f) return -1.0f;
+    const MapLayout& layout = cache.layout();
+    const int R = layout.resolution();
+    const Vec2 uv = paraboloid::fromDirection(local);
+    const float fx = (uv.x + 1.0f) * 0.5f * float(R) - 0.5f,
+                fy = (uv.y + 1.0f) * 0.5f * float(R) - 0.5f;
+    const int x0 = int(std::floor(fx)), y0 = int(std::floor(fy));
+    const float tx = fx - float(x0), ty = fy - float(y0);
+    const uint16_t nearest = uint16_t(detail::halfBitsAtMost(dist));
+    const Texel* texels = cache.texels(slot);
+    auto reaches = [&](const Texel& t) {
+        return t.mesh == lightMesh || t.distance.bits() >= nearest;
+    };
+    float visible = 0.0f, total = 0.0f;
+    for (int dy = 0; dy < 2; ++dy) {
+        const int iy = y0 + dy;
+        if (unsigned(iy) >= unsigned(R)) continue;
+        const MapLayout::Row& row = layout.row(iy);
+        const float wy = dy ? ty : 1.0f - ty;
+        for (int dx = 0; dx < 2; ++dx) {
+            const int ix = x0 + dx;
+            if (ix < row.begin || ix >= row.end) continue;
+            const float w = (dx ? tx : 1.0f - tx) * wy;
+            total += w;
+            if (reaches(texels[row.offset + uint32_t(ix - row.begin)])) visible += w;
+        }
+    }
+    if (total <= 0.0f) {  // at the very rim: the nearest stored texel alone (as mapSees)
+        const int32_t texel = layout.indexOf(local);
+        return texel < 0 ? -1.0f : float(reaches(texels[texel]));
+    }
+    return visible / total;
+}
+
+/// Most points of a ray that a record checks besides its end (rayCheckPoints).
+inline constexpr int kRayCheckPoints = 4;
+
+/// Where a record at `origin` checks the ray from `from` along unit `dir` (of `length`)
+/// before its end, as distances along the ray; returns how many (up to kRayCheckPoints).
+/// A record off the ray by delta sees an occluder at distance a from `from` at an angle
+/// about delta / a away from where the ray meets it, so the record's view of the ray's end
+/// alone misses occluders near `from`: points at a = delta / texelAngle (beyond which the
+/// parallax stays within a texel), half that, and so on down to delta (nearer, the record
+/// sees the occluder from the side) catch them. (Checked path extensions use them; for
+/// shadow rays they measured worse: points just above a surface seen at a grazing angle
+/// count as blocked, and light samples came out darker.)
+inline int rayCheckPoints(Vec3 origin, Vec3 from, Vec3 dir, float length, float texelAngle,
+                           float* along) {
+    const Vec3 offset = origin - from;
+    const float delta = safeSqrt(lengthSquared(offset) - sqr(dot(offset, dir)));
+    float a = std::min(0.5f * length, delta / texelAngle);
+    int count = 0;
+    for (; count < kRayCheckPoints && a > delta; a *= 0.5f) along[count++] = a;
+    return count;
+}
+
+/// One point a record's map checks: the texel towards it and the bits that the texel's
+/// half-float distance must reach for the record to see past the point.
+struct PointCheck {
+    int32_t texel;
+    uint16_t bits;
+};
+
+/// The checks of the points `from + dir * along[k]` against record `slot`'s map (the nearest
+/// texel towards each, with kDepthBias); points below the record's horizon tell nothing and
+/// are left out. Returns how many; reads the record, not its map (callers prefetch).
+inline int pointChecks(const VisibilityCache& cache, uint32_t slot, Vec3 from, Vec3 dir,
+                       const float* along, int count, PointCheck* out) {
+    const Record& r = cache.record(slot);
+    int n = 0;
+    for (int k = 0; k < count; ++k) {
+        const Vec3 offset = from + dir * along[k] - r.p;
+        const float dist = length(offset);
+        if (!(dist > 0.0f)) continue;
+        const Vec3 local = r.frame.toLocal(offset / dist);
+        if (local.z < 0.0f) continue;
+        const int32_t texel = cache.layout().indexOf(local);
+        if (texel < 0) continue;
+        out[n++] = {texel, uint16_t(detail::halfBitsAtMost(dist * (1.0f - kDepthBias)))};
+    }
+    return n;
+}
+
+/// True if record `slot` sees past every checked point (no surface in front of one).
+inline bool pointsFree(const VisibilityCache& cache, uint32_t slot, const PointCheck* checks,
+                       int count) {
+    const DistanceMap map = cache.distanceMap(slot);
+    for (int k = 0; k < count; ++k)
+        if (map[checks[k].texel].bits() < checks[k].bits) return false;
+    return true;
+}
+
 /// mapSees for the map of record `slot`.
 inline float recordSees(const VisibilityCache& cache, uint32_t slot, Vec3 target,
                         Vec3 targetN = {}) {
@@ -247,10 +352,11 @@ struct CachedVisibility {
 CachedVisibility cachedVisibility(const VisibilityCache& cache, Vec3 covered, Vec3 coveredN,
                                   Vec3 other, Vec3 otherN = {}, const RecordGrid* grid = nullptr);
 
-/// The (up to 2) distances starting the rows that recordSees(cache, slot, target) will read,
-/// for the caller to prefetch; returns how many. Reads the record.
-int recordSeesRows(const VisibilityCache& cache, uint32_t slot, Vec3 target,
-                   const TexelDistance** rows);
+/// Where the (up to 2) rows start that recordSees(cache, slot, target) will read (its
+/// distance copy), or recordReachesMesh with `texels` (the 16-byte texels), for the caller
+/// to prefetch; returns how many. Reads the record.
+int recordLookupRows(const VisibilityCache& cache, uint32_t slot, Vec3 target, bool texels,
+                     const void** rows);
 
 /// Visibility between two points that both lie where the cache has records (path vertices,
 /// or a VPL and a camera-visible shading point): the mean of cachedVisibility answered from

@@ -1,5 +1,6 @@
 #include "viscache/render/cache_backend.h"
 
+#include <chrono>
 #include <memory>
 #include <vector>
 
@@ -10,7 +11,12 @@ namespace viscache {
 CacheBackend::CacheBackend(const EmbreeScene& accel, VisibilityCache& cache,
                                    const RecordGrid& grid, const CacheBackendSettings& settings)
     : m_accel(accel), m_cache(cache), m_grid(grid), m_extender(accel, cache, grid), m_exact(accel),
-      m_settings(settings), m_farAway(4.0f * length(accel.boundsMax() - accel.boundsMin())) {}
+      m_settings(settings), m_farAway(4.0f * length(accel.boundsMax() - accel.boundsMin())) {
+    const Scene& scene = accel.scene();
+    m_lightMesh.assign(scene.lights.size(), kInvalidId);
+    for (uint32_t m = 0; m < scene.meshes.size(); ++m)
+        if (scene.meshes[m].lightId < m_lightMesh.size()) m_lightMesh[scene.meshes[m].lightId] = m;
+}
 
 bool CacheBackend::cached(int bounce, bool specular, Vec3 ng) const {
     // The camera ray, the first bounces and specular directions keep the exact geometry.
@@ -37,17 +43,8 @@ void CacheBackend::flushUtility() {
 void CacheBackend::toSurfaceHit(Vec3 from, int bounce, const CachedHit& c, float* tally,
                                 SurfaceHit* hit) const {
     if (c.record != kInvalidId) tally[c.record] += 1.0f / float(bounce);  // SPEC 5
-    const Scene& scene = m_accel.scene();
-    hit->t = distance(from, c.p);
-    hit->p = c.p;
-    // The texel stores the shading normal only; it stands in for the geometric one.
-    hit->ns = c.ns;
-    hit->ng = c.ns;
-    hit->uv = c.uv;
-    hit->meshId = c.meshId;
-    hit->primId = kInvalidId;
-    hit->materialId = c.materialId;
-    hit->lightId = c.meshId != kInvalidId ? scene.meshes[c.meshId].lightId : kInvalidId;
+    *hit = c.surface;
+    hit->t = distance(from, c.surface.p);
 }
 
 bool CacheBackend::nextVertex(Vec3 p, Vec3 ng, Vec3 dir, int bounce, bool specular, float u,
@@ -62,7 +59,8 @@ bool CacheBackend::nextVertex(Vec3 p, Vec3 ng, Vec3 dir, int bounce, bool specul
 
 void CacheBackend::nextVertices(const ExtensionQuery* queries, size_t count, SurfaceHit* hits,
                                 bool* found) const {
-    if (m_settings.lookup != LookupMode::kSnap)
+    const bool paper = m_settings.lookup == LookupMode::kSnapPaper;
+    if (m_settings.lookup != LookupMode::kSnap && !paper)
         return VisibilityBackend::nextVertices(queries, count, hits, found);
     // Exact ones at once; the cached ones gathered into one snap batch. The scratch arrays
     // live on the thread: this runs once per bounce of every tile.
@@ -88,14 +86,22 @@ void CacheBackend::nextVertices(const ExtensionQuery* queries, size_t count, Sur
         cachedFound.reset(new bool[batch.size()]);
         foundCapacity = batch.size();
     }
-    m_extender.snapBatch(batch.data(), batch.size(), cachedHits.data(), cachedFound.get());
+    const auto start = std::chrono::steady_clock::now();
+    m_extender.snapBatch(batch.data(), batch.size(), cachedHits.data(), cachedFound.get(), paper);
     float* credit = tally();
+    uint64_t exactAnswers = 0;
     for (size_t j = 0; j < batch.size(); ++j) {
         const uint32_t i = where[j];
         found[i] = cachedFound[j];
+        exactAnswers += found[i] && cachedHits[j].record == kInvalidId;
         if (found[i])
             toSurfaceHit(queries[i].p, queries[i].bounce, cachedHits[j], credit, &hits[i]);
     }
+    LookupStats& stats = m_stats.local();
+    stats.extensions += batch.size();
+    stats.extensionsExact += exactAnswers;
+    stats.extensionSeconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 bool CacheBackend::cachedShadow(int bounce) const {
@@ -103,66 +109,104 @@ bool CacheBackend::cachedShadow(int bounce) const {
            m_settings.lookup != LookupMode::kOracle;
 }
 
-uint32_t CacheBackend::shadowRecord(const ShadowQuery& q, uint32_t slot, uint32_t serial,
-                                    Vec3* target) const {
-    *target = q.p + q.wi * std::min(q.distance, m_farAway);
+CacheBackend::ShadowLookup CacheBackend::prepareShadow(const ShadowQuery& q, uint32_t slot,
+                                                       uint32_t serial) const {
+    ShadowLookup l;
+    l.target = q.p + q.wi * std::min(q.distance, m_farAway);
     // A slot reused since the grid copied it would answer from another place.
-    return slot != kInvalidId && RecordGrid::candidateIsCurrent(m_cache, slot, serial) ? slot
-                                                                                       : kInvalidId;
+    if (slot == kInvalidId || !RecordGrid::candidateIsCurrent(m_cache, slot, serial)) return l;
+    l.record = slot;
+    l.lightMesh = lightMesh(q.light);
+    l.rowCount = recordLookupRows(m_cache, slot, l.target, l.lightMesh != kInvalidId, l.rows);
+    return l;
 }
 
-float CacheBackend::shadowAnswer(const ShadowQuery& q, uint32_t record, Vec3 target) const {
-    float v = record != kInvalidId ? recordSees(m_cache, record, target) : -1.0f;
-    return v >= 0.0f ? v : m_exact.lightVisibility(q.p, q.ng, q.bounce, q.wi, q.distance, q.u);
+void CacheBackend::prefetchShadow(const ShadowLookup& l) const {
+    for (int k = 0; k < l.rowCount; ++k) __builtin_prefetch(l.rows[k]);
 }
 
-float CacheBackend::lightVisibility(Vec3 p, Vec3 ng, int bounce, Vec3 wi, float distance,
-                                    float u) const {
-    const ShadowQuery q{p, ng, wi, bounce, distance, u};
-    if (!cachedShadow(bounce)) return m_exact.lightVisibility(p, ng, bounce, wi, distance, u);
+float CacheBackend::answerShadow(const ShadowQuery& q, const ShadowLookup& l, bool* exact) const {
+    float v = -1.0f;
+    if (l.record != kInvalidId) {
+        v = l.lightMesh != kInvalidId ? recordReachesMesh(m_cache, l.record, l.target, l.lightMesh)
+                                      : recordSees(m_cache, l.record, l.target);
+    }
+    *exact = !(v >= 0.0f);
+    return *exact ? m_exact.lightVisibility(q) : v;
+}
+
+float CacheBackend::lightVisibility(const ShadowQuery& q) const {
+    if (!cachedShadow(q.bounce)) return m_exact.lightVisibility(q);
     uint32_t slot = kInvalidId, serial = 0;
-    if (!m_grid.pick(p, ng, wi, u, &slot, &serial)) slot = kInvalidId;
-    Vec3 target;
-    const uint32_t record = shadowRecord(q, slot, serial, &target);
-    return shadowAnswer(q, record, target);
+    if (!m_grid.pickNearestRay(q.p, q.ng, q.wi, &slot, &serial)) slot = kInvalidId;
+    bool exact;
+    return answerShadow(q, prepareShadow(q, slot, serial), &exact);
 }
 
 void CacheBackend::lightVisibilities(const ShadowQuery* queries, size_t count,
                                      float* visibility) const {
-    // Passes over groups of tests, as snapping does (see PathExtender::snapBatch): request
-    // the grid cells, then pick each test's record from its cell and request it, then locate
-    // the record's texels, then request those, then answer. Prefetches run in loops of their
-    // own so that their page walks overlap. The results equal lightVisibility's one by one.
+    // Exact ones at once; the cached ones in passes over groups, as snapping does (see
+    // PathExtender::snapBatch): request the grid cells, then pick each test's record from
+    // its cell and request it, then locate the record's texels, then request those, then
+    // answer. Prefetches run in loops of their own so that their page walks overlap. The
+    // results equal lightVisibility's one by one.
+    static thread_local std::vector<uint32_t> cachedQueries;
+    cachedQueries.clear();
+    for (size_t i = 0; i < count; ++i) {
+        if (cachedShadow(queries[i].bounce))
+            cachedQueries.push_back(uint32_t(i));
+        else
+            visibility[i] = m_exact.lightVisibility(queries[i]);
+    }
+    if (cachedQueries.empty()) return;
+    const auto start = std::chrono::steady_clock::now();
     constexpr size_t kBatch = 64;
-    uint32_t slot[kBatch], serial[kBatch], record[kBatch];
-    Vec3 targets[kBatch];
-    const TexelDistance* rows[kBatch][2];
-    int rowCount[kBatch];
-    for (size_t begin = 0; begin < count; begin += kBatch) {
-        const size_t n = std::min(kBatch, count - begin);
-        const ShadowQuery* q = queries + begin;
-        for (size_t i = 0; i < n; ++i)
-            if (cachedShadow(q[i].bounce)) m_grid.prefetch(q[i].p, q[i].ng);
+    uint32_t slot[kBatch], serial[kBatch];
+    ShadowLookup lookups[kBatch];
+    uint64_t exactAnswers = 0;
+    for (size_t begin = 0; begin < cachedQueries.size(); begin += kBatch) {
+        const size_t n = std::min(kBatch, cachedQueries.size() - begin);
+        const uint32_t* index = cachedQueries.data() + begin;
         for (size_t i = 0; i < n; ++i) {
-            slot[i] = kInvalidId;
-            serial[i] = 0;
-            if (cachedShadow(q[i].bounce) &&
-                !m_grid.pick(q[i].p, q[i].ng, q[i].wi, q[i].u, &slot[i], &serial[i]))
-                slot[i] = kInvalidId;
+            const ShadowQuery& q = queries[index[i]];
+            m_grid.prefetch(q.p, q.ng);
+        }
+        for (size_t i = 0; i < n; ++i) {
+            const ShadowQuery& q = queries[index[i]];
+            if (!m_grid.pickNearestRay(q.p, q.ng, q.wi, &slot[i], &serial[i])) slot[i] = kInvalidId;
         }
         for (size_t i = 0; i < n; ++i)
             if (slot[i] != kInvalidId) m_cache.prefetchRecord(slot[i]);
+        for (size_t i = 0; i < n; ++i) lookups[i] = prepareShadow(queries[index[i]], slot[i], serial[i]);
+        for (size_t i = 0; i < n; ++i)
+            if (lookups[i].record != kInvalidId) prefetchShadow(lookups[i]);
         for (size_t i = 0; i < n; ++i) {
-            record[i] = shadowRecord(q[i], slot[i], serial[i], &targets[i]);
-            rowCount[i] = record[i] != kInvalidId
-                              ? recordSeesRows(m_cache, record[i], targets[i], rows[i])
-                              : 0;
+            bool exact;
+            visibility[index[i]] = answerShadow(queries[index[i]], lookups[i], &exact);
+            exactAnswers += exact;
         }
-        for (size_t i = 0; i < n; ++i)
-            for (int k = 0; k < rowCount[i]; ++k) __builtin_prefetch(rows[i][k]);
-        for (size_t i = 0; i < n; ++i)
-            visibility[begin + i] = shadowAnswer(q[i], record[i], targets[i]);
     }
+    LookupStats& stats = m_stats.local();
+    stats.lightSamples += cachedQueries.size();
+    stats.lightSamplesExact += exactAnswers;
+    stats.lightSeconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+LookupStats CacheBackend::lookupStats() const {
+    LookupStats sum;
+    for (const LookupStats& s : m_stats) sum += s;
+    return sum;
+}
+
+LookupStats& LookupStats::operator+=(const LookupStats& o) {
+    extensions += o.extensions;
+    extensionsExact += o.extensionsExact;
+    extensionSeconds += o.extensionSeconds;
+    lightSamples += o.lightSamples;
+    lightSamplesExact += o.lightSamplesExact;
+    lightSeconds += o.lightSeconds;
+    return *this;
 }
 
 }  // namespace viscache

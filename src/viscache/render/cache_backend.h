@@ -19,6 +19,19 @@ struct CacheBackendSettings {
     bool shadowRays = true;               ///< light samples of cached vertices use the cache too
 };
 
+/// What a render's cached lookups cost, measured inside it (`render --stats`: lookup_ns):
+/// the thread time spent in the batched cached path extensions and light samples, exact
+/// rays that answer for the cache included.
+struct LookupStats {
+    uint64_t extensions = 0;         ///< path extensions asked of the cache
+    uint64_t extensionsExact = 0;    ///< of those, answered by an exact ray after all
+    double extensionSeconds = 0;     ///< thread time answering them
+    uint64_t lightSamples = 0;       ///< light samples tested through the cache
+    uint64_t lightSamplesExact = 0;  ///< of those, answered by an exact ray after all
+    double lightSeconds = 0;         ///< thread time answering them
+    LookupStats& operator+=(const LookupStats& other);
+};
+
 /// Path extension and light visibility through the cache, with utility accounting.
 class CacheBackend : public VisibilityBackend {
 public:
@@ -37,30 +50,47 @@ public:
 
     bool nextVertex(Vec3 p, Vec3 ng, Vec3 dir, int bounce, bool specular, float u,
                     SurfaceHit* hit) const override;
-    /// From cached vertices: one of the 3 records with the highest w, picked with
-    /// probability proportional to w among those whose map captures the light's direction,
-    /// answers (an unbiased estimate of their w-weighted mean, at a third of the lookups).
-    float lightVisibility(Vec3 p, Vec3 ng, int bounce, Vec3 wi, float distance,
-                          float u) const override;
+    /// From cached vertices: of the 3 records with the highest w whose map captures the
+    /// light's direction, the one nearest the shadow ray answers (RecordGrid::pickNearestRay:
+    /// its parallax against occluders near the vertex is the smallest of the three).
+    /// Towards an area light it answers by the texels' meshes (recordReachesMesh, SPEC 7),
+    /// towards other lights by depth (recordSees).
+    float lightVisibility(const ShadowQuery& q) const override;
     /// Snap extensions of the batch go through PathExtender::snapBatch together.
     void nextVertices(const ExtensionQuery* queries, size_t count, SurfaceHit* hits,
                       bool* found) const override;
     void lightVisibilities(const ShadowQuery* queries, size_t count,
                            float* visibility) const override;
+    /// The batched lookups' counts and times so far, summed over threads.
+    LookupStats lookupStats() const;
 
 private:
     bool cached(int bounce, bool specular, Vec3 ng) const;  // extension through the cache?
     bool cachedShadow(int bounce) const;                    // light sample through the cache?
-    /// The record a cached light sample asks: the grid's pick (`slot`, `serial`; kInvalidId
-    /// for none), one of the 3 highest-w candidates at the vertex whose hemisphere holds the
-    /// light's direction (by the grid's quantised normals), picked by w; kInvalidId if that
-    /// slot was reused since. Also the point it tests (`target`: distant lights stand far
-    /// away). A reused slot, or a map that misses the direction after all, is answered by an
-    /// exact ray (shadowAnswer): near a record's horizon and while refinement moves records
-    /// some answers are exact instead of cached, never wrong.
-    uint32_t shadowRecord(const ShadowQuery& q, uint32_t slot, uint32_t serial, Vec3* target) const;
-    /// The record's answer, or an exact ray where it has none.
-    float shadowAnswer(const ShadowQuery& q, uint32_t record, Vec3 target) const;
+    /// A cached light sample's lookup before its answer: the record it asks (the grid's
+    /// pick, kInvalidId for none or a slot reused since the grid copied it), the point it
+    /// tests (distant lights stand far away), and what of the record's map it will read.
+    struct ShadowLookup {
+        uint32_t record = kInvalidId;
+        uint32_t lightMesh = kInvalidId;  // the light's mesh (the texels' mesh test)
+        Vec3 target;
+        const void* rows[2];
+        int rowCount = 0;
+    };
+    /// The lookup of `q` from the grid's pick (`slot`, `serial`; kInvalidId for none);
+    /// reads the record.
+    ShadowLookup prepareShadow(const ShadowQuery& q, uint32_t slot, uint32_t serial) const;
+    /// Requests the map entries the answer reads.
+    void prefetchShadow(const ShadowLookup& lookup) const;
+    /// The record's answer, or an exact ray's (`exact`) where it has none: a reused slot, or
+    /// a map that misses the direction after all (near a record's horizon and while
+    /// refinement moves records some answers are exact instead of cached, never wrong).
+    float answerShadow(const ShadowQuery& q, const ShadowLookup& lookup, bool* exact) const;
+    /// Scene::meshes index of light `light`'s emitting mesh; kInvalidId for lights without
+    /// one (point, spot, distant, infinite).
+    uint32_t lightMesh(uint32_t light) const {
+        return light < m_lightMesh.size() ? m_lightMesh[light] : kInvalidId;
+    }
     /// This thread's utility tally, one entry per cache slot.
     float* tally() const;
     /// The integrator's view of a cached vertex reached from `from`; credits the record in
@@ -75,7 +105,9 @@ private:
     ExactVisibility m_exact;
     CacheBackendSettings m_settings;
     float m_farAway;  // stands in for the position of distant and infinite lights
+    std::vector<uint32_t> m_lightMesh;  // per Scene::lights entry (lightMesh)
     mutable tbb::enumerable_thread_specific<std::vector<float>> m_tallies;
+    mutable tbb::enumerable_thread_specific<LookupStats> m_stats;
 };
 
 }  // namespace viscache

@@ -45,6 +45,8 @@ public:
 
     /// Seconds spent refining so far (to keep it a small share of the render).
     double refineSeconds() const { return m_refinement.seconds(); }
+    /// What the cached lookups cost so far (CacheBackend::lookupStats).
+    LookupStats lookupStats() const { return m_backend.lookupStats(); }
 
 private:
     CachePathSettings m_settings;

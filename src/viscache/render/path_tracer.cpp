@@ -139,7 +139,8 @@ void PathTracer::radianceBatch(const Ray* startRays, size_t count, Rng* rngs, Co
 
             if (useLightSampling && material->hasSmoothLobes() && m_lightSampler.size() > 0) {
                 float lightPmf = 0.0f;
-                const Light* light = m_lightSampler.sample(rng.nextFloat(), &lightPmf);
+                const size_t lightIndex = m_lightSampler.sampleIndex(rng.nextFloat(), &lightPmf);
+                const Light* light = lightPmf > 0 ? m_scene.lights[lightIndex].get() : nullptr;
                 Vec2 u = rng.next2D();
                 if (light && lightPmf > 0) {
                     if (auto ls = light->sampleLi(hit.p, u);
@@ -158,8 +159,10 @@ void PathTracer::radianceBatch(const Ray* startRays, size_t count, Rng* rngs, Co
                                 w = powerHeuristic(1, ls->pdf * lightPmf, 1,
                                                    material->pdf(hit.uv, woLocal, wiLocal));
                             // Counted once the batch's visibility tests are answered.
-                            shadows[shadowCount] = {hit.p,   ng,           ls->wi,
-                                                    s.depth, ls->distance, rng.nextFloat()};
+                            shadows[shadowCount] = {hit.p,        ng,
+                                                    ls->wi,       s.depth,
+                                                    ls->distance, rng.nextFloat(),
+                                                    uint32_t(lightIndex)};
                             shadowContribution[shadowCount] =
                                 s.beta * f * ls->Li * (w / (ls->pdf * lightPmf));
                             shadowOwner[shadowCount++] = index;

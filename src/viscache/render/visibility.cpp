@@ -12,10 +12,7 @@ void VisibilityBackend::nextVertices(const ExtensionQuery* queries, size_t count
 
 void VisibilityBackend::lightVisibilities(const ShadowQuery* queries, size_t count,
                                           float* visibility) const {
-    for (size_t i = 0; i < count; ++i) {
-        const ShadowQuery& q = queries[i];
-        visibility[i] = lightVisibility(q.p, q.ng, q.bounce, q.wi, q.distance, q.u);
-    }
+    for (size_t i = 0; i < count; ++i) visibility[i] = lightVisibility(queries[i]);
 }
 
 bool ExactVisibility::nextVertex(Vec3 p, Vec3 ng, Vec3 dir, int, bool, float,
@@ -23,9 +20,8 @@ bool ExactVisibility::nextVertex(Vec3 p, Vec3 ng, Vec3 dir, int, bool, float,
     return m_accel.intersect(Ray{m_accel.offsetOrigin(p, ng, dir), dir}, hit);
 }
 
-float ExactVisibility::lightVisibility(Vec3 p, Vec3 ng, int, Vec3 wi, float distance, float) const {
-    Ray shadow{m_accel.offsetOrigin(p, ng, wi), wi, 0.0f,
-               distance * (1.0f - 1e-4f) - m_accel.epsilon()};
+float ExactVisibility::lightVisibility(const ShadowQuery& q) const {
+    const Ray shadow = m_accel.shadowRay(q.p, q.ng, q.wi, q.distance);
     return m_accel.occluded(shadow) ? 0.0f : 1.0f;
 }
 

@@ -16,12 +16,14 @@ struct ExtensionQuery {
     float u;
 };
 
-/// One light sample's visibility test of a batch: the arguments of lightVisibility.
+/// One light sample's visibility test: from p (geometric normal ng on the side the light
+/// is sampled from) towards the light in unit direction wi, after `bounce` bounces.
 struct ShadowQuery {
     Vec3 p, ng, wi;
     int bounce;
-    float distance;
-    float u;
+    float distance;  ///< to the light sample (kInfinity for distant and infinite lights)
+    float u;         ///< in [0,1): drives any random choice of the backend
+    uint32_t light = kInvalidId;  ///< Scene::lights index of the sampled light
 };
 
 /// Answers the two geometric queries of a path tracer.
@@ -34,11 +36,9 @@ public:
     /// random choice. False when the path escapes.
     virtual bool nextVertex(Vec3 p, Vec3 ng, Vec3 dir, int bounce, bool specular, float u,
                             SurfaceHit* hit) const = 0;
-    /// Visibility in [0, 1] of a light sample seen from p (normal ng) in direction wi at
-    /// `distance` (kInfinity for distant and infinite lights). `u` in [0,1) drives any random
-    /// choice (the answer may be a random estimate whose mean is the visibility).
-    virtual float lightVisibility(Vec3 p, Vec3 ng, int bounce, Vec3 wi, float distance,
-                                  float u) const = 0;
+    /// Visibility in [0, 1] of the light sample of `q` (the answer may be a random
+    /// estimate, driven by q.u, whose mean is the visibility).
+    virtual float lightVisibility(const ShadowQuery& q) const = 0;
 
     /// nextVertex for `count` queries at once (found[i]: its return value). Backends whose
     /// answers are memory lookups override it to overlap the lookups' cache misses.
@@ -55,8 +55,7 @@ public:
     explicit ExactVisibility(const EmbreeScene& accel) : m_accel(accel) {}
     bool nextVertex(Vec3 p, Vec3 ng, Vec3 dir, int bounce, bool specular, float u,
                     SurfaceHit* hit) const override;
-    float lightVisibility(Vec3 p, Vec3 ng, int bounce, Vec3 wi, float distance,
-                          float u) const override;
+    float lightVisibility(const ShadowQuery& q) const override;
 
 private:
     const EmbreeScene& m_accel;
