@@ -60,6 +60,7 @@ add_library(viscache_lib
     cache/placement.cpp
     cache/refinement.cpp
     cache/query.cpp
+    cache/query_lanes.cpp
     cache/record_grid.cpp
     cache/path_extension.cpp
     cache/scene_fingerprint.cpp

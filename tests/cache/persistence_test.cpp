@@ -136,8 +136,9 @@ TEST_F(Persistence, LoadedCacheHoldsEveryRecordFieldAndTexel) {
         // The distance copy visibility queries read follows the texels, in both caches (a:
         // rendered by refinement, b: loaded).
         for (uint32_t t = 0; t < texels; ++t) {
-            ASSERT_EQ(a.distanceMap(s)[int32_t(t)].bits(), a.texels(s)[t].distance.bits());
-            ASSERT_EQ(b->distanceMap(s)[int32_t(t)].bits(), b->texels(s)[t].distance.bits());
+            const uint32_t e = a.layout().paddedOf(t);
+            ASSERT_EQ(a.distanceMap(s).base[e].bits(), a.texels(s)[t].distance.bits());
+            ASSERT_EQ(b->distanceMap(s).base[e].bits(), b->texels(s)[t].distance.bits());
         }
     }
     EXPECT_GT(linked, int(a.size()));  // links exist, so their equality means something

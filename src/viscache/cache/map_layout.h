@@ -46,6 +46,32 @@ public:
     }
     /// Row iy (0 <= iy < R).
     const Row& row(int iy) const { return m_rows[iy]; }
+    /// The texel holding local direction d (d.z >= 0) as indexOf picks it, as coordinates:
+    /// false for none (an empty row).
+    bool nearestTexel(Vec3 d, int* ix, int* iy) const {
+        paraboloid::texelOf(d, m_resolution, ix, iy);
+        const Row& r = m_rows[*iy];
+        if (r.end <= r.begin) return false;
+        *ix = *ix < r.begin ? r.begin : *ix >= r.end ? r.end - 1 : *ix;
+        return true;
+    }
+
+    /// Side of a padded square map (the distance copies visibility queries read): the R x R
+    /// texels with a border of one, so that a 2x2 lookup anywhere in the disc needs no
+    /// bounds and vector lanes can gather it.
+    int paddedSide() const { return m_resolution + 2; }
+    /// Entries of a padded map.
+    uint32_t paddedCount() const { return uint32_t(paddedSide()) * uint32_t(paddedSide()); }
+    /// Entry of texel (ix, iy) in a padded map, for -1 <= ix, iy <= R.
+    uint32_t paddedIndex(int ix, int iy) const {
+        return uint32_t(iy + 1) * uint32_t(paddedSide()) + uint32_t(ix + 1);
+    }
+    /// Entry in a padded map of packed texel i.
+    uint32_t paddedOf(uint32_t i) const {
+        int ix, iy;
+        texel(i, &ix, &iy);
+        return paddedIndex(ix, iy);
+    }
     /// The texel (ix, iy) stored at packed index i, in the order maps are rendered.
     void texel(uint32_t i, int* ix, int* iy) const {
         *ix = m_texels[i] & 0xffff;

@@ -27,6 +27,7 @@ MapRenderer::MapRenderer(const EmbreeScene& accel, const MapLayout& layout)
     for (uint32_t i : m_order) {
         int ix, iy;
         layout.texel(i, &ix, &iy);
+        m_paddedOrder.push_back(layout.paddedIndex(ix, iy));
         m_localDirections.push_back(paraboloid::toDirection(paraboloid::texelCentre(ix, iy, R)));
     }
 }
@@ -53,16 +54,17 @@ void MapRenderer::renderRange(Vec3 p, const Frame& frame, Texel* texels,
         m_accel.intersectDistances(rays, n, t, mesh, prim, bary, /*coherent=*/true);
         for (size_t i = 0; i < n; ++i) {
             const uint32_t texel = m_order[b + i];
+            TexelDistance& distance = distances[m_paddedOrder[b + i]];
             if (!texels) {
-                distances[texel] = TexelDistance(mesh[i] == kInvalidId
-                                                     ? kInfinity
-                                                     : t[i] + m_offset * m_localDirections[b + i].z);
+                distance = TexelDistance(mesh[i] == kInvalidId
+                                             ? kInfinity
+                                             : t[i] + m_offset * m_localDirections[b + i].z);
                 continue;
             }
             Texel& out = texels[texel];
             if (mesh[i] == kInvalidId) {
                 out.distance = Imath::half(kInfinity);
-                if (distances) distances[texel] = out.distance;
+                distance = out.distance;
                 out.normal[0] = out.normal[1] = 0;
                 out.mesh = kNoTexelId;
                 out.u = out.v = 0.0f;
@@ -73,7 +75,7 @@ void MapRenderer::renderRange(Vec3 p, const Frame& frame, Texel* texels,
             m_accel.shadingAt(mesh[i], prim[i], bary[i], &ns, &uv);
             // Distances are measured from the record's point, not the offset origin.
             out.distance = Imath::half(t[i] + m_offset * m_localDirections[b + i].z);
-            if (distances) distances[texel] = out.distance;
+            distance = out.distance;
             encodeOctahedral(ns, out.normal);
             out.mesh = uint16_t(mesh[i]);
             out.u = uv.x;

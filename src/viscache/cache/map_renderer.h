@@ -24,9 +24,10 @@ public:
     /// Renders the maps of many records, in parallel over records.
     void renderAll(const std::vector<uint32_t>& slots) const;
     /// Renders distances only (no payload) of a map at p with frame `frame` (z = the normal)
-    /// into `out` (layout().texelCount() entries), on the calling thread: instant
-    /// radiosity's per-VPL shadow maps, in the same layout as the records' maps so one
-    /// lookup serves both.
+    /// into the padded map `out` (layout().paddedCount() entries; the caller fills the ones
+    /// outside the disc with kNoDistanceBits once), on the calling thread: instant
+    /// radiosity's per-VPL shadow maps, in the same layout as the records' distance copies
+    /// so one lookup serves both.
     void renderDistances(Vec3 p, const Frame& frame, TexelDistance* out) const;
     /// Offset of map ray origins along the record normal.
     float originOffset() const { return m_offset; }
@@ -41,6 +42,7 @@ private:
     const EmbreeScene& m_accel;
     VisibilityCache* m_cache;  // null: renderDistances only
     std::vector<uint32_t> m_order;       // packed texel indices in render order
+    std::vector<uint32_t> m_paddedOrder;  // their entries in a padded distance map
     std::vector<Vec3> m_localDirections;  // per entry of m_order
     float m_offset;
 };

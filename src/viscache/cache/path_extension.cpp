@@ -247,7 +247,7 @@ void PathExtender::snapBatch(const Query* queries, size_t count, CachedHit* hits
             __builtin_prefetch(&m_cache.texels(picks[i].record)[snaps[i].check]);
             const DistanceMap map = m_cache.distanceMap(picks[i].record);
             for (int k = 0; k < snaps[i].points; ++k)
-                __builtin_prefetch(&map.base[size_t(snaps[i].pointChecks[k].texel)]);
+                __builtin_prefetch(&map.base[snaps[i].pointChecks[k].entry]);
         }
         for (size_t i = 0; i < n; ++i) {
             const Query& q = queries[begin + i];

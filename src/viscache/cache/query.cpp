@@ -46,12 +46,15 @@ int recordLookupRows(const VisibilityCache& cache, uint32_t slot, Vec3 target, b
     Vec2 uv = paraboloid::fromDirection(normalize(local));
     int x = clamp(int((uv.x + 1.0f) * 0.5f * float(R)), 0, R - 1);
     int y = clamp(int((uv.y + 1.0f) * 0.5f * float(R) - 0.5f), 0, R - 2);
-    const DistanceMap map = cache.distanceMap(slot);
+    if (!texels) {  // the padded copy: both rows are there, stored or not
+        const DistanceMap map = cache.distanceMap(slot);
+        rows[0] = &map.base[layout.paddedIndex(x, y)];
+        rows[1] = &map.base[layout.paddedIndex(x, y + 1)];
+        return 2;
+    }
     int count = 0;
     for (int row = y; row <= y + 1; ++row)
-        if (int32_t t = layout.index(x, row); t >= 0)
-            rows[count++] = texels ? static_cast<const void*>(&cache.texels(slot)[t])
-                                   : static_cast<const void*>(&map.base[size_t(t) * map.stride]);
+        if (int32_t t = layout.index(x, row); t >= 0) rows[count++] = &cache.texels(slot)[t];
     return count;
 }
 

@@ -36,29 +36,29 @@ inline uint32_t halfBitsAtMost(float t) {
     return t > 0.0f && e > 0 ? h : 0u;
 }
 
-/// Percentage-closer filtering over the 2x2 texels from (x0, y0) with bilinear weights
-/// (tx, ty): adds the weight of texels that see past the threshold to `visible` and of all
-/// stored texels to `total`.
-inline void filterTexels(const MapLayout& layout, DistanceMap map, int x0, int y0, float tx,
-                         float ty, uint16_t thresholdBits, float* visible, float* total) {
-    // Row by row: a row's stored span already bounds x (its begin >= 0, end <= R).
-    const unsigned R = unsigned(layout.resolution());
-    const float wx[2] = {1.0f - tx, tx};
-    for (int dy = 0; dy < 2; ++dy) {
-        const int iy = y0 + dy;
-        if (unsigned(iy) >= R) continue;
-        const MapLayout::Row& row = layout.row(iy);
-        const float wy = dy ? ty : 1.0f - ty;
+/// Percentage-closer filtering over the 2x2 texels from (x0, y0) (-1 <= x0, y0 < R) with
+/// bilinear weights (tx, ty): adds the weight of texels that see past the threshold to
+/// `visible` and of all stored texels to `total`.
+inline void filterTexels(DistanceMap map, int x0, int y0, float tx, float ty,
+                         uint16_t thresholdBits, float* visible, float* total) {
+    const float wx[2] = {1.0f - tx, tx}, wy[2] = {1.0f - ty, ty};
+    for (int dy = 0; dy < 2; ++dy)
         for (int dx = 0; dx < 2; ++dx) {
-            const int ix = x0 + dx;
-            if (ix < row.begin || ix >= row.end) continue;
-            const float w = wx[dx] * wy;
+            const uint16_t bits = map.at(x0 + dx, y0 + dy).bits();
+            if (bits == kNoDistanceBits) continue;
+            const float w = wx[dx] * wy[dy];
             *total += w;
-            *visible += map[int32_t(row.offset + uint32_t(ix - row.begin))].bits() >= thresholdBits
-                            ? w
-                            : 0.0f;
+            *visible += bits >= thresholdBits ? w : 0.0f;
         }
-    }
+}
+
+/// mapSees's answer where none of the 2x2 texels is stored (at the very rim): the nearest
+/// stored texel alone.
+inline float rimAnswer(const MapLayout& layout, DistanceMap map, Vec3 local,
+                       uint16_t thresholdBits) {
+    int ix, iy;
+    if (!layout.nearestTexel(local, &ix, &iy)) return -1.0f;
+    return float(map.at(ix, iy).bits() >= thresholdBits);
 }
 
 }  // namespace detail
@@ -103,11 +103,8 @@ inline float mapSees(const MapLayout& layout, DistanceMap map, Vec3 origin,
     int x0 = int(std::floor(fx)), y0 = int(std::floor(fy));
     float tx = fx - float(x0), ty = fy - float(y0);
     float visible = 0.0f, total = 0.0f;
-    detail::filterTexels(layout, map, x0, y0, tx, ty, thresholdBits, &visible, &total);
-    if (total <= 0.0f) {  // at the very rim: the nearest stored texel alone
-        int32_t texel = layout.indexOf(local);
-        return texel < 0 ? -1.0f : float(map[texel].bits() >= thresholdBits);
-    }
+    detail::filterTexels(map, x0, y0, tx, ty, thresholdBits, &visible, &total);
+    if (total <= 0.0f) return detail::rimAnswer(layout, map, local, thresholdBits);
     return visible / total;
 }
 
@@ -120,72 +117,14 @@ struct TargetBatch {
 /// Most targets mapSeesBatch takes at once.
 inline constexpr int kMaxBatch = 256;
 
-/// mapSees for many targets (all with normals) against one map: the projection and the
-/// thresholds in loops the compiler vectorises, then the texel tests; out[k] as mapSees
-/// answers for target k. Instant radiosity's shadow maps and cache records both go through
-/// it. `count` <= kMaxBatch.
-inline void mapSeesBatch(const MapLayout& layout, DistanceMap map, Vec3 origin,
-                         const Frame& frame, const TargetBatch& targets, float* out) {
-    const int R = layout.resolution();
-    const float halfR = 0.5f * float(R), invR4 = 4.0f / float(R);
-    alignas(64) float txs[kMaxBatch], tys[kMaxBatch];
-    alignas(64) int32_t x0s[kMaxBatch], y0s[kMaxBatch];
-    alignas(64) uint32_t thresholdBits[kMaxBatch];
-    alignas(64) float status[kMaxBatch];  // 1: look up, 0: at the origin (visible), -1: not captured
-    const int n = targets.count;
-    // Value selects only (no std::min/max references, no division under a branch), so the
-    // loop has no control flow and vectorises: everything up to the texel reads.
-    auto maxf = [](float a, float b) { return a > b ? a : b; };
-    auto minf = [](float a, float b) { return a < b ? a : b; };
-    for (int k = 0; k < n; ++k) {
-        float ox = targets.x[k] - origin.x, oy = targets.y[k] - origin.y,
-              oz = targets.z[k] - origin.z;
-        float d2 = ox * ox + oy * oy + oz * oz;
-        float dist = std::sqrt(d2);
-        float inv = 1.0f / maxf(dist, 1e-30f);
-        float lx = (ox * frame.t.x + oy * frame.t.y + oz * frame.t.z) * inv;
-        float ly = (ox * frame.b.x + oy * frame.b.y + oz * frame.b.z) * inv;
-        float lz = (ox * frame.n.x + oy * frame.n.y + oz * frame.n.z) * inv;
-        float s = 1.0f / (1.0f + maxf(lz, 0.0f));
-        float u = lx * s, v = ly * s;
-        float r2 = u * u + v * v;
-        float texelAngle = invR4 / (1.0f + r2);
-        float c = std::abs(targets.nx[k] * ox + targets.ny[k] * oy + targets.nz[k] * oz) * inv;
-        // c = 0 gives kMaxSlope, as in mapSees.
-        float slope = minf(kMaxSlope, std::sqrt(maxf(0.0f, 1.0f - c * c)) / maxf(c, 1e-30f));
-        thresholdBits[k] =
-            detail::halfBitsAtMost(dist * (1.0f - kDepthBias) - dist * texelAngle * slope);
-        // In [-0.5, R - 0.5] for captured directions; the clamp also keeps the conversion
-        // below defined for targets that are not looked up (NaN coordinates among them).
-        float fx = minf(maxf((u + 1.0f) * halfR - 0.5f, -0.5f), 2.0f * halfR);
-        float fy = minf(maxf((v + 1.0f) * halfR - 0.5f, -0.5f), 2.0f * halfR);
-        // fx, fy >= -0.5: truncation after +1 is floor, without a libm call.
-        int32_t x0 = int32_t(fx + 1.0f) - 1, y0 = int32_t(fy + 1.0f) - 1;
-        x0s[k] = x0;
-        y0s[k] = y0;
-        txs[k] = fx - float(x0);
-        tys[k] = fy - float(y0);
-        float sign = lz < 0.0f ? -1.0f : 1.0f;
-        status[k] = dist > 0.0f ? sign : 0.0f;
-    }
-    for (int k = 0; k < n; ++k) {
-        if (status[k] <= 0.0f) {
-            out[k] = status[k] == 0.0f ? 1.0f : -1.0f;
-            continue;
-        }
-        const uint16_t bits = uint16_t(thresholdBits[k]);
-        float visible = 0.0f, total = 0.0f;
-        detail::filterTexels(layout, map, x0s[k], y0s[k], txs[k], tys[k], bits, &visible, &total);
-        if (total > 0.0f) {
-            out[k] = visible / total;
-        } else {  // at the very rim: the nearest stored texel alone (as mapSees)
-            Vec3 local = frame.toLocal(
-                normalize(Vec3(targets.x[k], targets.y[k], targets.z[k]) - origin));
-            int32_t texel = layout.indexOf(local);
-            out[k] = texel < 0 ? -1.0f : float(map[texel].bits() >= bits);
-        }
-    }
-}
+/// mapSees for many targets (all with normals) against one map, in vector lanes as wide as
+/// the CPU has (query_lanes.cpp): the projection, the thresholds and the 2x2 texels'
+/// gathers from the padded map; out[k] as mapSees answers for target k (up to rounding).
+/// Instant radiosity's shadow maps and cache records both go through it.
+/// `count` <= kMaxBatch.
+void mapSeesBatch(const MapLayout& layout, DistanceMap map, Vec3 origin, const Frame& frame,
+                  const TargetBatch& targets, float* out);
+
 
 /// How far the light sample `target` on mesh `lightMesh` is reached from record `slot`, in
 /// [0, 1] (SPEC 7's shadow test of cached vertices towards area lights): over the 2x2
@@ -256,10 +195,10 @@ inline int rayCheckPoints(Vec3 origin, Vec3 from, Vec3 dir, float length, float 
     return count;
 }
 
-/// One point a record's map checks: the texel towards it and the bits that the texel's
-/// half-float distance must reach for the record to see past the point.
+/// One point a record's map checks: the entry of its padded distance map towards the point
+/// and the bits that the entry's half-float distance must reach for the record to see past.
 struct PointCheck {
-    int32_t texel;
+    uint32_t entry;
     uint16_t bits;
 };
 
@@ -275,10 +214,10 @@ inline int pointChecks(const VisibilityCache& cache, uint32_t slot, Vec3 from, V
         const float dist = length(offset);
         if (!(dist > 0.0f)) continue;
         const Vec3 local = r.frame.toLocal(offset / dist);
-        if (local.z < 0.0f) continue;
-        const int32_t texel = cache.layout().indexOf(local);
-        if (texel < 0) continue;
-        out[n++] = {texel, uint16_t(detail::halfBitsAtMost(dist * (1.0f - kDepthBias)))};
+        int ix, iy;
+        if (local.z < 0.0f || !cache.layout().nearestTexel(local, &ix, &iy)) continue;
+        out[n++] = {cache.layout().paddedIndex(ix, iy),
+                    uint16_t(detail::halfBitsAtMost(dist * (1.0f - kDepthBias)))};
     }
     return n;
 }
@@ -288,7 +227,7 @@ inline bool pointsFree(const VisibilityCache& cache, uint32_t slot, const PointC
                        int count) {
     const DistanceMap map = cache.distanceMap(slot);
     for (int k = 0; k < count; ++k)
-        if (map[checks[k].texel].bits() < checks[k].bits) return false;
+        if (map.base[checks[k].entry].bits() < checks[k].bits) return false;
     return true;
 }
 

@@ -32,12 +32,18 @@ static_assert(std::is_trivially_default_constructible_v<Texel>);
 /// Distance of a distance-only map (instant radiosity's per-VPL shadow maps).
 using TexelDistance = Imath::half;
 
-/// The distances of a map, wherever they are stored: inside a record's 16-byte texels
-/// (stride 8 halves) or in a distance-only map (stride 1). One lookup code serves both.
+/// Bits of the entries of a padded distance map that hold no texel (outside the disc and
+/// the border): a NaN, never a distance, told apart by a comparison of bits.
+inline constexpr uint16_t kNoDistanceBits = 0xffff;
+
+/// A distance map as visibility queries read it: a padded square of side R + 2 (a record's
+/// distance copy or a per-VPL shadow map, MapLayout::paddedIndex) holding the disc's texels
+/// and kNoDistanceBits everywhere else.
 struct DistanceMap {
     const TexelDistance* base;
-    uint32_t stride;
-    TexelDistance operator[](int32_t texel) const { return base[size_t(texel) * stride]; }
+    uint32_t side;  ///< R + 2
+    /// Texel (ix, iy), -1 <= ix, iy <= R.
+    TexelDistance at(int ix, int iy) const { return base[size_t(iy + 1) * side + size_t(ix + 1)]; }
 };
 
 /// Mesh id of a texel whose ray escaped.

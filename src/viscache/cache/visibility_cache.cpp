@@ -1,5 +1,6 @@
 #include "viscache/cache/visibility_cache.h"
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -28,13 +29,19 @@ VisibilityCache::VisibilityCache(const CacheConfig& config)
     : m_config(checkedConfig(config)),
       m_layout(config.mapResolution),
       m_texels(m_layout.texelCount()),
+      m_padded(m_layout.paddedCount()),
       m_index(size_t(config.capacity) * 64 + 1024) {
     m_records.resize(config.capacity);
     // Uninitialised: pages are touched for the first time when maps are rendered.
     m_texelData = LargeArray<Texel>(size_t(config.capacity) * m_texels);
     m_texelData.touch([](size_t n, auto&& f) { tbb::parallel_for(size_t(0), n, f); });
-    m_distanceData = LargeArray<TexelDistance>(size_t(config.capacity) * m_texels);
-    m_distanceData.touch([](size_t n, auto&& f) { tbb::parallel_for(size_t(0), n, f); });
+    // Every entry written: the ones outside the disc keep kNoDistanceBits for good.
+    m_distanceData = LargeArray<TexelDistance>(size_t(config.capacity) * m_padded);
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, size_t(config.capacity) * m_padded, 1 << 16),
+                      [&](const tbb::blocked_range<size_t>& r) {
+                          std::fill(&m_distanceData[r.begin()], &m_distanceData[0] + r.end(),
+                                    TexelDistance(TexelDistance::FromBits, kNoDistanceBits));
+                      });
     m_utility.reset(new std::atomic<float>[config.capacity]);
     for (uint32_t i = 0; i < config.capacity; ++i) m_utility[i] = 0.0f;
     m_freeSlots.reserve(config.capacity);
@@ -43,14 +50,15 @@ VisibilityCache::VisibilityCache(const CacheConfig& config)
 
 size_t VisibilityCache::bytesPerRecord(int resolution) {
     MapLayout layout(resolution);
-    return size_t(layout.texelCount()) * (sizeof(Texel) + sizeof(TexelDistance)) + sizeof(Record) +
+    return size_t(layout.texelCount()) * sizeof(Texel) +
+           size_t(layout.paddedCount()) * sizeof(TexelDistance) + sizeof(Record) +
            sizeof(std::atomic<float>);
 }
 
 void VisibilityCache::syncDistances(uint32_t slot) {
     const Texel* from = texels(slot);
     TexelDistance* to = distances(slot);
-    for (uint32_t t = 0; t < m_texels; ++t) to[t] = from[t].distance;
+    for (uint32_t t = 0; t < m_texels; ++t) to[m_layout.paddedOf(t)] = from[t].distance;
 }
 
 uint32_t VisibilityCache::capacityForBudget(size_t bytes, int resolution) {

@@ -65,12 +65,16 @@ public:
     Texel* texels(uint32_t slot) { return &m_texelData[size_t(slot) * m_texels]; }
     const Texel* texels(uint32_t slot) const { return &m_texelData[size_t(slot) * m_texels]; }
     /// The distances of record `slot`'s map, as visibility queries read them: a copy of the
-    /// texels' distances, 2 bytes per texel, so that the many lookups into one map (instant
-    /// radiosity's pixels) stay in the core's cache. Whoever writes a slot's texels keeps
-    /// it in step: MapRenderer writes both, others call syncDistances.
-    DistanceMap distanceMap(uint32_t slot) const { return {&m_distanceData[size_t(slot) * m_texels], 1}; }
-    /// The distance copy of record `slot`, for writers of its texels.
-    TexelDistance* distances(uint32_t slot) { return &m_distanceData[size_t(slot) * m_texels]; }
+    /// texels' distances, 2 bytes per texel in a padded square (texel.h), so that the many
+    /// lookups into one map (instant radiosity's pixels) stay in the core's cache and vector
+    /// lanes gather their 2x2 texels without bounds. Whoever writes a slot's texels keeps it
+    /// in step: MapRenderer writes both, others call syncDistances.
+    DistanceMap distanceMap(uint32_t slot) const {
+        return {&m_distanceData[size_t(slot) * m_padded], uint32_t(m_layout.paddedSide())};
+    }
+    /// The padded distance copy of record `slot`, for writers of its texels (entries outside
+    /// the disc hold kNoDistanceBits from the start and must keep it).
+    TexelDistance* distances(uint32_t slot) { return &m_distanceData[size_t(slot) * m_padded]; }
     /// Copies the distances of record `slot`'s texels into distanceMap(slot) (after writing
     /// texels other than through MapRenderer: loading a file, tests).
     void syncDistances(uint32_t slot);
@@ -85,8 +89,10 @@ public:
     /// Distance stored along world direction `dir` from record `slot`: kInfinity where the
     /// map saw nothing, negative if the direction is not captured.
     float distanceAlong(uint32_t slot, Vec3 dir) const {
-        int32_t t = texelOf(slot, dir);
-        return t < 0 ? -1.0f : distanceValue(m_distanceData[size_t(slot) * m_texels + size_t(t)]);
+        Vec3 local = m_records[slot].frame.toLocal(dir);
+        int ix, iy;
+        if (local.z < 0.0f || !m_layout.nearestTexel(local, &ix, &iy)) return -1.0f;
+        return distanceValue(distanceMap(slot).at(ix, iy));
     }
 
     /// Up to k nearest live records to p (closest first).
@@ -112,9 +118,10 @@ private:
     CacheConfig m_config;
     MapLayout m_layout;
     uint32_t m_texels;
+    uint32_t m_padded;  // entries of a padded distance map
     std::vector<Record> m_records;
     LargeArray<Texel> m_texelData;  // capacity x texels, left uninitialised
-    LargeArray<TexelDistance> m_distanceData;  // capacity x texels: the distances again
+    LargeArray<TexelDistance> m_distanceData;  // capacity x padded maps: the distances again
     std::unique_ptr<std::atomic<float>[]> m_utility;
     std::vector<uint32_t> m_freeSlots;
     RecordIndex m_index;

@@ -117,8 +117,9 @@ void InstantRadiosity::beginPass(int pass) {
     if (!m_settings.assumeVisible && m_settings.visibility == VplVisibility::kShadowMap) {
         // The paper's reference: one map per VPL and frame, at the cache's map resolution.
         t0 = Clock::now();
-        const size_t texels = m_mapLayout->texelCount();
-        m_maps.resize(m_vpls.size() * texels);
+        // Padded maps (DistanceMap); entries outside the disc are never rendered.
+        const size_t texels = m_mapLayout->paddedCount();
+        m_maps.resize(m_vpls.size() * texels, TexelDistance(TexelDistance::FromBits, kNoDistanceBits));
         m_mapFrames.resize(m_vpls.size());
         tbb::parallel_for(size_t(0), m_vpls.size(), [&](size_t i) {
             m_mapFrames[i] = Frame::fromNormal(m_vpls[i].ng);

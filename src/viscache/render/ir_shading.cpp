@@ -250,7 +250,8 @@ void InstantRadiosity::rayVisibility(uint32_t v, Tile& tile) const {
 }
 
 void InstantRadiosity::shadowMapVisibility(uint32_t v, Tile& tile) const {
-    const DistanceMap map{&m_maps[v * m_mapLayout->texelCount()], 1};
+    const DistanceMap map{&m_maps[v * m_mapLayout->paddedCount()],
+                          uint32_t(m_mapLayout->paddedSide())};
     packedVisibility(tile.px.data(), tile.py.data(), tile.pz.data(), tile.gx.data(),
                      tile.gy.data(), tile.gz.data(), tile.G.data(), tile.padded,
                      tile.active.data(), tile.GV.data(), [&](const TargetBatch& b, float* V) {

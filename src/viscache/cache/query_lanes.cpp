@@ -1,0 +1,186 @@
+// mapSeesBatch in Highway vectors, compiled once per target (foreach_target.h re-includes
+// this file). Each lane projects its target into the map, computes its threshold and
+// gathers its 2x2 texels from the padded distance map: two 32-bit gathers, each two
+// neighbouring halves of a row. Lanes whose texels are all outside the disc (the very rim)
+// are answered one by one afterwards, as are targets past the last whole vector.
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "viscache/cache/query_lanes.cpp"
+#include <hwy/foreach_target.h>  // IWYU pragma: keep
+#include <hwy/highway.h>
+
+#include "viscache/cache/query.h"
+
+#ifndef VISCACHE_QUERY_LANES_ONCE
+#define VISCACHE_QUERY_LANES_ONCE
+namespace viscache::detail {
+
+/// What a lane stores where the rim needs the scalar answer.
+inline constexpr float kRimLane = -2.0f;
+
+/// mapSeesBatch for target k alone, with the batch's arithmetic (also the tail's).
+inline float mapSeesOne(const MapLayout& layout, DistanceMap map, Vec3 origin, const Frame& frame,
+                        const TargetBatch& targets, int k) {
+    const int R = layout.resolution();
+    const float halfR = 0.5f * float(R), invR4 = 4.0f / float(R);
+    auto maxf = [](float a, float b) { return a > b ? a : b; };
+    auto minf = [](float a, float b) { return a < b ? a : b; };
+    const float ox = targets.x[k] - origin.x, oy = targets.y[k] - origin.y,
+                oz = targets.z[k] - origin.z;
+    const float dist = std::sqrt(ox * ox + oy * oy + oz * oz);
+    if (!(dist > 0.0f)) return 1.0f;
+    const float inv = 1.0f / maxf(dist, 1e-30f);
+    const float lx = (ox * frame.t.x + oy * frame.t.y + oz * frame.t.z) * inv;
+    const float ly = (ox * frame.b.x + oy * frame.b.y + oz * frame.b.z) * inv;
+    const float lz = (ox * frame.n.x + oy * frame.n.y + oz * frame.n.z) * inv;
+    if (lz < 0.0f) return -1.0f;
+    const float s = 1.0f / (1.0f + maxf(lz, 0.0f));
+    const float u = lx * s, v = ly * s;
+    const float texelAngle = invR4 / (1.0f + (u * u + v * v));
+    const float c = std::abs(targets.nx[k] * ox + targets.ny[k] * oy + targets.nz[k] * oz) * inv;
+    const float slope = minf(kMaxSlope, std::sqrt(maxf(0.0f, 1.0f - c * c)) / maxf(c, 1e-30f));
+    const uint16_t bits =
+        uint16_t(halfBitsAtMost(dist * (1.0f - kDepthBias) - dist * texelAngle * slope));
+    const float fx = minf(maxf((u + 1.0f) * halfR - 0.5f, -0.5f), 2.0f * halfR);
+    const float fy = minf(maxf((v + 1.0f) * halfR - 0.5f, -0.5f), 2.0f * halfR);
+    const int x0 = int(fx + 1.0f) - 1, y0 = int(fy + 1.0f) - 1;
+    float visible = 0.0f, total = 0.0f;
+    filterTexels(map, x0, y0, fx - float(x0), fy - float(y0), bits, &visible, &total);
+    if (total > 0.0f) return visible / total;
+    return rimAnswer(layout, map, Vec3(lx, ly, lz), bits);
+}
+
+}  // namespace viscache::detail
+#endif
+
+HWY_BEFORE_NAMESPACE();
+namespace viscache {
+namespace HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+/// halfBitsAtMost in lanes (as int32 lanes holding 16-bit values).
+template <class D, class DI>
+HWY_INLINE hn::Vec<DI> HalfBitsAtMost(D d, DI di, hn::Vec<D> t) {
+    const auto bits = hn::BitCast(di, t);
+    const auto e = hn::Sub(hn::ShiftRight<23>(bits), hn::Set(di, 127 - 15));
+    auto h = hn::Or(hn::ShiftLeft<10>(e), hn::And(hn::ShiftRight<13>(bits), hn::Set(di, 0x3ff)));
+    h = hn::IfThenElse(hn::Gt(e, hn::Set(di, 30)), hn::Set(di, 0x7c00), h);
+    const auto keep = hn::And(hn::RebindMask(di, hn::Gt(t, hn::Zero(d))), hn::Gt(e, hn::Zero(di)));
+    return hn::IfThenElseZero(keep, h);
+}
+
+/// The 2x2 filter's sums from one gathered pair of halves (texels x0 and x0 + 1 of a row).
+template <class D, class DI>
+HWY_INLINE void FilterPair(D d, DI di, hn::Vec<DI> pair, hn::Vec<DI> threshold,
+                           hn::Vec<D> w0, hn::Vec<D> w1, hn::Vec<D>& visible,
+                           hn::Vec<D>& total) {
+    const auto lo = hn::And(pair, hn::Set(di, 0xffff));
+    const auto hi = hn::And(hn::ShiftRight<16>(pair), hn::Set(di, 0xffff));
+    const auto none = hn::Set(di, kNoDistanceBits);
+    const auto stored0 = hn::RebindMask(d, hn::Ne(lo, none));
+    const auto stored1 = hn::RebindMask(d, hn::Ne(hi, none));
+    const auto sees0 = hn::And(stored0, hn::RebindMask(d, hn::Not(hn::Lt(lo, threshold))));
+    const auto sees1 = hn::And(stored1, hn::RebindMask(d, hn::Not(hn::Lt(hi, threshold))));
+    total = hn::Add(hn::Add(total, hn::IfThenElseZero(stored0, w0)), hn::IfThenElseZero(stored1, w1));
+    visible = hn::Add(hn::Add(visible, hn::IfThenElseZero(sees0, w0)), hn::IfThenElseZero(sees1, w1));
+}
+
+void MapSeesBatch(const MapLayout& layout, DistanceMap map, Vec3 origin, const Frame& frame,
+                  const TargetBatch& targets, float* out) {
+    const hn::ScalableTag<float> d;
+    const hn::RebindToSigned<decltype(d)> di;
+    const size_t N = hn::Lanes(d);
+    const int R = layout.resolution();
+    const float halfR = 0.5f * float(R);
+    const auto zero = hn::Zero(d), one = hn::Set(d, 1.0f);
+    const auto oxv = hn::Set(d, origin.x), oyv = hn::Set(d, origin.y), ozv = hn::Set(d, origin.z);
+    const auto side = hn::Set(di, int32_t(map.side));
+    const auto* base = reinterpret_cast<const int32_t*>(map.base);
+    const size_t whole = size_t(targets.count) / N * N;
+    bool rim = false;
+    for (size_t k = 0; k < whole; k += N) {
+        const auto ox = hn::Sub(hn::LoadU(d, targets.x + k), oxv);
+        const auto oy = hn::Sub(hn::LoadU(d, targets.y + k), oyv);
+        const auto oz = hn::Sub(hn::LoadU(d, targets.z + k), ozv);
+        const auto dist = hn::Sqrt(hn::Add(hn::Add(hn::Mul(ox, ox), hn::Mul(oy, oy)), hn::Mul(oz, oz)));
+        const auto inv = hn::Div(one, hn::Max(dist, hn::Set(d, 1e-30f)));
+        auto dot3 = [&](Vec3 a) {
+            return hn::Add(hn::Add(hn::Mul(ox, hn::Set(d, a.x)), hn::Mul(oy, hn::Set(d, a.y))),
+                           hn::Mul(oz, hn::Set(d, a.z)));
+        };
+        const auto lx = hn::Mul(dot3(frame.t), inv), ly = hn::Mul(dot3(frame.b), inv),
+                   lz = hn::Mul(dot3(frame.n), inv);
+        const auto s = hn::Div(one, hn::Add(one, hn::Max(lz, zero)));
+        const auto u = hn::Mul(lx, s), v = hn::Mul(ly, s);
+        const auto texelAngle =
+            hn::Div(hn::Set(d, 4.0f / float(R)), hn::Add(one, hn::Add(hn::Mul(u, u), hn::Mul(v, v))));
+        const auto c = hn::Mul(
+            hn::Abs(hn::Add(hn::Add(hn::Mul(hn::LoadU(d, targets.nx + k), ox),
+                                    hn::Mul(hn::LoadU(d, targets.ny + k), oy)),
+                            hn::Mul(hn::LoadU(d, targets.nz + k), oz))),
+            inv);
+        const auto slope = hn::Min(hn::Set(d, kMaxSlope),
+                                   hn::Div(hn::Sqrt(hn::Max(zero, hn::Sub(one, hn::Mul(c, c)))),
+                                           hn::Max(c, hn::Set(d, 1e-30f))));
+        const auto threshold = HalfBitsAtMost(
+            d, di,
+            hn::Sub(hn::Mul(dist, hn::Set(d, 1.0f - kDepthBias)),
+                    hn::Mul(hn::Mul(dist, texelAngle), slope)));
+        const auto fx = hn::Min(hn::Max(hn::Sub(hn::Mul(hn::Add(u, one), hn::Set(d, halfR)),
+                                                hn::Set(d, 0.5f)),
+                                        hn::Set(d, -0.5f)),
+                                hn::Set(d, 2.0f * halfR));
+        const auto fy = hn::Min(hn::Max(hn::Sub(hn::Mul(hn::Add(v, one), hn::Set(d, halfR)),
+                                                hn::Set(d, 0.5f)),
+                                        hn::Set(d, -0.5f)),
+                                hn::Set(d, 2.0f * halfR));
+        // fx, fy >= -0.5: truncation after +1 is floor. Clamped again as integers, so that
+        // lanes that are not looked up (NaN targets among them) still gather inside the map.
+        auto x0 = hn::Sub(hn::ConvertTo(di, hn::Add(fx, one)), hn::Set(di, 1));
+        auto y0 = hn::Sub(hn::ConvertTo(di, hn::Add(fy, one)), hn::Set(di, 1));
+        x0 = hn::Min(hn::Max(x0, hn::Set(di, -1)), hn::Set(di, R - 1));
+        y0 = hn::Min(hn::Max(y0, hn::Set(di, -1)), hn::Set(di, R - 1));
+        const auto tx = hn::Sub(fx, hn::ConvertTo(d, x0)), ty = hn::Sub(fy, hn::ConvertTo(d, y0));
+        // Byte offsets of the halves (x0, y0) and (x0, y0 + 1).
+        const auto entry = hn::Add(hn::Mul(hn::Add(y0, hn::Set(di, 1)), side), hn::Add(x0, hn::Set(di, 1)));
+        const auto offset0 = hn::ShiftLeft<1>(entry);
+        const auto offset1 = hn::ShiftLeft<1>(hn::Add(entry, side));
+        const auto row0 = hn::GatherOffset(di, base, offset0);
+        const auto row1 = hn::GatherOffset(di, base, offset1);
+        auto visible = zero, total = zero;
+        const auto wy0 = hn::Sub(one, ty);
+        FilterPair(d, di, row0, threshold, hn::Mul(hn::Sub(one, tx), wy0), hn::Mul(tx, wy0),
+                   visible, total);
+        FilterPair(d, di, row1, threshold, hn::Mul(hn::Sub(one, tx), ty), hn::Mul(tx, ty),
+                   visible, total);
+        const auto stored = hn::Gt(total, zero);
+        rim |= !hn::AllTrue(d, hn::Or(stored, hn::Lt(lz, zero)));
+        auto answer = hn::IfThenElse(stored, hn::Div(visible, hn::IfThenElse(stored, total, one)),
+                                     hn::Set(d, detail::kRimLane));
+        answer = hn::IfThenElse(hn::Lt(lz, zero), hn::Set(d, -1.0f), answer);
+        answer = hn::IfThenElse(hn::Gt(dist, zero), answer, one);
+        hn::StoreU(answer, d, out + k);
+    }
+    if (rim)
+        for (size_t k = 0; k < whole; ++k)
+            if (out[k] == detail::kRimLane)
+                out[k] = detail::mapSeesOne(layout, map, origin, frame, targets, int(k));
+    for (size_t k = whole; k < size_t(targets.count); ++k)
+        out[k] = detail::mapSeesOne(layout, map, origin, frame, targets, int(k));
+}
+
+}  // namespace HWY_NAMESPACE
+}  // namespace viscache
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace viscache {
+
+HWY_EXPORT(MapSeesBatch);
+
+void mapSeesBatch(const MapLayout& layout, DistanceMap map, Vec3 origin, const Frame& frame,
+                  const TargetBatch& targets, float* out) {
+    HWY_DYNAMIC_DISPATCH(MapSeesBatch)(layout, map, origin, frame, targets, out);
+}
+
+}  // namespace viscache
+#endif
