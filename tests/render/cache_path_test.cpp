@@ -94,6 +94,7 @@ TEST(CachePath, FlushedUtilityIsOneOverBouncePerCachedVertex) {
     PathExtender extender(c.accel, c.cache, *c.grid);
     std::vector<double> expected(c.cache.capacity(), 0.0), before(c.cache.capacity(), 0.0);
     double credited = 0.0;
+    uint64_t exactAnswers = 0;
     for (int b = 0; b < kBatches; ++b) {
         const std::vector<ExtensionQuery> queries = queriesOf(b);
         std::vector<PathExtender::Query> asked(kBatch);
@@ -102,11 +103,13 @@ TEST(CachePath, FlushedUtilityIsOneOverBouncePerCachedVertex) {
         std::vector<CachedHit> hits(kBatch);
         std::unique_ptr<bool[]> found(new bool[kBatch]);
         extender.snapBatch(asked.data(), kBatch, hits.data(), found.get());
-        for (size_t i = 0; i < kBatch; ++i)
+        for (size_t i = 0; i < kBatch; ++i) {
+            exactAnswers += found[i] && hits[i].record == kInvalidId;
             if (found[i] && hits[i].record != kInvalidId) {
                 expected[hits[i].record] += 1.0 / queries[i].bounce;
                 credited += 1.0 / queries[i].bounce;
             }
+        }
     }
     EXPECT_GT(credited, 1000.0);
     for (uint32_t s : c.cache.liveSlots()) before[s] = c.cache.utility(s);
@@ -123,6 +126,12 @@ TEST(CachePath, FlushedUtilityIsOneOverBouncePerCachedVertex) {
         const double gained = double(c.cache.utility(s)) - before[s];
         ASSERT_NEAR(gained, expected[s], 1e-4 * (1.0 + expected[s])) << "record " << s;
     }
+    // The lookups counted themselves on their threads too (render --stats: lookup_ns).
+    const LookupStats stats = backend.lookupStats();
+    EXPECT_EQ(stats.extensions, uint64_t(kBatches) * kBatch);
+    EXPECT_EQ(stats.extensionsExact, exactAnswers);
+    EXPECT_GT(stats.extensionSeconds, 0.0);
+    EXPECT_EQ(stats.lightSamples, 0u);
 }
 
 }  // namespace

@@ -8,7 +8,6 @@
 
 #include "viscache/cache/visibility_cache.h"
 #include "viscache/util/frame.h"
-#include "viscache/util/lanes.h"
 
 namespace viscache {
 
@@ -305,8 +304,8 @@ int recordLookupRows(const VisibilityCache& cache, uint32_t slot, Vec3 target, b
 CachedVisibility cachedVisibilityBothEnds(const VisibilityCache& cache, Vec3 a, Vec3 aN, Vec3 b,
                                           Vec3 bN);
 
-/// Targets combineAssignedAnswers takes at once, in its lanes.
-inline constexpr int kCombineLanes = kLanes;
+/// combineAssignedAnswers works in lanes of up to this many targets (AVX-512's floats).
+inline constexpr int kCombineLanes = 16;
 
 /// The second half of assignedVisibilityBatch, for callers that have the records' answers
 /// already: sees[i][k] is record i's mapSees answer for target k (-1: not captured), for
@@ -314,52 +313,12 @@ inline constexpr int kCombineLanes = kLanes;
 /// that capture target k (a record that does not weighs 0), -1 where none does.
 /// `utility[i]` grows by the sum of record i's normalised weights over the targets, and the
 /// count of targets no record captures is returned; targets with lit[k] <= 0 count for
-/// neither (`lit` may be null: all count). In lanes of kCombineLanes: sees and lit must be
-/// readable and visibility writable up to `count` rounded up to a multiple of it (entries
-/// past `count` are ignored).
-inline int combineAssignedAnswers(const AssignedRecords& records,
-                                  const float* const sees[kAssignedRecords], const float* lit,
-                                  int count, float* visibility, float* utility) {
-    const Lanes zero = {}, one = zero + 1.0f;
-    const LaneMasks laneIndex = {0, 1, 2, 3};
-    LaneMasks lost = {};
-    if (records.count == 0) {
-        for (int k = 0; k < count; k += kCombineLanes) {
-            const LaneMasks counts = (laneIndex + k) < count;
-            lost -= lit ? counts & (loadLanes(lit + k) > zero) : counts;
-            storeLanes(visibility + k, zero - 1.0f);
-        }
-        return lost[0] + lost[1] + lost[2] + lost[3];
-    }
-    // Absent records weigh 0; any row stands in for their answers.
-    const float* s[kAssignedRecords];
-    float weight[kAssignedRecords];
-    for (int i = 0; i < kAssignedRecords; ++i) {
-        s[i] = i < records.count ? sees[i] : sees[0];
-        weight[i] = i < records.count ? records.weight[i] : 0.0f;
-    }
-    const Lanes w0 = zero + weight[0], w1 = zero + weight[1], w2 = zero + weight[2];
-    Lanes u0 = zero, u1 = zero, u2 = zero;
-    for (int k = 0; k < count; k += kCombineLanes) {
-        const Lanes s0 = loadLanes(s[0] + k), s1 = loadLanes(s[1] + k), s2 = loadLanes(s[2] + k);
-        const Lanes c0 = s0 < zero ? zero : w0, c1 = s1 < zero ? zero : w1,
-                    c2 = s2 < zero ? zero : w2;
-        const Lanes total = c0 + c1 + c2;
-        const LaneMasks captured = total > zero;
-        LaneMasks counts = (laneIndex + k) < count;
-        if (lit) counts &= loadLanes(lit + k) > zero;
-        const Lanes inv = captured ? one / total : zero;
-        const Lanes n0 = c0 * inv, n1 = c1 * inv, n2 = c2 * inv;
-        u0 += counts ? n0 : zero;
-        u1 += counts ? n1 : zero;
-        u2 += counts ? n2 : zero;
-        lost -= counts & ~captured;
-        storeLanes(visibility + k, captured ? n0 * s0 + n1 * s1 + n2 * s2 : zero - 1.0f);
-    }
-    const Lanes u[kAssignedRecords] = {u0, u1, u2};
-    for (int i = 0; i < records.count; ++i) utility[i] += u[i][0] + u[i][1] + u[i][2] + u[i][3];
-    return lost[0] + lost[1] + lost[2] + lost[3];
-}
+/// neither (`lit` may be null: all count). In Highway vectors (query_lanes.cpp): sees and
+/// lit must be readable and visibility writable up to `count` rounded up to a multiple of
+/// kCombineLanes (entries past `count` are ignored).
+int combineAssignedAnswers(const AssignedRecords& records,
+                           const float* const sees[kAssignedRecords], const float* lit, int count,
+                           float* visibility, float* utility);
 
 /// assignedVisibility for many targets: visibility[k] for target k (-1 where no record
 /// captures it); `utility[i]` (kAssignedRecords entries) is increased by the sum over targets

@@ -168,6 +168,56 @@ void MapSeesBatch(const MapLayout& layout, DistanceMap map, Vec3 origin, const F
         out[k] = detail::mapSeesOne(layout, map, origin, frame, targets, int(k));
 }
 
+int CombineAssignedAnswers(const AssignedRecords& records,
+                           const float* const sees[kAssignedRecords], const float* lit,
+                           int count, float* visibility, float* utility) {
+    const hn::ScalableTag<float> d;
+    const hn::RebindToSigned<decltype(d)> di;
+    const size_t N = hn::Lanes(d);
+    const auto zero = hn::Zero(d), one = hn::Set(d, 1.0f), minusOne = hn::Set(d, -1.0f);
+    const auto laneIndex = hn::Iota(di, 0);
+    auto lost = hn::Zero(di);
+    // Absent records weigh 0; any row stands in for their answers.
+    const float* s[kAssignedRecords];
+    float weight[kAssignedRecords];
+    for (int i = 0; i < kAssignedRecords; ++i) {
+        s[i] = i < records.count ? sees[i] : sees[0];
+        weight[i] = i < records.count ? records.weight[i] : 0.0f;
+    }
+    const auto w0 = hn::Set(d, weight[0]), w1 = hn::Set(d, weight[1]), w2 = hn::Set(d, weight[2]);
+    auto u0 = zero, u1 = zero, u2 = zero;
+    for (size_t k = 0; k < size_t(count); k += N) {
+        auto counts = hn::RebindMask(d, hn::Lt(hn::Add(laneIndex, hn::Set(di, int32_t(k))),
+                                               hn::Set(di, count)));
+        if (lit) counts = hn::And(counts, hn::Gt(hn::LoadU(d, lit + k), zero));
+        if (records.count == 0) {
+            lost = hn::Sub(lost, hn::VecFromMask(di, hn::RebindMask(di, counts)));
+            hn::StoreU(minusOne, d, visibility + k);
+            continue;
+        }
+        const auto s0 = hn::LoadU(d, s[0] + k), s1 = hn::LoadU(d, s[1] + k),
+                   s2 = hn::LoadU(d, s[2] + k);
+        const auto c0 = hn::IfThenZeroElse(hn::Lt(s0, zero), w0);
+        const auto c1 = hn::IfThenZeroElse(hn::Lt(s1, zero), w1);
+        const auto c2 = hn::IfThenZeroElse(hn::Lt(s2, zero), w2);
+        const auto total = hn::Add(hn::Add(c0, c1), c2);
+        const auto captured = hn::Gt(total, zero);
+        const auto inv = hn::IfThenElseZero(captured, hn::Div(one, hn::IfThenElse(captured, total, one)));
+        const auto n0 = hn::Mul(c0, inv), n1 = hn::Mul(c1, inv), n2 = hn::Mul(c2, inv);
+        u0 = hn::Add(u0, hn::IfThenElseZero(counts, n0));
+        u1 = hn::Add(u1, hn::IfThenElseZero(counts, n1));
+        u2 = hn::Add(u2, hn::IfThenElseZero(counts, n2));
+        lost = hn::Sub(lost, hn::VecFromMask(di, hn::RebindMask(di, hn::AndNot(captured, counts))));
+        const auto v = hn::Add(hn::Add(hn::Mul(n0, s0), hn::Mul(n1, s1)), hn::Mul(n2, s2));
+        hn::StoreU(hn::IfThenElse(captured, v, minusOne), d, visibility + k);
+    }
+    const float u[kAssignedRecords] = {hn::GetLane(hn::SumOfLanes(d, u0)),
+                                       hn::GetLane(hn::SumOfLanes(d, u1)),
+                                       hn::GetLane(hn::SumOfLanes(d, u2))};
+    for (int i = 0; i < records.count; ++i) utility[i] += u[i];
+    return hn::GetLane(hn::SumOfLanes(di, lost));
+}
+
 }  // namespace HWY_NAMESPACE
 }  // namespace viscache
 HWY_AFTER_NAMESPACE();
@@ -176,6 +226,14 @@ HWY_AFTER_NAMESPACE();
 namespace viscache {
 
 HWY_EXPORT(MapSeesBatch);
+HWY_EXPORT(CombineAssignedAnswers);
+
+int combineAssignedAnswers(const AssignedRecords& records,
+                           const float* const sees[kAssignedRecords], const float* lit, int count,
+                           float* visibility, float* utility) {
+    return HWY_DYNAMIC_DISPATCH(CombineAssignedAnswers)(records, sees, lit, count, visibility,
+                                                        utility);
+}
 
 void mapSeesBatch(const MapLayout& layout, DistanceMap map, Vec3 origin, const Frame& frame,
                   const TargetBatch& targets, float* out) {

@@ -32,6 +32,41 @@ struct PathState {
     int surfacePasses = 0;
 };
 
+/// The arrays a batch of paths advances in, kept per thread from batch to batch: the batch
+/// loop runs once per tile, and allocating them there cost a dozen allocations per tile.
+struct BatchScratch {
+    std::vector<PathState> paths;
+    std::vector<uint32_t> active;
+    std::vector<ExtensionQuery> extensions;
+    std::vector<SurfaceHit> hits;
+    std::unique_ptr<bool[]> found;
+    size_t foundSize = 0;
+    std::vector<ShadowQuery> shadows;
+    std::vector<Color> shadowContribution;
+    std::vector<uint32_t> shadowOwner;
+    std::vector<float> visibility;
+
+    void resize(size_t count) {
+        paths.assign(count, PathState{});
+        active.resize(count);
+        extensions.resize(count);
+        hits.resize(count);
+        if (foundSize < count) {
+            found.reset(new bool[count]);
+            foundSize = count;
+        }
+        shadows.resize(count);
+        shadowContribution.resize(count);
+        shadowOwner.resize(count);
+        visibility.resize(count);
+    }
+};
+
+BatchScratch& batchScratch() {
+    static thread_local BatchScratch scratch;
+    return scratch;
+}
+
 }  // namespace
 
 Color PathTracer::samplePixel(float px, float py, Rng& rng) const {
@@ -39,7 +74,9 @@ Color PathTracer::samplePixel(float px, float py, Rng& rng) const {
 }
 
 void PathTracer::sampleBatch(const Vec2* raster, size_t count, Rng* rngs, Color* out) const {
-    std::vector<Ray> rays(count);
+    // Its own array: radianceBatch resizes the rest of the scratch.
+    static thread_local std::vector<Ray> rays;
+    rays.resize(count);
     for (size_t i = 0; i < count; ++i) rays[i] = m_camera.generateRay(raster[i].x, raster[i].y);
     radianceBatch(rays.data(), count, rngs, out);
 }
@@ -53,20 +90,22 @@ Color PathTracer::radiance(const Ray& cameraRay, Rng& rng) const {
 void PathTracer::radianceBatch(const Ray* startRays, size_t count, Rng* rngs, Color* out) const {
     const bool useLightSampling = m_settings.direct != DirectLighting::kBsdfOnly;
     const bool useMis = m_settings.direct == DirectLighting::kMis;
-    std::vector<PathState> paths(count);
-    std::vector<uint32_t> active(count);
+    BatchScratch& scratch = batchScratch();
+    scratch.resize(count);
+    std::vector<PathState>& paths = scratch.paths;
+    std::vector<uint32_t>& active = scratch.active;
     for (size_t i = 0; i < count; ++i) {
         paths[i].prevP = startRays[i].origin;
         paths[i].dir = startRays[i].dir;
         active[i] = uint32_t(i);
     }
-    std::vector<ExtensionQuery> extensions(count);
-    std::vector<SurfaceHit> hits(count);
-    std::unique_ptr<bool[]> found(new bool[count]);
-    std::vector<ShadowQuery> shadows(count);
-    std::vector<Color> shadowContribution(count);
-    std::vector<uint32_t> shadowOwner(count);
-    std::vector<float> visibility(count);
+    std::vector<ExtensionQuery>& extensions = scratch.extensions;
+    std::vector<SurfaceHit>& hits = scratch.hits;
+    bool* found = scratch.found.get();
+    std::vector<ShadowQuery>& shadows = scratch.shadows;
+    std::vector<Color>& shadowContribution = scratch.shadowContribution;
+    std::vector<uint32_t>& shadowOwner = scratch.shadowOwner;
+    std::vector<float>& visibility = scratch.visibility;
 
     // Weight of emission found by BSDF sampling, against light sampling of the same light.
     auto emissionWeight = [&](const PathState& s, const Light* light, float lightPdf) {
@@ -88,7 +127,7 @@ void PathTracer::radianceBatch(const Ray* startRays, size_t count, Rng* rngs, Co
                              s.specularBounce && s.depth > 0,
                              rngs[active[k]].nextFloat()};
         }
-        m_backend->nextVertices(extensions.data(), active.size(), hits.data(), found.get());
+        m_backend->nextVertices(extensions.data(), active.size(), hits.data(), found);
 
         size_t shadowCount = 0, stillActive = 0;
         for (size_t k = 0; k < active.size(); ++k) {
