@@ -40,6 +40,7 @@ struct RenderOptions {
     int cacheFromBounce = 2;
     std::string lookup = "snap";
     std::string cacheShadowRays = "on";
+    int checkedBounces = 1;
     int refineSteps = -1;
     std::string cacheFile, saveCache;
     std::string cameraPath;
@@ -111,6 +112,7 @@ int runRender(const RenderOptions& o) {
         cs.backend.fromBounce = o.cacheFromBounce;
         cs.backend.lookup = parseLookup(o.lookup);
         cs.backend.shadowRays = o.cacheShadowRays == "on";
+        cs.backend.checkedBounces = o.checkedBounces;
         cs.refineSteps = o.refineSteps;
         auto tracer = std::make_unique<CachePathTracer>(*setup->accel, camera, *cache, cs, o.seed);
         cachePath = tracer.get();
@@ -253,6 +255,11 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
                     "cache-path: snap (checked by the record's map), snap-paper (the paper's, "
                     "unchecked), march or oracle (exact rays)")
         ->check(CLI::IsMember({"snap", "snap-paper", "march", "oracle"}))
+        ->capture_default_str();
+    cmd->add_option("--checked-bounces", o->checkedBounces,
+                    "cache-path, --lookup snap: the first N cached bounces are checked snaps, "
+                    "deeper ones snap as the paper does")
+        ->check(CLI::Range(0, 100000))
         ->capture_default_str();
     cmd->add_option("--cache-shadow-rays", o->cacheShadowRays,
                     "cache-path: light samples of cached vertices use the cache")

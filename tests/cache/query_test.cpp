@@ -285,45 +285,6 @@ TEST(CacheQuery, GridWeightsAreTheQueryWeightsOfTheRecords) {
     EXPECT_GT(checked, 100);
 }
 
-TEST(CacheQuery, ShadowRecordIsTheCandidateNearestTheRay) {
-    // A cached light sample asks, of the 3 candidates with the highest w whose hemisphere
-    // holds the light's direction, the one nearest the shadow ray (a record ahead of the
-    // vertex along the ray counts its distance along it too): computed here from the
-    // records themselves, the grid's quantised copies must choose alike.
-    test::CornellBoxCache c(32, 200, 16, 3);
-    const VisibilityCache& cache = c.cache;
-    RecordGrid grid(cache);
-    Rng rng(8);
-    int agree = 0, n = 0;
-    for (int i = 0; i < 2000; ++i) {
-        const Record& r = cache.record(cache.liveSlots()[rng.nextUint() % cache.size()]);
-        const Vec3 p = r.p + r.frame.t * ((rng.nextFloat() - 0.5f) * cache.scale()) +
-                       r.frame.b * ((rng.nextFloat() - 0.5f) * cache.scale());
-        const Vec3 dir = r.frame.toWorld(sampleCosineHemisphere(rng.next2D()));
-        uint32_t slots[3], serials[3];
-        float weights[3];
-        Vec3 normals[3];
-        const size_t k = grid.weightedNearest(cache, p, r.n, 3, slots, weights, normals, serials);
-        uint32_t expected = kInvalidId;
-        float best = kInfinity;
-        for (size_t j = 0; j < k; ++j) {
-            if (dot(normals[j], dir) < 0.0f) continue;
-            const Vec3 offset = cache.record(slots[j]).p - p;
-            const float along = dot(offset, dir);
-            const float off = lengthSquared(offset) - along * along + sqr(std::max(along, 0.0f));
-            if (off < best) best = off, expected = slots[j];
-        }
-        uint32_t slot = kInvalidId, serial = 0;
-        const bool found = grid.pickNearestRay(p, r.n, dir, &slot, &serial);
-        ASSERT_EQ(found, expected != kInvalidId);
-        if (!found) continue;
-        agree += slot == expected;
-        ++n;
-    }
-    EXPECT_GT(n, 1000);
-    EXPECT_GT(double(agree) / n, 0.98);  // near ties may rank apart by the quantisation
-}
-
 }  // namespace
 }  // namespace viscache
 

@@ -97,12 +97,15 @@ TEST(CachePath, FlushedUtilityIsOneOverBouncePerCachedVertex) {
     uint64_t exactAnswers = 0;
     for (int b = 0; b < kBatches; ++b) {
         const std::vector<ExtensionQuery> queries = queriesOf(b);
-        std::vector<PathExtender::Query> asked(kBatch);
-        for (size_t i = 0; i < kBatch; ++i)
-            asked[i] = {queries[i].p, queries[i].ng, queries[i].dir, queries[i].u};
+        // The first cached bounce is a checked snap, deeper ones the paper's (checkedBounces).
         std::vector<CachedHit> hits(kBatch);
         std::unique_ptr<bool[]> found(new bool[kBatch]);
-        extender.snapBatch(asked.data(), kBatch, hits.data(), found.get());
+        for (size_t i = 0; i < kBatch; ++i) {
+            const ExtensionQuery& q = queries[i];
+            const PathExtender::Query asked{q.p, q.ng, q.dir, q.u};
+            extender.snapBatch(&asked, 1, &hits[i], &found[i],
+                               q.bounce >= settings.fromBounce + settings.checkedBounces);
+        }
         for (size_t i = 0; i < kBatch; ++i) {
             exactAnswers += found[i] && hits[i].record == kInvalidId;
             if (found[i] && hits[i].record != kInvalidId) {

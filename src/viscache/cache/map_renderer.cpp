@@ -17,7 +17,7 @@ MapRenderer::MapRenderer(const EmbreeScene& accel, VisibilityCache& cache)
 
 MapRenderer::MapRenderer(const EmbreeScene& accel, const MapLayout& layout)
     : m_accel(accel), m_cache(nullptr), m_order(layout.renderOrder()),
-      m_offset(4.0f * accel.epsilon()) {
+      m_offset(originOffsetFor(accel)) {
     const Scene& scene = accel.scene();
     if (scene.meshes.size() >= kNoTexelId)
         throw Error("the visibility cache supports scenes of up to 65534 meshes; this one has " +

@@ -31,6 +31,8 @@ public:
     void renderDistances(Vec3 p, const Frame& frame, TexelDistance* out) const;
     /// Offset of map ray origins along the record normal.
     float originOffset() const { return m_offset; }
+    /// The offset a renderer over `accel` uses (a few times the scene's ray epsilon).
+    static float originOffsetFor(const EmbreeScene& accel) { return 4.0f * accel.epsilon(); }
 
 private:
     void renderRange(uint32_t slot, size_t begin, size_t end) const;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "viscache/cache/map_renderer.h"
 #include "viscache/cache/paraboloid.h"
 #include "viscache/util/frame.h"
 
@@ -13,6 +14,8 @@ PathExtender::PathExtender(const EmbreeScene& accel, const VisibilityCache& cach
     float diagonal = length(accel.boundsMax() - accel.boundsMin());
     m_marchMin = std::max(1e-4f * diagonal, 4.0f * accel.epsilon());
     m_marchMax = diagonal;
+    m_mapOffset = MapRenderer::originOffsetFor(accel);
+    m_epsilon = accel.epsilon();
     // The angle one texel spans at the map's centre (the widest: 4 / R radians).
     m_texelAngle = 4.0f / float(cache.layout().resolution());
 }
@@ -48,12 +51,17 @@ PathExtender::Snap PathExtender::planeSnap(const Pick& pick, Vec3 x, Vec3 dir,
     Snap s;
     const float t = distanceValue(m_cache.texels(pick.record)[pick.texel].distance);
     if (std::isinf(t)) {
+        // The record sees nothing along d; x's ray escapes too unless an occluder near x,
+        // seen from the record's side, is in the way (the same points as below).
         s.state = Snap::kEscaped;
+        float at[kRayCheckPoints];
+        const int points = rayCheckPoints(pick.p, x, dir, m_marchMax, m_texelAngle, at);
+        s.points = pointChecks(m_cache, pick.record, x, dir, at, points, s.pointChecks);
         return s;
     }
     fromTexel(pick.record, pick.texel, pick.p, hit);
     // The surface point the texel's ray found, and the plane through it.
-    const Vec3 q = pick.p + pick.texelDir * t;
+    const Vec3 q = texelPoint(pick, pick.texelDir, t);
     const Vec3 n = hit->surface.ns;
     const float cosine = dot(dir, n);
     // Where the ray meets that plane, if it does so near q: farther away the plane says
@@ -70,8 +78,8 @@ PathExtender::Snap PathExtender::planeSnap(const Pick& pick, Vec3 x, Vec3 dir,
     if (!(s.distance > 0.0f) || dot(toP, m_cache.record(pick.record).n) < 0.0f) return s;
     s.check = texelTowards(m_cache.record(pick.record), toP / s.distance, &s.checkDir);
     if (s.check < 0) return s;
-    // Off the plane by the distance's rounding (relative 2^-11 for a half), towards x.
-    s.p = p + n * (cosine < 0.0f ? 1.0f : -1.0f) * (t * kHalfRounding);
+    s.p = p;
+    s.along = along;
     s.state = Snap::kCheck;
     float at[kRayCheckPoints];
     const int points = rayCheckPoints(pick.p, x, dir, along, m_texelAngle, at);
@@ -79,28 +87,44 @@ PathExtender::Snap PathExtender::planeSnap(const Pick& pick, Vec3 x, Vec3 dir,
     return s;
 }
 
-bool PathExtender::confirm(const Pick& pick, const Snap& snap, CachedHit* hit) const {
+Vec3 PathExtender::texelPoint(const Pick& pick, Vec3 texelDir, float t) const {
+    // Maps store distances from the record's point, rendered from a point off it along its
+    // normal (MapRenderer): the hit itself is there.
+    const Vec3 n = m_cache.record(pick.record).n;
+    return pick.p + n * m_mapOffset + texelDir * (t - m_mapOffset * dot(n, texelDir));
+}
+
+bool PathExtender::confirm(const Pick& pick, const Snap& snap, Vec3 x, Vec3 dir,
+                           CachedHit* hit) const {
+    const float t = distanceValue(m_cache.texels(pick.record)[pick.texel].distance);
+    const Vec3 n = hit->surface.ns;  // the picked texel's plane
     if (snap.check != pick.texel) {
-        // The texel towards the vertex must see a surface through it: the vertex lies on the
-        // plane of what that texel saw (another mesh of the same plane, or a curved
-        // surface's continuation), and its payload is this texel's.
+        // The texel towards the vertex must see a surface through it: the ray from x meets
+        // the plane of what that texel saw within the tolerance, along the ray (so grazing
+        // rays are held to it as well), and the payload is this texel's.
         const Texel& seen = m_cache.texels(pick.record)[snap.check];
-        const float t = distanceValue(seen.distance);
-        if (std::isinf(t)) return false;
-        const Vec3 q = pick.p + snap.checkDir * t;
+        const float tc = distanceValue(seen.distance);
+        if (std::isinf(tc)) return false;
+        const Vec3 q = texelPoint(pick, snap.checkDir, tc);
         fromTexel(pick.record, snap.check, snap.p, hit);
-        if (!(std::abs(dot(snap.p - q, hit->surface.ns)) <= kCheckTolerance * snap.distance))
-            return false;
+        const float cosine = dot(dir, hit->surface.ns);
+        if (!(std::abs(cosine) > kMinPlaneCosine)) return false;
+        const float along = dot(q - x, hit->surface.ns) / cosine;
+        if (!(std::abs(along - snap.along) <= kCheckTolerance * snap.distance)) return false;
     }
     if (!pointsFree(m_cache, pick.record, snap.pointChecks, snap.points)) return false;
-    hit->surface.p = snap.p;
+    // Off the picked plane by the distance's rounding (relative 2^-11 for a half) and the
+    // scene's epsilon, towards x: a shadow ray from the vertex must not start behind it.
+    hit->surface.p =
+        snap.p + n * (dot(dir, n) < 0.0f ? 1.0f : -1.0f) * (t * kHalfRounding + m_epsilon);
     return true;
 }
 
 bool PathExtender::snap(const Pick& pick, Vec3 x, Vec3 n, Vec3 dir, CachedHit* hit) const {
     const Snap s = planeSnap(pick, x, dir, hit);
-    if (s.state == Snap::kEscaped) return false;
-    if (s.state == Snap::kCheck && confirm(pick, s, hit)) return true;
+    if (s.state == Snap::kEscaped && pointsFree(m_cache, pick.record, s.pointChecks, s.points))
+        return false;
+    if (s.state == Snap::kCheck && confirm(pick, s, x, dir, hit)) return true;
     return exact(x, n, dir, hit);
 }
 
@@ -243,8 +267,9 @@ void PathExtender::snapBatch(const Query* queries, size_t count, CachedHit* hits
                            : planeSnap(picks[i], q.x, q.dir, &hits[begin + i]);
         }
         for (size_t i = 0; i < n; ++i) {
-            if (snaps[i].state != Snap::kCheck) continue;
-            __builtin_prefetch(&m_cache.texels(picks[i].record)[snaps[i].check]);
+            if (snaps[i].state == Snap::kExact) continue;
+            if (snaps[i].state == Snap::kCheck)
+                __builtin_prefetch(&m_cache.texels(picks[i].record)[snaps[i].check]);
             const DistanceMap map = m_cache.distanceMap(picks[i].record);
             for (int k = 0; k < snaps[i].points; ++k)
                 __builtin_prefetch(&map.base[snaps[i].pointChecks[k].entry]);
@@ -253,9 +278,16 @@ void PathExtender::snapBatch(const Query* queries, size_t count, CachedHit* hits
             const Query& q = queries[begin + i];
             CachedHit* hit = &hits[begin + i];
             switch (snaps[i].state) {
-                case Snap::kEscaped: found[begin + i] = false; break;
+                case Snap::kEscaped:
+                    if (pointsFree(m_cache, picks[i].record, snaps[i].pointChecks,
+                                   snaps[i].points)) {
+                        found[begin + i] = false;
+                        break;
+                    }
+                    found[begin + i] = exact(q.x, q.n, q.dir, hit);
+                    break;
                 case Snap::kCheck:
-                    if (confirm(picks[i], snaps[i], hit)) {
+                    if (confirm(picks[i], snaps[i], q.x, q.dir, hit)) {
                         found[begin + i] = true;
                         break;
                     }

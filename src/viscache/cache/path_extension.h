@@ -104,7 +104,8 @@ private:
         enum State : uint8_t { kEscaped, kExact, kCheck } state = kExact;
         int32_t check = -1;  // texel of the picked record's map towards p
         Vec3 checkDir;       // its centre's direction
-        Vec3 p;              // the vertex, on the query's ray (kCheck)
+        Vec3 p;              // where the query's ray meets the picked texel's plane (kCheck)
+        float along = 0;     // p's distance along the ray
         float distance = 0;  // from the record to p
         int points = 0;      // points of the ray from x to p the map checks too
         PointCheck pointChecks[kRayCheckPoints];
@@ -116,8 +117,12 @@ private:
     /// one towards it from the record.
     Snap planeSnap(const Pick& pick, Vec3 x, Vec3 dir, CachedHit* hit) const;
     /// kSnap's second half: true if the check's texel confirms the vertex (then `hit` gets
-    /// its position, and the check's payload); false where an exact ray must answer.
-    bool confirm(const Pick& pick, const Snap& snap, CachedHit* hit) const;
+    /// its position, on the check's plane, and the check's payload); false where an exact
+    /// ray must answer.
+    bool confirm(const Pick& pick, const Snap& snap, Vec3 x, Vec3 dir, CachedHit* hit) const;
+    /// The surface point that the picked record's texel with centre direction texelDir saw
+    /// at stored distance t.
+    Vec3 texelPoint(const Pick& pick, Vec3 texelDir, float t) const;
     /// kSnap for one query.
     bool snap(const Pick& pick, Vec3 x, Vec3 n, Vec3 dir, CachedHit* hit) const;
     bool march(uint32_t record, Vec3 x, Vec3 dir, CachedHit* hit) const;
@@ -129,6 +134,8 @@ private:
     const RecordGrid& m_grid;
     float m_marchMin, m_marchMax;
     float m_texelAngle;  // radians one texel spans at the map's centre
+    float m_mapOffset;   // MapRenderer's ray origin offset
+    float m_epsilon;     // the scene's ray epsilon
 };
 
 }  // namespace viscache

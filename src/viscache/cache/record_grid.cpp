@@ -117,7 +117,6 @@ Lanes toLanes(const int8_t* values) {
 /// w of the four candidates of a list and their (quantised) normals, lane by lane.
 struct RecordGrid::CandidateLanes {
     Lanes w, nx, ny, nz;
-    Lanes ox, oy, oz;  // candidate position minus p
 };
 
 RecordGrid::CandidateLanes RecordGrid::laneWeights(const CandidateList& list, Vec3 centre, Vec3 p,
@@ -131,9 +130,6 @@ RecordGrid::CandidateLanes RecordGrid::laneWeights(const CandidateList& list, Ve
     const Lanes oy = splat(origin.y) + toLanes(list.offset[1]) * step;
     const Lanes oz = splat(origin.z) + toLanes(list.offset[2]) * step;
     CandidateLanes out;
-    out.ox = ox;
-    out.oy = oy;
-    out.oz = oz;
     out.nx = toLanes(list.normal[0]) * unit;
     out.ny = toLanes(list.normal[1]) * unit;
     out.nz = toLanes(list.normal[2]) * unit;
@@ -219,32 +215,6 @@ bool RecordGrid::pick(Vec3 p, Vec3 n, Vec3 dir, float u, uint32_t* slot, uint32_
     const LaneMasks holds = (e > 0.0f) & (before <= target);
     const int bits = (holds[0] & 1) | (holds[1] & 2) | (holds[2] & 4) | (holds[3] & 8);
     const int chosen = 31 - __builtin_clz(unsigned(bits));
-    *slot = list.slot[chosen];
-    *serial = list.serial[chosen];
-    return true;
-}
-
-bool RecordGrid::pickNearestRay(Vec3 p, Vec3 n, Vec3 dir, uint32_t* slot, uint32_t* serial) const {
-    Vec3 centre;
-    const CandidateList& list = m_lists[cellOf(p, &centre) * 6 + normalBin(n)];
-    const CandidateLanes lanes = laneWeights(list, centre, p, n);
-    const LaneMasks rank = laneRanks(lanes.w);
-    const Lanes faces = lanes.nx * dir.x + lanes.ny * dir.y + lanes.nz * dir.z;
-    const LaneMasks keep = (rank < kPicked) & (faces >= 0.0f) & (lanes.w > 0.0f);
-    // Squared distance of each candidate from the ray p + t dir, t >= 0: off the ray the
-    // record sees occluders from the side; ahead of p along it, it misses those in between.
-    const Lanes along = lanes.ox * dir.x + lanes.oy * dir.y + lanes.oz * dir.z;
-    const Lanes ahead = select(along > 0.0f, along, splat(0.0f));
-    const Lanes off = lanes.ox * lanes.ox + lanes.oy * lanes.oy + lanes.oz * lanes.oz -
-                      along * along + ahead * ahead;
-    int chosen = -1;
-    float best = kInfinity;
-    for (int i = 0; i < kGridCandidates; ++i)
-        if (keep[i] && off[i] < best) {
-            best = off[i];
-            chosen = i;
-        }
-    if (chosen < 0) return false;
     *slot = list.slot[chosen];
     *serial = list.serial[chosen];
     return true;

@@ -71,12 +71,6 @@ public:
     /// choice in one pass over the list. False if no such candidate has w > 0.
     bool pick(Vec3 p, Vec3 n, Vec3 dir, float u, uint32_t* slot, uint32_t* serial) const;
 
-    /// Of the same candidates as pick (the kPicked highest w at (p, n) whose hemisphere holds
-    /// `dir`), the one nearest the ray from p along `dir`: a shadow ray answered from a
-    /// record's map errs by the record's parallax against occluders near p, which grows
-    /// with its distance from the ray. False if no candidate qualifies.
-    bool pickNearestRay(Vec3 p, Vec3 n, Vec3 dir, uint32_t* slot, uint32_t* serial) const;
-
     size_t cellCount() const { return m_lists.size() / 6; }
 
 private:

@@ -59,49 +59,58 @@ bool CacheBackend::nextVertex(Vec3 p, Vec3 ng, Vec3 dir, int bounce, bool specul
 
 void CacheBackend::nextVertices(const ExtensionQuery* queries, size_t count, SurfaceHit* hits,
                                 bool* found) const {
-    const bool paper = m_settings.lookup == LookupMode::kSnapPaper;
-    if (m_settings.lookup != LookupMode::kSnap && !paper)
+    const bool paperOnly = m_settings.lookup == LookupMode::kSnapPaper;
+    if (m_settings.lookup != LookupMode::kSnap && !paperOnly)
         return VisibilityBackend::nextVertices(queries, count, hits, found);
-    // Exact ones at once; the cached ones gathered into one snap batch. The scratch arrays
-    // live on the thread: this runs once per bounce of every tile.
+    // Exact ones at once; the cached ones gathered into snap batches, checked snaps and the
+    // paper's apart. The scratch arrays live on the thread: this runs once per bounce of
+    // every tile.
     static thread_local std::vector<PathExtender::Query> batch;
     static thread_local std::vector<uint32_t> where;
     static thread_local std::vector<CachedHit> cachedHits;
     static thread_local std::unique_ptr<bool[]> cachedFound;
     static thread_local size_t foundCapacity = 0;
-    batch.clear();
-    where.clear();
     for (size_t i = 0; i < count; ++i) {
         const ExtensionQuery& q = queries[i];
-        if (cached(q.bounce, q.specular, q.ng)) {
+        if (!cached(q.bounce, q.specular, q.ng))
+            found[i] = m_exact.nextVertex(q.p, q.ng, q.dir, q.bounce, q.specular, q.u, &hits[i]);
+    }
+    for (int kind = 0; kind < 2; ++kind) {
+        const bool paper = kind == 1;
+        batch.clear();
+        where.clear();
+        for (size_t i = 0; i < count; ++i) {
+            const ExtensionQuery& q = queries[i];
+            if (!cached(q.bounce, q.specular, q.ng)) continue;
+            const bool wantsPaper =
+                paperOnly || q.bounce >= m_settings.fromBounce + m_settings.checkedBounces;
+            if (wantsPaper != paper) continue;
             batch.push_back({q.p, q.ng, q.dir, q.u});
             where.push_back(uint32_t(i));
-        } else {
-            found[i] = m_exact.nextVertex(q.p, q.ng, q.dir, q.bounce, q.specular, q.u, &hits[i]);
         }
+        if (batch.empty()) continue;
+        cachedHits.resize(batch.size());
+        if (foundCapacity < batch.size()) {
+            cachedFound.reset(new bool[batch.size()]);
+            foundCapacity = batch.size();
+        }
+        const auto start = std::chrono::steady_clock::now();
+        m_extender.snapBatch(batch.data(), batch.size(), cachedHits.data(), cachedFound.get(), paper);
+        float* credit = tally();
+        uint64_t exactAnswers = 0;
+        for (size_t j = 0; j < batch.size(); ++j) {
+            const uint32_t i = where[j];
+            found[i] = cachedFound[j];
+            exactAnswers += found[i] && cachedHits[j].record == kInvalidId;
+            if (found[i])
+                toSurfaceHit(queries[i].p, queries[i].bounce, cachedHits[j], credit, &hits[i]);
+        }
+        LookupStats& stats = m_stats.local();
+        stats.extensions += batch.size();
+        stats.extensionsExact += exactAnswers;
+        stats.extensionSeconds +=
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     }
-    if (batch.empty()) return;
-    cachedHits.resize(batch.size());
-    if (foundCapacity < batch.size()) {
-        cachedFound.reset(new bool[batch.size()]);
-        foundCapacity = batch.size();
-    }
-    const auto start = std::chrono::steady_clock::now();
-    m_extender.snapBatch(batch.data(), batch.size(), cachedHits.data(), cachedFound.get(), paper);
-    float* credit = tally();
-    uint64_t exactAnswers = 0;
-    for (size_t j = 0; j < batch.size(); ++j) {
-        const uint32_t i = where[j];
-        found[i] = cachedFound[j];
-        exactAnswers += found[i] && cachedHits[j].record == kInvalidId;
-        if (found[i])
-            toSurfaceHit(queries[i].p, queries[i].bounce, cachedHits[j], credit, &hits[i]);
-    }
-    LookupStats& stats = m_stats.local();
-    stats.extensions += batch.size();
-    stats.extensionsExact += exactAnswers;
-    stats.extensionSeconds +=
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 bool CacheBackend::cachedShadow(int bounce) const {
@@ -138,7 +147,7 @@ float CacheBackend::answerShadow(const ShadowQuery& q, const ShadowLookup& l, bo
 float CacheBackend::lightVisibility(const ShadowQuery& q) const {
     if (!cachedShadow(q.bounce)) return m_exact.lightVisibility(q);
     uint32_t slot = kInvalidId, serial = 0;
-    if (!m_grid.pickNearestRay(q.p, q.ng, q.wi, &slot, &serial)) slot = kInvalidId;
+    if (!m_grid.pick(q.p, q.ng, q.wi, q.u, &slot, &serial)) slot = kInvalidId;
     bool exact;
     return answerShadow(q, prepareShadow(q, slot, serial), &exact);
 }
@@ -173,7 +182,7 @@ void CacheBackend::lightVisibilities(const ShadowQuery* queries, size_t count,
         }
         for (size_t i = 0; i < n; ++i) {
             const ShadowQuery& q = queries[index[i]];
-            if (!m_grid.pickNearestRay(q.p, q.ng, q.wi, &slot[i], &serial[i])) slot[i] = kInvalidId;
+            if (!m_grid.pick(q.p, q.ng, q.wi, q.u, &slot[i], &serial[i])) slot[i] = kInvalidId;
         }
         for (size_t i = 0; i < n; ++i)
             if (slot[i] != kInvalidId) m_cache.prefetchRecord(slot[i]);

@@ -16,6 +16,12 @@ namespace viscache {
 struct CacheBackendSettings {
     int fromBounce = 2;                   ///< extensions with this many bounces or more use the cache
     LookupMode lookup = LookupMode::kSnap;  ///< kOracle: every cache lookup is an exact ray
+    /// kSnap: the first this many cached bounces are checked snaps, deeper ones snap as the
+    /// paper does (kSnapPaper). The first cached vertex carries the most light, and a
+    /// checked snap costs three times the paper's: on bedroom and classroom, checking the
+    /// first only kept the bias targets of issue 14 at 1.2x `path`'s speed, where checking
+    /// all ran at 0.9x.
+    int checkedBounces = 1;
     bool shadowRays = true;               ///< light samples of cached vertices use the cache too
 };
 
@@ -50,9 +56,9 @@ public:
 
     bool nextVertex(Vec3 p, Vec3 ng, Vec3 dir, int bounce, bool specular, float u,
                     SurfaceHit* hit) const override;
-    /// From cached vertices: of the 3 records with the highest w whose map captures the
-    /// light's direction, the one nearest the shadow ray answers (RecordGrid::pickNearestRay:
-    /// its parallax against occluders near the vertex is the smallest of the three).
+    /// From cached vertices: one of the 3 records with the highest w, picked with
+    /// probability proportional to w among those whose map captures the light's direction,
+    /// answers (an unbiased estimate of their w-weighted mean, at a third of the lookups).
     /// Towards an area light it answers by the texels' meshes (recordReachesMesh, SPEC 7),
     /// towards other lights by depth (recordSees).
     float lightVisibility(const ShadowQuery& q) const override;
