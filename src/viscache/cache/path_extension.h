@@ -73,9 +73,9 @@ public:
     static constexpr float kMinPlaneCosine = 0.05f;
     /// ... and only this many times its parallax and footprint away from the texel's point.
     static constexpr float kPlaneReach = 4.0f;
-    /// How far the vertex may lie off the checking texel's plane, relative to its distance
-    /// from the record: the half-float distances' rounding, and the curvature of a surface
-    /// over about a texel.
+    /// How far along the ray the checking texel's plane may lie from the vertex, relative to
+    /// the vertex's distance from the record: the half-float distances' rounding, and the
+    /// curvature of a surface over about a texel.
     static constexpr float kCheckTolerance = 0.01f;
     /// Largest relative rounding of a half-float distance (half of its 2^-10 ulp).
     static constexpr float kHalfRounding = 1.0f / 2048.0f;
