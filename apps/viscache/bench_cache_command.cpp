@@ -284,22 +284,6 @@ int runBenchThroughput(const BenchCacheOptions& o) {
             within += distance(embreeP[i], snapHits[i].surface.p) <
                       0.05f * distance(vertices[i].p, embreeP[i]) + 1e-3f;
         }
-        {
-            size_t hitEsc = 0, escHit = 0, far = 0, farExact = 0;
-            for (size_t i = 0; i < n; ++i) {
-                if (embreeHit[i] && !snapFound[i]) ++hitEsc;
-                if (!embreeHit[i] && snapFound[i]) ++escHit;
-                if (embreeHit[i] && snapFound[i] && !(distance(embreeP[i], snapHits[i].surface.p) < 0.05f * distance(vertices[i].p, embreeP[i]) + 1e-3f)) { ++far; farExact += snapHits[i].record == kInvalidId;
-                    static int shown = 0;
-                    if (!paper && shown++ < 25) {
-                        const PathVertex& v = vertices[i];
-                        const Record& r = cache.record(snapHits[i].record);
-                        fprintf(stderr, "FAR x=(%.3f %.3f %.3f) d=(%.3f %.3f %.3f) exact=(%.3f %.3f %.3f) t=%.3f snap=(%.3f %.3f %.3f) t=%.3f rec=(%.3f %.3f %.3f) dist %.3f ns=(%.2f %.2f %.2f) mesh %u vs %u\n", v.p.x, v.p.y, v.p.z, v.next.x, v.next.y, v.next.z, embreeP[i].x, embreeP[i].y, embreeP[i].z, distance(v.p, embreeP[i]), snapHits[i].surface.p.x, snapHits[i].surface.p.y, snapHits[i].surface.p.z, distance(v.p, snapHits[i].surface.p), r.p.x, r.p.y, r.p.z, distance(r.p, v.p), snapHits[i].surface.ns.x, snapHits[i].surface.ns.y, snapHits[i].surface.ns.z, snapHits[i].surface.meshId, 0u);
-                    }
-                }
-            }
-            fprintf(stderr, "paper=%d exactHit-snapEscape %.4f exactEscape-snapHit %.4f far %.4f (of which exact %.4f)\n", int(paper), hitEsc*1.0/n, escHit*1.0/n, far*1.0/n, farExact*1.0/n);
-        }
         run.exactFraction = double(exact) / double(n);
         run.within5 = bothHit ? double(within) / double(bothHit) : 0.0;
         return run;
