@@ -124,3 +124,10 @@ add_test(NAME cli_bench_ir_writes_its_images
         grep -q '\"speedup_bound_vs_shadowmap\"' \"$1/cli_bench_ir/report.json\""
         $<TARGET_FILE:viscache> ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(cli_bench_ir_writes_its_images PROPERTIES LABELS fast)
+# bench throughput: path extensions and light samples, Embree's and the cache's, in one report.
+add_test(NAME cli_bench_throughput_reports_light_samples
+    COMMAND sh -c "set -e; rm -f \"$1/cli_bench_throughput.json\"
+        \"$0\" bench throughput --records 100 --map-res 16 --vertices 4000 --repetitions 1 --quiet --json \"$1/cli_bench_throughput.json\"
+        for k in ratio_snap ratio_light_sample embree_shadow light_sample light_sample_agreement; do grep -q \"\\\"$k\\\"\" \"$1/cli_bench_throughput.json\"; done"
+        $<TARGET_FILE:viscache> ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli_bench_throughput_reports_light_samples PROPERTIES LABELS fast)

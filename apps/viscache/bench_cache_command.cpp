@@ -15,6 +15,9 @@
 #include "viscache/cache/query.h"
 #include "viscache/cache/record_grid.h"
 #include "viscache/cache/refinement.h"
+#include "viscache/render/cache_backend.h"
+#include "viscache/scene/light_sampler.h"
+#include "viscache/util/rng.h"
 #include "viscache/util/error.h"
 #include "viscache/util/log.h"
 #include "viscache/util/threads.h"
@@ -210,6 +213,63 @@ double medianSeconds(int repetitions, Work&& work) {
     return median(seconds);
 }
 
+/// Cached light samples against Embree's shadow rays on the same light samples: one per path
+/// vertex (a light picked by power, a point on it, as the path tracer samples them), those
+/// below the vertex's surface left out as the path tracer leaves them out.
+struct LightSampleRun {
+    size_t samples = 0;
+    double embreeSeconds = 0, cacheSeconds = 0;
+    double exactFraction = 0;  ///< of the cached ones, answered by an exact ray after all
+    double agreement = 0;      ///< fraction whose cached answer rounds to the exact one
+};
+
+LightSampleRun runLightSamples(const EmbreeScene& accel, VisibilityCache& cache,
+                               const RecordGrid& grid, const std::vector<PathVertex>& vertices,
+                               int repetitions) {
+    LightSampleRun run;
+    const Scene& scene = accel.scene();
+    if (scene.lights.empty()) return run;
+    const LightSampler sampler(scene.lights);
+    std::vector<ShadowQuery> queries;
+    queries.reserve(vertices.size());
+    for (size_t i = 0; i < vertices.size(); ++i) {
+        Rng rng(hashSeed(i, 0x5a4d));
+        float pmf = 0.0f;
+        const size_t light = sampler.sampleIndex(rng.nextFloat(), &pmf);
+        if (!(pmf > 0.0f)) continue;
+        const PathVertex& v = vertices[i];
+        auto ls = scene.lights[light]->sampleLi(v.p, rng.next2D());
+        if (!ls || !(ls->pdf > 0.0f) || dot(ls->wi, v.n) <= 0.0f) continue;
+        queries.push_back({v.p, v.n, ls->wi, int(v.depth), ls->distance, rng.nextFloat(),
+                           uint32_t(light)});
+    }
+    run.samples = queries.size();
+    if (queries.empty()) return run;
+    const size_t n = queries.size();
+    std::vector<float> exact(n), cached(n);
+    const ExactVisibility embree(accel);
+    run.embreeSeconds = medianSeconds(repetitions, [&] {
+        tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 1024), [&](const auto& r) {
+            for (size_t i = r.begin(); i < r.end(); ++i) exact[i] = embree.lightVisibility(queries[i]);
+        });
+    });
+    CacheBackendSettings settings;
+    settings.fromBounce = 1;
+    const CacheBackend backend(accel, cache, grid, settings);
+    // In batches of a tile's size, as cache-path asks them.
+    run.cacheSeconds = medianSeconds(repetitions, [&] {
+        tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 256), [&](const auto& r) {
+            backend.lightVisibilities(&queries[r.begin()], r.size(), &cached[r.begin()]);
+        });
+    });
+    const LookupStats stats = backend.lookupStats();
+    run.exactFraction = stats.lightSamples ? double(stats.lightSamplesExact) / stats.lightSamples : 0;
+    size_t agree = 0;
+    for (size_t i = 0; i < n; ++i) agree += (cached[i] >= 0.5f) == (exact[i] >= 0.5f);
+    run.agreement = double(agree) / double(n);
+    return run;
+}
+
 int runBenchThroughput(const BenchCacheOptions& o) {
     auto threads = applyCommonOptions(o.common);
     auto setup = openScene(o.scene, o.common);
@@ -289,6 +349,8 @@ int runBenchThroughput(const BenchCacheOptions& o) {
         return run;
     };
     const SnapRun paper = snapRun(true);
+    const LightSampleRun light = runLightSamples(accel, cache, grid, vertices, o.repetitions);
+    const double lightMr = double(light.samples) * 1e-6;
     const SnapRun checked = snapRun(false);
     const double snap = checked.seconds;
     double march = cached(LookupMode::kMarch, marchHit, nullptr);
@@ -312,7 +374,14 @@ int runBenchThroughput(const BenchCacheOptions& o) {
         {"lookup_ns",
          {{"snap", 1e3 * workerThreads() / (mr / snap)},
           {"snap_paper", 1e3 * workerThreads() / (mr / paper.seconds)},
-          {"embree", 1e3 * workerThreads() / (mr / embree)}}},
+          {"embree", 1e3 * workerThreads() / (mr / embree)},
+          {"light_sample", light.samples ? 1e3 * workerThreads() * light.cacheSeconds / lightMr : 0.0},
+          {"embree_shadow",
+           light.samples ? 1e3 * workerThreads() * light.embreeSeconds / lightMr : 0.0}}},
+        {"light_samples", light.samples},
+        {"ratio_light_sample", light.cacheSeconds > 0 ? light.embreeSeconds / light.cacheSeconds : 0.0},
+        {"light_sample_bvh_fallback_fraction", light.exactFraction},
+        {"light_sample_agreement", light.agreement},
         {"snap_bvh_fallback_fraction", checked.exactFraction},
         {"snap_within_5_percent_of_exact", checked.within5},
         {"cache_snap_paper_mrays_s", mr / paper.seconds},
@@ -321,7 +390,8 @@ int runBenchThroughput(const BenchCacheOptions& o) {
         {"snap_paper_within_5_percent_of_exact", paper.within5},
         {"workload",
          "camera-path vertices (bounces 1-3) and their cosine-sampled directions; "
-         "every method returns position, shading normal, material and uv"},
+         "every method returns position, shading normal, material and uv; one light sample per "
+         "vertex (light by power, point on it) for Embree shadow rays and cached light samples"},
     };
     writeJsonReport(j, o.json);
     return 0;
