@@ -124,6 +124,16 @@ void EmbreeScene::fillHit(uint32_t meshId, uint32_t primId, Vec2 bary, float t,
     hit->lightId = mesh.lightId;
 }
 
+void EmbreeScene::prefetchAttributes(uint32_t meshId, uint32_t primId) const {
+    const TriangleMesh& mesh = m_scene.meshes[meshId];
+    const uint32_t* idx = &mesh.indices[3 * size_t(primId)];
+    for (int k = 0; k < 3; ++k) {
+        __builtin_prefetch(&mesh.positions[idx[k]]);
+        if (!mesh.normals.empty()) __builtin_prefetch(&mesh.normals[idx[k]]);
+        if (!mesh.uvs.empty()) __builtin_prefetch(&mesh.uvs[idx[k]]);
+    }
+}
+
 void EmbreeScene::shadingAt(uint32_t meshId, uint32_t primId, Vec2 bary, Vec3* ns,
                             Vec2* uv) const {
     const TriangleMesh& mesh = m_scene.meshes[meshId];
@@ -205,6 +215,14 @@ void EmbreeScene::intersectStream(const Ray* rays, size_t count, SurfaceHit* hit
     for (size_t begin = 0; begin < count; begin += kChunk) {
         size_t n = std::min(kChunk, count - begin);
         intersectDistances(rays + begin, n, t, mesh, prim, bary, coherent);
+        // The hits' triangles are in the meshes' own arrays, which Embree's traversal did
+        // not touch: request every triangle's indices, then its vertices' attributes, in
+        // loops of their own, so that the misses of the chunk overlap instead of stalling
+        // fillHit one triangle at a time.
+        for (size_t i = 0; i < n; ++i)
+            if (mesh[i] != kInvalidId) __builtin_prefetch(&m_scene.meshes[mesh[i]].indices[3 * size_t(prim[i])]);
+        for (size_t i = 0; i < n; ++i)
+            if (mesh[i] != kInvalidId) prefetchAttributes(mesh[i], prim[i]);
         for (size_t i = 0; i < n; ++i) {
             found[begin + i] = mesh[i] != kInvalidId;
             if (found[begin + i]) fillHit(mesh[i], prim[i], bary[i], t[i], &hits[begin + i]);

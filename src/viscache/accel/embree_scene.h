@@ -52,6 +52,9 @@ public:
     void intersectDistances(const Ray* rays, size_t count, float* t, uint32_t* meshId,
                             uint32_t* primId, Vec2* barycentrics, bool coherent) const;
 
+    /// Requests the vertex attributes that fillHit and shadingAt will read for a triangle
+    /// (reads its indices: prefetch those first where they may be cold).
+    void prefetchAttributes(uint32_t meshId, uint32_t primId) const;
     /// Completes a hit from its mesh, triangle and barycentrics (Embree's u, v).
     void fillHit(uint32_t meshId, uint32_t primId, Vec2 barycentrics, float t,
                  SurfaceHit* hit) const;

@@ -62,7 +62,7 @@ void CacheBackend::nextVertices(const ExtensionQuery* queries, size_t count, Sur
     const bool paperOnly = m_settings.lookup == LookupMode::kSnapPaper;
     if (m_settings.lookup != LookupMode::kSnap && !paperOnly)
         return VisibilityBackend::nextVertices(queries, count, hits, found);
-    // Exact ones at once; the cached ones gathered into snap batches, checked snaps and the
+    // Exact ones as one stream; the cached ones gathered into snap batches, checked snaps and the
     // paper's apart. The scratch arrays live on the thread: this runs once per bounce of
     // every tile.
     static thread_local std::vector<PathExtender::Query> batch;
@@ -70,10 +70,27 @@ void CacheBackend::nextVertices(const ExtensionQuery* queries, size_t count, Sur
     static thread_local std::vector<CachedHit> cachedHits;
     static thread_local std::unique_ptr<bool[]> cachedFound;
     static thread_local size_t foundCapacity = 0;
-    for (size_t i = 0; i < count; ++i) {
-        const ExtensionQuery& q = queries[i];
-        if (!cached(q.bounce, q.specular, q.ng))
-            found[i] = m_exact.nextVertex(q.p, q.ng, q.dir, q.bounce, q.specular, q.u, &hits[i]);
+    static thread_local std::vector<ExtensionQuery> exactQueries;
+    static thread_local std::vector<SurfaceHit> exactHits;
+    exactQueries.clear();
+    where.clear();
+    for (size_t i = 0; i < count; ++i)
+        if (!cached(queries[i].bounce, queries[i].specular, queries[i].ng)) {
+            exactQueries.push_back(queries[i]);
+            where.push_back(uint32_t(i));
+        }
+    if (!exactQueries.empty()) {
+        exactHits.resize(exactQueries.size());
+        if (foundCapacity < exactQueries.size()) {
+            cachedFound.reset(new bool[exactQueries.size()]);
+            foundCapacity = exactQueries.size();
+        }
+        m_exact.nextVertices(exactQueries.data(), exactQueries.size(), exactHits.data(),
+                             cachedFound.get());
+        for (size_t j = 0; j < where.size(); ++j) {
+            found[where[j]] = cachedFound[j];
+            if (cachedFound[j]) hits[where[j]] = exactHits[j];
+        }
     }
     for (int kind = 0; kind < 2; ++kind) {
         const bool paper = kind == 1;

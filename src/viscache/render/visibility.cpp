@@ -1,5 +1,7 @@
 #include "viscache/render/visibility.h"
 
+#include <algorithm>
+
 namespace viscache {
 
 void VisibilityBackend::nextVertices(const ExtensionQuery* queries, size_t count, SurfaceHit* hits,
@@ -18,6 +20,21 @@ void VisibilityBackend::lightVisibilities(const ShadowQuery* queries, size_t cou
 bool ExactVisibility::nextVertex(Vec3 p, Vec3 ng, Vec3 dir, int, bool, float,
                                  SurfaceHit* hit) const {
     return m_accel.intersect(Ray{m_accel.offsetOrigin(p, ng, dir), dir}, hit);
+}
+
+void ExactVisibility::nextVertices(const ExtensionQuery* queries, size_t count, SurfaceHit* hits,
+                                   bool* found) const {
+    // As a stream: EmbreeScene completes the hits of a chunk together (see intersectStream).
+    constexpr size_t kChunk = 256;
+    Ray rays[kChunk];
+    for (size_t begin = 0; begin < count; begin += kChunk) {
+        const size_t n = std::min(kChunk, count - begin);
+        for (size_t i = 0; i < n; ++i) {
+            const ExtensionQuery& q = queries[begin + i];
+            rays[i] = Ray{m_accel.offsetOrigin(q.p, q.ng, q.dir), q.dir};
+        }
+        m_accel.intersectStream(rays, n, hits + begin, found + begin, /*coherent=*/false);
+    }
 }
 
 float ExactVisibility::lightVisibility(const ShadowQuery& q) const {

@@ -56,6 +56,9 @@ public:
     bool nextVertex(Vec3 p, Vec3 ng, Vec3 dir, int bounce, bool specular, float u,
                     SurfaceHit* hit) const override;
     float lightVisibility(const ShadowQuery& q) const override;
+    /// The batch's rays as one stream, their hits completed together.
+    void nextVertices(const ExtensionQuery* queries, size_t count, SurfaceHit* hits,
+                      bool* found) const override;
 
 private:
     const EmbreeScene& m_accel;
