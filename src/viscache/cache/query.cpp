@@ -35,27 +35,22 @@ CachedVisibility cachedVisibility(const VisibilityCache& cache, Vec3 covered, Ve
     return result;
 }
 
-int recordLookupRows(const VisibilityCache& cache, uint32_t slot, Vec3 target, bool texels,
+int recordLookupRows(const VisibilityCache& cache, uint32_t slot, Vec3 target,
                      const void** rows) {
     const MapLayout& layout = cache.layout();
     const int R = layout.resolution();
     const Record& r = cache.record(slot);
     Vec3 local = r.frame.toLocal(target - r.p);
     if (!(local.z > 0.0f)) return 0;
-    // The two rows of mapSees' 2x2 texels (see there).
+    // The two rows of mapSees' 2x2 texels (see there); the padded copy has both rows,
+    // stored or not.
     Vec2 uv = paraboloid::fromDirection(normalize(local));
     int x = clamp(int((uv.x + 1.0f) * 0.5f * float(R)), 0, R - 1);
     int y = clamp(int((uv.y + 1.0f) * 0.5f * float(R) - 0.5f), 0, R - 2);
-    if (!texels) {  // the padded copy: both rows are there, stored or not
-        const DistanceMap map = cache.distanceMap(slot);
-        rows[0] = &map.base[layout.paddedIndex(x, y)];
-        rows[1] = &map.base[layout.paddedIndex(x, y + 1)];
-        return 2;
-    }
-    int count = 0;
-    for (int row = y; row <= y + 1; ++row)
-        if (int32_t t = layout.index(x, row); t >= 0) rows[count++] = &cache.texels(slot)[t];
-    return count;
+    const DistanceMap map = cache.distanceMap(slot);
+    rows[0] = &map.base[layout.paddedIndex(x, y)];
+    rows[1] = &map.base[layout.paddedIndex(x, y + 1)];
+    return 2;
 }
 
 CachedVisibility cachedVisibilityBothEnds(const VisibilityCache& cache, Vec3 a, Vec3 aN, Vec3 b,

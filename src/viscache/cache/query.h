@@ -125,20 +125,34 @@ void mapSeesBatch(const MapLayout& layout, DistanceMap map, Vec3 origin, const F
                   const TargetBatch& targets, float* out);
 
 
-/// How far the light sample `target` on mesh `lightMesh` is reached from record `slot`, in
-/// [0, 1] (SPEC 7's shadow test of cached vertices towards area lights): over the 2x2
-/// texels around the direction, with bilinear weights, a texel reaches the light where it
-/// sees the light's own mesh, or a surface not nearer than the target. No depth bias: the
-/// mesh tells a window frame just in front of a light quad from the quad, which a tolerance
-/// relative to the distance cannot. Negative if the map does not capture the direction.
-inline float recordReachesMesh(const VisibilityCache& cache, uint32_t slot, Vec3 target,
-                               uint32_t lightMesh) {
+/// Where a record's map is read for recordReachesMesh: the (up to) 2x2 texels around the
+/// direction towards the target with their bilinear weights, and the distance a texel
+/// must reach. Computed apart from the answer so that callers can request the texels
+/// (prefetch) between the two, and project once.
+struct MeshFootprint {
+    const Texel* texel[4];
+    float weight[4];
+    int count = 0;             ///< texels in the footprint; 0 with `missed` false: none needed
+    uint16_t nearestBits = 0;  ///< half bits of the target's distance, rounded down
+    bool missed = false;       ///< the map does not capture the direction
+    float answer = -1.0f;      ///< the answer where no texel is needed (target at the record)
+};
+
+/// The footprint of `target` in record `slot`'s map (see recordReachesMesh).
+inline MeshFootprint meshFootprint(const VisibilityCache& cache, uint32_t slot, Vec3 target) {
+    MeshFootprint f;
     const Record& r = cache.record(slot);
     const Vec3 offset = target - r.p;
     const float dist = length(offset);
-    if (!(dist > 0.0f)) return 1.0f;
+    if (!(dist > 0.0f)) {
+        f.answer = 1.0f;
+        return f;
+    }
     const Vec3 local = r.frame.toLocal(offset / dist);
-    if (local.z < 0.0f) return -1.0f;
+    if (local.z < 0.0f) {
+        f.missed = true;
+        return f;
+    }
     const MapLayout& layout = cache.layout();
     const int R = layout.resolution();
     const Vec2 uv = paraboloid::fromDirection(local);
@@ -146,12 +160,8 @@ inline float recordReachesMesh(const VisibilityCache& cache, uint32_t slot, Vec3
                 fy = (uv.y + 1.0f) * 0.5f * float(R) - 0.5f;
     const int x0 = int(std::floor(fx)), y0 = int(std::floor(fy));
     const float tx = fx - float(x0), ty = fy - float(y0);
-    const uint16_t nearest = uint16_t(detail::halfBitsAtMost(dist));
+    f.nearestBits = uint16_t(detail::halfBitsAtMost(dist));
     const Texel* texels = cache.texels(slot);
-    auto reaches = [&](const Texel& t) {
-        return t.mesh == lightMesh || t.distance.bits() >= nearest;
-    };
-    float visible = 0.0f, total = 0.0f;
     for (int dy = 0; dy < 2; ++dy) {
         const int iy = y0 + dy;
         if (unsigned(iy) >= unsigned(R)) continue;
@@ -160,16 +170,49 @@ inline float recordReachesMesh(const VisibilityCache& cache, uint32_t slot, Vec3
         for (int dx = 0; dx < 2; ++dx) {
             const int ix = x0 + dx;
             if (ix < row.begin || ix >= row.end) continue;
-            const float w = (dx ? tx : 1.0f - tx) * wy;
-            total += w;
-            if (reaches(texels[row.offset + uint32_t(ix - row.begin)])) visible += w;
+            f.texel[f.count] = &texels[row.offset + uint32_t(ix - row.begin)];
+            f.weight[f.count++] = (dx ? tx : 1.0f - tx) * wy;
         }
     }
+    float total = 0.0f;
+    for (int k = 0; k < f.count; ++k) total += f.weight[k];
     if (total <= 0.0f) {  // at the very rim: the nearest stored texel alone (as mapSees)
         const int32_t texel = layout.indexOf(local);
-        return texel < 0 ? -1.0f : float(reaches(texels[texel]));
+        if (texel < 0) {
+            f.missed = true;
+            f.count = 0;
+            return f;
+        }
+        f.texel[0] = &texels[texel];
+        f.weight[0] = 1.0f;
+        f.count = 1;
+        return f;
     }
-    return visible / total;
+    for (int k = 0; k < f.count; ++k) f.weight[k] /= total;
+    return f;
+}
+
+/// recordReachesMesh's answer from its footprint: reads the footprint's texels.
+inline float footprintReaches(const MeshFootprint& f, uint32_t lightMesh) {
+    if (f.missed) return -1.0f;
+    if (f.count == 0) return f.answer;
+    float visible = 0.0f;
+    for (int k = 0; k < f.count; ++k) {
+        const Texel& t = *f.texel[k];
+        if (t.mesh == lightMesh || t.distance.bits() >= f.nearestBits) visible += f.weight[k];
+    }
+    return visible;
+}
+
+/// How far the light sample `target` on mesh `lightMesh` is reached from record `slot`, in
+/// [0, 1] (SPEC 7's shadow test of cached vertices towards area lights): over the 2x2
+/// texels around the direction, with bilinear weights, a texel reaches the light where it
+/// sees the light's own mesh, or a surface not nearer than the target. No depth bias: the
+/// mesh tells a window frame just in front of a light quad from the quad, which a tolerance
+/// relative to the distance cannot. Negative if the map does not capture the direction.
+inline float recordReachesMesh(const VisibilityCache& cache, uint32_t slot, Vec3 target,
+                               uint32_t lightMesh) {
+    return footprintReaches(meshFootprint(cache, slot, target), lightMesh);
 }
 
 /// Most points of a ray that a record checks besides its end (rayCheckPoints).
@@ -290,10 +333,10 @@ struct CachedVisibility {
 CachedVisibility cachedVisibility(const VisibilityCache& cache, Vec3 covered, Vec3 coveredN,
                                   Vec3 other, Vec3 otherN = {}, const RecordGrid* grid = nullptr);
 
-/// Where the (up to 2) rows start that recordSees(cache, slot, target) will read (its
-/// distance copy), or recordReachesMesh with `texels` (the 16-byte texels), for the caller
-/// to prefetch; returns how many. Reads the record.
-int recordLookupRows(const VisibilityCache& cache, uint32_t slot, Vec3 target, bool texels,
+/// Where the 2 rows start that recordSees(cache, slot, target) will read of the record's
+/// distance copy, for the caller to prefetch; returns how many (0 below the horizon).
+/// Reads the record.
+int recordLookupRows(const VisibilityCache& cache, uint32_t slot, Vec3 target,
                      const void** rows);
 
 /// Visibility between two points that both lie where the cache has records (path vertices,

@@ -143,18 +143,22 @@ CacheBackend::ShadowLookup CacheBackend::prepareShadow(const ShadowQuery& q, uin
     if (slot == kInvalidId || !RecordGrid::candidateIsCurrent(m_cache, slot, serial)) return l;
     l.record = slot;
     l.lightMesh = lightMesh(q.light);
-    l.rowCount = recordLookupRows(m_cache, slot, l.target, l.lightMesh != kInvalidId, l.rows);
+    if (l.lightMesh != kInvalidId)
+        l.footprint = meshFootprint(m_cache, slot, l.target);
+    else
+        l.rowCount = recordLookupRows(m_cache, slot, l.target, l.rows);
     return l;
 }
 
 void CacheBackend::prefetchShadow(const ShadowLookup& l) const {
+    for (int k = 0; k < l.footprint.count; ++k) __builtin_prefetch(l.footprint.texel[k]);
     for (int k = 0; k < l.rowCount; ++k) __builtin_prefetch(l.rows[k]);
 }
 
 float CacheBackend::answerShadow(const ShadowQuery& q, const ShadowLookup& l, bool* exact) const {
     float v = -1.0f;
     if (l.record != kInvalidId) {
-        v = l.lightMesh != kInvalidId ? recordReachesMesh(m_cache, l.record, l.target, l.lightMesh)
+        v = l.lightMesh != kInvalidId ? footprintReaches(l.footprint, l.lightMesh)
                                       : recordSees(m_cache, l.record, l.target);
     }
     *exact = !(v >= 0.0f);

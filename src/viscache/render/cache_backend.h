@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "viscache/cache/path_extension.h"
+#include "viscache/cache/query.h"
 #include "viscache/cache/record_grid.h"
 #include "viscache/render/visibility.h"
 
@@ -80,7 +81,8 @@ private:
         uint32_t record = kInvalidId;
         uint32_t lightMesh = kInvalidId;  // the light's mesh (the texels' mesh test)
         Vec3 target;
-        const void* rows[2];
+        MeshFootprint footprint;          // towards an area light: the texels it reads
+        const void* rows[2];              // towards other lights: the distance rows
         int rowCount = 0;
     };
     /// The lookup of `q` from the grid's pick (`slot`, `serial`; kInvalidId for none);
