@@ -197,8 +197,13 @@ int runRender(const RenderOptions& o) {
             const LookupStats l = cachePath->lookupStats();
             auto perLookup = [](double seconds, uint64_t n) { return n ? 1e9 * seconds / double(n) : 0.0; };
             auto share = [](uint64_t part, uint64_t n) { return n ? double(part) / double(n) : 0.0; };
-            j["lookup_ns"] = {{"extension", perLookup(l.extensionSeconds, l.extensions)},
-                              {"light_sample", perLookup(l.lightSeconds, l.lightSamples)}};
+            j["lookup_ns"] = {
+                {"extension", perLookup(l.extensionSeconds, l.extensions)},
+                // The two kinds of snap apart (bench throughput's snap and snap_paper).
+                {"extension_checked", perLookup(l.checkedSeconds, l.checkedExtensions)},
+                {"extension_paper", perLookup(l.extensionSeconds - l.checkedSeconds,
+                                              l.extensions - l.checkedExtensions)},
+                {"light_sample", perLookup(l.lightSeconds, l.lightSamples)}};
             j["lookups"] = {{"extensions", l.extensions},
                             {"extensions_exact_fraction", share(l.extensionsExact, l.extensions)},
                             {"light_samples", l.lightSamples},

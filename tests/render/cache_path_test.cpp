@@ -134,6 +134,10 @@ TEST(CachePath, FlushedUtilityIsOneOverBouncePerCachedVertex) {
     EXPECT_EQ(stats.extensions, uint64_t(kBatches) * kBatch);
     EXPECT_EQ(stats.extensionsExact, exactAnswers);
     EXPECT_GT(stats.extensionSeconds, 0.0);
+    // Bounce 1 (every third query) is the checked one, timed apart as well.
+    EXPECT_EQ(stats.checkedExtensions, uint64_t(kBatches) * ((kBatch + 2) / 3));
+    EXPECT_GT(stats.checkedSeconds, 0.0);
+    EXPECT_LT(stats.checkedSeconds, stats.extensionSeconds);
     EXPECT_EQ(stats.lightSamples, 0u);
 }
 

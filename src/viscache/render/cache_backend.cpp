@@ -123,10 +123,15 @@ void CacheBackend::nextVertices(const ExtensionQuery* queries, size_t count, Sur
                 toSurfaceHit(queries[i].p, queries[i].bounce, cachedHits[j], credit, &hits[i]);
         }
         LookupStats& stats = m_stats.local();
+        const double seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         stats.extensions += batch.size();
         stats.extensionsExact += exactAnswers;
-        stats.extensionSeconds +=
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        stats.extensionSeconds += seconds;
+        if (!paper) {
+            stats.checkedExtensions += batch.size();
+            stats.checkedSeconds += seconds;
+        }
     }
 }
 
@@ -233,6 +238,8 @@ LookupStats& LookupStats::operator+=(const LookupStats& o) {
     extensions += o.extensions;
     extensionsExact += o.extensionsExact;
     extensionSeconds += o.extensionSeconds;
+    checkedExtensions += o.checkedExtensions;
+    checkedSeconds += o.checkedSeconds;
     lightSamples += o.lightSamples;
     lightSamplesExact += o.lightSamplesExact;
     lightSeconds += o.lightSeconds;

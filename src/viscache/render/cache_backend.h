@@ -33,6 +33,8 @@ struct LookupStats {
     uint64_t extensions = 0;         ///< path extensions asked of the cache
     uint64_t extensionsExact = 0;    ///< of those, answered by an exact ray after all
     double extensionSeconds = 0;     ///< thread time answering them
+    uint64_t checkedExtensions = 0;  ///< of the extensions, those answered by checked snaps
+    double checkedSeconds = 0;       ///< of the thread time, theirs
     uint64_t lightSamples = 0;       ///< light samples tested through the cache
     uint64_t lightSamplesExact = 0;  ///< of those, answered by an exact ray after all
     double lightSeconds = 0;         ///< thread time answering them
