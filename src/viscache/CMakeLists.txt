@@ -56,6 +56,7 @@ add_library(viscache_lib
     cache/map_renderer.cpp
     cache/neighbours.cpp
     cache/correlation.cpp
+    cache/correlation_lanes.cpp
     cache/importance.cpp
     cache/placement.cpp
     cache/refinement.cpp
@@ -96,3 +97,7 @@ set_source_files_properties(render/instant_radiosity.cpp render/ir_shading.cpp
     render/record_answers.cpp
     cache/record_grid.cpp
     PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
+# correlation() in lanes must count what the scalar CorrelationEstimator::agreement counts
+# (a test holds it to that): no fused multiply-adds in either, whatever the target has.
+set_source_files_properties(cache/correlation.cpp cache/correlation_lanes.cpp
+    PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "support/cache_config.h"
+#include "support/cornell_cache.h"
 #include "support/scene_factories.h"
 #include "viscache/accel/embree_scene.h"
 #include "viscache/cache/map_renderer.h"
@@ -64,6 +65,31 @@ TEST(Correlation, RecordsOnTheTwoSidesOfAThinWallDoNot) {
     // straddling the wall's foot.
     EXPECT_LT(t.estimator.agreement(t.cache, t.a, t.b), 0.05f);
     EXPECT_LT(t.estimator.agreement(t.cache, t.b, t.a), 0.05f);
+}
+
+// correlation() counts in vector lanes what agreement() counts one direction at a time: the
+// same operations in the same order, so the same count for every record and neighbour, at
+// map resolutions whose disc rows end anywhere in a vector.
+TEST(Correlation, LanesCountAsTheReferenceDoes) {
+    for (int resolution : {64, 37}) {
+        test::CornellBoxCache c(32, 300, resolution, 5);
+        CorrelationEstimator estimator(c.cache.layout());
+        int pairs = 0;
+        for (uint32_t s : c.cache.liveSlots()) {
+            float sum = 0.0f;
+            int count = 0;
+            for (uint32_t n : c.cache.record(s).neighbours) {
+                if (n == kInvalidId || !c.cache.alive(n)) continue;
+                sum += estimator.agreement(c.cache, s, n);
+                ++count;
+            }
+            pairs += count;
+            const float expected = count ? sum / float(count) : 0.0f;
+            ASSERT_EQ(estimator.correlation(c.cache, s), expected)
+                << "record " << s << " at resolution " << resolution;
+        }
+        EXPECT_GT(pairs, 600);
+    }
 }
 
 TEST(Correlation, DirectionsAreStratifiedOverTheHemisphere) {

@@ -60,13 +60,51 @@ float CorrelationEstimator::agreement(const VisibilityCache& cache, uint32_t a, 
     return float(agree) / float(m_directions.size());
 }
 
+void CorrelationEstimator::see(const VisibilityCache& cache, uint32_t slot, SeenPoints* out) const {
+    const Record& r = cache.record(slot);
+    if (m_texels.size() != m_directions.size() || m_resolution != cache.layout().resolution())
+        throw Error("CorrelationEstimator used with a cache of another map resolution");
+    const Texel* map = cache.texels(slot);
+    // Whole vectors of the widest lanes a target may have (AVX-512: 16 floats), and more.
+    constexpr size_t kPad = 64;
+    const size_t n = m_directions.size(), padded = (n + kPad - 1) / kPad * kPad;
+    for (std::vector<float>* v : {&out->x, &out->y, &out->z, &out->nx, &out->ny, &out->nz,
+                                  &out->dx, &out->dy, &out->dz, &out->t})
+        v->assign(padded, 0.0f);
+    out->count = n;
+    for (size_t k = 0; k < n; ++k) {
+        // As agreement() computes them, operation for operation.
+        const float t = float(map[m_texels[k]].distance);
+        const Vec3 d = r.frame.toWorld(m_directions[k]);
+        out->dx[k] = d.x;
+        out->dy[k] = d.y;
+        out->dz[k] = d.z;
+        out->t[k] = t;
+        if (std::isinf(t)) continue;
+        const Vec3 x = r.p + d * t;
+        const Vec3 nx = faceForward(decodeOctahedralDirection(map[m_texels[k]].normal), -d);
+        out->x[k] = x.x;
+        out->y[k] = x.y;
+        out->z[k] = x.z;
+        out->nx[k] = nx.x;
+        out->ny[k] = nx.y;
+        out->nz[k] = nx.z;
+    }
+}
+
 float CorrelationEstimator::correlation(const VisibilityCache& cache, uint32_t slot) const {
     const Record& r = cache.record(slot);
+    static thread_local SeenPoints seen;
+    bool seenReady = false;
     float sum = 0.0f;
     int count = 0;
     for (uint32_t n : r.neighbours) {
         if (n == kInvalidId || !cache.alive(n)) continue;
-        sum += agreement(cache, slot, n);
+        if (!seenReady) {
+            see(cache, slot, &seen);
+            seenReady = true;
+        }
+        sum += float(detail::agreeingDirections(cache, n, seen)) / float(m_directions.size());
         ++count;
     }
     return count ? sum / float(count) : 0.0f;
