@@ -17,9 +17,9 @@
 #include "viscache/cache/refinement.h"
 #include "viscache/render/cache_backend.h"
 #include "viscache/scene/light_sampler.h"
-#include "viscache/util/rng.h"
 #include "viscache/util/error.h"
 #include "viscache/util/log.h"
+#include "viscache/util/rng.h"
 #include "viscache/util/threads.h"
 
 namespace viscache::cli {
@@ -162,7 +162,8 @@ int runBenchVisibility(const BenchCacheOptions& o) {
             answer[i] = bothEnds ? cachedVisibilityBothEnds(cache, a.p, a.n, b.p, b.n).visibility
                                  : cachedVisibility(cache, b.p, b.n, a.p, a.n).visibility;
         });
-        double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        double seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         size_t agree = 0, falseOccluded = 0, falseVisible = 0, uncovered = 0;
         for (size_t i = 0; i < pairs.size(); ++i) {
             uncovered += answer[i] < 0.0f;
@@ -192,9 +193,10 @@ int runBenchVisibility(const BenchCacheOptions& o) {
         {"uncovered", both["uncovered"]},
         {"both_ends", both},
         {"one_end", oneEnd},
-        {"query", "both_ends (the top-level keys): the mean of the answers of the 3 highest-w "
-                  "records near each endpoint; one_end: those near endpoint b only, as for a "
-                  "VPL; visibility >= 0.5 is visible; uncovered pairs count as visible"},
+        {"query",
+         "both_ends (the top-level keys): the mean of the answers of the 3 highest-w "
+         "records near each endpoint; one_end: those near endpoint b only, as for a "
+         "VPL; visibility >= 0.5 is visible; uncovered pairs count as visible"},
     };
     writeJsonReport(j, o.json);
     return 0;
@@ -240,8 +242,8 @@ LightSampleRun runLightSamples(const EmbreeScene& accel, VisibilityCache& cache,
         const PathVertex& v = vertices[i];
         auto ls = scene.lights[light]->sampleLi(v.p, rng.next2D());
         if (!ls || !(ls->pdf > 0.0f) || dot(ls->wi, v.n) <= 0.0f) continue;
-        queries.push_back({v.p, v.n, ls->wi, int(v.depth), ls->distance, rng.nextFloat(),
-                           uint32_t(light)});
+        queries.push_back(
+            {v.p, v.n, ls->wi, int(v.depth), ls->distance, rng.nextFloat(), uint32_t(light)});
     }
     run.samples = queries.size();
     if (queries.empty()) return run;
@@ -250,7 +252,8 @@ LightSampleRun runLightSamples(const EmbreeScene& accel, VisibilityCache& cache,
     const ExactVisibility embree(accel);
     run.embreeSeconds = medianSeconds(repetitions, [&] {
         tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 1024), [&](const auto& r) {
-            for (size_t i = r.begin(); i < r.end(); ++i) exact[i] = embree.lightVisibility(queries[i]);
+            for (size_t i = r.begin(); i < r.end(); ++i)
+                exact[i] = embree.lightVisibility(queries[i]);
         });
     });
     CacheBackendSettings settings;
@@ -263,7 +266,8 @@ LightSampleRun runLightSamples(const EmbreeScene& accel, VisibilityCache& cache,
         });
     });
     const LookupStats stats = backend.lookupStats();
-    run.exactFraction = stats.lightSamples ? double(stats.lightSamplesExact) / stats.lightSamples : 0;
+    run.exactFraction =
+        stats.lightSamples ? double(stats.lightSamplesExact) / stats.lightSamples : 0;
     size_t agree = 0;
     for (size_t i = 0; i < n; ++i) agree += (cached[i] >= 0.5f) == (exact[i] >= 0.5f);
     run.agreement = double(agree) / double(n);
@@ -295,7 +299,8 @@ int runBenchThroughput(const BenchCacheOptions& o) {
             for (size_t i = r.begin(); i < r.end(); ++i) {
                 const PathVertex& v = vertices[i];
                 SurfaceHit hit;
-                embreeHit[i] = accel.intersect(Ray{accel.offsetOrigin(v.p, v.n, v.next), v.next}, &hit);
+                embreeHit[i] =
+                    accel.intersect(Ray{accel.offsetOrigin(v.p, v.n, v.next), v.next}, &hit);
                 embreeP[i] = hit.p;
             }
         });
@@ -375,11 +380,13 @@ int runBenchThroughput(const BenchCacheOptions& o) {
          {{"snap", 1e3 * workerThreads() / (mr / snap)},
           {"snap_paper", 1e3 * workerThreads() / (mr / paper.seconds)},
           {"embree", 1e3 * workerThreads() / (mr / embree)},
-          {"light_sample", light.samples ? 1e3 * workerThreads() * light.cacheSeconds / lightMr : 0.0},
+          {"light_sample",
+           light.samples ? 1e3 * workerThreads() * light.cacheSeconds / lightMr : 0.0},
           {"embree_shadow",
            light.samples ? 1e3 * workerThreads() * light.embreeSeconds / lightMr : 0.0}}},
         {"light_samples", light.samples},
-        {"ratio_light_sample", light.cacheSeconds > 0 ? light.embreeSeconds / light.cacheSeconds : 0.0},
+        {"ratio_light_sample",
+         light.cacheSeconds > 0 ? light.embreeSeconds / light.cacheSeconds : 0.0},
         {"light_sample_bvh_fallback_fraction", light.exactFraction},
         {"light_sample_agreement", light.agreement},
         {"snap_bvh_fallback_fraction", checked.exactFraction},

@@ -220,7 +220,8 @@ void EmbreeScene::intersectStream(const Ray* rays, size_t count, SurfaceHit* hit
         // loops of their own, so that the misses of the chunk overlap instead of stalling
         // fillHit one triangle at a time.
         for (size_t i = 0; i < n; ++i)
-            if (mesh[i] != kInvalidId) __builtin_prefetch(&m_scene.meshes[mesh[i]].indices[3 * size_t(prim[i])]);
+            if (mesh[i] != kInvalidId)
+                __builtin_prefetch(&m_scene.meshes[mesh[i]].indices[3 * size_t(prim[i])]);
         for (size_t i = 0; i < n; ++i)
             if (mesh[i] != kInvalidId) prefetchAttributes(mesh[i], prim[i]);
         for (size_t i = 0; i < n; ++i) {

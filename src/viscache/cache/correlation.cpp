@@ -68,8 +68,8 @@ void CorrelationEstimator::see(const VisibilityCache& cache, uint32_t slot, Seen
     // Whole vectors of the widest lanes a target may have (AVX-512: 16 floats), and more.
     constexpr size_t kPad = 64;
     const size_t n = m_directions.size(), padded = (n + kPad - 1) / kPad * kPad;
-    for (std::vector<float>* v : {&out->x, &out->y, &out->z, &out->nx, &out->ny, &out->nz,
-                                  &out->dx, &out->dy, &out->dz, &out->t})
+    for (std::vector<float>* v : {&out->x, &out->y, &out->z, &out->nx, &out->ny, &out->nz, &out->dx,
+                                  &out->dy, &out->dz, &out->t})
         v->assign(padded, 0.0f);
     out->count = n;
     for (size_t k = 0; k < n; ++k) {

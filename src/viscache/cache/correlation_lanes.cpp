@@ -21,12 +21,14 @@ HWY_INLINE hn::Vec<D> DistanceValue(D d, DI di, hn::Vec<DI> h) {
     const auto exponent = hn::And(h, hn::Set(di, 0x7c00));
     const auto mantissa = hn::And(h, hn::Set(di, 0x3ff));
     // Normal halves: exponent and mantissa shifted into place, the exponent rebiased.
-    const auto normal = hn::BitCast(d, hn::Add(hn::ShiftLeft<13>(h), hn::Set(di, (127 - 15) << 23)));
+    const auto normal =
+        hn::BitCast(d, hn::Add(hn::ShiftLeft<13>(h), hn::Set(di, (127 - 15) << 23)));
     // Subnormals (and zero): mantissa * 2^-24, exact as the scalar renormalisation.
     const auto subnormal = hn::Mul(hn::ConvertTo(d, mantissa), hn::Set(d, 0x1p-24f));
     const auto infinite = hn::BitCast(d, hn::Set(di, 0x7f800000));
     const auto nan = hn::BitCast(d, hn::Set(di, 0x7fc00000));
-    auto value = hn::IfThenElse(hn::RebindMask(d, hn::Eq(exponent, hn::Zero(di))), subnormal, normal);
+    auto value =
+        hn::IfThenElse(hn::RebindMask(d, hn::Eq(exponent, hn::Zero(di))), subnormal, normal);
     const auto allOnes = hn::RebindMask(d, hn::Eq(exponent, hn::Set(di, 0x7c00)));
     const auto isInf = hn::RebindMask(d, hn::Eq(h, hn::Set(di, 0x7c00)));
     value = hn::IfThenElse(allOnes, hn::IfThenElse(isInf, infinite, nan), value);
@@ -84,15 +86,16 @@ int AgreeingDirections(const VisibilityCache& cache, uint32_t b, const SeenPoint
         const auto rowIndex = hn::Mul(iy, hn::Set(di, 3));
         const auto begin = hn::GatherIndex(di, rows, rowIndex);
         const auto end = hn::GatherIndex(di, rows, hn::Add(rowIndex, hn::Set(di, 1)));
-        const auto captured =
-            hn::AndNot(hn::Lt(lz, zero), hn::RebindMask(d, hn::Gt(end, begin)));
+        const auto captured = hn::AndNot(hn::Lt(lz, zero), hn::RebindMask(d, hn::Gt(end, begin)));
         ix = hn::Min(hn::Max(ix, begin), hn::Sub(end, hn::Set(di, 1)));
         // Inside the disc's rows the padded copy holds every texel; empty rows read the
         // border, which is in the map too, and do not count.
         ix = hn::Max(ix, hn::Set(di, -1));
-        const auto entry = hn::Add(hn::Mul(hn::Add(iy, hn::Set(di, 1)), hn::Set(di, int32_t(map.side))),
-                                   hn::Add(ix, hn::Set(di, 1)));
-        const auto h = hn::And(hn::GatherOffset(di, base, hn::ShiftLeft<1>(entry)), hn::Set(di, 0xffff));
+        const auto entry =
+            hn::Add(hn::Mul(hn::Add(iy, hn::Set(di, 1)), hn::Set(di, int32_t(map.side))),
+                    hn::Add(ix, hn::Set(di, 1)));
+        const auto h =
+            hn::And(hn::GatherOffset(di, base, hn::ShiftLeft<1>(entry)), hn::Set(di, 0xffff));
         const auto tB = DistanceValue(d, di, h);
         const auto bEscapes = hn::Eq(tB, infinity);
         // Both see nothing along a's direction.

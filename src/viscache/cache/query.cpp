@@ -35,8 +35,7 @@ CachedVisibility cachedVisibility(const VisibilityCache& cache, Vec3 covered, Ve
     return result;
 }
 
-int recordLookupRows(const VisibilityCache& cache, uint32_t slot, Vec3 target,
-                     const void** rows) {
+int recordLookupRows(const VisibilityCache& cache, uint32_t slot, Vec3 target, const void** rows) {
     const MapLayout& layout = cache.layout();
     const int R = layout.resolution();
     const Record& r = cache.record(slot);

@@ -70,8 +70,8 @@ inline float rimAnswer(const MapLayout& layout, DistanceMap map, Vec3 local,
 /// the target, which grows towards the map's rim where texels see surfaces at grazing
 /// angles). Negative if the map does not capture the direction. Serves cache records and
 /// instant radiosity's per-VPL shadow maps alike.
-inline float mapSees(const MapLayout& layout, DistanceMap map, Vec3 origin,
-                     const Frame& frame, Vec3 target, Vec3 targetN = {}) {
+inline float mapSees(const MapLayout& layout, DistanceMap map, Vec3 origin, const Frame& frame,
+                     Vec3 target, Vec3 targetN = {}) {
     Vec3 offset = target - origin;
     float dist = length(offset);
     if (!(dist > 0.0f)) return 1.0f;
@@ -123,7 +123,6 @@ inline constexpr int kMaxBatch = 256;
 /// `count` <= kMaxBatch.
 void mapSeesBatch(const MapLayout& layout, DistanceMap map, Vec3 origin, const Frame& frame,
                   const TargetBatch& targets, float* out);
-
 
 /// Where a record's map is read for recordReachesMesh: the (up to) 2x2 texels around the
 /// direction towards the target with their bilinear weights, and the distance a texel
@@ -228,7 +227,7 @@ inline constexpr int kRayCheckPoints = 4;
 /// shadow rays they measured worse: points just above a surface seen at a grazing angle
 /// count as blocked, and light samples came out darker.)
 inline int rayCheckPoints(Vec3 origin, Vec3 from, Vec3 dir, float length, float texelAngle,
-                           float* along) {
+                          float* along) {
     const Vec3 offset = origin - from;
     const float delta = safeSqrt(lengthSquared(offset) - sqr(dot(offset, dir)));
     float a = std::min(0.5f * length, delta / texelAngle);
@@ -336,8 +335,7 @@ CachedVisibility cachedVisibility(const VisibilityCache& cache, Vec3 covered, Ve
 /// Where the 2 rows start that recordSees(cache, slot, target) will read of the record's
 /// distance copy, for the caller to prefetch; returns how many (0 below the horizon).
 /// Reads the record.
-int recordLookupRows(const VisibilityCache& cache, uint32_t slot, Vec3 target,
-                     const void** rows);
+int recordLookupRows(const VisibilityCache& cache, uint32_t slot, Vec3 target, const void** rows);
 
 /// Visibility between two points that both lie where the cache has records (path vertices,
 /// or a VPL and a camera-visible shading point): the mean of cachedVisibility answered from

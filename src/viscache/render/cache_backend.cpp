@@ -8,10 +8,15 @@
 
 namespace viscache {
 
-CacheBackend::CacheBackend(const EmbreeScene& accel, VisibilityCache& cache,
-                                   const RecordGrid& grid, const CacheBackendSettings& settings)
-    : m_accel(accel), m_cache(cache), m_grid(grid), m_extender(accel, cache, grid), m_exact(accel),
-      m_settings(settings), m_farAway(4.0f * length(accel.boundsMax() - accel.boundsMin())) {
+CacheBackend::CacheBackend(const EmbreeScene& accel, VisibilityCache& cache, const RecordGrid& grid,
+                           const CacheBackendSettings& settings)
+    : m_accel(accel),
+      m_cache(cache),
+      m_grid(grid),
+      m_extender(accel, cache, grid),
+      m_exact(accel),
+      m_settings(settings),
+      m_farAway(4.0f * length(accel.boundsMax() - accel.boundsMin())) {
     const Scene& scene = accel.scene();
     m_lightMesh.assign(scene.lights.size(), kInvalidId);
     for (uint32_t m = 0; m < scene.meshes.size(); ++m)
@@ -57,6 +62,34 @@ bool CacheBackend::nextVertex(Vec3 p, Vec3 ng, Vec3 dir, int bounce, bool specul
     return true;
 }
 
+void CacheBackend::exactExtensions(const ExtensionQuery* queries, size_t count, SurfaceHit* hits,
+                                   bool* found) const {
+    static thread_local std::vector<ExtensionQuery> exactQueries;
+    static thread_local std::vector<SurfaceHit> exactHits;
+    static thread_local std::vector<uint32_t> where;
+    static thread_local std::unique_ptr<bool[]> exactFound;
+    static thread_local size_t foundCapacity = 0;
+    exactQueries.clear();
+    where.clear();
+    for (size_t i = 0; i < count; ++i)
+        if (!cached(queries[i].bounce, queries[i].specular, queries[i].ng)) {
+            exactQueries.push_back(queries[i]);
+            where.push_back(uint32_t(i));
+        }
+    if (exactQueries.empty()) return;
+    exactHits.resize(exactQueries.size());
+    if (foundCapacity < exactQueries.size()) {
+        exactFound.reset(new bool[exactQueries.size()]);
+        foundCapacity = exactQueries.size();
+    }
+    m_exact.nextVertices(exactQueries.data(), exactQueries.size(), exactHits.data(),
+                         exactFound.get());
+    for (size_t j = 0; j < where.size(); ++j) {
+        found[where[j]] = exactFound[j];
+        if (exactFound[j]) hits[where[j]] = exactHits[j];
+    }
+}
+
 void CacheBackend::nextVertices(const ExtensionQuery* queries, size_t count, SurfaceHit* hits,
                                 bool* found) const {
     const bool paperOnly = m_settings.lookup == LookupMode::kSnapPaper;
@@ -65,33 +98,12 @@ void CacheBackend::nextVertices(const ExtensionQuery* queries, size_t count, Sur
     // Exact ones as one stream; the cached ones gathered into snap batches, checked snaps and the
     // paper's apart. The scratch arrays live on the thread: this runs once per bounce of
     // every tile.
+    exactExtensions(queries, count, hits, found);
     static thread_local std::vector<PathExtender::Query> batch;
     static thread_local std::vector<uint32_t> where;
     static thread_local std::vector<CachedHit> cachedHits;
     static thread_local std::unique_ptr<bool[]> cachedFound;
     static thread_local size_t foundCapacity = 0;
-    static thread_local std::vector<ExtensionQuery> exactQueries;
-    static thread_local std::vector<SurfaceHit> exactHits;
-    exactQueries.clear();
-    where.clear();
-    for (size_t i = 0; i < count; ++i)
-        if (!cached(queries[i].bounce, queries[i].specular, queries[i].ng)) {
-            exactQueries.push_back(queries[i]);
-            where.push_back(uint32_t(i));
-        }
-    if (!exactQueries.empty()) {
-        exactHits.resize(exactQueries.size());
-        if (foundCapacity < exactQueries.size()) {
-            cachedFound.reset(new bool[exactQueries.size()]);
-            foundCapacity = exactQueries.size();
-        }
-        m_exact.nextVertices(exactQueries.data(), exactQueries.size(), exactHits.data(),
-                             cachedFound.get());
-        for (size_t j = 0; j < where.size(); ++j) {
-            found[where[j]] = cachedFound[j];
-            if (cachedFound[j]) hits[where[j]] = exactHits[j];
-        }
-    }
     for (int kind = 0; kind < 2; ++kind) {
         const bool paper = kind == 1;
         batch.clear();
@@ -112,7 +124,8 @@ void CacheBackend::nextVertices(const ExtensionQuery* queries, size_t count, Sur
             foundCapacity = batch.size();
         }
         const auto start = std::chrono::steady_clock::now();
-        m_extender.snapBatch(batch.data(), batch.size(), cachedHits.data(), cachedFound.get(), paper);
+        m_extender.snapBatch(batch.data(), batch.size(), cachedHits.data(), cachedFound.get(),
+                             paper);
         float* credit = tally();
         uint64_t exactAnswers = 0;
         for (size_t j = 0; j < batch.size(); ++j) {
@@ -212,7 +225,8 @@ void CacheBackend::lightVisibilities(const ShadowQuery* queries, size_t count,
         }
         for (size_t i = 0; i < n; ++i)
             if (slot[i] != kInvalidId) m_cache.prefetchRecord(slot[i]);
-        for (size_t i = 0; i < n; ++i) lookups[i] = prepareShadow(queries[index[i]], slot[i], serial[i]);
+        for (size_t i = 0; i < n; ++i)
+            lookups[i] = prepareShadow(queries[index[i]], slot[i], serial[i]);
         for (size_t i = 0; i < n; ++i)
             if (lookups[i].record != kInvalidId) prefetchShadow(lookups[i]);
         for (size_t i = 0; i < n; ++i) {

@@ -76,6 +76,9 @@ public:
 private:
     bool cached(int bounce, bool specular, Vec3 ng) const;  // extension through the cache?
     bool cachedShadow(int bounce) const;                    // light sample through the cache?
+    /// The batch's extensions that the cache does not answer, by exact rays as one stream.
+    void exactExtensions(const ExtensionQuery* queries, size_t count, SurfaceHit* hits,
+                         bool* found) const;
     /// A cached light sample's lookup before its answer: the record it asks (the grid's
     /// pick, kInvalidId for none or a slot reused since the grid copied it), the point it
     /// tests (distant lights stand far away), and what of the record's map it will read.
