@@ -23,6 +23,27 @@ CacheBackend::CacheBackend(const EmbreeScene& accel, VisibilityCache& cache, con
         if (scene.meshes[m].lightId < m_lightMesh.size()) m_lightMesh[scene.meshes[m].lightId] = m;
 }
 
+namespace {
+
+/// An array of flags that only grows, kept per thread by its users (std::vector<bool> packs bits,
+/// and the batch interfaces take bool*).
+class FlagArray {
+public:
+    bool* atLeast(size_t count) {
+        if (m_capacity < count) {
+            m_flags.reset(new bool[count]);
+            m_capacity = count;
+        }
+        return m_flags.get();
+    }
+
+private:
+    std::unique_ptr<bool[]> m_flags;
+    size_t m_capacity = 0;
+};
+
+}  // namespace
+
 bool CacheBackend::cached(int bounce, bool specular, Vec3 ng) const {
     // The camera ray, the first bounces and specular directions keep the exact geometry.
     return bounce >= m_settings.fromBounce && !specular && lengthSquared(ng) > 0.0f;
@@ -67,8 +88,7 @@ void CacheBackend::exactExtensions(const ExtensionQuery* queries, size_t count, 
     static thread_local std::vector<ExtensionQuery> exactQueries;
     static thread_local std::vector<SurfaceHit> exactHits;
     static thread_local std::vector<uint32_t> where;
-    static thread_local std::unique_ptr<bool[]> exactFound;
-    static thread_local size_t foundCapacity = 0;
+    static thread_local FlagArray exactFound;
     exactQueries.clear();
     where.clear();
     for (size_t i = 0; i < count; ++i)
@@ -78,15 +98,11 @@ void CacheBackend::exactExtensions(const ExtensionQuery* queries, size_t count, 
         }
     if (exactQueries.empty()) return;
     exactHits.resize(exactQueries.size());
-    if (foundCapacity < exactQueries.size()) {
-        exactFound.reset(new bool[exactQueries.size()]);
-        foundCapacity = exactQueries.size();
-    }
-    m_exact.nextVertices(exactQueries.data(), exactQueries.size(), exactHits.data(),
-                         exactFound.get());
+    bool* hit = exactFound.atLeast(exactQueries.size());
+    m_exact.nextVertices(exactQueries.data(), exactQueries.size(), exactHits.data(), hit);
     for (size_t j = 0; j < where.size(); ++j) {
-        found[where[j]] = exactFound[j];
-        if (exactFound[j]) hits[where[j]] = exactHits[j];
+        found[where[j]] = hit[j];
+        if (hit[j]) hits[where[j]] = exactHits[j];
     }
 }
 
@@ -102,8 +118,7 @@ void CacheBackend::nextVertices(const ExtensionQuery* queries, size_t count, Sur
     static thread_local std::vector<PathExtender::Query> batch;
     static thread_local std::vector<uint32_t> where;
     static thread_local std::vector<CachedHit> cachedHits;
-    static thread_local std::unique_ptr<bool[]> cachedFound;
-    static thread_local size_t foundCapacity = 0;
+    static thread_local FlagArray cachedFlags;
     for (int kind = 0; kind < 2; ++kind) {
         const bool paper = kind == 1;
         batch.clear();
@@ -119,13 +134,9 @@ void CacheBackend::nextVertices(const ExtensionQuery* queries, size_t count, Sur
         }
         if (batch.empty()) continue;
         cachedHits.resize(batch.size());
-        if (foundCapacity < batch.size()) {
-            cachedFound.reset(new bool[batch.size()]);
-            foundCapacity = batch.size();
-        }
+        bool* cachedFound = cachedFlags.atLeast(batch.size());
         const auto start = std::chrono::steady_clock::now();
-        m_extender.snapBatch(batch.data(), batch.size(), cachedHits.data(), cachedFound.get(),
-                             paper);
+        m_extender.snapBatch(batch.data(), batch.size(), cachedHits.data(), cachedFound, paper);
         float* credit = tally();
         uint64_t exactAnswers = 0;
         for (size_t j = 0; j < batch.size(); ++j) {
