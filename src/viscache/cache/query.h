@@ -131,10 +131,11 @@ void mapSeesBatch(const MapLayout& layout, DistanceMap map, Vec3 origin, const F
 struct MeshFootprint {
     const Texel* texel[4];
     float weight[4];
-    int count = 0;             ///< texels in the footprint; 0 with `missed` false: none needed
+    int count = 0;             ///< texels in the footprint; 0: `answer` is the answer
     uint16_t nearestBits = 0;  ///< half bits of the target's distance, rounded down
-    bool missed = false;       ///< the map does not capture the direction
-    float answer = -1.0f;      ///< the answer where no texel is needed (target at the record)
+    /// Without texels: -1 where the map does not capture the direction, 1 for a target at
+    /// the record itself.
+    float answer = -1.0f;
 };
 
 /// The footprint of `target` in record `slot`'s map (see recordReachesMesh).
@@ -148,10 +149,7 @@ inline MeshFootprint meshFootprint(const VisibilityCache& cache, uint32_t slot, 
         return f;
     }
     const Vec3 local = r.frame.toLocal(offset / dist);
-    if (local.z < 0.0f) {
-        f.missed = true;
-        return f;
-    }
+    if (local.z < 0.0f) return f;
     const MapLayout& layout = cache.layout();
     const int R = layout.resolution();
     const Vec2 uv = paraboloid::fromDirection(local);
@@ -177,11 +175,8 @@ inline MeshFootprint meshFootprint(const VisibilityCache& cache, uint32_t slot, 
     for (int k = 0; k < f.count; ++k) total += f.weight[k];
     if (total <= 0.0f) {  // at the very rim: the nearest stored texel alone (as mapSees)
         const int32_t texel = layout.indexOf(local);
-        if (texel < 0) {
-            f.missed = true;
-            f.count = 0;
-            return f;
-        }
+        f.count = 0;
+        if (texel < 0) return f;
         f.texel[0] = &texels[texel];
         f.weight[0] = 1.0f;
         f.count = 1;
@@ -193,7 +188,6 @@ inline MeshFootprint meshFootprint(const VisibilityCache& cache, uint32_t slot, 
 
 /// recordReachesMesh's answer from its footprint: reads the footprint's texels.
 inline float footprintReaches(const MeshFootprint& f, uint32_t lightMesh) {
-    if (f.missed) return -1.0f;
     if (f.count == 0) return f.answer;
     float visible = 0.0f;
     for (int k = 0; k < f.count; ++k) {
