@@ -120,12 +120,16 @@ bool PathExtender::confirm(const Pick& pick, const Snap& snap, Vec3 x, Vec3 dir,
     return true;
 }
 
-bool PathExtender::snap(const Pick& pick, Vec3 x, Vec3 n, Vec3 dir, CachedHit* hit) const {
-    const Snap s = planeSnap(pick, x, dir, hit);
+bool PathExtender::resolve(const Pick& pick, const Snap& s, Vec3 x, Vec3 n, Vec3 dir,
+                           CachedHit* hit) const {
     if (s.state == Snap::kEscaped && pointsFree(m_cache, pick.record, s.pointChecks, s.points))
         return false;
     if (s.state == Snap::kCheck && confirm(pick, s, x, dir, hit)) return true;
     return exact(x, n, dir, hit);
+}
+
+bool PathExtender::snap(const Pick& pick, Vec3 x, Vec3 n, Vec3 dir, CachedHit* hit) const {
+    return resolve(pick, planeSnap(pick, x, dir, hit), x, n, dir, hit);
 }
 
 bool PathExtender::march(uint32_t record, Vec3 x, Vec3 dir, CachedHit* hit) const {
@@ -276,24 +280,7 @@ void PathExtender::snapBatch(const Query* queries, size_t count, CachedHit* hits
         }
         for (size_t i = 0; i < n; ++i) {
             const Query& q = queries[begin + i];
-            CachedHit* hit = &hits[begin + i];
-            switch (snaps[i].state) {
-                case Snap::kEscaped:
-                    if (pointsFree(m_cache, picks[i].record, snaps[i].pointChecks,
-                                   snaps[i].points)) {
-                        found[begin + i] = false;
-                        break;
-                    }
-                    found[begin + i] = exact(q.x, q.n, q.dir, hit);
-                    break;
-                case Snap::kCheck:
-                    if (confirm(picks[i], snaps[i], q.x, q.dir, hit)) {
-                        found[begin + i] = true;
-                        break;
-                    }
-                    [[fallthrough]];
-                case Snap::kExact: found[begin + i] = exact(q.x, q.n, q.dir, hit); break;
-            }
+            found[begin + i] = resolve(picks[i], snaps[i], q.x, q.n, q.dir, &hits[begin + i]);
         }
     }
 }

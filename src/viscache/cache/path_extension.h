@@ -123,6 +123,10 @@ private:
     /// The surface point that the picked record's texel with centre direction texelDir saw
     /// at stored distance t.
     Vec3 texelPoint(const Pick& pick, Vec3 texelDir, float t) const;
+    /// kSnap's answer from a plane snap: an escape the map confirms, a confirmed vertex, or
+    /// else an exact ray (snap and snapBatch alike).
+    bool resolve(const Pick& pick, const Snap& snap, Vec3 x, Vec3 n, Vec3 dir,
+                 CachedHit* hit) const;
     /// kSnap for one query.
     bool snap(const Pick& pick, Vec3 x, Vec3 n, Vec3 dir, CachedHit* hit) const;
     bool march(uint32_t record, Vec3 x, Vec3 dir, CachedHit* hit) const;
