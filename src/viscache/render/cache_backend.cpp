@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "viscache/cache/query.h"
+#include "viscache/util/flag_array.h"
 
 namespace viscache {
 
@@ -22,27 +23,6 @@ CacheBackend::CacheBackend(const EmbreeScene& accel, VisibilityCache& cache, con
     for (uint32_t m = 0; m < scene.meshes.size(); ++m)
         if (scene.meshes[m].lightId < m_lightMesh.size()) m_lightMesh[scene.meshes[m].lightId] = m;
 }
-
-namespace {
-
-/// An array of flags that only grows, kept per thread by its users (std::vector<bool> packs bits,
-/// and the batch interfaces take bool*).
-class FlagArray {
-public:
-    bool* atLeast(size_t count) {
-        if (m_capacity < count) {
-            m_flags.reset(new bool[count]);
-            m_capacity = count;
-        }
-        return m_flags.get();
-    }
-
-private:
-    std::unique_ptr<bool[]> m_flags;
-    size_t m_capacity = 0;
-};
-
-}  // namespace
 
 bool CacheBackend::cached(int bounce, bool specular, Vec3 ng) const {
     // The camera ray, the first bounces and specular directions keep the exact geometry.

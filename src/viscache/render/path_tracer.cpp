@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "viscache/render/shading_side.h"
+#include "viscache/util/flag_array.h"
 #include "viscache/util/frame.h"
 #include "viscache/util/sampling.h"
 
@@ -39,8 +40,7 @@ struct BatchScratch {
     std::vector<uint32_t> active;
     std::vector<ExtensionQuery> extensions;
     std::vector<SurfaceHit> hits;
-    std::unique_ptr<bool[]> found;
-    size_t foundSize = 0;
+    FlagArray found;
     std::vector<ShadowQuery> shadows;
     std::vector<Color> shadowContribution;
     std::vector<uint32_t> shadowOwner;
@@ -51,10 +51,6 @@ struct BatchScratch {
         active.resize(count);
         extensions.resize(count);
         hits.resize(count);
-        if (foundSize < count) {
-            found.reset(new bool[count]);
-            foundSize = count;
-        }
         shadows.resize(count);
         shadowContribution.resize(count);
         shadowOwner.resize(count);
@@ -101,7 +97,7 @@ void PathTracer::radianceBatch(const Ray* startRays, size_t count, Rng* rngs, Co
     }
     std::vector<ExtensionQuery>& extensions = scratch.extensions;
     std::vector<SurfaceHit>& hits = scratch.hits;
-    bool* found = scratch.found.get();
+    bool* found = scratch.found.atLeast(count);
     std::vector<ShadowQuery>& shadows = scratch.shadows;
     std::vector<Color>& shadowContribution = scratch.shadowContribution;
     std::vector<uint32_t>& shadowOwner = scratch.shadowOwner;
