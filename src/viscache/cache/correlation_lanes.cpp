@@ -9,31 +9,12 @@
 #include <hwy/highway.h>
 
 #include "viscache/cache/correlation.h"
+#include "viscache/cache/half_lanes-inl.h"
 
 HWY_BEFORE_NAMESPACE();
 namespace viscache {
 namespace HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
-
-/// distanceValue in lanes, from int32 lanes holding a half's bits (sign clear: distances).
-template <class D, class DI>
-HWY_INLINE hn::Vec<D> DistanceValue(D d, DI di, hn::Vec<DI> h) {
-    const auto exponent = hn::And(h, hn::Set(di, 0x7c00));
-    const auto mantissa = hn::And(h, hn::Set(di, 0x3ff));
-    // Normal halves: exponent and mantissa shifted into place, the exponent rebiased.
-    const auto normal =
-        hn::BitCast(d, hn::Add(hn::ShiftLeft<13>(h), hn::Set(di, (127 - 15) << 23)));
-    // Subnormals (and zero): mantissa * 2^-24, exact as the scalar renormalisation.
-    const auto subnormal = hn::Mul(hn::ConvertTo(d, mantissa), hn::Set(d, 0x1p-24f));
-    const auto infinite = hn::BitCast(d, hn::Set(di, 0x7f800000));
-    const auto nan = hn::BitCast(d, hn::Set(di, 0x7fc00000));
-    auto value =
-        hn::IfThenElse(hn::RebindMask(d, hn::Eq(exponent, hn::Zero(di))), subnormal, normal);
-    const auto allOnes = hn::RebindMask(d, hn::Eq(exponent, hn::Set(di, 0x7c00)));
-    const auto isInf = hn::RebindMask(d, hn::Eq(h, hn::Set(di, 0x7c00)));
-    value = hn::IfThenElse(allOnes, hn::IfThenElse(isInf, infinite, nan), value);
-    return value;
-}
 
 int AgreeingDirections(const VisibilityCache& cache, uint32_t b, const SeenPoints& seen) {
     const hn::ScalableTag<float> d;

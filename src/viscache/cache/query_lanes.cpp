@@ -8,6 +8,7 @@
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 #include <hwy/highway.h>
 
+#include "viscache/cache/half_lanes-inl.h"
 #include "viscache/cache/query.h"
 
 #ifndef VISCACHE_QUERY_LANES_ONCE
@@ -56,17 +57,6 @@ HWY_BEFORE_NAMESPACE();
 namespace viscache {
 namespace HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
-
-/// halfBitsAtMost in lanes (as int32 lanes holding 16-bit values).
-template <class D, class DI>
-HWY_INLINE hn::Vec<DI> HalfBitsAtMost(D d, DI di, hn::Vec<D> t) {
-    const auto bits = hn::BitCast(di, t);
-    const auto e = hn::Sub(hn::ShiftRight<23>(bits), hn::Set(di, 127 - 15));
-    auto h = hn::Or(hn::ShiftLeft<10>(e), hn::And(hn::ShiftRight<13>(bits), hn::Set(di, 0x3ff)));
-    h = hn::IfThenElse(hn::Gt(e, hn::Set(di, 30)), hn::Set(di, 0x7c00), h);
-    const auto keep = hn::And(hn::RebindMask(di, hn::Gt(t, hn::Zero(d))), hn::Gt(e, hn::Zero(di)));
-    return hn::IfThenElseZero(keep, h);
-}
 
 /// The 2x2 filter's sums from one gathered pair of halves (texels x0 and x0 + 1 of a row).
 template <class D, class DI>

@@ -1,0 +1,54 @@
+// The half-float distances of cache maps in Highway lanes: the scalar conversions of
+// cache/texel.h (halfBitsAtMost, distanceValue) for int32 lanes that hold 16-bit halves.
+// Per-target code: include it after hwy/foreach_target.h and hwy/highway.h, as Highway's
+// -inl.h headers are (the guard toggles once per target).
+#if defined(VISCACHE_CACHE_HALF_LANES_INL_H_) == defined(HWY_TARGET_TOGGLE)
+#ifdef VISCACHE_CACHE_HALF_LANES_INL_H_
+#undef VISCACHE_CACHE_HALF_LANES_INL_H_
+#else
+#define VISCACHE_CACHE_HALF_LANES_INL_H_
+#endif
+
+#include <hwy/highway.h>
+
+HWY_BEFORE_NAMESPACE();
+namespace viscache {
+namespace HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+/// halfBitsAtMost in lanes (as int32 lanes holding 16-bit values).
+template <class D, class DI>
+HWY_INLINE hn::Vec<DI> HalfBitsAtMost(D d, DI di, hn::Vec<D> t) {
+    const auto bits = hn::BitCast(di, t);
+    const auto e = hn::Sub(hn::ShiftRight<23>(bits), hn::Set(di, 127 - 15));
+    auto h = hn::Or(hn::ShiftLeft<10>(e), hn::And(hn::ShiftRight<13>(bits), hn::Set(di, 0x3ff)));
+    h = hn::IfThenElse(hn::Gt(e, hn::Set(di, 30)), hn::Set(di, 0x7c00), h);
+    const auto keep = hn::And(hn::RebindMask(di, hn::Gt(t, hn::Zero(d))), hn::Gt(e, hn::Zero(di)));
+    return hn::IfThenElseZero(keep, h);
+}
+
+/// distanceValue in lanes, from int32 lanes holding a half's bits (sign clear: distances).
+template <class D, class DI>
+HWY_INLINE hn::Vec<D> DistanceValue(D d, DI di, hn::Vec<DI> h) {
+    const auto exponent = hn::And(h, hn::Set(di, 0x7c00));
+    const auto mantissa = hn::And(h, hn::Set(di, 0x3ff));
+    // Normal halves: exponent and mantissa shifted into place, the exponent rebiased.
+    const auto normal =
+        hn::BitCast(d, hn::Add(hn::ShiftLeft<13>(h), hn::Set(di, (127 - 15) << 23)));
+    // Subnormals (and zero): mantissa * 2^-24, exact as the scalar renormalisation.
+    const auto subnormal = hn::Mul(hn::ConvertTo(d, mantissa), hn::Set(d, 0x1p-24f));
+    const auto infinite = hn::BitCast(d, hn::Set(di, 0x7f800000));
+    const auto nan = hn::BitCast(d, hn::Set(di, 0x7fc00000));
+    auto value =
+        hn::IfThenElse(hn::RebindMask(d, hn::Eq(exponent, hn::Zero(di))), subnormal, normal);
+    const auto allOnes = hn::RebindMask(d, hn::Eq(exponent, hn::Set(di, 0x7c00)));
+    const auto isInf = hn::RebindMask(d, hn::Eq(h, hn::Set(di, 0x7c00)));
+    value = hn::IfThenElse(allOnes, hn::IfThenElse(isInf, infinite, nan), value);
+    return value;
+}
+
+}  // namespace HWY_NAMESPACE
+}  // namespace viscache
+HWY_AFTER_NAMESPACE();
+
+#endif
