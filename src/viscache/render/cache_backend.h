@@ -19,9 +19,9 @@ struct CacheBackendSettings {
     LookupMode lookup = LookupMode::kSnap;  ///< kOracle: every cache lookup is an exact ray
     /// kSnap: the first this many cached bounces are checked snaps, deeper ones snap as the
     /// paper does (kSnapPaper). The first cached vertex carries the most light, and a
-    /// checked snap costs three times the paper's: on bedroom and classroom, checking the
-    /// first only kept the bias targets of issue 14 at 1.2x `path`'s speed, where checking
-    /// all ran at 0.9x.
+    /// checked snap costs 2.5-3 times the paper's: on bedroom and classroom (2026-12-18),
+    /// checking the first only met the bias targets of issue 14 at 1.0-1.1x `path`'s speed,
+    /// where checking all ran at 0.7-0.9x.
     int checkedBounces = 1;
     bool shadowRays = true;               ///< light samples of cached vertices use the cache too
 };
