@@ -77,6 +77,7 @@ add_library(viscache_lib
     render/vpl.cpp
     render/instant_radiosity.cpp
     render/ir_shading.cpp
+    render/ir_primary.cpp
     render/ir_lanes.cpp
     render/record_answers.cpp
     # analysis

@@ -31,9 +31,6 @@ double secondsSince(Clock::time_point t) {
     return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
-/// Specular (or pass-through) vertices followed from the camera before giving up.
-constexpr int kMaxSpecularChain = 8;
-
 /// The bits of x, y and z (10 each) interleaved: cells close in space get close codes.
 uint32_t mortonCode(uint32_t x, uint32_t y, uint32_t z) {
     auto spread = [](uint32_t v) {
@@ -161,144 +158,6 @@ void InstantRadiosity::beginPass(int pass) {
     ++m_frames;
 }
 
-bool InstantRadiosity::primaryVertex(float px, float py, Rng& rng, ShadingPoint* sp) const {
-    Ray ray = m_camera.generateRay(px, py);
-    Color beta(1.0f);
-    sp->base = Color();
-    sp->material = nullptr;
-    for (int chain = 0; chain <= kMaxSpecularChain; ++chain) {
-        SurfaceHit hit;
-        if (!m_accel.intersect(ray, &hit)) {
-            for (const Light* light : m_infiniteLights) sp->base += beta * light->Le(ray.dir);
-            return false;
-        }
-        Vec3 wo = -ray.dir;
-        if (hit.lightId != kInvalidId)
-            sp->base += beta * m_scene.lights[hit.lightId]->emittedAt(hit.primId, hit.ng, wo);
-        const Material* material = m_scene.material(hit.materialId);
-        if (!material) {
-            ray.origin = m_accel.offsetOrigin(hit.p, hit.ng, ray.dir);
-            continue;
-        }
-        // Shade the side the camera sees (transmissive surfaces too: ir lights their
-        // reflecting side only).
-        Vec3 ng = hit.ng, ns = hit.ns;
-        if (dot(wo, ng) < 0) {
-            ng = -ng;
-            ns = -ns;
-        }
-        if (dot(ns, ng) < 0) ns = ng;
-        Frame frame = Frame::fromNormal(ns);
-        Vec3 woLocal = frame.toLocal(wo);
-        if (material->hasSmoothLobes() && woLocal.z > 0) {
-            sp->p = hit.p;
-            sp->ng = ng;
-            sp->ns = ns;
-            sp->frame = frame;
-            sp->woLocal = woLocal;
-            sp->uv = hit.uv;
-            sp->material = material;
-            sp->beta = beta;
-            Color albedo;
-            sp->lambertian = material->lambertian(hit.uv, &albedo);
-            sp->diffuse = sp->lambertian ? beta * albedo * kInvPi : Color();
-            return true;
-        }
-        // Mirrors and smooth glass: follow the sampled delta lobe.
-        auto bs = material->sample(hit.uv, woLocal, rng.nextFloat(), rng.next2D());
-        if (!bs || bs->pdf <= 0 || bs->f.isBlack()) return false;
-        Vec3 wi = frame.toWorld(bs->wi);
-        beta *= bs->f * (std::abs(bs->wi.z) / bs->pdf);
-        ray = Ray{m_accel.offsetOrigin(hit.p, hit.ng, wi), wi};
-    }
-    return false;
-}
-
-Color InstantRadiosity::directLight(const ShadingPoint& sp, Rng& rng) const {
-    // As `path` gathers it at its first vertex: light sampling and BSDF sampling with MIS;
-    // the BSDF-sampled ray follows delta vertices (curtains, glass) to the light.
-    Color L;
-    const Material& m = *sp.material;
-    float lightPmf = 0.0f;
-    const Light* light = m_lightSampler.size() ? m_lightSampler.sample(rng.nextFloat(), &lightPmf)
-                                               : nullptr;
-    Vec2 u = rng.next2D();
-    if (light && lightPmf > 0) {
-        if (auto ls = light->sampleLi(sp.p, u); ls && ls->pdf > 0 && !ls->Li.isBlack()) {
-            Vec3 wiLocal = sp.frame.toLocal(ls->wi);
-            if (dot(ls->wi, sp.ng) > 0 && wiLocal.z > 0) {
-                Color f = m.eval(sp.uv, sp.woLocal, wiLocal) * wiLocal.z;
-                const Ray shadow = m_accel.shadowRay(sp.p, sp.ng, ls->wi, ls->distance);
-                if (!f.isBlack() && !m_accel.occluded(shadow)) {
-                    float w = ls->delta ? 1.0f
-                                        : powerHeuristic(1, ls->pdf * lightPmf, 1,
-                                                         m.pdf(sp.uv, sp.woLocal, wiLocal));
-                    L += f * ls->Li * (w / (ls->pdf * lightPmf));
-                }
-            }
-        }
-    }
-    float uLobe = rng.nextFloat();
-    auto bs = m.sample(sp.uv, sp.woLocal, uLobe, rng.next2D());
-    if (!bs || bs->pdf <= 0 || bs->f.isBlack()) return L * sp.beta;
-    Vec3 wi = sp.frame.toWorld(bs->wi);
-    if (!m.isTransmissive() && dot(wi, sp.ng) <= 0) return L * sp.beta;
-    Color beta = bs->f * (std::abs(bs->wi.z) / bs->pdf);
-    const bool firstSpecular = bs->specular;
-    const float bsdfPdf = bs->pdf;
-    Vec3 prevP = sp.p;
-    Ray ray{m_accel.offsetOrigin(sp.p, sp.ng, wi), wi};
-    for (int chain = 0; chain <= kMaxSpecularChain; ++chain) {
-        // Emission found after a delta vertex has no light-sampling counterpart: weight 1.
-        const bool mis = chain == 0 && !firstSpecular;
-        SurfaceHit hit;
-        if (!m_accel.intersect(ray, &hit)) {
-            for (const Light* inf : m_infiniteLights) {
-                Color Le = inf->Le(ray.dir);
-                if (Le.isBlack()) continue;
-                float w = mis ? powerHeuristic(1, bsdfPdf, 1,
-                                               inf->pdfLi(prevP, ray.dir, {}, {}) *
-                                                   m_lightSampler.pmf(inf))
-                              : 1.0f;
-                L += beta * Le * w;
-            }
-            break;
-        }
-        if (hit.lightId != kInvalidId) {
-            const Light* hitLight = m_scene.lights[hit.lightId].get();
-            Color Le = hitLight->emittedAt(hit.primId, hit.ng, -ray.dir);
-            if (!Le.isBlack()) {
-                float w = mis ? powerHeuristic(1, bsdfPdf, 1,
-                                               hitLight->pdfLi(prevP, ray.dir, hit.p, hit.ng) *
-                                                   m_lightSampler.pmf(hitLight))
-                              : 1.0f;
-                L += beta * Le * w;
-            }
-        }
-        if (chain == 0 && !firstSpecular) break;  // a diffuse vertex: no longer direct light
-        const Material* hm = m_scene.material(hit.materialId);
-        if (!hm) {
-            ray.origin = m_accel.offsetOrigin(hit.p, hit.ng, ray.dir);
-            continue;
-        }
-        // Keep following only through delta lobes (pass-through curtains, glass, mirrors).
-        Vec3 hng = hit.ng, hns = hit.ns;
-        if (!hm->isTransmissive() && dot(-ray.dir, hng) < 0) {
-            hng = -hng;
-            hns = -hns;
-        }
-        if (dot(hns, hng) < 0 && !hm->isTransmissive()) hns = hng;
-        Frame hf = Frame::fromNormal(hns);
-        auto hs = hm->sample(hit.uv, hf.toLocal(-ray.dir), rng.nextFloat(), rng.next2D());
-        if (!hs || !hs->specular || hs->pdf <= 0 || hs->f.isBlack()) break;
-        Vec3 next = hf.toWorld(hs->wi);
-        beta *= hs->f * (std::abs(hs->wi.z) / hs->pdf);
-        prevP = hit.p;
-        ray = Ray{m_accel.offsetOrigin(hit.p, hit.ng, next), next};
-    }
-    return L * sp.beta;
-}
-
 bool InstantRadiosity::renderPass(int pass, uint64_t seed, Film& film,
                                   std::atomic<uint64_t>& nonFinite) {
     const int width = film.width(), height = film.height();
@@ -306,15 +165,7 @@ bool InstantRadiosity::renderPass(int pass, uint64_t seed, Film& film,
     m_points.resize(pixels);
     IrTimings t;
     auto t0 = Clock::now();
-    // Camera vertices (jittered per frame) and direct light, as the per-pixel driver seeds them.
-    tbb::parallel_for(size_t(0), pixels, [&](size_t i) {
-        int x = int(i % width), y = int(i / width);
-        Rng rng(hashSeed(seed, uint64_t(y) * width + x, pass));
-        Vec2 jitter = rng.next2D();
-        ShadingPoint& sp = m_points[i];
-        if (primaryVertex(float(x) + jitter.x, float(y) + jitter.y, rng, &sp))
-            sp.base += directLight(sp, rng);
-    });
+    primaryPass(pass, seed, width, height);
     t.primary = secondsSince(t0);
 
     t0 = Clock::now();

@@ -121,8 +121,26 @@ private:
     /// (render/ir_shading.cpp).
     struct Tile;
 
+    // Camera vertices and direct light (render/ir_primary.cpp).
+    struct DirectSample;
+    struct PrimaryScratch;
+    /// The pass's camera vertices and their direct light, into m_points: blocks of pixels,
+    /// each step's rays traced as one stream.
+    void primaryPass(int pass, uint64_t seed, int width, int height);
+    void primaryBlock(int x0, int x1, int y0, int y1, int width, int pass, uint64_t seed,
+                      PrimaryScratch& scratch);
+    /// The camera ray through (px, py) to the first vertex ir lights (false: none).
     bool primaryVertex(float px, float py, Rng& rng, ShadingPoint* sp) const;
+    /// primaryVertex once the camera ray's first hit is known (`found`, `hit`).
+    bool followCameraRay(Ray ray, bool found, SurfaceHit hit, Rng& rng, ShadingPoint* sp) const;
+    /// Direct light at a camera vertex: light sampling and BSDF sampling with MIS.
     Color directLight(const ShadingPoint& sp, Rng& rng) const;
+    /// directLight's random choices and rays, before the rays are traced ...
+    DirectSample sampleDirect(const ShadingPoint& sp, Rng& rng) const;
+    /// ... and its light once they are (`blocked`: the shadow ray; `found`, `hit`: the
+    /// BSDF ray's first hit).
+    Color finishDirect(const ShadingPoint& sp, const DirectSample& d, bool blocked, bool found,
+                       SurfaceHit hit, Rng& rng) const;
     /// Indirect light of `count` pixels (a tile) from every VPL of the frame, VPLs in the
     /// outer loop; out[i] for points[i].
     void shade(const ShadingPoint* points, int count, Color* out) const;
