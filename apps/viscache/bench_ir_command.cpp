@@ -70,7 +70,7 @@ int runBenchIr(const BenchIrOptions& o) {
         ps.maxPasses = frames;
         ps.seed = seed;
         ps.showProgress = false;
-        Film film(camera.width(), camera.height());
+        Film film(camera.width(), camera.height(), PixelFilter(setup->scene.filter));
         RenderStats stats = renderProgressive(ir, film, ps, &stop);
         if (stats.interrupted) throw Error("bench ir: interrupted");
         if (timings) *timings = ir.timings();

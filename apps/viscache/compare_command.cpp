@@ -29,6 +29,7 @@ namespace {
 struct CompareOptions {
     std::string scene;
     double time = 30.0;
+    std::string filter;
     std::string res;
     std::string reference;
     std::string outDir = "compare";
@@ -137,6 +138,7 @@ int runCompare(const CompareOptions& o) {
     const std::vector<Run> runs = parseIntegrators(o.integrators);
     auto setup = openScene(o.scene, o.common, o.res);
     const PerspectiveCamera& camera = *setup->camera;
+    const PixelFilter filter = pixelFilterFor(setup->scene, o.filter);
     std::filesystem::create_directories(o.outDir);
     std::optional<Image> reference;
     if (!o.reference.empty()) reference = loadImage(o.reference, false);
@@ -186,7 +188,7 @@ int runCompare(const CompareOptions& o) {
                 std::make_unique<CachePathTracer>(*setup->accel, camera, *m.cache, cs, o.seed);
         }
         m.setupSeconds = secondsSince(t0);
-        m.film = std::make_unique<Film>(camera.width(), camera.height());
+        m.film = std::make_unique<Film>(camera.width(), camera.height(), filter);
         methods.push_back(std::move(m));
         if (stop.load()) break;
     }
@@ -284,6 +286,7 @@ void addCompareCommand(CLI::App& app, int& exitCode) {
         ->check(CLI::Range(0.01, 1e6))
         ->capture_default_str();
     cmd->add_option("--res", o->res, "Image size WxH");
+    addFilterOption(*cmd, o->filter);
     cmd->add_option("--reference", o->reference, "Converged image to measure relMSE against")
         ->check(CLI::ExistingFile);
     cmd->add_option("--out-dir", o->outDir, "Folder for the images")->capture_default_str();

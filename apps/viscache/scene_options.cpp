@@ -1,5 +1,7 @@
 #include "scene_options.h"
 
+#include <fmt/format.h>
+
 #include <charconv>
 #include <chrono>
 
@@ -16,6 +18,23 @@ Scene loadSceneOrDefault(const std::string& path, const CommonOptions& options) 
     LoadOptions load;
     load.ignoreMissing = options.ignoreMissing;
     return loadScene(path, load);
+}
+
+void addFilterOption(CLI::App& cmd, std::string& filter) {
+    cmd.add_option("--filter", filter,
+                   "Pixel filter instead of the scene's PixelFilter, with pbrt-v3's default "
+                   "widths")
+        ->check(CLI::IsMember({"box", "triangle", "gaussian", "mitchell", "sinc"}));
+}
+
+PixelFilter pixelFilterFor(const Scene& scene, const std::string& override) {
+    if (override.empty()) return PixelFilter(scene.filter);
+    const auto type = parseFilterType(override);
+    if (!type)
+        throw UsageError(fmt::format("--filter: unknown filter \"{}\" (box, triangle, gaussian, "
+                                "mitchell, sinc)",
+                                override));
+    return PixelFilter(defaultFilter(*type));
 }
 
 std::pair<int, int> resolveResolution(const std::string& res, const Scene& scene) {

@@ -15,6 +15,12 @@ namespace viscache::cli {
 /// Loads `path` (the built-in Cornell box when empty) with the common options.
 Scene loadSceneOrDefault(const std::string& path, const CommonOptions& options);
 
+/// Adds --filter NAME to `cmd`: a pixel filter in place of the scene's PixelFilter.
+void addFilterOption(CLI::App& cmd, std::string& filter);
+/// The scene's pixel filter, or the filter `override` names with pbrt-v3's defaults for it
+/// (empty: the scene's); an Error names an unknown filter.
+PixelFilter pixelFilterFor(const Scene& scene, const std::string& override);
+
 /// Parses "WxH" (empty: the scene's own resolution); an Error names the bad value.
 std::pair<int, int> resolveResolution(const std::string& res, const Scene& scene);
 

@@ -12,6 +12,7 @@ add_library(viscache_lib
     scene/params.cpp
     scene/parser.cpp
     scene/scene_builder.cpp
+    scene/pixel_filter.cpp
     scene/scene_loader.cpp
     scene/load_context.cpp
     scene/ply.cpp

@@ -253,6 +253,16 @@ std::vector<Case> cases() {
                  render(),
                  1,
                  {"bad.pbrt:5:1: Camera must come before WorldBegin"}});
+    t.push_back({"UnknownPixelFilter",
+                 {{"bad.pbrt", "PixelFilter \"blackman\"\n" + kHead}},
+                 render(),
+                 1,
+                 {"bad.pbrt:1:1: unknown PixelFilter \"blackman\""}});
+    t.push_back({"NegativeFilterWidth",
+                 {{"bad.pbrt", "PixelFilter \"gaussian\" \"float xwidth\" -1\n" + kHead}},
+                 render(),
+                 1,
+                 {"bad.pbrt:1:1: gaussian filter: its xwidth must be positive"}});
     t.push_back({"NoWorldBegin",
                  {{"bad.pbrt", "LookAt 0 0 5  0 0 0  0 1 0\n"}},
                  render(),
@@ -534,6 +544,11 @@ std::vector<Case> cases() {
                  {"--threads"}});
     t.push_back(
         {"UnknownOption", {{"bad.pbrt", kGoodScene}}, render({"--sppp", "4"}), 2, {"--sppp"}});
+    t.push_back({"UnknownFilterOption",
+                 {{"bad.pbrt", kGoodScene}},
+                 render({"--filter", "blackman"}),
+                 2,
+                 {"--filter", "blackman"}});
     t.push_back({"UnknownIntegrator",
                  {{"bad.pbrt", kGoodScene}},
                  render({"--integrator", "bdpt"}),

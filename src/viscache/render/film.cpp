@@ -25,7 +25,7 @@ int checkedWidth(int width, int height) {
 
 double filmBytes(int width, int height) {
     constexpr double kPerPixel =
-        sizeof(std::array<double, 3>) + sizeof(uint32_t) + sizeof(Color) + 3;
+        sizeof(std::array<double, 3>) + sizeof(double) + sizeof(uint32_t) + sizeof(Color) + 3;
     return double(width) * double(height) * kPerPixel;
 }
 
@@ -34,16 +34,18 @@ void requireFilmMemory(int width, int height, const std::string& where) {
                                                         where.empty() ? "" : ": ", width, height));
 }
 
-Film::Film(int width, int height)
+Film::Film(int width, int height, const PixelFilter& filter)
     : m_width(checkedWidth(width, height)),
       m_height(height),
+      m_filter(filter),
       m_sum(size_t(width) * height, {0.0, 0.0, 0.0}),
+      m_weight(size_t(width) * height, 0.0),
       m_count(size_t(width) * height, 0) {}
 
 Color Film::pixel(int x, int y) const {
     size_t i = size_t(y) * m_width + x;
-    if (m_count[i] == 0) return {};
-    double inv = 1.0 / m_count[i];
+    if (m_weight[i] == 0.0) return {};
+    double inv = 1.0 / m_weight[i];
     return {float(m_sum[i][0] * inv), float(m_sum[i][1] * inv), float(m_sum[i][2] * inv)};
 }
 
@@ -59,6 +61,7 @@ Image Film::toImage() const {
 
 void Film::clear() {
     std::fill(m_sum.begin(), m_sum.end(), std::array<double, 3>{0.0, 0.0, 0.0});
+    std::fill(m_weight.begin(), m_weight.end(), 0.0);
     std::fill(m_count.begin(), m_count.end(), 0u);
 }
 

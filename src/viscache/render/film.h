@@ -1,6 +1,7 @@
 #pragma once
-// The image being rendered: per-pixel sums of radiance samples (box filter over the pixel),
-// and writing it out as linear EXR or sRGB PNG through OpenImageIO.
+// The image being rendered: per-pixel weighted sums of radiance samples drawn through the
+// pixel filter (filter importance sampling, scene/pixel_filter.h), and writing it out as
+// linear EXR or sRGB PNG through OpenImageIO.
 
 #include <array>
 #include <map>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include "viscache/scene/image.h"
+#include "viscache/scene/pixel_filter.h"
 #include "viscache/util/math.h"
 
 namespace viscache {
@@ -19,18 +21,33 @@ using ImageMetadata = std::map<std::string, std::string>;
 class Film {
 public:
     /// Throws Error when the film would not fit in this machine's memory (filmBytes).
-    Film(int width, int height);
+    /// `filter`: how a pixel's samples are placed and weighted (default: pbrt's box of one
+    /// pixel, radius 0.5).
+    Film(int width, int height, const PixelFilter& filter = PixelFilter());
 
-    /// Adds one radiance sample to pixel (x, y).
-    void addSample(int x, int y, Color value) {
+    /// Where a sample of pixel (x, y) drawn from u in [0,1)^2 lies (continuous raster
+    /// coordinates) and the weight it is added with.
+    struct SamplePoint {
+        Vec2 raster;
+        float weight;
+    };
+    SamplePoint samplePoint(int x, int y, Vec2 u) const {
+        const PixelFilter::Sample s = m_filter.sample(u);
+        return {Vec2(float(x) + 0.5f + s.offset.x, float(y) + 0.5f + s.offset.y), s.weight};
+    }
+
+    /// Adds one radiance sample to pixel (x, y) with its samplePoint weight.
+    void addSample(int x, int y, Color value, float weight = 1.0f) {
         size_t i = size_t(y) * m_width + x;
-        m_sum[i][0] += value.r;
-        m_sum[i][1] += value.g;
-        m_sum[i][2] += value.b;
+        m_sum[i][0] += double(weight) * value.r;
+        m_sum[i][1] += double(weight) * value.g;
+        m_sum[i][2] += double(weight) * value.b;
+        m_weight[i] += weight;
         m_count[i] += 1;
     }
-    /// Mean of the samples of pixel (x, y) (black if it has none).
+    /// Weighted mean of the samples of pixel (x, y) (black if their weights sum to 0).
     Color pixel(int x, int y) const;
+    const PixelFilter& filter() const { return m_filter; }
     /// The current estimate as an image.
     Image toImage() const;
     /// Samples per pixel accumulated since the last clear (every pass gives each pixel one).
@@ -43,7 +60,9 @@ public:
 
 private:
     int m_width, m_height;
+    PixelFilter m_filter;
     std::vector<std::array<double, 3>> m_sum;  // double: thousands of passes stay exact enough
+    std::vector<double> m_weight;
     std::vector<uint32_t> m_count;
 };
 

@@ -163,9 +163,10 @@ bool InstantRadiosity::renderPass(int pass, uint64_t seed, Film& film,
     const int width = film.width(), height = film.height();
     const size_t pixels = size_t(width) * height;
     m_points.resize(pixels);
+    m_weights.resize(pixels);
     IrTimings t;
     auto t0 = Clock::now();
-    primaryPass(pass, seed, width, height);
+    primaryPass(pass, seed, film);
     t.primary = secondsSince(t0);
 
     t0 = Clock::now();
@@ -204,7 +205,7 @@ bool InstantRadiosity::renderPass(int pass, uint64_t seed, Film& film,
                         nonFinite.fetch_add(1, std::memory_order_relaxed);
                         c = Color();
                     }
-                    film.addSample(x, y, c);
+                    film.addSample(x, y, c, m_weights[size_t(y) * width + x]);
                 }
         },
         tbb::simple_partitioner());

@@ -124,10 +124,11 @@ private:
     // Camera vertices and direct light (render/ir_primary.cpp).
     struct DirectSample;
     struct PrimaryScratch;
-    /// The pass's camera vertices and their direct light, into m_points: blocks of pixels,
-    /// each step's rays traced as one stream.
-    void primaryPass(int pass, uint64_t seed, int width, int height);
-    void primaryBlock(int x0, int x1, int y0, int y1, int width, int pass, uint64_t seed,
+    /// The pass's camera vertices (placed by the film's pixel filter) and their direct
+    /// light, into m_points and m_weights: blocks of pixels, each step's rays traced as one
+    /// stream.
+    void primaryPass(int pass, uint64_t seed, const Film& film);
+    void primaryBlock(int x0, int x1, int y0, int y1, const Film& film, int pass, uint64_t seed,
                       PrimaryScratch& scratch);
     /// The camera ray through (px, py) to the first vertex ir lights (false: none).
     bool primaryVertex(float px, float py, Rng& rng, ShadingPoint* sp) const;
@@ -178,6 +179,7 @@ private:
     std::vector<Vpl> m_vpls;
     std::vector<uint32_t> m_vplOrder;    // the order in which shade visits the VPLs
     std::vector<ShadingPoint> m_points;  // per pixel, this frame
+    std::vector<float> m_weights;        // per pixel: its sample's pixel-filter weight
     IrTimings m_timings;
     int m_frames = 0;
     uint64_t m_totalVpls = 0;

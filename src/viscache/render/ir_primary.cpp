@@ -10,6 +10,7 @@
 
 #include <vector>
 
+#include "viscache/render/film.h"
 #include "viscache/render/instant_radiosity.h"
 #include "viscache/util/flag_array.h"
 #include "viscache/util/rng.h"
@@ -229,16 +230,18 @@ Color InstantRadiosity::directLight(const ShadingPoint& sp, Rng& rng) const {
     return finishDirect(sp, d, blocked, found, hit, rng);
 }
 
-void InstantRadiosity::primaryBlock(int x0, int x1, int y0, int y1, int width, int pass,
+void InstantRadiosity::primaryBlock(int x0, int x1, int y0, int y1, const Film& film, int pass,
                                     uint64_t seed, PrimaryScratch& s) {
+    const int width = film.width();
     int n = 0;
     for (int y = y0; y < y1; ++y)
         for (int x = x0; x < x1; ++x, ++n) {
             // Jittered per frame, as the per-pixel driver seeds it.
             s.pixel[size_t(n)] = size_t(y) * width + x;
             s.rngs[size_t(n)] = Rng(hashSeed(seed, s.pixel[size_t(n)], pass));
-            const Vec2 jitter = s.rngs[size_t(n)].next2D();
-            s.rays[size_t(n)] = m_camera.generateRay(float(x) + jitter.x, float(y) + jitter.y);
+            const Film::SamplePoint point = film.samplePoint(x, y, s.rngs[size_t(n)].next2D());
+            m_weights[s.pixel[size_t(n)]] = point.weight;
+            s.rays[size_t(n)] = m_camera.generateRay(point.raster.x, point.raster.y);
         }
     m_accel.intersectStream(s.rays.data(), size_t(n), s.hits.data(), s.found, true);
     int lit = 0, shadows = 0, bsdfs = 0;
@@ -268,13 +271,13 @@ void InstantRadiosity::primaryBlock(int x0, int x1, int y0, int y1, int width, i
     }
 }
 
-void InstantRadiosity::primaryPass(int pass, uint64_t seed, int width, int height) {
+void InstantRadiosity::primaryPass(int pass, uint64_t seed, const Film& film) {
     tbb::parallel_for(
-        tbb::blocked_range2d<int>(0, height, kBlock, 0, width, kBlock),
+        tbb::blocked_range2d<int>(0, film.height(), kBlock, 0, film.width(), kBlock),
         [&](const tbb::blocked_range2d<int>& r) {
             static thread_local PrimaryScratch scratch;
             scratch.reserve(size_t(r.rows().size()) * r.cols().size());
-            primaryBlock(r.cols().begin(), r.cols().end(), r.rows().begin(), r.rows().end(), width,
+            primaryBlock(r.cols().begin(), r.cols().end(), r.rows().begin(), r.rows().end(), film,
                          pass, seed, scratch);
         },
         tbb::simple_partitioner());

@@ -47,13 +47,15 @@ RenderStats renderProgressive(Integrator& integrator, Film& film,
                 [&](const tbb::blocked_range2d<int>& r) {
                     // The tile's samples go to the integrator as one batch.
                     std::vector<Vec2> raster;
+                    std::vector<float> weights;
                     std::vector<Rng> rngs;
                     for (int y = r.rows().begin(); y < r.rows().end(); ++y)
                         for (int x = r.cols().begin(); x < r.cols().end(); ++x) {
                             // Seeded per (seed, pixel, pass): independent of the thread schedule.
                             rngs.emplace_back(hashSeed(settings.seed, uint64_t(y) * width + x, pass));
-                            Vec2 jitter = rngs.back().next2D();
-                            raster.push_back(Vec2(float(x) + jitter.x, float(y) + jitter.y));
+                            const Film::SamplePoint s = film.samplePoint(x, y, rngs.back().next2D());
+                            raster.push_back(s.raster);
+                            weights.push_back(s.weight);
                         }
                     std::vector<Color> colors(raster.size());
                     integrator.sampleBatch(raster.data(), raster.size(), rngs.data(), colors.data());
@@ -65,7 +67,7 @@ RenderStats renderProgressive(Integrator& integrator, Film& film,
                                 nonFinite.fetch_add(1, std::memory_order_relaxed);
                                 c = Color();
                             }
-                            film.addSample(x, y, c);
+                            film.addSample(x, y, c, weights[i]);
                         }
                 });
         }

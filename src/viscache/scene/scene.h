@@ -8,6 +8,7 @@
 #include "viscache/scene/light.h"
 #include "viscache/scene/material.h"
 #include "viscache/scene/mesh.h"
+#include "viscache/scene/pixel_filter.h"
 #include "viscache/util/error.h"
 #include "viscache/util/transform.h"
 
@@ -30,6 +31,7 @@ struct Scene {
     SourceLocation filmLocation;  ///< the Film directive that set them (empty: defaults)
     int maxDepth = 5;      ///< Integrator "maxdepth" (pbrt's default 5)
     int pixelSamples = 16; ///< Sampler "pixelsamples" (a hint; the CLI sets the real count)
+    PixelFilterDesc filter;  ///< PixelFilter (pbrt's default: a box of radius 0.5)
     std::string source;    ///< file it was loaded from, or "<builtin:NAME>"
 
     /// The material `materialId` names, or null for kInvalidId (an interface without a

@@ -171,8 +171,27 @@ void SceneBuilder::sampler(const std::string&, const ParamSet& params, const Dir
     markAllUsed(params);
 }
 
-void SceneBuilder::pixelFilter(const std::string&, const ParamSet& params, const DirectiveSite& site) {
+void SceneBuilder::pixelFilter(const std::string& type, const ParamSet& params,
+                               const DirectiveSite& site) {
     requireOptions("PixelFilter", site);
+    const auto filterType = parseFilterType(type);
+    if (!filterType)
+        throw Error(site.location,
+                    fmt::format("unknown PixelFilter \"{}\" (box, triangle, gaussian, mitchell, "
+                                "sinc)",
+                                type));
+    PixelFilterDesc d = defaultFilter(*filterType);
+    d.radius = Vec2(params.getFloat("xwidth", d.radius.x), params.getFloat("ywidth", d.radius.y));
+    d.alpha = params.getFloat("alpha", d.alpha);
+    d.b = params.getFloat("B", d.b);
+    d.c = params.getFloat("C", d.c);
+    d.tau = params.getFloat("tau", d.tau);
+    try {
+        PixelFilter check(d);  // its parameters' errors, at the directive
+    } catch (const Error& e) {
+        throw Error(site.location, e.what());
+    }
+    m_scene.filter = d;
     markAllUsed(params);
 }
 
