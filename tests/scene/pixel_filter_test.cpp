@@ -9,7 +9,6 @@
 #include "support/scene_factories.h"
 #include "viscache/render/film.h"
 #include "viscache/render/path_tracer.h"
-#include "viscache/render/progressive.h"
 #include "viscache/scene/scene_loader.h"
 #include "viscache/util/rng.h"
 
@@ -124,12 +123,7 @@ TEST(PixelFilter, AWhiteFurnaceStaysWhiteWithEveryFilter) {
     PathTracer pt(accel, camera, settings);
     const double expected = Le * (1.0 + albedo);
     for (FilterType t : kAllTypes) {
-        Film film(size, size, PixelFilter(defaultFilter(t)));
-        ProgressiveSettings ps;
-        ps.maxPasses = 64;
-        ps.seed = 5;
-        ps.showProgress = false;
-        renderProgressive(pt, film, ps);
+        const Film film = test::renderPasses(pt, size, size, 64, 5, PixelFilter(defaultFilter(t)));
         const Color mean = test::meanOf(film);
         for (int k = 0; k < 3; ++k) EXPECT_NEAR(mean[k], expected, 0.03 * expected) << toString(t);
     }

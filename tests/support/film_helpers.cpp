@@ -6,8 +6,9 @@
 
 namespace viscache::test {
 
-Film renderPasses(Integrator& integrator, int width, int height, int spp, uint64_t seed) {
-    Film film(width, height);
+Film renderPasses(Integrator& integrator, int width, int height, int spp, uint64_t seed,
+                  const PixelFilter& filter) {
+    Film film(width, height, filter);
     ProgressiveSettings ps;
     ps.maxPasses = spp;
     ps.seed = seed;
