@@ -20,6 +20,7 @@ add_executable(viscache_tests
     scene/ply_test.cpp
     scene/scene_builder_test.cpp
     scene/pixel_filter_test.cpp
+    scene/subdivide_test.cpp
     scene/camera_test.cpp
     scene/camera_path_test.cpp
     # scene: appearance

@@ -30,8 +30,9 @@ struct CommonOptions {
     bool quiet = false;
     bool ignoreMissing = false;
     int threads = 0;  ///< 0: all cores
+    int subdivide = 0;  ///< --subdivide K: each triangle split into 4^K
 };
-/// Adds --quiet, --ignore-missing and --threads to `cmd`.
+/// Adds --quiet, --ignore-missing, --threads and --subdivide to `cmd`.
 void addCommonOptions(CLI::App& cmd, CommonOptions& options);
 /// Applies --quiet and --threads (the returned object limits oneTBB while it lives).
 std::shared_ptr<void> applyCommonOptions(const CommonOptions& options);

@@ -12,6 +12,10 @@ void addCommonOptions(CLI::App& cmd, CommonOptions& options) {
                  "skipped, missing textures become constants");
     cmd.add_option("--threads", options.threads, "Worker threads (default: all cores)")
         ->check(CLI::Range(0, 4096));
+    cmd.add_option("--subdivide", options.subdivide,
+                   "Split every triangle into 4^K by its edge midpoints (the same surfaces, "
+                   "more triangles)")
+        ->check(CLI::Range(0, 15));
 }
 
 std::shared_ptr<void> applyCommonOptions(const CommonOptions& options) {

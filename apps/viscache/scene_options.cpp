@@ -8,16 +8,27 @@
 #include "viscache/render/film.h"
 #include "viscache/scene/default_scenes.h"
 #include "viscache/scene/scene_loader.h"
+#include "viscache/scene/subdivide.h"
 #include "viscache/util/error.h"
 #include "viscache/util/log.h"
 
 namespace viscache::cli {
 
 Scene loadSceneOrDefault(const std::string& path, const CommonOptions& options) {
-    if (path.empty()) return makeCornellBox();
-    LoadOptions load;
-    load.ignoreMissing = options.ignoreMissing;
-    return loadScene(path, load);
+    Scene scene;
+    if (path.empty()) {
+        scene = makeCornellBox();
+    } else {
+        LoadOptions load;
+        load.ignoreMissing = options.ignoreMissing;
+        scene = loadScene(path, load);
+    }
+    if (options.subdivide > 0) {
+        subdivideScene(scene, options.subdivide);
+        info("subdivided {} times: {} triangles", options.subdivide,
+             subdividedTriangles(scene, 0));
+    }
+    return scene;
 }
 
 void addFilterOption(CLI::App& cmd, std::string& filter) {

@@ -13,6 +13,7 @@ add_library(viscache_lib
     scene/parser.cpp
     scene/scene_builder.cpp
     scene/pixel_filter.cpp
+    scene/subdivide.cpp
     scene/scene_loader.cpp
     scene/load_context.cpp
     scene/ply.cpp
