@@ -544,6 +544,11 @@ std::vector<Case> cases() {
                  {"--threads"}});
     t.push_back(
         {"UnknownOption", {{"bad.pbrt", kGoodScene}}, render({"--sppp", "4"}), 2, {"--sppp"}});
+    t.push_back({"SubdivideTooFar",
+                 {{"bad.pbrt", kGoodScene}},
+                 render({"--subdivide", "12"}),
+                 1,
+                 {"--subdivide 12: "}});
     t.push_back({"UnknownFilterOption",
                  {{"bad.pbrt", kGoodScene}},
                  render({"--filter", "blackman"}),

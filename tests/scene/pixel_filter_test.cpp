@@ -95,6 +95,21 @@ TEST(PixelFilter, SamplesAreDistributedAsTheFilter) {
     }
 }
 
+TEST(PixelFilter, AHugeWidthInAFileCostsABoundedTable) {
+    // A width no one would render with (a fuzzer's): the table stays small, the samples
+    // finite and inside the radius.
+    PixelFilterDesc d = defaultFilter(FilterType::kMitchell);
+    d.radius = Vec2(1e30f, 3.0f);
+    const PixelFilter f(d);
+    Rng rng(1);
+    for (int k = 0; k < 1000; ++k) {
+        const PixelFilter::Sample s = f.sample(rng.next2D());
+        ASSERT_TRUE(std::isfinite(s.offset.x) && std::isfinite(s.offset.y));
+        ASSERT_LE(std::abs(s.offset.x), 1e30f);
+        ASSERT_LE(std::abs(s.offset.y), 3.0f);
+    }
+}
+
 TEST(PixelFilter, TheDefaultBoxPlacesSamplesAsPlainJitter) {
     // Without a PixelFilter a sample of pixel (x, y) lies at (x, y) + u, as it did before
     // filters existed: images rendered without one are unchanged bit for bit.

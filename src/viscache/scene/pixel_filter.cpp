@@ -79,7 +79,9 @@ PixelFilter::PixelFilter(const PixelFilterDesc& desc) : m_desc(desc) {
     // The others are sampled from a table of |f| over cells of the axis.
     for (int axis = 0; axis < 2; ++axis) {
         const float r = (axis == 0 ? desc.radius.x : desc.radius.y);
-        const int cells = std::max(16, int(std::ceil(float(kCellsPerPixel) * r)));
+        // At most kMostCells, so that a huge width in a file costs no more than that.
+        const int cells =
+            int(std::clamp(std::ceil(double(kCellsPerPixel) * r), 16.0, double(kMostCells)));
         Table& t = m_tables[axis];
         t.cdf.assign(size_t(cells) + 1, 0.0f);
         t.sign.resize(size_t(cells));

@@ -51,12 +51,15 @@ public:
         float weight;  ///< +1 or -1 (filters with negative lobes: mitchell, sinc)
     };
     /// Draws an offset with density proportional to |f| (box and triangle exactly, the
-    /// others piecewise constant over kCellsPerPixel cells per pixel of radius).
+    /// others piecewise constant over kCellsPerPixel cells per pixel of radius, at most
+    /// kMostCells).
     Sample sample(Vec2 u) const;
 
     const PixelFilterDesc& desc() const { return m_desc; }
     /// Cells per pixel of radius of the tabulated axes (pbrt-v4 uses 32).
     static constexpr int kCellsPerPixel = 64;
+    /// Most cells of a tabulated axis (wider filters get fewer per pixel).
+    static constexpr int kMostCells = 4096;
 
 private:
     float evaluate1D(float x, int axis) const;
