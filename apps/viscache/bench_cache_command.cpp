@@ -363,6 +363,8 @@ int runBenchThroughput(const BenchCacheOptions& o) {
     nlohmann::json j = {
         {"bench", "throughput"},
         {"scene", setup->scene.source},
+        {"triangles", setup->scene.triangleCount()},
+        {"subdivide", o.common.subdivide},
         {"records", cache.size()},
         {"map_resolution", config.mapResolution},
         {"vertices", n},

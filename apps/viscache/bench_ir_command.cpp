@@ -148,6 +148,8 @@ int runBenchIr(const BenchIrOptions& o) {
          o.reference.empty() ? fmt::format("ir exact, {} frames", o.referenceFrames) : o.reference},
         {"reference_s", referenceSeconds},
         {"map_resolution", o.cache.mapResolution},
+        {"triangles", scene.triangleCount()},
+        {"subdivide", o.common.subdivide},
         {"records", cache.size()},
         {"cache_build_s", buildSeconds},
         {"refine_steps_per_frame", base.refineSteps},

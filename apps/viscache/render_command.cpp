@@ -182,6 +182,8 @@ int runRender(const RenderOptions& o) {
             {"load_s", setup->loadSeconds},
             {"bvh_build_s", setup->buildSeconds},
             {"triangles", scene.triangleCount()},
+            {"subdivide", o.common.subdivide},
+            {"filter", toString(film.filter().desc().type)},
             {"lights", scene.lights.size()},
             {"max_depth", settings.maxDepth},
             {"seed", o.seed},
