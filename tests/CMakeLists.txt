@@ -133,3 +133,13 @@ add_test(NAME cli_bench_throughput_reports_light_samples
         for k in ratio_snap ratio_light_sample embree_shadow light_sample light_sample_agreement; do grep -q \"\\\"$k\\\"\" \"$1/cli_bench_throughput.json\"; done"
         $<TARGET_FILE:viscache> ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(cli_bench_throughput_reports_light_samples PROPERTIES LABELS fast)
+# bench scaling: both benches at each --subdivide level, each level in processes of its own;
+# the built-in Cornell box has 32 triangles, so level 1 has 4 x 32.
+add_test(NAME cli_bench_scaling_reports_each_level
+    COMMAND sh -c "set -e; rm -f \"$1/cli_bench_scaling.json\"
+        \"$0\" bench scaling --subdivide 0,1 --records 50 --vpls 20 --vertices 4000 --res 16x16 --frames 1 --reference-frames 2 --quiet --json \"$1/cli_bench_scaling.json\"
+        grep -Eq '\"triangles\": 32(,|$)' \"$1/cli_bench_scaling.json\"
+        grep -Eq '\"triangles\": 128(,|$)' \"$1/cli_bench_scaling.json\"
+        for k in bvh_bytes ratio_snap speedup_cache_vs_shadowmap cache_build_s peak_rss_bytes; do grep -q \"\\\"$k\\\"\" \"$1/cli_bench_scaling.json\"; done"
+        $<TARGET_FILE:viscache> ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli_bench_scaling_reports_each_level PROPERTIES LABELS fast)

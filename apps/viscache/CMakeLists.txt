@@ -14,6 +14,7 @@ add_executable(viscache
     cache_options.cpp
     ir_options.cpp
     bench_ir_command.cpp
+    bench_scaling_command.cpp
     json_report.cpp
 )
 target_link_libraries(viscache PRIVATE viscache_lib CLI11::CLI11)

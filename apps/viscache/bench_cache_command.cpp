@@ -365,6 +365,8 @@ int runBenchThroughput(const BenchCacheOptions& o) {
         {"scene", setup->scene.source},
         {"triangles", setup->scene.triangleCount()},
         {"subdivide", o.common.subdivide},
+        {"bvh_build_s", setup->buildSeconds},
+        {"bvh_bytes", setup->accel->embreeBytes()},
         {"records", cache.size()},
         {"map_resolution", config.mapResolution},
         {"vertices", n},

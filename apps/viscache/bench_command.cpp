@@ -97,6 +97,7 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
 
     addBenchCacheCommands(*bench, exitCode);
     addBenchIrCommand(*bench, exitCode);
+    addBenchScalingCommand(*bench, exitCode);
 }
 
 }  // namespace viscache::cli

@@ -22,6 +22,8 @@ void addBenchCommand(CLI::App& app, int& exitCode);
 void addBenchCacheCommands(CLI::App& bench, int& exitCode);
 /// `bench ir`, under the `bench` group.
 void addBenchIrCommand(CLI::App& bench, int& exitCode);
+/// `bench scaling`: bench throughput and bench ir at each --subdivide level.
+void addBenchScalingCommand(CLI::App& bench, int& exitCode);
 void addCacheCommand(CLI::App& app, int& exitCode);
 void addCompareCommand(CLI::App& app, int& exitCode);
 

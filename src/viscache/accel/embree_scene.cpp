@@ -3,6 +3,7 @@
 #include <embree3/rtcore.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstring>
 #include <vector>
 
@@ -13,6 +14,7 @@ namespace viscache {
 struct EmbreeScene::Impl {
     RTCDevice device = nullptr;
     RTCScene scene = nullptr;
+    std::atomic<int64_t> bytes{0};  // what Embree holds for the scene (its memory monitor)
 };
 
 namespace {
@@ -65,6 +67,13 @@ EmbreeScene::EmbreeScene(const Scene& scene) : m_impl(std::make_unique<Impl>()),
     m_impl->device = rtcNewDevice(nullptr);
     if (!m_impl->device) throw Error("Embree: could not create a device");
     rtcSetDeviceErrorFunction(m_impl->device, errorCallback, nullptr);
+    rtcSetDeviceMemoryMonitorFunction(
+        m_impl->device,
+        [](void* user, ssize_t bytes, bool) {
+            static_cast<Impl*>(user)->bytes.fetch_add(int64_t(bytes), std::memory_order_relaxed);
+            return true;
+        },
+        m_impl.get());
     m_impl->scene = rtcNewScene(m_impl->device);
     rtcSetSceneBuildQuality(m_impl->scene, RTC_BUILD_QUALITY_HIGH);
 
@@ -103,6 +112,10 @@ EmbreeScene::EmbreeScene(const Scene& scene) : m_impl(std::make_unique<Impl>()),
 EmbreeScene::~EmbreeScene() {
     if (m_impl->scene) rtcReleaseScene(m_impl->scene);
     if (m_impl->device) rtcReleaseDevice(m_impl->device);
+}
+
+size_t EmbreeScene::embreeBytes() const {
+    return size_t(std::max<int64_t>(0, m_impl->bytes.load(std::memory_order_relaxed)));
 }
 
 void EmbreeScene::fillHit(uint32_t meshId, uint32_t primId, Vec2 bary, float t,

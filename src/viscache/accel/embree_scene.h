@@ -85,6 +85,8 @@ public:
                    length * (1.0f - relativeMargin) - m_epsilon};
     }
     const Scene& scene() const { return m_scene; }
+    /// Bytes Embree holds for this scene now: its BVH and its copies of the meshes.
+    size_t embreeBytes() const;
     Vec3 boundsMin() const { return m_lo; }
     Vec3 boundsMax() const { return m_hi; }
 
