@@ -29,7 +29,7 @@ namespace {
 struct BenchScalingOptions {
     std::string scene;
     std::string json;
-    std::string levels = "0,1,2,3";
+    std::vector<int> levels = {0, 1, 2, 3};
     std::string records = "4000";
     int vpls = 500;
     std::string vertices = "1048576";    // bench throughput's workload
@@ -62,37 +62,22 @@ nlohmann::json readJson(const std::string& path) {
     return nlohmann::json::parse(in);
 }
 
-std::vector<int> parseLevels(const std::string& text) {
-    std::vector<int> levels;
-    size_t start = 0;
-    while (start <= text.size()) {
-        const size_t comma = std::min(text.find(',', start), text.size());
-        const std::string item = text.substr(start, comma - start);
-        int k = -1;
-        try {
-            size_t used = 0;
-            k = std::stoi(item, &used);
-            if (used != item.size()) k = -1;
-        } catch (const std::exception&) {
-        }
-        if (k < 0 || k > 15)
-            throw UsageError(
-                fmt::format("--subdivide {}: levels are integers 0 to 15, got \"{}\"", text, item));
-        levels.push_back(k);
-        start = comma + 1;
-    }
-    return levels;
-}
-
 int runBenchScaling(const BenchScalingOptions& o) {
     setQuiet(o.common.quiet);  // the children run with their own --threads
-    const std::vector<int> levels = parseLevels(o.levels);
     const std::string dir =
         (std::filesystem::temp_directory_path() / fmt::format("viscache-scaling-{}", getpid()))
             .string();
     std::filesystem::create_directories(dir);
+    // The children's reports go when this run ends, by an error too.
+    struct RemoveOnExit {
+        std::string path;
+        ~RemoveOnExit() {
+            std::error_code ignored;
+            std::filesystem::remove_all(path, ignored);
+        }
+    } removeDir{dir};
     nlohmann::json out = nlohmann::json::array();
-    for (int k : levels) {
+    for (int k : o.levels) {
         std::vector<std::string> common = {"--subdivide", std::to_string(k), "--quiet"};
         if (!o.scene.empty()) common.insert(common.begin(), o.scene);
         if (o.common.ignoreMissing) common.push_back("--ignore-missing");
@@ -119,25 +104,17 @@ int runBenchScaling(const BenchScalingOptions& o) {
                 &peakIr) != 0)
             throw Error(fmt::format("bench scaling: level {} failed (its error is above)", k));
         const nlohmann::json t = readJson(throughputJson), ir = readJson(irJson);
-        out.push_back({
-            {"subdivide", k},
-            {"triangles", t["triangles"]},
-            {"bvh_build_s", t["bvh_build_s"]},
-            {"bvh_bytes", t["bvh_bytes"]},
-            {"embree_mrays_s", t["embree_mrays_s"]},
-            {"cache_snap_mrays_s", t["cache_snap_mrays_s"]},
-            {"ratio_snap", t["ratio_snap"]},
-            {"lookup_ns", t["lookup_ns"]},
-            {"frame_ms_exact", ir["frame_ms_exact"]},
-            {"frame_ms_shadowmap", ir["frame_ms_shadowmap"]},
-            {"frame_ms_cache", ir["frame_ms_cache"]},
-            {"frame_ms_all_visible", ir["frame_ms_all_visible"]},
-            {"speedup_cache_vs_shadowmap", ir["speedup_cache_vs_shadowmap"]},
-            {"cache_build_s", ir["cache_build_s"]},
-            {"peak_rss_bytes", std::max(peakThroughput, peakIr)},
-        });
+        nlohmann::json level = {{"subdivide", k},
+                                {"peak_rss_bytes", std::max(peakThroughput, peakIr)}};
+        for (const char* key : {"triangles", "bvh_build_s", "bvh_bytes", "embree_mrays_s",
+                                "cache_snap_mrays_s", "ratio_snap", "lookup_ns"})
+            level[key] = t.at(key);
+        for (const char* key :
+             {"frame_ms_exact", "frame_ms_shadowmap", "frame_ms_cache", "frame_ms_all_visible",
+              "speedup_cache_vs_shadowmap", "cache_build_s"})
+            level[key] = ir.at(key);
+        out.push_back(level);
     }
-    std::filesystem::remove_all(dir);
     writeJsonReport({{"bench", "scaling"}, {"scene", o.scene}, {"levels", out}}, o.json);
     return 0;
 }
@@ -151,6 +128,8 @@ void addBenchScalingCommand(CLI::App& bench, int& exitCode) {
     cmd->add_option("scene", o->scene, "Scene file (default: the built-in Cornell box)");
     cmd->add_option("--json", o->json, "Write the report here (default: standard output)");
     cmd->add_option("--subdivide", o->levels, "Comma-separated levels K (4^K triangles each)")
+        ->delimiter(',')
+        ->check(CLI::Range(0, 15))
         ->capture_default_str();
     cmd->add_option("--records", o->records, "Cache capacity in records")->capture_default_str();
     cmd->add_option("--vpls", o->vpls, "bench ir: light paths per frame")->capture_default_str();

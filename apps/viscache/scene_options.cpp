@@ -26,7 +26,7 @@ Scene loadSceneOrDefault(const std::string& path, const CommonOptions& options) 
     if (options.subdivide > 0) {
         subdivideScene(scene, options.subdivide);
         info("subdivided {} times: {} triangles", options.subdivide,
-             subdividedTriangles(scene, 0));
+             scene.triangleCount());
     }
     return scene;
 }

@@ -15,12 +15,6 @@
 namespace viscache {
 namespace {
 
-uint64_t trianglesOf(const Scene& scene) {
-    uint64_t n = 0;
-    for (const TriangleMesh& m : scene.meshes) n += m.triangleCount();
-    return n;
-}
-
 TEST(Subdivide, EachTriangleBecomesFourPerLevelAndEdgesStayShared) {
     // A closed box with uvs (welded: its vertices shared): every edge is used by exactly two
     // triangles, before and after, when midpoints are shared along edges.
@@ -38,10 +32,10 @@ TEST(Subdivide, EachTriangleBecomesFourPerLevelAndEdgesStayShared) {
         return uses;
     };
     for (const auto& [edge, n] : edgeUses(scene.meshes[0])) ASSERT_EQ(n, 2);
-    const uint64_t before = trianglesOf(scene);
+    const uint64_t before = uint64_t(scene.triangleCount());
     EXPECT_EQ(subdividedTriangles(scene, 2), 16 * before);
     subdivideScene(scene, 2);
-    EXPECT_EQ(trianglesOf(scene), 16 * before);
+    EXPECT_EQ(uint64_t(scene.triangleCount()), 16 * before);
     for (const auto& [edge, n] : edgeUses(scene.meshes[0])) EXPECT_EQ(n, 2);
 }
 
@@ -86,14 +80,14 @@ TEST(Subdivide, AreaLightsKeepTheirPower) {
 
 TEST(Subdivide, ALevelThatCannotFitIsRefusedBeforeAllocating) {
     Scene scene = makeCornellBox();
-    const uint64_t before = trianglesOf(scene);
+    const uint64_t before = uint64_t(scene.triangleCount());
     try {
         subdivideScene(scene, 15);  // 4^15 times the box: far past any machine's memory
         FAIL() << "15 levels were accepted";
     } catch (const Error& e) {
         EXPECT_NE(std::string(e.what()).find("--subdivide 15"), std::string::npos) << e.what();
     }
-    EXPECT_EQ(trianglesOf(scene), before);
+    EXPECT_EQ(uint64_t(scene.triangleCount()), before);
 }
 
 }  // namespace

@@ -45,10 +45,15 @@ RenderStats renderProgressive(Integrator& integrator, Film& film,
             tbb::parallel_for(
                 tbb::blocked_range2d<int>(0, height, tile, 0, width, tile),
                 [&](const tbb::blocked_range2d<int>& r) {
-                    // The tile's samples go to the integrator as one batch.
-                    std::vector<Vec2> raster;
-                    std::vector<float> weights;
-                    std::vector<Rng> rngs;
+                    // The tile's samples go to the integrator as one batch; the arrays
+                    // live on the thread, so tiles after the first allocate nothing.
+                    static thread_local std::vector<Vec2> raster;
+                    static thread_local std::vector<float> weights;
+                    static thread_local std::vector<Rng> rngs;
+                    static thread_local std::vector<Color> colors;
+                    raster.clear();
+                    weights.clear();
+                    rngs.clear();
                     for (int y = r.rows().begin(); y < r.rows().end(); ++y)
                         for (int x = r.cols().begin(); x < r.cols().end(); ++x) {
                             // Seeded per (seed, pixel, pass): independent of the thread schedule.
@@ -57,7 +62,7 @@ RenderStats renderProgressive(Integrator& integrator, Film& film,
                             raster.push_back(s.raster);
                             weights.push_back(s.weight);
                         }
-                    std::vector<Color> colors(raster.size());
+                    colors.resize(raster.size());
                     integrator.sampleBatch(raster.data(), raster.size(), rngs.data(), colors.data());
                     size_t i = 0;
                     for (int y = r.rows().begin(); y < r.rows().end(); ++y)

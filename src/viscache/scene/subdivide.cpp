@@ -79,8 +79,7 @@ void subdivideOnce(TriangleMesh& m) {
 }  // namespace
 
 uint64_t subdividedTriangles(const Scene& scene, int levels) {
-    uint64_t total = 0;
-    for (const TriangleMesh& m : scene.meshes) total += uint64_t(m.triangleCount());
+    uint64_t total = scene.triangleCount();
     for (int k = 0; k < levels && total < (uint64_t(1) << 62); ++k) total *= 4;
     return total;
 }
