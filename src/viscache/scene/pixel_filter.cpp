@@ -64,7 +64,7 @@ std::string toString(FilterType type) {
     return "?";
 }
 
-PixelFilter::PixelFilter(const PixelFilterDesc& desc) : m_desc(desc) {
+void checkFilter(const PixelFilterDesc& desc) {
     for (int axis = 0; axis < 2; ++axis) {
         const float r = (axis == 0 ? desc.radius.x : desc.radius.y);
         if (!(r > 0.0f) || !std::isfinite(r))
@@ -75,6 +75,10 @@ PixelFilter::PixelFilter(const PixelFilterDesc& desc) : m_desc(desc) {
         throw Error(fmt::format("gaussian filter: alpha must be positive, got {}", desc.alpha));
     if (desc.type == FilterType::kSinc && !(desc.tau > 0.0f && std::isfinite(desc.tau)))
         throw Error(fmt::format("sinc filter: tau must be positive, got {}", desc.tau));
+}
+
+PixelFilter::PixelFilter(const PixelFilterDesc& desc) : m_desc(desc) {
+    checkFilter(desc);
     if (desc.type == FilterType::kBox || desc.type == FilterType::kTriangle) return;
     // The others are sampled from a table of |f| over cells of the axis.
     for (int axis = 0; axis < 2; ++axis) {

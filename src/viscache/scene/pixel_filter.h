@@ -36,10 +36,14 @@ PixelFilterDesc defaultFilter(FilterType type);
 std::optional<FilterType> parseFilterType(const std::string& name);
 std::string toString(FilterType type);
 
+/// Throws Error for parameters no filter can have: a width that is not positive and finite,
+/// a gaussian's alpha or a sinc's tau that is not positive.
+void checkFilter(const PixelFilterDesc& desc);
+
 /// A filter ready to evaluate and sample.
 class PixelFilter {
 public:
-    /// Throws Error for a radius that is not positive and finite.
+    /// Throws Error where checkFilter does.
     explicit PixelFilter(const PixelFilterDesc& desc = {});
 
     /// f(p) for an offset p from the pixel's centre (0 outside the radius).

@@ -187,7 +187,7 @@ void SceneBuilder::pixelFilter(const std::string& type, const ParamSet& params,
     d.c = params.getFloat("C", d.c);
     d.tau = params.getFloat("tau", d.tau);
     try {
-        PixelFilter check(d);  // its parameters' errors, at the directive
+        checkFilter(d);  // its parameters' errors, at the directive
     } catch (const Error& e) {
         throw Error(site.location, e.what());
     }
