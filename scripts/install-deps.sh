@@ -15,6 +15,7 @@ packages=(
     libcli11-dev nlohmann-json3-dev libfmt-dev
     libgtest-dev libgmock-dev libbenchmark-dev
     clang libclang-rt-14-dev  # clang++ and libFuzzer + its sanitizer runtimes (scripts/fuzz.sh)
+    python3-matplotlib     # scripts/plot_bench.py: the benches' plots
 )
 
 sudo_cmd=()

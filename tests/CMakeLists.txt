@@ -143,3 +143,24 @@ add_test(NAME cli_bench_scaling_reports_each_level
         for k in bvh_bytes ratio_snap speedup_cache_vs_shadowmap cache_build_s peak_rss_bytes; do grep -q \"\\\"$k\\\"\" \"$1/cli_bench_scaling.json\"; done"
         $<TARGET_FILE:viscache> ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(cli_bench_scaling_reports_each_level PROPERTIES LABELS fast)
+# bench parameters: one run per record count and map resolution; a combination that needs
+# more than half the machine's memory is reported as skipped, not allocated.
+add_test(NAME cli_bench_parameters_reports_each_combination
+    COMMAND sh -c "set -e; rm -f \"$1/cli_bench_parameters.json\"
+        \"$0\" bench parameters --records 50,100,10000000 --map-res 16,1024 --steps 10 --pairs 500 --vertices 2000 --repetitions 1 --quiet --json \"$1/cli_bench_parameters.json\"
+        test \"$(grep -c '\"map_res\"' \"$1/cli_bench_parameters.json\")\" -eq 6
+        test \"$(grep -c '\"skipped\"' \"$1/cli_bench_parameters.json\")\" -eq 2
+        for k in bytes build_s step_ms_median agreement_both_ends agreement_one_end cache_snap_mrays_s snap_within_5_percent_of_exact; do test \"$(grep -c \"\\\"$k\\\":\" \"$1/cli_bench_parameters.json\")\" -eq 4; done"
+        $<TARGET_FILE:viscache> ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli_bench_parameters_reports_each_combination PROPERTIES LABELS fast)
+# scripts/plot_bench.py draws both reports (Debian's python3-matplotlib) and refuses others.
+add_test(NAME plot_bench_draws_scaling_and_parameters
+    COMMAND sh -c "set -e; d=\"$1/plot_bench\"; rm -rf \"$d\"; mkdir -p \"$d\"
+        \"$0\" bench parameters --records 50,100 --map-res 16,32 --steps 5 --pairs 500 --vertices 2000 --repetitions 1 --quiet --json \"$d/parameters.json\"
+        \"$0\" bench scaling --subdivide 0,1 --records 50 --vpls 20 --vertices 2000 --res 16x16 --frames 1 --reference-frames 2 --quiet --json \"$d/scaling.json\"
+        \"$0\" bench visibility --records 50 --pairs 500 --quiet --json \"$d/visibility.json\"
+        for r in parameters scaling; do \"$2\" \"$d/$r.json\" \"$d/$r.png\"; od -An -c -N4 \"$d/$r.png\" | grep -q 'P   N   G'; done
+        if \"$2\" \"$d/visibility.json\" \"$d/visibility.png\" 2>\"$d/err\"; then exit 1; fi
+        grep -q 'draws parameters, scaling' \"$d/err\""
+        $<TARGET_FILE:viscache> ${CMAKE_CURRENT_BINARY_DIR} ${PROJECT_SOURCE_DIR}/scripts/plot_bench.py)
+set_tests_properties(plot_bench_draws_scaling_and_parameters PROPERTIES LABELS fast)

@@ -8,6 +8,7 @@ add_executable(viscache
     diff_command.cpp
     bench_command.cpp
     bench_cache_command.cpp
+    cache_measurements.cpp
     compare_command.cpp
     cache_command.cpp
     refine_loop.cpp
@@ -15,6 +16,7 @@ add_executable(viscache
     ir_options.cpp
     bench_ir_command.cpp
     bench_scaling_command.cpp
+    bench_parameters_command.cpp
     json_report.cpp
 )
 target_link_libraries(viscache PRIVATE viscache_lib CLI11::CLI11)

@@ -98,6 +98,7 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
     addBenchCacheCommands(*bench, exitCode);
     addBenchIrCommand(*bench, exitCode);
     addBenchScalingCommand(*bench, exitCode);
+    addBenchParametersCommand(*bench, exitCode);
 }
 
 }  // namespace viscache::cli

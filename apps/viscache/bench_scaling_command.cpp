@@ -107,7 +107,8 @@ int runBenchScaling(const BenchScalingOptions& o) {
         nlohmann::json level = {{"subdivide", k},
                                 {"peak_rss_bytes", std::max(peakThroughput, peakIr)}};
         for (const char* key : {"triangles", "bvh_build_s", "bvh_bytes", "embree_mrays_s",
-                                "cache_snap_mrays_s", "ratio_snap", "lookup_ns"})
+                                "cache_snap_mrays_s", "ratio_snap", "cache_snap_paper_mrays_s",
+                                "ratio_snap_paper", "lookup_ns"})
             level[key] = t.at(key);
         for (const char* key :
              {"frame_ms_exact", "frame_ms_shadowmap", "frame_ms_cache", "frame_ms_all_visible",

@@ -24,6 +24,8 @@ void addBenchCacheCommands(CLI::App& bench, int& exitCode);
 void addBenchIrCommand(CLI::App& bench, int& exitCode);
 /// `bench scaling`: bench throughput and bench ir at each --subdivide level.
 void addBenchScalingCommand(CLI::App& bench, int& exitCode);
+/// `bench parameters`: the cache measured per record count and map resolution.
+void addBenchParametersCommand(CLI::App& bench, int& exitCode);
 void addCacheCommand(CLI::App& app, int& exitCode);
 void addCompareCommand(CLI::App& app, int& exitCode);
 
