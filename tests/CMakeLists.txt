@@ -48,6 +48,7 @@ add_executable(viscache_tests
     # render
     render/path_tracer_test.cpp
     render/progressive_test.cpp
+    render/film_test.cpp
     render/cornell_box_test.cpp
     render/cache_path_test.cpp
     render/instant_radiosity_test.cpp

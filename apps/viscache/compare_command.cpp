@@ -30,6 +30,7 @@ struct CompareOptions {
     std::string scene;
     double time = 30.0;
     std::string filter;
+    FilterSampling filterSampling = FilterSampling::kSplat;
     std::string res;
     std::string reference;
     std::string outDir = "compare";
@@ -188,7 +189,7 @@ int runCompare(const CompareOptions& o) {
                 std::make_unique<CachePathTracer>(*setup->accel, camera, *m.cache, cs, o.seed);
         }
         m.setupSeconds = secondsSince(t0);
-        m.film = std::make_unique<Film>(camera.width(), camera.height(), filter);
+        m.film = std::make_unique<Film>(camera.width(), camera.height(), filter, o.filterSampling);
         methods.push_back(std::move(m));
         if (stop.load()) break;
     }
@@ -286,7 +287,7 @@ void addCompareCommand(CLI::App& app, int& exitCode) {
         ->check(CLI::Range(0.01, 1e6))
         ->capture_default_str();
     cmd->add_option("--res", o->res, "Image size WxH");
-    addFilterOption(*cmd, o->filter);
+    addFilterOption(*cmd, o->filter, o->filterSampling);
     cmd->add_option("--reference", o->reference, "Converged image to measure relMSE against")
         ->check(CLI::ExistingFile);
     cmd->add_option("--out-dir", o->outDir, "Folder for the images")->capture_default_str();

@@ -32,6 +32,7 @@ struct RenderOptions {
     double time = 0;
     std::string res;
     std::string filter;
+    FilterSampling filterSampling = FilterSampling::kSplat;
     int maxDepth = -1;
     uint64_t seed = 0;
     std::string out = "viscache.exr";
@@ -144,7 +145,7 @@ int runRender(const RenderOptions& o) {
             current = k;
         };
     }
-    Film film(width, height, pixelFilterFor(setup->scene, o.filter));
+    Film film(width, height, pixelFilterFor(setup->scene, o.filter), o.filterSampling);
     RenderStats stats = renderProgressive(integrator, film, progressive, &stop);
 
     ImageMetadata meta = {
@@ -155,9 +156,10 @@ int runRender(const RenderOptions& o) {
         {"viscache:render_time_s", fmt::format("{:.3f}", stats.seconds)},
         {"viscache:seed", std::to_string(o.seed)},
         {"viscache:max_depth", std::to_string(settings.maxDepth)},
-        {"viscache:filter", fmt::format("{} {}x{}", toString(film.filter().desc().type),
+        {"viscache:filter", fmt::format("{} {}x{} {}", toString(film.filter().desc().type),
                                         film.filter().desc().radius.x,
-                                        film.filter().desc().radius.y)},
+                                        film.filter().desc().radius.y,
+                                        toString(film.sampling()))},
         {"viscache:interrupted", stats.interrupted ? "true" : "false"},
     };
     if (cache && !o.saveCache.empty()) saveCache(*cache, scene, o.saveCache);
@@ -184,6 +186,7 @@ int runRender(const RenderOptions& o) {
             {"triangles", scene.triangleCount()},
             {"subdivide", o.common.subdivide},
             {"filter", toString(film.filter().desc().type)},
+            {"filter_sampling", toString(film.sampling())},
             {"lights", scene.lights.size()},
             {"max_depth", settings.maxDepth},
             {"seed", o.seed},
@@ -251,7 +254,7 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
         ->check(CLI::Range(1e-3, 1e7))
         ->excludes(spp);
     cmd->add_option("--res", o->res, "Image size WxH (keeps the field of view)");
-    addFilterOption(*cmd, o->filter);
+    addFilterOption(*cmd, o->filter, o->filterSampling);
     cmd->add_option("--max-depth", o->maxDepth, "Maximum number of bounces (default: the scene's)")
         ->check(CLI::Range(0, 100000));
     cmd->add_option("--seed", o->seed, "Random seed: the same seed gives the same image");

@@ -31,11 +31,19 @@ Scene loadSceneOrDefault(const std::string& path, const CommonOptions& options) 
     return scene;
 }
 
-void addFilterOption(CLI::App& cmd, std::string& filter) {
+void addFilterOption(CLI::App& cmd, std::string& filter, FilterSampling& sampling) {
     cmd.add_option("--filter", filter,
                    "Pixel filter instead of the scene's PixelFilter, with pbrt-v3's default "
                    "widths")
         ->check(CLI::IsMember({"box", "triangle", "gaussian", "mitchell", "sinc"}));
+    cmd.add_option("--filter-sampling", sampling,
+                   "splat: each sample weighted into every pixel the filter reaches (pbrt-v3's "
+                   "film); importance: offsets drawn from the filter, pixels independent "
+                   "(pbrt-v4's)")
+        ->transform(CLI::CheckedTransformer(
+            std::map<std::string, FilterSampling>{{"splat", FilterSampling::kSplat},
+                                                  {"importance", FilterSampling::kImportance}}))
+        ->default_str("splat");
 }
 
 PixelFilter pixelFilterFor(const Scene& scene, const std::string& override) {

@@ -7,6 +7,7 @@
 
 #include "commands.h"
 #include "viscache/accel/embree_scene.h"
+#include "viscache/render/film.h"
 #include "viscache/scene/camera.h"
 #include "viscache/scene/scene.h"
 
@@ -15,8 +16,9 @@ namespace viscache::cli {
 /// Loads `path` (the built-in Cornell box when empty) with the common options.
 Scene loadSceneOrDefault(const std::string& path, const CommonOptions& options);
 
-/// Adds --filter NAME to `cmd`: a pixel filter in place of the scene's PixelFilter.
-void addFilterOption(CLI::App& cmd, std::string& filter);
+/// Adds --filter NAME to `cmd` (a pixel filter in place of the scene's PixelFilter) and
+/// --filter-sampling splat|importance (how the film uses it).
+void addFilterOption(CLI::App& cmd, std::string& filter, FilterSampling& sampling);
 /// The scene's pixel filter, or the filter `override` names with pbrt-v3's defaults for it
 /// (empty: the scene's); an Error names an unknown filter.
 PixelFilter pixelFilterFor(const Scene& scene, const std::string& override);

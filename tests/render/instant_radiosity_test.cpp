@@ -73,6 +73,7 @@ TEST(InstantRadiosity, TilesShadeEachPixelAsItWouldBeShadedAlone) {
         std::atomic<uint64_t> nonFinite{0};
         const uint64_t seed = 11;
         ASSERT_TRUE(ir.renderPass(0, seed, film, nonFinite));
+        film.finishPass();
         const Image tiled = film.toImage();
         double lit = 0.0;
         for (int y = 0; y < size; ++y)

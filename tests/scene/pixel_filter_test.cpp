@@ -113,15 +113,17 @@ TEST(PixelFilter, AHugeWidthInAFileCostsABoundedTable) {
 TEST(PixelFilter, TheDefaultBoxPlacesSamplesAsPlainJitter) {
     // Without a PixelFilter a sample of pixel (x, y) lies at (x, y) + u, as it did before
     // filters existed: images rendered without one are unchanged bit for bit.
-    Film film(64, 64);
-    Rng rng(3);
-    for (int k = 0; k < 10000; ++k) {
-        const int x = int(rng.nextUint() % 64), y = int(rng.nextUint() % 64);
-        const Vec2 u = rng.next2D();
-        const Film::SamplePoint p = film.samplePoint(x, y, u);
-        ASSERT_EQ(p.raster.x, float(x) + u.x);
-        ASSERT_EQ(p.raster.y, float(y) + u.y);
-        ASSERT_EQ(p.weight, 1.0f);
+    for (FilterSampling sampling : {FilterSampling::kSplat, FilterSampling::kImportance}) {
+        Film film(64, 64, PixelFilter(), sampling);
+        Rng rng(3);
+        for (int k = 0; k < 10000; ++k) {
+            const int x = int(rng.nextUint() % 64), y = int(rng.nextUint() % 64);
+            const Vec2 u = rng.next2D();
+            const Film::SamplePoint p = film.samplePoint(x, y, u);
+            ASSERT_EQ(p.raster.x, float(x) + u.x);
+            ASSERT_EQ(p.raster.y, float(y) + u.y);
+            ASSERT_EQ(p.weight, 1.0f);
+        }
     }
 }
 
@@ -137,11 +139,15 @@ TEST(PixelFilter, AWhiteFurnaceStaysWhiteWithEveryFilter) {
     settings.maxDepth = 1;
     PathTracer pt(accel, camera, settings);
     const double expected = Le * (1.0 + albedo);
-    for (FilterType t : kAllTypes) {
-        const Film film = test::renderPasses(pt, size, size, 64, 5, PixelFilter(defaultFilter(t)));
-        const Color mean = test::meanOf(film);
-        for (int k = 0; k < 3; ++k) EXPECT_NEAR(mean[k], expected, 0.03 * expected) << toString(t);
-    }
+    for (FilterSampling sampling : {FilterSampling::kSplat, FilterSampling::kImportance})
+        for (FilterType t : kAllTypes) {
+            const Film film = test::renderPasses(pt, size, size, 64, 5,
+                                                 PixelFilter(defaultFilter(t)), sampling);
+            const Color mean = test::meanOf(film);
+            for (int k = 0; k < 3; ++k)
+                EXPECT_NEAR(mean[k], expected, 0.03 * expected)
+                    << toString(t) << " " << toString(sampling);
+        }
 }
 
 TEST(PixelFilter, ScenesNameTheirFilter) {

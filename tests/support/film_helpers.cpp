@@ -7,8 +7,8 @@
 namespace viscache::test {
 
 Film renderPasses(Integrator& integrator, int width, int height, int spp, uint64_t seed,
-                  const PixelFilter& filter) {
-    Film film(width, height, filter);
+                  const PixelFilter& filter, FilterSampling sampling) {
+    Film film(width, height, filter, sampling);
     ProgressiveSettings ps;
     ps.maxPasses = spp;
     ps.seed = seed;

@@ -2,6 +2,7 @@
 
 #include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
@@ -21,11 +22,14 @@ int checkedWidth(int width, int height) {
     return width;
 }
 
+/// Where no filter reaches: a pending slot without a sample.
+const Film::PendingSample kNoSample = {Vec2(-1e30f, -1e30f), Color()};
+
 }  // namespace
 
 double filmBytes(int width, int height) {
-    constexpr double kPerPixel =
-        sizeof(std::array<double, 3>) + sizeof(double) + sizeof(uint32_t) + sizeof(Color) + 3;
+    constexpr double kPerPixel = sizeof(std::array<double, 3>) + sizeof(double) +
+                                 sizeof(uint32_t) + sizeof(Vec2) + 2 * sizeof(Color) + 3;
     return double(width) * double(height) * kPerPixel;
 }
 
@@ -34,13 +38,55 @@ void requireFilmMemory(int width, int height, const std::string& where) {
                                                         where.empty() ? "" : ": ", width, height));
 }
 
-Film::Film(int width, int height, const PixelFilter& filter)
+std::string toString(FilterSampling sampling) {
+    return sampling == FilterSampling::kSplat ? "splat" : "importance";
+}
+
+Film::Film(int width, int height, const PixelFilter& filter, FilterSampling sampling)
     : m_width(checkedWidth(width, height)),
       m_height(height),
       m_filter(filter),
+      m_sampling(sampling),
       m_sum(size_t(width) * height, {0.0, 0.0, 0.0}),
       m_weight(size_t(width) * height, 0.0),
-      m_count(size_t(width) * height, 0) {}
+      m_count(size_t(width) * height, 0) {
+    if (sampling != FilterSampling::kSplat) return;
+    // A sample of pixel q lies in [q, q + 1); pixel p's filter reaches it where it is within
+    // the radius of p + 0.5, so from q = p - ceil(r - 0.5) to p + ceil(r - 0.5). The radius
+    // is capped where it would reach past the image anyway.
+    const Vec2 r = filter.desc().radius;
+    m_reachX = int(std::ceil(std::min(r.x, float(width) + 1.0f) - 0.5f));
+    m_reachY = int(std::ceil(std::min(r.y, float(height) + 1.0f) - 0.5f));
+    m_reach = std::max(m_reachX, m_reachY);
+    if (m_reach > 0) m_pending.resize(size_t(width) * height, kNoSample);
+}
+
+void Film::finishPass() {
+    if (m_pending.empty()) return;
+    tbb::parallel_for(0, m_height, [&](int y) {
+        const int y0 = std::max(0, y - m_reachY), y1 = std::min(m_height - 1, y + m_reachY);
+        for (int x = 0; x < m_width; ++x) {
+            const int x0 = std::max(0, x - m_reachX), x1 = std::min(m_width - 1, x + m_reachX);
+            const Vec2 centre(float(x) + 0.5f, float(y) + 0.5f);
+            double sum[3] = {0, 0, 0}, weight = 0;
+            for (int qy = y0; qy <= y1; ++qy)
+                for (int qx = x0; qx <= x1; ++qx) {
+                    const PendingSample& s = m_pending[size_t(qy) * m_width + qx];
+                    const double w = m_filter.evaluate(s.raster - centre);
+                    if (w == 0.0) continue;
+                    sum[0] += w * s.value.r;
+                    sum[1] += w * s.value.g;
+                    sum[2] += w * s.value.b;
+                    weight += w;
+                }
+            const size_t i = size_t(y) * m_width + x;
+            for (int c = 0; c < 3; ++c) m_sum[i][c] += sum[c];
+            m_weight[i] += weight;
+        }
+    });
+    // A pixel left without a sample next pass must not splat this one again.
+    std::fill(m_pending.begin(), m_pending.end(), kNoSample);
+}
 
 Color Film::pixel(int x, int y) const {
     size_t i = size_t(y) * m_width + x;
@@ -60,6 +106,7 @@ Image Film::toImage() const {
 }
 
 void Film::clear() {
+    std::fill(m_pending.begin(), m_pending.end(), kNoSample);
     std::fill(m_sum.begin(), m_sum.end(), std::array<double, 3>{0.0, 0.0, 0.0});
     std::fill(m_weight.begin(), m_weight.end(), 0.0);
     std::fill(m_count.begin(), m_count.end(), 0u);

@@ -1,7 +1,7 @@
 #pragma once
-// The image being rendered: per-pixel weighted sums of radiance samples drawn through the
-// pixel filter (filter importance sampling, scene/pixel_filter.h), and writing it out as
-// linear EXR or sRGB PNG through OpenImageIO.
+// The image being rendered: per-pixel weighted sums of radiance samples reconstructed with the
+// pixel filter, splatted as pbrt-v3's film does or drawn from it (filter importance sampling,
+// scene/pixel_filter.h), and writing it out as linear EXR or sRGB PNG through OpenImageIO.
 
 #include <array>
 #include <map>
@@ -17,13 +17,32 @@ namespace viscache {
 /// Extra attributes written into an image file's header (EXR keeps them all).
 using ImageMetadata = std::map<std::string, std::string>;
 
-/// Accumulates samples per pixel. Each pixel is written by one thread at a time (tiles).
+/// How the film uses its pixel filter.
+enum class FilterSampling {
+    /// pbrt-v3's film: a pixel's sample lies uniformly in the pixel and adds f(offset) times
+    /// its value to every pixel whose filter reaches it. Neighbours share samples, so each
+    /// pixel averages more of them: at pbrt's triangle filter of radius 1, 2.25 samples' worth
+    /// per pass, and a per-pixel variance of 0.44 of kImportance's (the noise is correlated
+    /// over the filter's width instead).
+    kSplat,
+    /// pbrt-v4's way: the offset is drawn from |f| and weighted sign(f); a pixel averages only
+    /// its own samples, so its noise is its own.
+    kImportance,
+};
+
+/// "splat" / "importance".
+std::string toString(FilterSampling sampling);
+
+/// Accumulates samples per pixel. Each pixel is written by one thread at a time (tiles); a
+/// pass's samples reach their neighbours (kSplat) only in finishPass(), in a fixed order, so
+/// an image is the same for any thread schedule.
 class Film {
 public:
     /// Throws Error when the film would not fit in this machine's memory (filmBytes).
-    /// `filter`: how a pixel's samples are placed and weighted (default: pbrt's box of one
-    /// pixel, radius 0.5).
-    Film(int width, int height, const PixelFilter& filter = PixelFilter());
+    /// `filter`: how samples are weighted (default: pbrt's box of one pixel, radius 0.5,
+    /// which gives the same image in both samplings).
+    Film(int width, int height, const PixelFilter& filter = PixelFilter(),
+         FilterSampling sampling = FilterSampling::kSplat);
 
     /// Where a sample of pixel (x, y) drawn from u in [0,1)^2 lies (continuous raster
     /// coordinates) and the weight it is added with.
@@ -32,22 +51,39 @@ public:
         float weight;
     };
     SamplePoint samplePoint(int x, int y, Vec2 u) const {
+        if (m_sampling == FilterSampling::kSplat) return {Vec2(float(x) + u.x, float(y) + u.y), 1.0f};
         const PixelFilter::Sample s = m_filter.sample(u);
         return {Vec2(float(x) + 0.5f + s.offset.x, float(y) + 0.5f + s.offset.y), s.weight};
     }
 
-    /// Adds one radiance sample to pixel (x, y) with its samplePoint weight.
-    void addSample(int x, int y, Color value, float weight = 1.0f) {
+    /// Adds pixel (x, y)'s radiance sample at `point` (from samplePoint). With kSplat it
+    /// waits for finishPass(); at most one sample per pixel and pass.
+    void addSample(int x, int y, const SamplePoint& point, Color value) {
         size_t i = size_t(y) * m_width + x;
-        m_sum[i][0] += double(weight) * value.r;
-        m_sum[i][1] += double(weight) * value.g;
-        m_sum[i][2] += double(weight) * value.b;
-        m_weight[i] += weight;
         m_count[i] += 1;
+        if (m_sampling == FilterSampling::kSplat && m_reach > 0) {
+            m_pending[i] = {point.raster, value};
+            return;
+        }
+        // Alone in its pixel (importance sampling, or a filter that reaches no neighbour):
+        // added at once with its weight.
+        const double w = m_sampling == FilterSampling::kSplat
+                             ? double(m_filter.evaluate(point.raster - Vec2(float(x) + 0.5f,
+                                                                            float(y) + 0.5f)))
+                             : double(point.weight);
+        m_sum[i][0] += w * value.r;
+        m_sum[i][1] += w * value.g;
+        m_sum[i][2] += w * value.b;
+        m_weight[i] += w;
     }
+    /// Ends a pass: with kSplat, each pixel gathers the pass's samples of the pixels around
+    /// it that its filter reaches (in parallel, a fixed order per pixel). Every pixel must
+    /// have had its sample of the pass.
+    void finishPass();
     /// Weighted mean of the samples of pixel (x, y) (black if their weights sum to 0).
     Color pixel(int x, int y) const;
     const PixelFilter& filter() const { return m_filter; }
+    FilterSampling sampling() const { return m_sampling; }
     /// The current estimate as an image.
     Image toImage() const;
     /// Samples per pixel accumulated since the last clear (every pass gives each pixel one).
@@ -58,16 +94,27 @@ public:
     int width() const { return m_width; }
     int height() const { return m_height; }
 
+    /// A sample waiting for finishPass (kSplat with a filter wider than its pixel).
+    struct PendingSample {
+        Vec2 raster;
+        Color value;
+    };
+
 private:
     int m_width, m_height;
     PixelFilter m_filter;
+    FilterSampling m_sampling;
+    /// Pixels on each side whose samples a pixel's filter can reach (kSplat).
+    int m_reachX = 0, m_reachY = 0, m_reach = 0;
+    std::vector<PendingSample> m_pending;  // kSplat with m_reach > 0: this pass's samples
     std::vector<std::array<double, 3>> m_sum;  // double: thousands of passes stay exact enough
     std::vector<double> m_weight;
     std::vector<uint32_t> m_count;
 };
 
 /// Bytes a film of width x height pixels holds while rendering and writing its image (sums,
-/// counts, the image and its 8-bit copy): what is checked against memory before allocating.
+/// counts, a pass's samples, the image and its 8-bit copy): what is checked against memory
+/// before allocating.
 double filmBytes(int width, int height);
 
 /// Throws Error "`where`: a film of WxH pixels needs ..., more than this machine's ..." when

@@ -163,7 +163,7 @@ bool InstantRadiosity::renderPass(int pass, uint64_t seed, Film& film,
     const int width = film.width(), height = film.height();
     const size_t pixels = size_t(width) * height;
     m_points.resize(pixels);
-    m_weights.resize(pixels);
+    m_samplePoints.resize(pixels);
     IrTimings t;
     auto t0 = Clock::now();
     primaryPass(pass, seed, film);
@@ -205,7 +205,7 @@ bool InstantRadiosity::renderPass(int pass, uint64_t seed, Film& film,
                         nonFinite.fetch_add(1, std::memory_order_relaxed);
                         c = Color();
                     }
-                    film.addSample(x, y, c, m_weights[size_t(y) * width + x]);
+                    film.addSample(x, y, m_samplePoints[size_t(y) * width + x], c);
                 }
         },
         tbb::simple_partitioner());

@@ -12,6 +12,7 @@
 
 #include "viscache/cache/map_renderer.h"
 #include "viscache/cache/query.h"
+#include "viscache/render/film.h"
 #include "viscache/render/frame_refinement.h"
 #include "viscache/render/integrator.h"
 #include "viscache/render/vpl.h"
@@ -125,7 +126,7 @@ private:
     struct DirectSample;
     struct PrimaryScratch;
     /// The pass's camera vertices (placed by the film's pixel filter) and their direct
-    /// light, into m_points and m_weights: blocks of pixels, each step's rays traced as one
+    /// light, into m_points and m_samplePoints: blocks of pixels, each step's rays traced as one
     /// stream.
     void primaryPass(int pass, uint64_t seed, const Film& film);
     void primaryBlock(int x0, int x1, int y0, int y1, const Film& film, int pass, uint64_t seed,
@@ -179,7 +180,7 @@ private:
     std::vector<Vpl> m_vpls;
     std::vector<uint32_t> m_vplOrder;    // the order in which shade visits the VPLs
     std::vector<ShadingPoint> m_points;  // per pixel, this frame
-    std::vector<float> m_weights;        // per pixel: its sample's pixel-filter weight
+    std::vector<Film::SamplePoint> m_samplePoints;  // per pixel: where its sample lies, its weight
     IrTimings m_timings;
     int m_frames = 0;
     uint64_t m_totalVpls = 0;

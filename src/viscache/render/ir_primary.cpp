@@ -240,7 +240,7 @@ void InstantRadiosity::primaryBlock(int x0, int x1, int y0, int y1, const Film& 
             s.pixel[size_t(n)] = size_t(y) * width + x;
             s.rngs[size_t(n)] = Rng(hashSeed(seed, s.pixel[size_t(n)], pass));
             const Film::SamplePoint point = film.samplePoint(x, y, s.rngs[size_t(n)].next2D());
-            m_weights[s.pixel[size_t(n)]] = point.weight;
+            m_samplePoints[s.pixel[size_t(n)]] = point;
             s.rays[size_t(n)] = m_camera.generateRay(point.raster.x, point.raster.y);
         }
     m_accel.intersectStream(s.rays.data(), size_t(n), s.hits.data(), s.found, true);

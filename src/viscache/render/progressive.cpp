@@ -48,19 +48,18 @@ RenderStats renderProgressive(Integrator& integrator, Film& film,
                     // The tile's samples go to the integrator as one batch; the arrays
                     // live on the thread, so tiles after the first allocate nothing.
                     static thread_local std::vector<Vec2> raster;
-                    static thread_local std::vector<float> weights;
+                    static thread_local std::vector<Film::SamplePoint> points;
                     static thread_local std::vector<Rng> rngs;
                     static thread_local std::vector<Color> colors;
                     raster.clear();
-                    weights.clear();
+                    points.clear();
                     rngs.clear();
                     for (int y = r.rows().begin(); y < r.rows().end(); ++y)
                         for (int x = r.cols().begin(); x < r.cols().end(); ++x) {
                             // Seeded per (seed, pixel, pass): independent of the thread schedule.
                             rngs.emplace_back(hashSeed(settings.seed, uint64_t(y) * width + x, pass));
-                            const Film::SamplePoint s = film.samplePoint(x, y, rngs.back().next2D());
-                            raster.push_back(s.raster);
-                            weights.push_back(s.weight);
+                            points.push_back(film.samplePoint(x, y, rngs.back().next2D()));
+                            raster.push_back(points.back().raster);
                         }
                     colors.resize(raster.size());
                     integrator.sampleBatch(raster.data(), raster.size(), rngs.data(), colors.data());
@@ -72,10 +71,11 @@ RenderStats renderProgressive(Integrator& integrator, Film& film,
                                 nonFinite.fetch_add(1, std::memory_order_relaxed);
                                 c = Color();
                             }
-                            film.addSample(x, y, c, weights[i]);
+                            film.addSample(x, y, points[i], c);
                         }
                 });
         }
+        film.finishPass();
         integrator.endPass(pass);
         lastPassSeconds = elapsed() - passStart;
         stats.passes = done + 1;

@@ -1,13 +1,10 @@
 #pragma once
 // The pixel reconstruction filter a pbrt-v3 scene names (`PixelFilter`): box, triangle,
-// gaussian, mitchell and sinc with pbrt-v3's parameters and defaults, and how a pixel's
-// samples are drawn from it. Filter importance sampling (as pbrt-v4 does it): each sample's
-// offset from the pixel's centre is drawn in proportion to |f| and carries the weight
-// sign(f); a pixel's estimate is the weighted mean of its own samples. Pixels stay
-// independent (no sample is splatted into a neighbour), so an image is the same for any
-// thread schedule and the per-(seed, pixel, pass) random streams still hold. The filters
-// are separable, f(x, y) = f(x) f(y), so each axis is sampled on its own.
-
+// gaussian, mitchell and sinc with pbrt-v3's parameters and defaults, evaluated (the film's
+// splatting, render/film.h) or sampled. Sampling is filter importance sampling (as pbrt-v4
+// does it): each sample's offset from the pixel's centre is drawn in proportion to |f| and
+// carries the weight sign(f). The filters are separable, f(x, y) = f(x) f(y), so each axis
+// is sampled on its own.
 #include <optional>
 #include <string>
 #include <vector>

@@ -1,0 +1,98 @@
+// The film's two ways of using a pixel filter, against what the filter's integrals predict.
+#include "viscache/render/film.h"
+
+#include <gtest/gtest.h>
+
+#include <functional>
+
+#include "viscache/util/rng.h"
+
+namespace viscache {
+namespace {
+
+/// `passes` passes over a width x height film: each pixel draws its sample point from its
+/// own stream and adds value(raster position, u).
+void fill(Film& film, int passes, const std::function<Color(Vec2, Rng&)>& value) {
+    for (int pass = 0; pass < passes; ++pass) {
+        for (int y = 0; y < film.height(); ++y)
+            for (int x = 0; x < film.width(); ++x) {
+                Rng rng(hashSeed(7, uint64_t(y) * film.width() + x, pass));
+                const Film::SamplePoint p = film.samplePoint(x, y, rng.next2D());
+                film.addSample(x, y, p, value(p.raster, rng));
+            }
+        film.finishPass();
+    }
+}
+
+/// Variance over the pixels at least `border` from the edges of their red channel.
+double pixelVariance(const Film& film, int border) {
+    double sum = 0, sum2 = 0, n = 0;
+    for (int y = border; y < film.height() - border; ++y)
+        for (int x = border; x < film.width() - border; ++x) {
+            const double v = film.pixel(x, y).r;
+            sum += v;
+            sum2 += v * v;
+            n += 1;
+        }
+    return sum2 / n - sqr(sum / n);
+}
+
+PixelFilter tent() {
+    PixelFilterDesc d = defaultFilter(FilterType::kTriangle);
+    d.radius = Vec2(1.0f, 1.0f);  // the Bitterli scenes' filter
+    return PixelFilter(d);
+}
+
+TEST(Film, SplattingAveragesAsManySamplesAsTheFilterPredicts) {
+    // Independent sample values of variance s^2: a pixel that draws its own N samples from
+    // the filter has variance s^2 / N. Splatted, it averages every sample its filter reaches
+    // with weights f: variance s^2 (int f^2) / (N (int f)^2), which for the tent of radius 1
+    // is (2/3)^2 / 1 = 4/9 of that.
+    const int size = 96, passes = 64;
+    auto noise = [](Vec2, Rng& rng) { return Color(rng.nextFloat()); };
+    Film splat(size, size, tent(), FilterSampling::kSplat);
+    Film importance(size, size, tent(), FilterSampling::kImportance);
+    fill(splat, passes, noise);
+    fill(importance, passes, noise);
+    const double expectedImportance = (1.0 / 12.0) / passes;  // uniform [0, 1): s^2 = 1/12
+    EXPECT_NEAR(pixelVariance(importance, 2) / expectedImportance, 1.0, 0.08);
+    EXPECT_NEAR(pixelVariance(splat, 2) / pixelVariance(importance, 2), 4.0 / 9.0, 0.05);
+}
+
+TEST(Film, BothSamplingsConvergeToTheFilteredImage) {
+    // A smooth image, linear in x and y: a symmetric filter's weighted mean of it is its value
+    // at the pixel's centre, whichever way the samples reach the pixel.
+    const int size = 12, passes = 2000;
+    auto ramp = [](Vec2 p, Rng&) { return Color(1.0f + 0.25f * p.x + 0.5f * p.y); };
+    for (FilterSampling sampling : {FilterSampling::kSplat, FilterSampling::kImportance}) {
+        for (FilterType type : {FilterType::kTriangle, FilterType::kGaussian, FilterType::kMitchell}) {
+            Film film(size, size, PixelFilter(defaultFilter(type)), sampling);
+            fill(film, passes, ramp);
+            // Away from the edges, where the splatted filter is whole.
+            for (int y = 3; y < size - 3; ++y)
+                for (int x = 3; x < size - 3; ++x) {
+                    const double expected = 1.0 + 0.25 * (x + 0.5) + 0.5 * (y + 0.5);
+                    ASSERT_NEAR(film.pixel(x, y).r, expected, 0.01 * expected)
+                        << toString(type) << " " << toString(sampling) << " " << x << "," << y;
+                }
+        }
+    }
+}
+
+TEST(Film, ASplattedSampleReachesOnlyPixelsWithinTheFilter) {
+    // One lit sample per pass, in pixel (5, 5), all others black: the tent of radius 1 lets
+    // it into the 3x3 pixels around it and no further.
+    const int size = 11;
+    Film film(size, size, tent(), FilterSampling::kSplat);
+    fill(film, 16, [](Vec2 p, Rng&) { return Color(int(p.x) == 5 && int(p.y) == 5 ? 1.0f : 0.0f); });
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) {
+            const bool near = std::abs(x - 5) <= 1 && std::abs(y - 5) <= 1;
+            if (near) EXPECT_GT(film.pixel(x, y).r, 0.0f) << x << "," << y;
+            else EXPECT_EQ(film.pixel(x, y).r, 0.0f) << x << "," << y;
+        }
+    EXPECT_EQ(film.samplesPerPixel(), 16u);
+}
+
+}  // namespace
+}  // namespace viscache
