@@ -20,6 +20,7 @@ add_executable(viscache_tests
     scene/ply_test.cpp
     scene/scene_builder_test.cpp
     scene/pixel_filter_test.cpp
+    scene/mip_map_test.cpp
     scene/subdivide_test.cpp
     scene/camera_test.cpp
     scene/camera_path_test.cpp
@@ -49,6 +50,8 @@ add_executable(viscache_tests
     render/path_tracer_test.cpp
     render/progressive_test.cpp
     render/film_test.cpp
+    render/uv_footprint_test.cpp
+    render/texture_filtering_test.cpp
     render/cornell_box_test.cpp
     render/cache_path_test.cpp
     render/instant_radiosity_test.cpp

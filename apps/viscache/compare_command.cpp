@@ -147,6 +147,7 @@ int runCompare(const CompareOptions& o) {
 
     PathTracerSettings pathSettings;
     pathSettings.maxDepth = o.maxDepth >= 0 ? o.maxDepth : setup->scene.maxDepth;
+    pathSettings.sampleSpacing = sampleSpacingFor(0);  // equal time: the spp is not known
 
     // The methods' caches are all held at once: together they must fit, checked before
     // the first is built (each cache checks only itself).

@@ -83,6 +83,8 @@ int runRender(const RenderOptions& o) {
     const int width = camera.width(), height = camera.height();
     PathTracerSettings settings;
     settings.maxDepth = o.maxDepth >= 0 ? o.maxDepth : scene.maxDepth;
+    const int spp = o.spp > 0 ? o.spp : (o.time > 0 ? 0 : scene.pixelSamples);
+    settings.sampleSpacing = sampleSpacingFor(spp);
     // cache-path: the cache is loaded or built from the scene camera before rendering.
     std::unique_ptr<VisibilityCache> cache;
     double cacheSeconds = 0;
@@ -125,7 +127,7 @@ int runRender(const RenderOptions& o) {
     Integrator& integrator = *integratorPtr;
 
     ProgressiveSettings progressive;
-    progressive.maxPasses = o.spp > 0 ? o.spp : (o.time > 0 ? 0 : scene.pixelSamples);
+    progressive.maxPasses = spp;
     progressive.timeLimit = o.time;
     progressive.seed = o.seed;
     info("{}: {} triangles, {} lights, {}x{}, max depth {}, {}", scene.source,

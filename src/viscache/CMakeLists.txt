@@ -26,7 +26,7 @@ add_library(viscache_lib
     # scene: appearance
     scene/image.cpp
     scene/image_cache.cpp
-    scene/textures.cpp
+    scene/mip_map.cpp
     scene/texture_factory.cpp
     scene/microfacet.cpp
     scene/lobe_mix.cpp
@@ -72,6 +72,7 @@ add_library(viscache_lib
     render/film.cpp
     render/progressive.cpp
     render/path_tracer.cpp
+    render/uv_footprint.cpp
     render/visibility.cpp
     render/cache_backend.cpp
     render/cache_path_tracer.cpp

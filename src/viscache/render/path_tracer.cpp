@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "viscache/render/shading_side.h"
+#include "viscache/render/uv_footprint.h"
 #include "viscache/util/flag_array.h"
 #include "viscache/util/frame.h"
 #include "viscache/util/sampling.h"
@@ -31,6 +32,9 @@ struct PathState {
     float etaScale = 1.0f;
     int depth = 0;
     int surfacePasses = 0;
+    // Directions of the camera ray's neighbouring samples (ray differentials), if it has them.
+    bool differentials = false;
+    Vec3 dirDx, dirDy;
 };
 
 /// The arrays a batch of paths advances in, kept per thread from batch to batch: the batch
@@ -65,25 +69,51 @@ BatchScratch& batchScratch() {
 
 }  // namespace
 
+float sampleSpacingFor(int spp) {
+    return spp > 0 ? 1.0f / std::sqrt(float(spp)) : 0.125f;
+}
+
+Ray PathTracer::cameraRay(float px, float py, Vec3* neighbours) const {
+    const float h = m_settings.sampleSpacing;
+    if (h > 0) {
+        neighbours[0] = m_camera.generateRay(px + h, py).dir;
+        neighbours[1] = m_camera.generateRay(px, py + h).dir;
+    }
+    return m_camera.generateRay(px, py);
+}
+
 Color PathTracer::samplePixel(float px, float py, Rng& rng) const {
-    return radiance(m_camera.generateRay(px, py), rng);
-}
-
-void PathTracer::sampleBatch(const Vec2* raster, size_t count, Rng* rngs, Color* out) const {
-    // Its own array: radianceBatch resizes the rest of the scratch.
-    static thread_local std::vector<Ray> rays;
-    rays.resize(count);
-    for (size_t i = 0; i < count; ++i) rays[i] = m_camera.generateRay(raster[i].x, raster[i].y);
-    radianceBatch(rays.data(), count, rngs, out);
-}
-
-Color PathTracer::radiance(const Ray& cameraRay, Rng& rng) const {
+    Vec3 neighbours[2];
+    const Ray ray = cameraRay(px, py, neighbours);
     Color L;
-    radianceBatch(&cameraRay, 1, &rng, &L);
+    radianceBatch(&ray, m_settings.sampleSpacing > 0 ? neighbours : nullptr, 1, &rng, &L);
     return L;
 }
 
-void PathTracer::radianceBatch(const Ray* startRays, size_t count, Rng* rngs, Color* out) const {
+void PathTracer::sampleBatch(const Vec2* raster, size_t count, Rng* rngs, Color* out) const {
+    // Their own arrays: radianceBatch resizes the rest of the scratch.
+    static thread_local std::vector<Ray> rays;
+    static thread_local std::vector<Vec3> neighbours;
+    rays.resize(count);
+    neighbours.resize(2 * count);
+    for (size_t i = 0; i < count; ++i)
+        rays[i] = cameraRay(raster[i].x, raster[i].y, &neighbours[2 * i]);
+    radianceBatch(rays.data(), m_settings.sampleSpacing > 0 ? neighbours.data() : nullptr, count,
+                  rngs, out);
+}
+
+Color PathTracer::radiance(const Ray& ray, Rng& rng) const {
+    Color L;
+    radianceBatch(&ray, nullptr, 1, &rng, &L);
+    return L;
+}
+
+void PathTracer::radianceBatch(const Ray* rays, size_t count, Rng* rngs, Color* out) const {
+    radianceBatch(rays, nullptr, count, rngs, out);
+}
+
+void PathTracer::radianceBatch(const Ray* startRays, const Vec3* neighbours, size_t count,
+                               Rng* rngs, Color* out) const {
     const bool useLightSampling = m_settings.direct != DirectLighting::kBsdfOnly;
     const bool useMis = m_settings.direct == DirectLighting::kMis;
     BatchScratch& scratch = batchScratch();
@@ -93,6 +123,11 @@ void PathTracer::radianceBatch(const Ray* startRays, size_t count, Rng* rngs, Co
     for (size_t i = 0; i < count; ++i) {
         paths[i].prevP = startRays[i].origin;
         paths[i].dir = startRays[i].dir;
+        if (neighbours) {
+            paths[i].differentials = true;
+            paths[i].dirDx = neighbours[2 * i];
+            paths[i].dirDy = neighbours[2 * i + 1];
+        }
         active[i] = uint32_t(i);
     }
     std::vector<ExtensionQuery>& extensions = scratch.extensions;
@@ -167,6 +202,11 @@ void PathTracer::radianceBatch(const Ray* startRays, size_t count, Rng* rngs, Co
                 continue;
             }
 
+            // Only the camera's hits know their footprint (pbrt-v3 keeps differentials through
+            // specular bounces alone; glossy and diffuse ones drop them).
+            const TexCoord uv = s.depth == 0 && s.differentials
+                                    ? uvFootprint(m_scene, hit, s.prevP, s.dirDx, s.dirDy)
+                                    : TexCoord(hit.uv);
             const ShadingSide side = shadingSide(*material, hit.ng, hit.ns, wo);
             const Vec3 ng = side.ng;
             const Frame& frame = side.frame;
@@ -185,14 +225,14 @@ void PathTracer::radianceBatch(const Ray* startRays, size_t count, Rng* rngs, Co
                         // shading normal suggests would leak light through it.
                         bool consistent =
                             material->isTransmissive() || (dot(ls->wi, ng) > 0) == (wiLocal.z > 0);
-                        Color f = consistent ? material->eval(hit.uv, woLocal, wiLocal) *
+                        Color f = consistent ? material->eval(uv, woLocal, wiLocal) *
                                                    std::abs(wiLocal.z)
                                              : Color();
                         if (!f.isBlack()) {
                             float w = 1.0f;
                             if (!ls->delta && useMis)
                                 w = powerHeuristic(1, ls->pdf * lightPmf, 1,
-                                                   material->pdf(hit.uv, woLocal, wiLocal));
+                                                   material->pdf(uv, woLocal, wiLocal));
                             // Counted once the batch's visibility tests are answered.
                             shadows[shadowCount] = {hit.p,        ng,
                                                     ls->wi,       s.depth,
@@ -208,7 +248,7 @@ void PathTracer::radianceBatch(const Ray* startRays, size_t count, Rng* rngs, Co
 
             float uLobe = rng.nextFloat();
             Vec2 u = rng.next2D();
-            auto bs = material->sample(hit.uv, woLocal, uLobe, u);
+            auto bs = material->sample(uv, woLocal, uLobe, u);
             if (!bs || bs->pdf <= 0 || bs->f.isBlack()) continue;
             Vec3 wi = frame.toWorld(bs->wi);
             if (!material->isTransmissive() && dot(wi, ng) <= 0) continue;  // shading-normal leak

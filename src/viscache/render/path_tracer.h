@@ -25,7 +25,16 @@ struct PathTracerSettings {
     int maxDepth = 5;  ///< bounces; 1 = direct light only (pbrt's maxdepth)
     int rrDepth = 3;   ///< Russian roulette starts after this many bounces
     DirectLighting direct = DirectLighting::kMis;
+    /// Spacing of camera samples in pixels for the ray differentials that filter image
+    /// textures at the camera's hits (pbrt-v3 uses 1 / sqrt(spp)); 0: no differentials, every
+    /// lookup at the finest level.
+    float sampleSpacing = 0.0f;
 };
+
+/// The spacing of camera samples for ray differentials at `spp` samples per pixel: pbrt-v3's
+/// 1 / sqrt(spp). A time-limited render does not know its spp (0): 1/8, the floor pbrt-v4
+/// puts on it.
+float sampleSpacingFor(int spp);
 
 /// Reference path tracer over an Embree scene.
 class PathTracer : public Integrator {
@@ -40,7 +49,7 @@ public:
     void sampleBatch(const Vec2* raster, size_t count, Rng* rngs, Color* out) const override;
     std::string name() const override { return "path"; }
 
-    /// Radiance along `ray` (a camera ray or any other starting ray).
+    /// Radiance along `ray` (a camera ray or any other starting ray: without differentials).
     Color radiance(const Ray& ray, Rng& rng) const;
     /// Radiance along `count` rays, path i drawing its random numbers from rngs[i] in the
     /// same order as radiance(): the paths advance one vertex at a time together, so the
@@ -48,6 +57,13 @@ public:
     void radianceBatch(const Ray* rays, size_t count, Rng* rngs, Color* out) const;
 
 private:
+    /// Camera ray i's neighbours one sample spacing away in x and y leave along
+    /// neighbours[2 i] and [2 i + 1] (null: no differentials).
+    void radianceBatch(const Ray* rays, const Vec3* neighbours, size_t count, Rng* rngs,
+                       Color* out) const;
+    /// The camera ray through (px, py) and, with a sample spacing, its neighbours' directions.
+    Ray cameraRay(float px, float py, Vec3* neighbours) const;
+
     const Scene& m_scene;
     const PerspectiveCamera& m_camera;
     PathTracerSettings m_settings;

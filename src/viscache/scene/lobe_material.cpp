@@ -5,25 +5,25 @@
 
 namespace viscache {
 
-Color LobeMaterial::eval(Vec2 uv, Vec3 wo, Vec3 wi) const {
+Color LobeMaterial::eval(const TexCoord& uv, Vec3 wo, Vec3 wi) const {
     LobeMix mix(!isTransmissive());
     addLobes(uv, wo, mix);
     return mix.eval(wo, wi);
 }
 
-float LobeMaterial::pdf(Vec2 uv, Vec3 wo, Vec3 wi) const {
+float LobeMaterial::pdf(const TexCoord& uv, Vec3 wo, Vec3 wi) const {
     LobeMix mix(!isTransmissive());
     addLobes(uv, wo, mix);
     return mix.pdf(wo, wi);
 }
 
-std::optional<BsdfSample> LobeMaterial::sample(Vec2 uv, Vec3 wo, float uLobe, Vec2 u) const {
+std::optional<BsdfSample> LobeMaterial::sample(const TexCoord& uv, Vec3 wo, float uLobe, Vec2 u) const {
     LobeMix mix(!isTransmissive());
     addLobes(uv, wo, mix);
     return mix.sample(wo, uLobe, u);
 }
 
-std::pair<float, float> Roughness::alphas(Vec2 uv) const {
+std::pair<float, float> Roughness::alphas(const TexCoord& uv) const {
     float au = std::max(0.0f, u->eval(uv)), av = std::max(0.0f, v->eval(uv));
     if (zeroIsSmooth && au == 0 && av == 0) return {0.0f, 0.0f};
     if (remap) {

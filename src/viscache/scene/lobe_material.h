@@ -11,17 +11,17 @@ namespace viscache {
 /// A Material made of lobes; subclasses only say which lobes exist at uv.
 class LobeMaterial : public Material {
 public:
-    Color eval(Vec2 uv, Vec3 wo, Vec3 wi) const final;
-    float pdf(Vec2 uv, Vec3 wo, Vec3 wi) const final;
-    std::optional<BsdfSample> sample(Vec2 uv, Vec3 wo, float uLobe, Vec2 u) const final;
-    bool lobes(Vec2 uv, Vec3 wo, LobeMix* mix) const final {
+    Color eval(const TexCoord& uv, Vec3 wo, Vec3 wi) const final;
+    float pdf(const TexCoord& uv, Vec3 wo, Vec3 wi) const final;
+    std::optional<BsdfSample> sample(const TexCoord& uv, Vec3 wo, float uLobe, Vec2 u) const final;
+    bool lobes(const TexCoord& uv, Vec3 wo, LobeMix* mix) const final {
         addLobes(uv, wo, *mix);
         return true;
     }
 
 protected:
     /// Adds the lobes at `uv` to `mix`. Selection weights may depend on wo (never on wi).
-    virtual void addLobes(Vec2 uv, Vec3 wo, LobeMix& mix) const = 0;
+    virtual void addLobes(const TexCoord& uv, Vec3 wo, LobeMix& mix) const = 0;
 };
 
 /// Texture values are clamped to be non-negative, as pbrt-v3 does for reflectances.
@@ -38,7 +38,7 @@ struct Roughness {
     bool zeroIsSmooth = false;
 
     /// (alpha_x, alpha_y) at uv.
-    std::pair<float, float> alphas(Vec2 uv) const;
+    std::pair<float, float> alphas(const TexCoord& uv) const;
     /// True if the roughness is constant and below TrowbridgeReitz::kSmoothAlpha: the lobe is
     /// then a delta everywhere.
     bool smoothEverywhere() const;

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "viscache/scene/tex_coord.h"
 #include "viscache/util/math.h"
 
 namespace viscache {
@@ -30,16 +31,16 @@ class Material {
 public:
     virtual ~Material() = default;
     /// BSDF value f(wo, wi) without the cosine; zero for delta lobes.
-    virtual Color eval(Vec2 uv, Vec3 wo, Vec3 wi) const = 0;
+    virtual Color eval(const TexCoord& uv, Vec3 wo, Vec3 wi) const = 0;
     /// Solid-angle pdf with which `sample` returns wi (non-delta part only).
-    virtual float pdf(Vec2 uv, Vec3 wo, Vec3 wi) const = 0;
+    virtual float pdf(const TexCoord& uv, Vec3 wo, Vec3 wi) const = 0;
     /// Samples wi; `uLobe` chooses among lobes, `u` drives the lobe's warp.
-    virtual std::optional<BsdfSample> sample(Vec2 uv, Vec3 wo, float uLobe, Vec2 u) const = 0;
+    virtual std::optional<BsdfSample> sample(const TexCoord& uv, Vec3 wo, float uLobe, Vec2 u) const = 0;
     /// True if the BSDF has a non-delta part (next-event estimation is worthwhile).
     virtual bool hasSmoothLobes() const = 0;
     /// True if the BSDF at `uv` is exactly Lambertian, f = albedo / pi, with `albedo` set:
     /// instant radiosity then shades many VPLs without evaluating the BSDF per pair.
-    virtual bool lambertian(Vec2 uv, Color* albedo) const {
+    virtual bool lambertian(const TexCoord& uv, Color* albedo) const {
         (void)uv;
         (void)albedo;
         return false;
@@ -48,7 +49,7 @@ public:
     /// that mix->eval(wo, wi) is eval(uv, wo, wi) without evaluating textures for every wi
     /// (instant radiosity evaluates a pixel's BSDF for every VPL). False if the material is
     /// not made of lobes: then call eval.
-    virtual bool lobes(Vec2 uv, Vec3 wo, LobeMix* mix) const {
+    virtual bool lobes(const TexCoord& uv, Vec3 wo, LobeMix* mix) const {
         (void)uv;
         (void)wo;
         (void)mix;

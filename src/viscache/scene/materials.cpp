@@ -31,13 +31,13 @@ void addGlossy(LobeMix& mix, float weight, Color r, std::pair<float, float> alph
 }
 }  // namespace
 
-bool MatteMaterial::lambertian(Vec2 uv, Color* albedo) const {
+bool MatteMaterial::lambertian(const TexCoord& uv, Color* albedo) const {
     if (clamp(m_sigma->eval(uv), 0.0f, 90.0f) > 0) return false;
     *albedo = clampZero(m_kd->eval(uv));
     return true;
 }
 
-void MatteMaterial::addLobes(Vec2 uv, Vec3, LobeMix& mix) const {
+void MatteMaterial::addLobes(const TexCoord& uv, Vec3, LobeMix& mix) const {
     Color kd = clampZero(m_kd->eval(uv));
     float sigma = clamp(m_sigma->eval(uv), 0.0f, 90.0f);
     if (sigma > 0)
@@ -46,7 +46,7 @@ void MatteMaterial::addLobes(Vec2 uv, Vec3, LobeMix& mix) const {
         mix.add<LambertBxdf>(kd.average(), kd);
 }
 
-void PlasticMaterial::addLobes(Vec2 uv, Vec3 wo, LobeMix& mix) const {
+void PlasticMaterial::addLobes(const TexCoord& uv, Vec3 wo, LobeMix& mix) const {
     Color kd = clampZero(m_kd->eval(uv));
     Color ks = clampZero(m_ks->eval(uv));
     mix.add<LambertBxdf>(kd.average(), kd);
@@ -54,7 +54,7 @@ void PlasticMaterial::addLobes(Vec2 uv, Vec3 wo, LobeMix& mix) const {
               Fresnel::dielectric(kPlasticEta));
 }
 
-void SubstrateMaterial::addLobes(Vec2 uv, Vec3, LobeMix& mix) const {
+void SubstrateMaterial::addLobes(const TexCoord& uv, Vec3, LobeMix& mix) const {
     Color kd = clampZero(m_kd->eval(uv));
     Color ks = clampZero(m_ks->eval(uv));
     auto [ax, ay] = m_roughness.alphas(uv);
@@ -63,17 +63,17 @@ void SubstrateMaterial::addLobes(Vec2 uv, Vec3, LobeMix& mix) const {
         mix.add<FresnelBlendBxdf>(1.0f, kd, ks, TrowbridgeReitz(ax, ay));
 }
 
-void MetalMaterial::addLobes(Vec2 uv, Vec3, LobeMix& mix) const {
+void MetalMaterial::addLobes(const TexCoord& uv, Vec3, LobeMix& mix) const {
     Fresnel fresnel = Fresnel::conductor(clampZero(m_eta->eval(uv)), clampZero(m_k->eval(uv)));
     addGlossy(mix, 1.0f, Color(1), m_roughness.alphas(uv), fresnel);
 }
 
-void MirrorMaterial::addLobes(Vec2 uv, Vec3, LobeMix& mix) const {
+void MirrorMaterial::addLobes(const TexCoord& uv, Vec3, LobeMix& mix) const {
     Color kr = clampZero(m_kr->eval(uv));
     mix.add<SpecularReflectionBxdf>(kr.average(), kr, Fresnel::none());
 }
 
-void GlassMaterial::addLobes(Vec2 uv, Vec3, LobeMix& mix) const {
+void GlassMaterial::addLobes(const TexCoord& uv, Vec3, LobeMix& mix) const {
     Color kr = clampZero(m_kr->eval(uv)), kt = clampZero(m_kt->eval(uv));
     float eta = m_eta->eval(uv);
     if (!(eta > 0)) eta = 1.5f;
@@ -92,7 +92,7 @@ UberMaterial::UberMaterial(UberParams params) : m_p(std::move(params)) {
     m_hasSmooth = !(kd && kd->isBlack() && ks && ks->isBlack());
 }
 
-bool UberMaterial::lambertian(Vec2 uv, Color* albedo) const {
+bool UberMaterial::lambertian(const TexCoord& uv, Color* albedo) const {
     Color op = m_p.opacity->eval(uv);
     op = Color(clamp(op.r, 0.0f, 1.0f), clamp(op.g, 0.0f, 1.0f), clamp(op.b, 0.0f, 1.0f));
     if (!(op * clampZero(m_p.ks->eval(uv))).isBlack()) return false;
@@ -100,7 +100,7 @@ bool UberMaterial::lambertian(Vec2 uv, Color* albedo) const {
     return true;
 }
 
-void UberMaterial::addLobes(Vec2 uv, Vec3 wo, LobeMix& mix) const {
+void UberMaterial::addLobes(const TexCoord& uv, Vec3 wo, LobeMix& mix) const {
     Color op = m_p.opacity->eval(uv);
     op = Color(clamp(op.r, 0.0f, 1.0f), clamp(op.g, 0.0f, 1.0f), clamp(op.b, 0.0f, 1.0f));
     Color t = Color(1) - op;

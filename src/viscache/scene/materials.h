@@ -13,11 +13,11 @@ public:
         : m_kd(std::move(kd)), m_sigma(std::move(sigma)) {}
     bool hasSmoothLobes() const override { return true; }
     /// Lambertian where sigma is 0 (Oren-Nayar otherwise).
-    bool lambertian(Vec2 uv, Color* albedo) const override;
+    bool lambertian(const TexCoord& uv, Color* albedo) const override;
     std::string typeName() const override { return "matte"; }
 
 protected:
-    void addLobes(Vec2 uv, Vec3 wo, LobeMix& mix) const override;
+    void addLobes(const TexCoord& uv, Vec3 wo, LobeMix& mix) const override;
 
 private:
     ColorTexturePtr m_kd;
@@ -34,7 +34,7 @@ public:
     std::string typeName() const override { return "plastic"; }
 
 protected:
-    void addLobes(Vec2 uv, Vec3 wo, LobeMix& mix) const override;
+    void addLobes(const TexCoord& uv, Vec3 wo, LobeMix& mix) const override;
 
 private:
     ColorTexturePtr m_kd, m_ks;
@@ -50,7 +50,7 @@ public:
     std::string typeName() const override { return "substrate"; }
 
 protected:
-    void addLobes(Vec2 uv, Vec3 wo, LobeMix& mix) const override;
+    void addLobes(const TexCoord& uv, Vec3 wo, LobeMix& mix) const override;
 
 private:
     ColorTexturePtr m_kd, m_ks;
@@ -67,7 +67,7 @@ public:
     std::string typeName() const override { return "metal"; }
 
 protected:
-    void addLobes(Vec2 uv, Vec3 wo, LobeMix& mix) const override;
+    void addLobes(const TexCoord& uv, Vec3 wo, LobeMix& mix) const override;
 
 private:
     ColorTexturePtr m_eta, m_k;
@@ -82,7 +82,7 @@ public:
     std::string typeName() const override { return "mirror"; }
 
 protected:
-    void addLobes(Vec2 uv, Vec3 wo, LobeMix& mix) const override;
+    void addLobes(const TexCoord& uv, Vec3 wo, LobeMix& mix) const override;
 
 private:
     ColorTexturePtr m_kr;
@@ -100,7 +100,7 @@ public:
     std::string typeName() const override { return "glass"; }
 
 protected:
-    void addLobes(Vec2 uv, Vec3 wo, LobeMix& mix) const override;
+    void addLobes(const TexCoord& uv, Vec3 wo, LobeMix& mix) const override;
 
 private:
     ColorTexturePtr m_kr, m_kt;
@@ -124,11 +124,11 @@ public:
     bool hasSmoothLobes() const override { return m_hasSmooth; }
     bool isTransmissive() const override { return m_transmissive; }
     /// Lambertian (opacity * Kd; the other lobes are deltas) where Ks is black.
-    bool lambertian(Vec2 uv, Color* albedo) const override;
+    bool lambertian(const TexCoord& uv, Color* albedo) const override;
     std::string typeName() const override { return "uber"; }
 
 protected:
-    void addLobes(Vec2 uv, Vec3 wo, LobeMix& mix) const override;
+    void addLobes(const TexCoord& uv, Vec3 wo, LobeMix& mix) const override;
 
 private:
     UberParams m_p;

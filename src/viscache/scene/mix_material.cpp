@@ -2,22 +2,22 @@
 
 namespace viscache {
 
-Color MixMaterial::amount(Vec2 uv) const {
+Color MixMaterial::amount(const TexCoord& uv) const {
     Color a = m_amount->eval(uv);
     return {clamp(a.r, 0.0f, 1.0f), clamp(a.g, 0.0f, 1.0f), clamp(a.b, 0.0f, 1.0f)};
 }
 
-Color MixMaterial::eval(Vec2 uv, Vec3 wo, Vec3 wi) const {
+Color MixMaterial::eval(const TexCoord& uv, Vec3 wo, Vec3 wi) const {
     Color a = amount(uv);
     return a * m_first->eval(uv, wo, wi) + (Color(1) - a) * m_second->eval(uv, wo, wi);
 }
 
-float MixMaterial::pdf(Vec2 uv, Vec3 wo, Vec3 wi) const {
+float MixMaterial::pdf(const TexCoord& uv, Vec3 wo, Vec3 wi) const {
     float p = amount(uv).average();
     return p * m_first->pdf(uv, wo, wi) + (1 - p) * m_second->pdf(uv, wo, wi);
 }
 
-std::optional<BsdfSample> MixMaterial::sample(Vec2 uv, Vec3 wo, float uLobe, Vec2 u) const {
+std::optional<BsdfSample> MixMaterial::sample(const TexCoord& uv, Vec3 wo, float uLobe, Vec2 u) const {
     Color a = amount(uv);
     float p = a.average();
     bool first = uLobe < p;

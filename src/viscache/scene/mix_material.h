@@ -18,9 +18,9 @@ public:
         : m_first(std::move(first)), m_second(std::move(second)), m_amount(std::move(amount)),
           m_nested(std::min(1 + m_first->nestedMaterials() + m_second->nestedMaterials(),
                             kMaxNestedMaterials + 1)) {}
-    Color eval(Vec2 uv, Vec3 wo, Vec3 wi) const override;
-    float pdf(Vec2 uv, Vec3 wo, Vec3 wi) const override;
-    std::optional<BsdfSample> sample(Vec2 uv, Vec3 wo, float uLobe, Vec2 u) const override;
+    Color eval(const TexCoord& uv, Vec3 wo, Vec3 wi) const override;
+    float pdf(const TexCoord& uv, Vec3 wo, Vec3 wi) const override;
+    std::optional<BsdfSample> sample(const TexCoord& uv, Vec3 wo, float uLobe, Vec2 u) const override;
     bool hasSmoothLobes() const override {
         return m_first->hasSmoothLobes() || m_second->hasSmoothLobes();
     }
@@ -32,7 +32,7 @@ public:
 
 private:
     /// Clamped amount at uv (the first material's colour weight).
-    Color amount(Vec2 uv) const;
+    Color amount(const TexCoord& uv) const;
 
     std::shared_ptr<const Material> m_first, m_second;
     ColorTexturePtr m_amount;

@@ -1,12 +1,14 @@
 #pragma once
-// Textures are functions of the surface uv only: the visibility cache stores (material, uv)
-// per texel and must be able to shade from them alone.
+// Textures are functions of the surface uv (and of the pixel's uv footprint, which only sets
+// how much of an image is averaged): the visibility cache stores (material, uv) per texel and
+// must be able to shade from them alone.
 
 #include <algorithm>
 #include <cstdint>
 #include <initializer_list>
 #include <memory>
 
+#include "viscache/scene/tex_coord.h"
 #include "viscache/util/math.h"
 
 namespace viscache {
@@ -16,8 +18,9 @@ template <typename T>
 class Texture {
 public:
     virtual ~Texture() = default;
-    /// Value at texture coordinates `uv` (v = 0 is the bottom of an image, as in pbrt).
-    virtual T eval(Vec2 uv) const = 0;
+    /// Value at texture coordinates `tc.uv` (v = 0 is the bottom of an image, as in pbrt),
+    /// filtered over the footprint `tc.dx`, `tc.dy` where the texture is an image.
+    virtual T eval(const TexCoord& tc) const = 0;
     /// Textures one eval() visits, this one included (composites add their inputs').
     virtual uint64_t lookups() const { return 1; }
 };

@@ -98,9 +98,13 @@ std::shared_ptr<const Texture<T>> makeImageMap(const ParamSet& params, const Loa
     else if (wrapName == "black") wrap = WrapMode::Black;
     else if (wrapName != "repeat")
         warn("{}: unknown wrap mode '{}'; using repeat", ctx.location.toString(), wrapName);
-    // Filtering options: lookups are bilinear (no ray differentials to pick a MIP level).
-    params.getFloat("maxanisotropy", 8);
-    params.getBool("trilinear", false);
+    MipFilter filter;
+    filter.trilinear = params.getBool("trilinear", false);
+    filter.maxAnisotropy = params.getFloat("maxanisotropy", 8);
+    if (!(filter.maxAnisotropy >= 1) || !std::isfinite(filter.maxAnisotropy))
+        throw Error(ctx.location, fmt::format("imagemap \"maxanisotropy\" must be at least 1 "
+                                              "and finite, got {}",
+                                              filter.maxAnisotropy));
 
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) {
@@ -108,8 +112,9 @@ std::shared_ptr<const Texture<T>> makeImageMap(const ParamSet& params, const Loa
                           "the texture is a constant 0.5");
         return std::make_shared<ConstantTexture<T>>(TextureKind<T>::grey(0.5f));
     }
-    return std::make_shared<ImageTexture<T>>(loadImageShared(path, gamma, ctx.location), mapping,
-                                             wrap, scale, invert);
+    return std::make_shared<ImageTexture<T>>(
+        mipMapShared(loadImageShared(path, gamma, ctx.location)), mapping, wrap, filter, scale,
+        invert);
 }
 
 template <typename T>

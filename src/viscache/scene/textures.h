@@ -1,11 +1,11 @@
 #pragma once
 // pbrt-v3's texture classes as functions of uv: constant, scale, mix, checkerboard and image
-// maps (bilinear), with pbrt's 2D uv mapping.
+// maps (MIP-mapped, EWA or trilinear over the lookup's footprint), with pbrt's 2D uv mapping.
 
 #include <memory>
 #include <type_traits>
 
-#include "viscache/scene/image.h"
+#include "viscache/scene/mip_map.h"
 #include "viscache/scene/texture.h"
 
 namespace viscache {
@@ -14,6 +14,10 @@ namespace viscache {
 struct UvMapping {
     float su = 1, sv = 1, du = 0, dv = 0;
     Vec2 map(Vec2 uv) const { return {su * uv.x + du, sv * uv.y + dv}; }
+    /// The footprint too: st's derivatives are uv's scaled.
+    TexCoord map(const TexCoord& tc) const {
+        return {map(tc.uv), Vec2(su * tc.dx.x, sv * tc.dx.y), Vec2(su * tc.dy.x, sv * tc.dy.y)};
+    }
 };
 
 /// A texture with the same value everywhere; materials query value() to decide, once, whether
@@ -22,7 +26,7 @@ template <typename T>
 class ConstantTexture final : public Texture<T> {
 public:
     explicit ConstantTexture(T value) : m_value(value) {}
-    T eval(Vec2) const override { return m_value; }
+    T eval(const TexCoord&) const override { return m_value; }
     const T& value() const { return m_value; }
 
 private:
@@ -43,7 +47,7 @@ public:
     ScaleTexture(std::shared_ptr<const Texture<T>> a, std::shared_ptr<const Texture<T>> b)
         : m_a(std::move(a)), m_b(std::move(b)),
           m_lookups(compositeLookups({m_a->lookups(), m_b->lookups()})) {}
-    T eval(Vec2 uv) const override { return m_a->eval(uv) * m_b->eval(uv); }
+    T eval(const TexCoord& tc) const override { return m_a->eval(tc) * m_b->eval(tc); }
     uint64_t lookups() const override { return m_lookups; }
 
 private:
@@ -59,9 +63,9 @@ public:
                FloatTexturePtr amount)
         : m_a(std::move(a)), m_b(std::move(b)), m_amount(std::move(amount)),
           m_lookups(compositeLookups({m_a->lookups(), m_b->lookups(), m_amount->lookups()})) {}
-    T eval(Vec2 uv) const override {
-        float t = m_amount->eval(uv);
-        return m_a->eval(uv) * (1 - t) + m_b->eval(uv) * t;
+    T eval(const TexCoord& tc) const override {
+        float t = m_amount->eval(tc);
+        return m_a->eval(tc) * (1 - t) + m_b->eval(tc) * t;
     }
     uint64_t lookups() const override { return m_lookups; }
 
@@ -81,10 +85,10 @@ public:
         : m_a(std::move(a)), m_b(std::move(b)), m_mapping(mapping),
           m_lookups(compositeLookups({m_a->lookups(), m_b->lookups()})) {}
     uint64_t lookups() const override { return m_lookups; }
-    T eval(Vec2 uv) const override {
-        Vec2 st = m_mapping.map(uv);
+    T eval(const TexCoord& tc) const override {
+        Vec2 st = m_mapping.map(tc.uv);
         long sum = long(std::floor(st.x)) + long(std::floor(st.y));
-        return (sum & 1) == 0 ? m_a->eval(uv) : m_b->eval(uv);
+        return (sum & 1) == 0 ? m_a->eval(tc) : m_b->eval(tc);
     }
 
 private:
@@ -93,25 +97,19 @@ private:
     uint64_t m_lookups;
 };
 
-/// How image lookups outside [0, 1] behave.
-enum class WrapMode { Repeat, Clamp, Black };
-
-/// Bilinear lookup of `image` at texture coordinates st, v = 0 being the bottom row (pbrt
-/// flips images on load; our Image keeps row 0 at the top): pixel centres sit at
-/// x = s W - 0.5, y = (1 - t) H - 0.5.
-Color bilinearLookup(const Image& image, Vec2 st, WrapMode wrap);
-
-/// An image map: scale * image(st), optionally inverted to max(0, 1 - value) (pbrt-v4's
-/// "invert", applied after the scale). The float version averages the channels.
+/// An image map: scale * image(st) filtered over the footprint, optionally inverted to
+/// max(0, 1 - value) (pbrt-v4's "invert", applied after the scale). The float version
+/// averages the channels.
 template <typename T>
 class ImageTexture final : public Texture<T> {
 public:
-    ImageTexture(std::shared_ptr<const Image> image, UvMapping mapping, WrapMode wrap,
-                 float scale, bool invert)
-        : m_image(std::move(image)), m_mapping(mapping), m_wrap(wrap), m_scale(scale),
-          m_invert(invert) {}
-    T eval(Vec2 uv) const override {
-        Color c = bilinearLookup(*m_image, m_mapping.map(uv), m_wrap) * m_scale;
+    ImageTexture(std::shared_ptr<const MipMap> mip, UvMapping mapping, WrapMode wrap,
+                 MipFilter filter, float scale, bool invert)
+        : m_mip(std::move(mip)), m_mapping(mapping), m_wrap(wrap), m_filter(filter),
+          m_scale(scale), m_invert(invert) {}
+    T eval(const TexCoord& tc) const override {
+        const TexCoord st = m_mapping.map(tc);
+        Color c = m_mip->lookup(st.uv, st.dx, st.dy, m_wrap, m_filter) * m_scale;
         if (m_invert) c = Color(std::max(0.0f, 1 - c.r), std::max(0.0f, 1 - c.g),
                                 std::max(0.0f, 1 - c.b));
         if constexpr (std::is_same_v<T, float>) return c.average();
@@ -119,9 +117,10 @@ public:
     }
 
 private:
-    std::shared_ptr<const Image> m_image;
+    std::shared_ptr<const MipMap> m_mip;
     UvMapping m_mapping;
     WrapMode m_wrap;
+    MipFilter m_filter;
     float m_scale;
     bool m_invert;
 };
@@ -130,7 +129,7 @@ private:
 class GreyTexture final : public ColorTexture {
 public:
     explicit GreyTexture(FloatTexturePtr tex) : m_tex(std::move(tex)) {}
-    Color eval(Vec2 uv) const override { return Color(m_tex->eval(uv)); }
+    Color eval(const TexCoord& tc) const override { return Color(m_tex->eval(tc)); }
     uint64_t lookups() const override { return compositeLookups({m_tex->lookups()}); }
 
 private:
@@ -141,7 +140,7 @@ private:
 class AverageTexture final : public FloatTexture {
 public:
     explicit AverageTexture(ColorTexturePtr tex) : m_tex(std::move(tex)) {}
-    float eval(Vec2 uv) const override { return m_tex->eval(uv).average(); }
+    float eval(const TexCoord& tc) const override { return m_tex->eval(tc).average(); }
     uint64_t lookups() const override { return compositeLookups({m_tex->lookups()}); }
 
 private:
