@@ -2,5 +2,6 @@
 find_package(benchmark REQUIRED)
 add_executable(viscache_bench
     rays_bench.cpp
+    texture_bench.cpp
 )
-target_link_libraries(viscache_bench PRIVATE viscache_lib benchmark::benchmark)
+target_link_libraries(viscache_bench PRIVATE viscache_lib benchmark::benchmark PkgConfig::OIIO)
