@@ -13,6 +13,7 @@ add_executable(viscache_tests
     util/transform_test.cpp
     util/distribution_test.cpp
     util/sampling_test.cpp
+    util/sample_sequence_test.cpp
     util/threads_test.cpp
     # scene: parsing
     scene/tokenizer_test.cpp

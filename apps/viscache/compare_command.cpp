@@ -31,6 +31,7 @@ struct CompareOptions {
     double time = 30.0;
     std::string filter;
     FilterSampling filterSampling = FilterSampling::kSplat;
+    std::string sampler;  ///< --sampler (empty: the scene's)
     std::string res;
     std::string reference;
     std::string outDir = "compare";
@@ -148,6 +149,7 @@ int runCompare(const CompareOptions& o) {
     PathTracerSettings pathSettings;
     pathSettings.maxDepth = o.maxDepth >= 0 ? o.maxDepth : setup->scene.maxDepth;
     pathSettings.sampleSpacing = sampleSpacingFor(0);  // equal time: the spp is not known
+    const SamplerDesc sampler = samplerFor(setup->scene, o.sampler);
 
     // The methods' caches are all held at once: together they must fit, checked before
     // the first is built (each cache checks only itself).
@@ -175,7 +177,8 @@ int runCompare(const CompareOptions& o) {
         }
         if (run.ir) {
             InstantRadiositySettings is =
-                irSettings(o.ir, pathSettings.maxDepth, o.cache.mapResolution, 1);
+                withSampler(irSettings(o.ir, pathSettings.maxDepth, o.cache.mapResolution, 1),
+                            sampler);
             is.visibility = run.visibility;
             m.integrator = std::make_unique<InstantRadiosity>(*setup->accel, camera, is,
                                                               m.cache.get(), o.seed);
@@ -209,6 +212,7 @@ int runCompare(const CompareOptions& o) {
             ps.maxPasses = 1;
             ps.firstPass = m.passes;
             ps.seed = o.seed;
+            ps.sampler = sampler;
             ps.showProgress = false;
             RenderStats stats = renderProgressive(*m.integrator, *m.film, ps, &stop);
             m.passes += stats.passes;
@@ -289,6 +293,7 @@ void addCompareCommand(CLI::App& app, int& exitCode) {
         ->capture_default_str();
     cmd->add_option("--res", o->res, "Image size WxH");
     addFilterOption(*cmd, o->filter, o->filterSampling);
+    addSamplerOption(*cmd, o->sampler);
     cmd->add_option("--reference", o->reference, "Converged image to measure relMSE against")
         ->check(CLI::ExistingFile);
     cmd->add_option("--out-dir", o->outDir, "Folder for the images")->capture_default_str();

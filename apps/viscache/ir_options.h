@@ -16,6 +16,13 @@ struct IrOptions {
 
 /// Adds --vpls, --clamp and --vpl-visibility (`withVisibility`: bench ir measures all three).
 void addIrOptions(CLI::App& cmd, IrOptions& options, bool withVisibility = true);
+/// `settings` drawing each pixel's camera samples from `sampler`.
+inline InstantRadiositySettings withSampler(InstantRadiositySettings settings,
+                                            const SamplerDesc& sampler) {
+    settings.sampler = sampler;
+    return settings;
+}
+
 /// The settings the options describe, for camera paths of `maxDepth` bounces, cache maps of
 /// resolution `mapResolution` and `refineSteps` refinement steps per frame (negative: 1).
 InstantRadiositySettings irSettings(const IrOptions& options, int maxDepth, int mapResolution,

@@ -33,6 +33,7 @@ struct RenderOptions {
     std::string res;
     std::string filter;
     FilterSampling filterSampling = FilterSampling::kSplat;
+    std::string sampler;  ///< --sampler (empty: the scene's)
     int maxDepth = -1;
     uint64_t seed = 0;
     std::string out = "viscache.exr";
@@ -85,6 +86,7 @@ int runRender(const RenderOptions& o) {
     settings.maxDepth = o.maxDepth >= 0 ? o.maxDepth : scene.maxDepth;
     const int spp = o.spp > 0 ? o.spp : (o.time > 0 ? 0 : scene.pixelSamples);
     settings.sampleSpacing = sampleSpacingFor(spp);
+    const SamplerDesc sampler = samplerFor(scene, o.sampler);
     // cache-path: the cache is loaded or built from the scene camera before rendering.
     std::unique_ptr<VisibilityCache> cache;
     double cacheSeconds = 0;
@@ -106,7 +108,8 @@ int runRender(const RenderOptions& o) {
     if (o.integrator == "ir") {
         auto tracer = std::make_unique<InstantRadiosity>(
             *setup->accel, camera,
-            irSettings(o.ir, settings.maxDepth, o.cache.mapResolution, o.refineSteps),
+            withSampler(irSettings(o.ir, settings.maxDepth, o.cache.mapResolution, o.refineSteps),
+                        sampler),
             cache.get(), o.seed);
         ir = tracer.get();
         integratorPtr = std::move(tracer);
@@ -130,6 +133,7 @@ int runRender(const RenderOptions& o) {
     progressive.maxPasses = spp;
     progressive.timeLimit = o.time;
     progressive.seed = o.seed;
+    progressive.sampler = sampler;
     info("{}: {} triangles, {} lights, {}x{}, max depth {}, {}", scene.source,
          scene.triangleCount(), scene.lights.size(), width, height, settings.maxDepth,
          o.time > 0 ? fmt::format("{} s", o.time) : fmt::format("{} spp", progressive.maxPasses));
@@ -162,6 +166,7 @@ int runRender(const RenderOptions& o) {
                                         film.filter().desc().radius.x,
                                         film.filter().desc().radius.y,
                                         toString(film.sampling()))},
+        {"viscache:sampler", sampler.name},
         {"viscache:interrupted", stats.interrupted ? "true" : "false"},
     };
     if (cache && !o.saveCache.empty()) saveCache(*cache, scene, o.saveCache);
@@ -189,6 +194,7 @@ int runRender(const RenderOptions& o) {
             {"subdivide", o.common.subdivide},
             {"filter", toString(film.filter().desc().type)},
             {"filter_sampling", toString(film.sampling())},
+            {"sampler", sampler.name},
             {"lights", scene.lights.size()},
             {"max_depth", settings.maxDepth},
             {"seed", o.seed},
@@ -257,6 +263,7 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
         ->excludes(spp);
     cmd->add_option("--res", o->res, "Image size WxH (keeps the field of view)");
     addFilterOption(*cmd, o->filter, o->filterSampling);
+    addSamplerOption(*cmd, o->sampler);
     cmd->add_option("--max-depth", o->maxDepth, "Maximum number of bounces (default: the scene's)")
         ->check(CLI::Range(0, 100000));
     cmd->add_option("--seed", o->seed, "Random seed: the same seed gives the same image");

@@ -56,6 +56,21 @@ PixelFilter pixelFilterFor(const Scene& scene, const std::string& override) {
     return PixelFilter(defaultFilter(*type));
 }
 
+void addSamplerOption(CLI::App& cmd, std::string& sampler) {
+    cmd.add_option("--sampler", sampler,
+                   "Sample generator instead of the scene's Sampler (default where the scene "
+                   "names none: Owen-scrambled Sobol)")
+        ->check(CLI::IsMember(samplerNames()));
+}
+
+SamplerDesc samplerFor(const Scene& scene, const std::string& override) {
+    if (override.empty()) return scene.sampler;
+    SamplerDesc d;
+    d.type = *parseSamplerType(override);  // CLI11 checked the name
+    d.name = override;
+    return d;
+}
+
 std::pair<int, int> resolveResolution(const std::string& res, const Scene& scene) {
     if (res.empty()) return {scene.width, scene.height};
     auto x = res.find_first_of("xX");

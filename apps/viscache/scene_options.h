@@ -23,6 +23,12 @@ void addFilterOption(CLI::App& cmd, std::string& filter, FilterSampling& samplin
 /// (empty: the scene's); an Error names an unknown filter.
 PixelFilter pixelFilterFor(const Scene& scene, const std::string& override);
 
+/// Adds --sampler NAME to `cmd`: a sample generator in place of the scene's Sampler.
+void addSamplerOption(CLI::App& cmd, std::string& sampler);
+/// The scene's sampler, or the one `override` names with pbrt-v3's defaults (empty: the
+/// scene's).
+SamplerDesc samplerFor(const Scene& scene, const std::string& override);
+
 /// Parses "WxH" (empty: the scene's own resolution); an Error names the bad value.
 std::pair<int, int> resolveResolution(const std::string& res, const Scene& scene);
 

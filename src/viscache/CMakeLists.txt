@@ -7,12 +7,14 @@ add_library(viscache_lib
     util/progress.cpp
     util/distribution.cpp
     util/simd.cpp
+    util/sample_sequence.cpp
     # scene: parsing (tokenizer -> parser -> builder)
     scene/tokenizer.cpp
     scene/params.cpp
     scene/parser.cpp
     scene/scene_builder.cpp
     scene/pixel_filter.cpp
+    scene/sampler.cpp
     scene/subdivide.cpp
     scene/scene_loader.cpp
     scene/load_context.cpp

@@ -16,6 +16,7 @@
 #include "viscache/render/frame_refinement.h"
 #include "viscache/render/integrator.h"
 #include "viscache/render/vpl.h"
+#include "viscache/scene/sampler.h"
 #include "viscache/scene/camera.h"
 #include "viscache/util/frame.h"
 
@@ -39,6 +40,8 @@ inline constexpr float kDefaultVplClamp = 0.01f;
 /// Settings of instant radiosity.
 struct InstantRadiositySettings {
     int vplPaths = 500;  ///< light paths traced per frame (each deposits VPLs at its bounces)
+    /// Each pixel's stream per frame (scene/sampler.h); independent random numbers unless set.
+    SamplerDesc sampler = {SamplerType::kRandom, "random"};
     /// Bounces of the camera paths the estimate covers, as `path`'s max depth: VPLs sit at
     /// light-path bounces 1 .. maxDepth - 1; 1 gives direct light only.
     int maxDepth = 5;

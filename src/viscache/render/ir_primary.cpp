@@ -238,7 +238,7 @@ void InstantRadiosity::primaryBlock(int x0, int x1, int y0, int y1, const Film& 
         for (int x = x0; x < x1; ++x, ++n) {
             // Jittered per frame, as the per-pixel driver seeds it.
             s.pixel[size_t(n)] = size_t(y) * width + x;
-            s.rngs[size_t(n)] = Rng(hashSeed(seed, s.pixel[size_t(n)], pass));
+            s.rngs[size_t(n)] = pixelStream(m_settings.sampler, seed, s.pixel[size_t(n)], uint32_t(pass));
             const Film::SamplePoint point = film.samplePoint(x, y, s.rngs[size_t(n)].next2D());
             m_samplePoints[s.pixel[size_t(n)]] = point;
             s.rays[size_t(n)] = m_camera.generateRay(point.raster.x, point.raster.y);

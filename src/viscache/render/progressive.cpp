@@ -57,7 +57,8 @@ RenderStats renderProgressive(Integrator& integrator, Film& film,
                     for (int y = r.rows().begin(); y < r.rows().end(); ++y)
                         for (int x = r.cols().begin(); x < r.cols().end(); ++x) {
                             // Seeded per (seed, pixel, pass): independent of the thread schedule.
-                            rngs.emplace_back(hashSeed(settings.seed, uint64_t(y) * width + x, pass));
+                            rngs.push_back(pixelStream(settings.sampler, settings.seed,
+                                                       uint64_t(y) * width + x, uint32_t(pass)));
                             points.push_back(film.samplePoint(x, y, rngs.back().next2D()));
                             raster.push_back(points.back().raster);
                         }

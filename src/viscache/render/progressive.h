@@ -8,6 +8,7 @@
 
 #include "viscache/render/film.h"
 #include "viscache/render/integrator.h"
+#include "viscache/scene/sampler.h"
 
 namespace viscache {
 
@@ -19,6 +20,8 @@ struct ProgressiveSettings {
     int firstPass = 0;
     double timeLimit = 0.0;   ///< seconds (0: none); a pass that would overrun it is not begun
     uint64_t seed = 0;        ///< the same seed gives the same image
+    /// Each pixel's stream per pass (scene/sampler.h); independent random numbers unless set.
+    SamplerDesc sampler = {SamplerType::kRandom, "random"};
     int tileSize = 16;        ///< square tiles handed to worker threads
     bool showProgress = true; ///< progress line on stderr (only drawn on a terminal)
     /// Called before each pass, before the integrator's beginPass (a moving camera restarts

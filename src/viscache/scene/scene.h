@@ -9,6 +9,7 @@
 #include "viscache/scene/material.h"
 #include "viscache/scene/mesh.h"
 #include "viscache/scene/pixel_filter.h"
+#include "viscache/scene/sampler.h"
 #include "viscache/util/error.h"
 #include "viscache/util/transform.h"
 
@@ -32,6 +33,7 @@ struct Scene {
     int maxDepth = 5;      ///< Integrator "maxdepth" (pbrt's default 5)
     int pixelSamples = 16; ///< Sampler "pixelsamples" (a hint; the CLI sets the real count)
     PixelFilterDesc filter;  ///< PixelFilter (pbrt's default: a box of radius 0.5)
+    SamplerDesc sampler;     ///< Sampler (where the scene names none: Owen-scrambled Sobol)
     std::string source;    ///< file it was loaded from, or "<builtin:NAME>"
 
     /// The material `materialId` names, or null for kInvalidId (an interface without a

@@ -1,6 +1,7 @@
 #include "viscache/scene/scene_builder.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <filesystem>
 
@@ -161,9 +162,31 @@ void SceneBuilder::film(const std::string& type, const ParamSet& params, const D
     markAllUsed(params);  // file name, crop window, ...: the CLI decides the output
 }
 
-void SceneBuilder::sampler(const std::string&, const ParamSet& params, const DirectiveSite& site) {
+void SceneBuilder::sampler(const std::string& type, const ParamSet& params,
+                           const DirectiveSite& site) {
     requireOptions("Sampler", site);
+    const auto kind = parseSamplerType(type);
+    if (!kind)
+        throw Error(site.location,
+                    fmt::format("unknown sampler \"{}\" (known: {})", type,
+                                fmt::join(samplerNames(), ", ")));
+    SamplerDesc& d = m_scene.sampler;
+    d.type = *kind;
+    d.name = type;
     int spp = params.getInt("pixelsamples", m_scene.pixelSamples);
+    if (d.type == SamplerType::kStratified) {
+        // pbrt-v3's stratified sampler takes x by y strata, and that many samples.
+        d.xSamples = params.getInt("xsamples", 4);
+        d.ySamples = params.getInt("ysamples", 4);
+        d.jitter = params.getBool("jitter", true);
+        for (const char* axis : {"xsamples", "ysamples"}) {
+            const int n = std::string(axis) == "xsamples" ? d.xSamples : d.ySamples;
+            if (n < 1 || n > 4096)
+                throw Error(params.find(axis)->location,
+                            fmt::format("{} must be between 1 and 4096, got {}", axis, n));
+        }
+        spp = d.xSamples * d.ySamples;
+    }
     if (spp <= 0)
         throw Error(params.find("pixelsamples")->location,
                     fmt::format("pixelsamples must be positive, got {}", spp));

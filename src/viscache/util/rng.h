@@ -1,11 +1,14 @@
 #pragma once
 // PCG32 random number generator (O'Neill 2014). Randomness is always explicit: every
 // consumer receives an Rng seeded from (user seed, pixel, pass), so renders are reproducible
-// whatever the thread schedule.
+// whatever the thread schedule. A pixel's camera samples may instead draw their floats from
+// a low-discrepancy sequence (util/sample_sequence.h): dimension after dimension of the pass's
+// sample, in the order the integrator asks for them.
 
 #include <cstdint>
 
 #include "viscache/util/math.h"
+#include "viscache/util/sample_sequence.h"
 
 namespace viscache {
 
@@ -40,18 +43,38 @@ public:
         return (xorshifted >> rot) | (xorshifted << ((~rot + 1u) & 31));
     }
 
-    /// Uniform float in [0, 1).
+    /// A stream whose floats come from `sequence` (its dimensions counted from
+    /// sequence.dim); nextUint stays PCG32's, seeded by `seed`.
+    Rng(const SequenceState& sequence, uint64_t seed) : Rng(seed) { m_sequence = sequence; }
+
+    /// Uniform float in [0, 1): the sequence's next dimension, or PCG32's.
     float nextFloat() {
+        if (m_sequence.kind != SequenceKind::kIndependent) return fromSequence1D(m_sequence);
         return std::min(float(nextUint() >> 8) * 0x1p-24f, 0x1.fffffep-1f);
     }
+    /// Two floats: the sequence's next pair of dimensions (one 2D point), or PCG32's.
     Vec2 next2D() {
+        if (m_sequence.kind != SequenceKind::kIndependent) return fromSequence2D(m_sequence);
         float a = nextFloat();
         return {a, nextFloat()};
     }
 
 private:
+    /// The sequence's value(s) at its current dimension, which then moves past them.
+    static float fromSequence1D(SequenceState& s) {
+        const float v = sequence1D(s);
+        s.dim += 1;
+        return v;
+    }
+    static Vec2 fromSequence2D(SequenceState& s) {
+        const Vec2 v = sequence2D(s);
+        s.dim += 2;
+        return v;
+    }
+
     uint64_t m_state;
     uint64_t m_inc;
+    SequenceState m_sequence;
 };
 
 }  // namespace viscache

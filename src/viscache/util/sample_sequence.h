@@ -1,0 +1,41 @@
+#pragma once
+// Low-discrepancy sample values for a pixel's progressive passes: sample `index` of the
+// pixel, dimension `dim` of its path. Each kind is randomised per pixel and per dimension
+// from `seed`, so pixels are independent and any prefix of passes is a valid estimate:
+//  - kSobol: Owen-scrambled Sobol points (Burley 2020, "Practical Hash-based Owen
+//    Scrambling"), dimensions taken in pairs, each pair's index shuffled by its own nested
+//    scramble so that pairs are not correlated (pbrt-v4's padded Sobol, but without needing
+//    the sample count);
+//  - kHalton: the radical inverse of the index in the dimension's prime base, its digits
+//    permuted per pixel, dimension and digit position (random digit scrambling);
+//  - kStratified: jittered strata, `strata` per dimension (1D) or an x by y grid (2D), visited in
+//    a random order per dimension and round of `strata` passes (pbrt-v3's stratified sampler,
+//    progressively).
+
+#include <cstdint>
+
+#include "viscache/util/math.h"
+
+namespace viscache {
+
+enum class SequenceKind : uint8_t { kIndependent, kSobol, kHalton, kStratified };
+
+/// Where a pixel's stream stands: the kind, the sample (pass) index, the next dimension.
+struct SequenceState {
+    SequenceKind kind = SequenceKind::kIndependent;
+    bool jitter = true;      ///< kStratified: a random point in each stratum (else its centre)
+    uint16_t xStrata = 1, yStrata = 1;  ///< kStratified: the 2D grid; 1D uses x * y strata
+    uint32_t index = 0;
+    uint32_t dim = 0;
+    uint64_t seed = 0;
+};
+
+/// The value of dimension s.dim of sample s.index, in [0, 1).
+float sequence1D(const SequenceState& s);
+/// Dimensions s.dim and s.dim + 1 of sample s.index, in [0, 1)^2.
+Vec2 sequence2D(const SequenceState& s);
+
+/// Kensler's hashed permutation: element i of a random permutation of [0, n) chosen by `seed`.
+uint32_t permutationElement(uint32_t i, uint32_t n, uint32_t seed);
+
+}  // namespace viscache
