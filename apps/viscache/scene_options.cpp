@@ -59,7 +59,7 @@ PixelFilter pixelFilterFor(const Scene& scene, const std::string& override) {
 void addSamplerOption(CLI::App& cmd, std::string& sampler) {
     cmd.add_option("--sampler", sampler,
                    "Sample generator instead of the scene's Sampler (default where the scene "
-                   "names none: Owen-scrambled Sobol)")
+                   "names none: scrambled Sobol)")
         ->check(CLI::IsMember(samplerNames()));
 }
 

@@ -4,6 +4,7 @@
 
 #include "viscache/render/shading_side.h"
 #include "viscache/render/uv_footprint.h"
+#include "viscache/scene/lobe_mix.h"
 #include "viscache/util/flag_array.h"
 #include "viscache/util/frame.h"
 #include "viscache/util/sampling.h"
@@ -156,7 +157,7 @@ void PathTracer::radianceBatch(const Ray* startRays, const Vec3* neighbours, siz
                              s.dir,
                              s.depth,
                              s.specularBounce && s.depth > 0,
-                             rngs[active[k]].nextFloat()};
+                             rngs[active[k]].independentFloat()};
         }
         m_backend->nextVertices(extensions.data(), active.size(), hits.data(), found);
 
@@ -211,6 +212,17 @@ void PathTracer::radianceBatch(const Ray* startRays, const Vec3* neighbours, siz
             const Vec3 ng = side.ng;
             const Frame& frame = side.frame;
             Vec3 woLocal = frame.toLocal(wo);
+            // The BSDF built once at the vertex: a material made of lobes evaluates its
+            // textures (a filtered lookup each at the camera's hits) here, not in every eval,
+            // pdf and sample below. The same numbers: LobeMaterial builds this mix for each.
+            LobeMix mix(!material->isTransmissive());
+            const bool built = material->lobes(uv, woLocal, &mix);
+            auto evalBsdf = [&](Vec3 wiLocal) {
+                return built ? mix.eval(woLocal, wiLocal) : material->eval(uv, woLocal, wiLocal);
+            };
+            auto pdfOfBsdf = [&](Vec3 wiLocal) {
+                return built ? mix.pdf(woLocal, wiLocal) : material->pdf(uv, woLocal, wiLocal);
+            };
 
             if (useLightSampling && material->hasSmoothLobes() && m_lightSampler.size() > 0) {
                 float lightPmf = 0.0f;
@@ -225,18 +237,18 @@ void PathTracer::radianceBatch(const Ray* startRays, const Vec3* neighbours, siz
                         // shading normal suggests would leak light through it.
                         bool consistent =
                             material->isTransmissive() || (dot(ls->wi, ng) > 0) == (wiLocal.z > 0);
-                        Color f = consistent ? material->eval(uv, woLocal, wiLocal) *
+                        Color f = consistent ? evalBsdf(wiLocal) *
                                                    std::abs(wiLocal.z)
                                              : Color();
                         if (!f.isBlack()) {
                             float w = 1.0f;
                             if (!ls->delta && useMis)
                                 w = powerHeuristic(1, ls->pdf * lightPmf, 1,
-                                                   material->pdf(uv, woLocal, wiLocal));
+                                                   pdfOfBsdf(wiLocal));
                             // Counted once the batch's visibility tests are answered.
                             shadows[shadowCount] = {hit.p,        ng,
                                                     ls->wi,       s.depth,
-                                                    ls->distance, rng.nextFloat(),
+                                                    ls->distance, rng.independentFloat(),
                                                     uint32_t(lightIndex)};
                             shadowContribution[shadowCount] =
                                 s.beta * f * ls->Li * (w / (ls->pdf * lightPmf));
@@ -248,7 +260,7 @@ void PathTracer::radianceBatch(const Ray* startRays, const Vec3* neighbours, siz
 
             float uLobe = rng.nextFloat();
             Vec2 u = rng.next2D();
-            auto bs = material->sample(uv, woLocal, uLobe, u);
+            auto bs = built ? mix.sample(woLocal, uLobe, u) : material->sample(uv, woLocal, uLobe, u);
             if (!bs || bs->pdf <= 0 || bs->f.isBlack()) continue;
             Vec3 wi = frame.toWorld(bs->wi);
             if (!material->isTransmissive() && dot(wi, ng) <= 0) continue;  // shading-normal leak

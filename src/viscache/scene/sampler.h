@@ -15,7 +15,7 @@ enum class SamplerType {
     kRandom,      ///< independent random numbers
     kStratified,  ///< jittered strata per dimension
     kHalton,      ///< digit-scrambled Halton
-    kSobol,       ///< Owen-scrambled Sobol pairs
+    kSobol,       ///< scrambled Sobol pairs
 };
 
 /// A sampler and its parameters as the scene gives them.
@@ -27,7 +27,7 @@ struct SamplerDesc {
 };
 
 /// random; stratified; halton; sobol, zsobol, paddedsobol, lowdiscrepancy, 02sequence and
-/// maxmindist (all drawn as Owen-scrambled Sobol: pbrt-v3's (0, 2)-sequence and max-min-
+/// maxmindist (all drawn as scrambled Sobol: pbrt-v3's (0, 2)-sequence and max-min-
 /// distance samplers are per-pixel (0, 2)-sequences too, scrambled differently). nullopt for
 /// anything else.
 std::optional<SamplerType> parseSamplerType(const std::string& name);
@@ -37,7 +37,7 @@ std::string toString(SamplerType type);
 
 /// The stream of pixel `pixel`'s sample `pass` under `seed`: for kRandom exactly the PCG32
 /// stream Rng(hashSeed(seed, pixel, pass)), otherwise the sequence's sample `pass`, randomised
-/// per pixel, from dimension 0.
+/// per pixel, from dimension 0 (Rng::kSequenceDimensions of them, then PCG32's).
 Rng pixelStream(const SamplerDesc& sampler, uint64_t seed, uint64_t pixel, uint32_t pass);
 
 }  // namespace viscache

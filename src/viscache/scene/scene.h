@@ -33,7 +33,7 @@ struct Scene {
     int maxDepth = 5;      ///< Integrator "maxdepth" (pbrt's default 5)
     int pixelSamples = 16; ///< Sampler "pixelsamples" (a hint; the CLI sets the real count)
     PixelFilterDesc filter;  ///< PixelFilter (pbrt's default: a box of radius 0.5)
-    SamplerDesc sampler;     ///< Sampler (where the scene names none: Owen-scrambled Sobol)
+    SamplerDesc sampler;     ///< Sampler (where the scene names none: scrambled Sobol)
     std::string source;    ///< file it was loaded from, or "<builtin:NAME>"
 
     /// The material `materialId` names, or null for kInvalidId (an interface without a

@@ -47,17 +47,30 @@ public:
     /// sequence.dim); nextUint stays PCG32's, seeded by `seed`.
     Rng(const SequenceState& sequence, uint64_t seed) : Rng(seed) { m_sequence = sequence; }
 
-    /// Uniform float in [0, 1): the sequence's next dimension, or PCG32's.
+    /// Uniform float in [0, 1): the sequence's next dimension, or PCG32's (past the
+    /// sequence's first kSequenceDimensions dimensions too).
     float nextFloat() {
-        if (m_sequence.kind != SequenceKind::kIndependent) return fromSequence1D(m_sequence);
-        return std::min(float(nextUint() >> 8) * 0x1p-24f, 0x1.fffffep-1f);
+        if (m_sequence.kind != SequenceKind::kIndependent && m_sequence.dim < kSequenceDimensions)
+            return fromSequence1D(m_sequence);
+        return independentFloat();
     }
     /// Two floats: the sequence's next pair of dimensions (one 2D point), or PCG32's.
     Vec2 next2D() {
-        if (m_sequence.kind != SequenceKind::kIndependent) return fromSequence2D(m_sequence);
+        if (m_sequence.kind != SequenceKind::kIndependent && m_sequence.dim < kSequenceDimensions)
+            return fromSequence2D(m_sequence);
         float a = nextFloat();
         return {a, nextFloat()};
     }
+    /// A float that takes no dimension of the sequence: for choices that gain nothing from
+    /// stratification (which cached record answers). PCG32's next float, as nextFloat() is
+    /// for independent streams.
+    float independentFloat() { return std::min(float(nextUint() >> 8) * 0x1p-24f, 0x1.fffffep-1f); }
+
+    /// Dimensions a sequence stream draws from its sequence; later ones are PCG32's. They
+    /// cover the camera sample and the first bounces, where stratification pays; deeper
+    /// dimensions of a scrambled sequence integrate no better than random numbers, and each
+    /// costs hashing.
+    static constexpr uint32_t kSequenceDimensions = 24;
 
 private:
     /// The sequence's value(s) at its current dimension, which then moves past them.

@@ -2,10 +2,11 @@
 // Low-discrepancy sample values for a pixel's progressive passes: sample `index` of the
 // pixel, dimension `dim` of its path. Each kind is randomised per pixel and per dimension
 // from `seed`, so pixels are independent and any prefix of passes is a valid estimate:
-//  - kSobol: Owen-scrambled Sobol points (Burley 2020, "Practical Hash-based Owen
-//    Scrambling"), dimensions taken in pairs, each pair's index shuffled by its own nested
-//    scramble so that pairs are not correlated (pbrt-v4's padded Sobol, but without needing
-//    the sample count);
+//  - kSobol: Sobol points in pairs of dimensions, each pair's index shuffled by a nested
+//    uniform (Owen) scramble of its own (Burley 2020, "Practical Hash-based Owen Scrambling")
+//    so that pairs are not correlated, and its values scrambled by a random digital shift,
+//    which keeps the pair a (0, 2)-sequence (pbrt-v4's padded Sobol, without needing the
+//    sample count);
 //  - kHalton: the radical inverse of the index in the dimension's prime base, its digits
 //    permuted per pixel, dimension and digit position (random digit scrambling);
 //  - kStratified: jittered strata, `strata` per dimension (1D) or an x by y grid (2D), visited in
