@@ -178,7 +178,7 @@ int runCompare(const CompareOptions& o) {
         if (run.ir) {
             InstantRadiositySettings is =
                 withSampler(irSettings(o.ir, pathSettings.maxDepth, o.cache.mapResolution, 1),
-                            sampler);
+                            sampler, pathSettings.sampleSpacing);
             is.visibility = run.visibility;
             m.integrator = std::make_unique<InstantRadiosity>(*setup->accel, camera, is,
                                                               m.cache.get(), o.seed);

@@ -16,10 +16,12 @@ struct IrOptions {
 
 /// Adds --vpls, --clamp and --vpl-visibility (`withVisibility`: bench ir measures all three).
 void addIrOptions(CLI::App& cmd, IrOptions& options, bool withVisibility = true);
-/// `settings` drawing each pixel's camera samples from `sampler`.
+/// `settings` drawing each pixel's camera samples from `sampler`, with ray differentials for
+/// a sample spacing of `sampleSpacing` pixels (PathTracerSettings::sampleSpacing).
 inline InstantRadiositySettings withSampler(InstantRadiositySettings settings,
-                                            const SamplerDesc& sampler) {
+                                            const SamplerDesc& sampler, float sampleSpacing) {
     settings.sampler = sampler;
+    settings.sampleSpacing = sampleSpacing;
     return settings;
 }
 

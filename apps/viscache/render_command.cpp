@@ -109,7 +109,7 @@ int runRender(const RenderOptions& o) {
         auto tracer = std::make_unique<InstantRadiosity>(
             *setup->accel, camera,
             withSampler(irSettings(o.ir, settings.maxDepth, o.cache.mapResolution, o.refineSteps),
-                        sampler),
+                        sampler, settings.sampleSpacing),
             cache.get(), o.seed);
         ir = tracer.get();
         integratorPtr = std::move(tracer);

@@ -42,6 +42,8 @@ struct InstantRadiositySettings {
     int vplPaths = 500;  ///< light paths traced per frame (each deposits VPLs at its bounces)
     /// Each pixel's stream per frame (scene/sampler.h); independent random numbers unless set.
     SamplerDesc sampler = {SamplerType::kRandom, "random"};
+    /// Ray differentials at the camera's hits, as PathTracerSettings::sampleSpacing.
+    float sampleSpacing = 0.0f;
     /// Bounces of the camera paths the estimate covers, as `path`'s max depth: VPLs sit at
     /// light-path bounces 1 .. maxDepth - 1; 1 gives direct light only.
     int maxDepth = 5;
@@ -112,7 +114,7 @@ public:
         Vec3 p, ng, ns;  ///< normals on the side the camera sees
         Frame frame;
         Vec3 woLocal;
-        Vec2 uv;
+        TexCoord uv;  ///< with the camera's footprint where the settings ask for one
         const Material* material = nullptr;  ///< null: nothing to light from VPLs
         Color beta;      ///< throughput of the specular chain from the camera
         Color diffuse;   ///< Lambertian: beta * albedo / pi
@@ -136,8 +138,13 @@ private:
                       PrimaryScratch& scratch);
     /// The camera ray through (px, py) to the first vertex ir lights (false: none).
     bool primaryVertex(float px, float py, Rng& rng, ShadingPoint* sp) const;
-    /// primaryVertex once the camera ray's first hit is known (`found`, `hit`).
-    bool followCameraRay(Ray ray, bool found, SurfaceHit hit, Rng& rng, ShadingPoint* sp) const;
+    /// primaryVertex once the camera ray's first hit is known (`found`, `hit`); `neighbours`:
+    /// the directions of the samples one sample spacing away in x and y (null: none).
+    bool followCameraRay(Ray ray, bool found, SurfaceHit hit, const Vec3* neighbours, Rng& rng,
+                         ShadingPoint* sp) const;
+    /// The directions of (px + h, py) and (px, py + h) for the sample spacing h, into
+    /// `neighbours`; null where the settings ask for no ray differentials.
+    const Vec3* cameraNeighbours(float px, float py, Vec3* neighbours) const;
     /// Direct light at a camera vertex: light sampling and BSDF sampling with MIS.
     Color directLight(const ShadingPoint& sp, Rng& rng) const;
     /// directLight's random choices and rays, before the rays are traced ...

@@ -11,7 +11,9 @@
 #include <vector>
 
 #include "viscache/render/film.h"
+#include "viscache/render/uv_footprint.h"
 #include "viscache/render/instant_radiosity.h"
+#include "viscache/render/uv_footprint.h"
 #include "viscache/util/flag_array.h"
 #include "viscache/util/rng.h"
 #include "viscache/util/sampling.h"
@@ -64,15 +66,24 @@ struct InstantRadiosity::PrimaryScratch {
     }
 };
 
+const Vec3* InstantRadiosity::cameraNeighbours(float px, float py, Vec3* neighbours) const {
+    const float h = m_settings.sampleSpacing;
+    if (!(h > 0)) return nullptr;
+    neighbours[0] = m_camera.generateRay(px + h, py).dir;
+    neighbours[1] = m_camera.generateRay(px, py + h).dir;
+    return neighbours;
+}
+
 bool InstantRadiosity::primaryVertex(float px, float py, Rng& rng, ShadingPoint* sp) const {
     const Ray ray = m_camera.generateRay(px, py);
     SurfaceHit hit;
     const bool found = m_accel.intersect(ray, &hit);
-    return followCameraRay(ray, found, hit, rng, sp);
+    Vec3 neighbours[2];
+    return followCameraRay(ray, found, hit, cameraNeighbours(px, py, neighbours), rng, sp);
 }
 
-bool InstantRadiosity::followCameraRay(Ray ray, bool found, SurfaceHit hit, Rng& rng,
-                                       ShadingPoint* sp) const {
+bool InstantRadiosity::followCameraRay(Ray ray, bool found, SurfaceHit hit,
+                                       const Vec3* neighbours, Rng& rng, ShadingPoint* sp) const {
     Color beta(1.0f);
     sp->base = Color();
     sp->material = nullptr;
@@ -100,22 +111,26 @@ bool InstantRadiosity::followCameraRay(Ray ray, bool found, SurfaceHit hit, Rng&
         if (dot(ns, ng) < 0) ns = ng;
         Frame frame = Frame::fromNormal(ns);
         Vec3 woLocal = frame.toLocal(wo);
+        // The footprint of the camera's own hit; after a mirror, none (as path does).
+        const TexCoord uv = chain == 0 && neighbours
+                                ? uvFootprint(m_scene, hit, ray.origin, neighbours[0], neighbours[1])
+                                : TexCoord(hit.uv);
         if (material->hasSmoothLobes() && woLocal.z > 0) {
             sp->p = hit.p;
             sp->ng = ng;
             sp->ns = ns;
             sp->frame = frame;
             sp->woLocal = woLocal;
-            sp->uv = hit.uv;
+            sp->uv = uv;
             sp->material = material;
             sp->beta = beta;
             Color albedo;
-            sp->lambertian = material->lambertian(hit.uv, &albedo);
+            sp->lambertian = material->lambertian(uv, &albedo);
             sp->diffuse = sp->lambertian ? beta * albedo * kInvPi : Color();
             return true;
         }
         // Mirrors and smooth glass: follow the sampled delta lobe.
-        auto bs = material->sample(hit.uv, woLocal, rng.nextFloat(), rng.next2D());
+        auto bs = material->sample(uv, woLocal, rng.nextFloat(), rng.next2D());
         if (!bs || bs->pdf <= 0 || bs->f.isBlack()) return false;
         Vec3 wi = frame.toWorld(bs->wi);
         beta *= bs->f * (std::abs(bs->wi.z) / bs->pdf);
@@ -247,8 +262,11 @@ void InstantRadiosity::primaryBlock(int x0, int x1, int y0, int y1, const Film& 
     int lit = 0, shadows = 0, bsdfs = 0;
     for (int i = 0; i < n; ++i) {
         ShadingPoint& sp = m_points[s.pixel[size_t(i)]];
+        const Vec2 raster = m_samplePoints[s.pixel[size_t(i)]].raster;
+        Vec3 neighbours[2];
         if (!followCameraRay(s.rays[size_t(i)], s.found[size_t(i)], s.hits[size_t(i)],
-                             s.rngs[size_t(i)], &sp))
+                             cameraNeighbours(raster.x, raster.y, neighbours), s.rngs[size_t(i)],
+                             &sp))
             continue;
         DirectSample& d = s.samples[size_t(lit)];
         d = sampleDirect(sp, s.rngs[size_t(i)]);

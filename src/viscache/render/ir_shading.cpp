@@ -124,7 +124,8 @@ struct InstantRadiosity::Tile {
     void evaluate(const ShadingPoint& s, const LobeMix* mix, Vec3 wo, int n) {
         evaluateAt(mix, s.material, s.uv, wo, n);
     }
-    void evaluateAt(const LobeMix* mix, const Material* material, Vec2 uv, Vec3 wo, int n) {
+    void evaluateAt(const LobeMix* mix, const Material* material, const TexCoord& uv, Vec3 wo,
+                    int n) {
         if (mix) {
             mix->evalBatch(wo, DirectionBatch{bx.data(), by.data(), bz.data(), n},
                            ColorBatch{fr.data(), fg.data(), fb.data()});
