@@ -149,7 +149,7 @@ add_test(NAME cli_bench_scaling_reports_each_level
         $<TARGET_FILE:viscache> ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(cli_bench_scaling_reports_each_level PROPERTIES LABELS fast)
 # bench parameters: one run per record count and map resolution; a combination that needs
-# more than half the machine's memory is reported as skipped, not allocated.
+# more memory than the machine has left is reported as skipped, not allocated.
 add_test(NAME cli_bench_parameters_reports_each_combination
     COMMAND sh -c "set -e; rm -f \"$1/cli_bench_parameters.json\"
         \"$0\" bench parameters --records 50,100,10000000 --map-res 16,1024 --steps 10 --pairs 500 --vertices 2000 --repetitions 1 --quiet --json \"$1/cli_bench_parameters.json\"

@@ -34,9 +34,9 @@ struct BenchParametersOptions {
     CommonOptions common;
 };
 
-/// The scene and the BVH stay while caches come and go: a cache may take this share of the
-/// machine's memory.
-constexpr double kCacheMemoryShare = 0.5;
+/// What a cache may take: the machine's memory less what the process already holds (the
+/// scene, its BVH) and this share of it, left for the system and the measurements' arrays.
+constexpr double kMemoryHeadroom = 0.15;
 
 /// All figures of one fresh cache; the measurements run in the order that leaves each one the
 /// cache as built (refinement, which moves records, comes last).
@@ -74,7 +74,8 @@ nlohmann::json measureCombination(const SceneSetup& setup, const BenchParameters
 int runBenchParameters(const BenchParametersOptions& o) {
     auto threads = applyCommonOptions(o.common);
     auto setup = openScene(o.scene, o.common);
-    const double limit = kCacheMemoryShare * double(physicalMemoryBytes());
+    const double limit = (1.0 - kMemoryHeadroom) * double(physicalMemoryBytes()) -
+                         double(residentBytes());
     nlohmann::json runs = nlohmann::json::array();
     const size_t total = o.records.size() * o.mapResolutions.size();
     size_t done = 0;
@@ -90,8 +91,8 @@ int runBenchParameters(const BenchParametersOptions& o) {
                 // Reported, not fatal: the other combinations still tell their story.
                 runs.push_back({{"records", records},
                                 {"map_res", res},
-                                {"skipped", fmt::format("needs {}, more than {} (half of this "
-                                                        "machine's memory)",
+                                {"skipped", fmt::format("needs {}, more than the {} this "
+                                                        "machine has left for it",
                                                         formatBytes(need), formatBytes(limit))}});
                 warn("bench parameters: {} records at map resolution {} skipped: it needs {}",
                      records, res, formatBytes(need));

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <limits>
 
 #include "viscache/util/error.h"
@@ -13,6 +14,16 @@ size_t physicalMemoryBytes() {
     long pages = sysconf(_SC_PHYS_PAGES), pageSize = sysconf(_SC_PAGE_SIZE);
     return pages > 0 && pageSize > 0 ? size_t(pages) * size_t(pageSize)
                                      : std::numeric_limits<size_t>::max();
+}
+
+size_t residentBytes() {
+    std::FILE* f = std::fopen("/proc/self/statm", "r");
+    if (!f) return 0;
+    unsigned long long pages = 0, resident = 0;
+    const bool ok = std::fscanf(f, "%llu %llu", &pages, &resident) == 2;
+    std::fclose(f);
+    const long pageSize = sysconf(_SC_PAGE_SIZE);
+    return ok && pageSize > 0 ? size_t(resident) * size_t(pageSize) : 0;
 }
 
 std::string formatBytes(double bytes) {

@@ -11,6 +11,9 @@ namespace viscache {
 /// Bytes of physical memory (sysconf); the largest size_t when it cannot be told.
 size_t physicalMemoryBytes();
 
+/// Bytes this process holds in physical memory now (/proc/self/statm); 0 when it cannot be told.
+size_t residentBytes();
+
 /// "1.5 GiB", "12.0 MiB", "800 bytes": sizes as the limit messages write them.
 std::string formatBytes(double bytes);
 
