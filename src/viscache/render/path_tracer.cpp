@@ -63,6 +63,20 @@ struct BatchScratch {
     }
 };
 
+/// Where `hit`'s textures are looked up for the path in `s`. The camera's hits have their own
+/// ray differentials; later exact hits pbrt-v4's approximation from the camera; cached
+/// vertices (which know no triangle) none: their textures' finest level.
+TexCoord textureLookupPoint(const Scene& scene, const PerspectiveCamera& camera, float spacing,
+                            const PathState& s, const SurfaceHit& hit) {
+    if (s.depth == 0 && s.differentials) return uvFootprint(scene, hit, s.prevP, s.dirDx, s.dirDy);
+    if (spacing > 0 && hit.primId != kInvalidId) {
+        Vec3 dirs[2];
+        camera.approximateNeighbours(hit.p, spacing, dirs);
+        return uvFootprint(scene, hit, camera.position(), dirs[0], dirs[1]);
+    }
+    return TexCoord(hit.uv);
+}
+
 BatchScratch& batchScratch() {
     static thread_local BatchScratch scratch;
     return scratch;
@@ -203,11 +217,8 @@ void PathTracer::radianceBatch(const Ray* startRays, const Vec3* neighbours, siz
                 continue;
             }
 
-            // Only the camera's hits know their footprint (pbrt-v3 keeps differentials through
-            // specular bounces alone; glossy and diffuse ones drop them).
-            const TexCoord uv = s.depth == 0 && s.differentials
-                                    ? uvFootprint(m_scene, hit, s.prevP, s.dirDx, s.dirDy)
-                                    : TexCoord(hit.uv);
+            const TexCoord uv =
+                textureLookupPoint(m_scene, m_camera, m_settings.sampleSpacing, s, hit);
             const ShadingSide side = shadingSide(*material, hit.ng, hit.ns, wo);
             const Vec3 ng = side.ng;
             const Frame& frame = side.frame;

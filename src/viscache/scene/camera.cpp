@@ -24,6 +24,21 @@ Ray PerspectiveCamera::generateRay(float px, float py) const {
     return ray;
 }
 
+void PerspectiveCamera::approximateNeighbours(Vec3 p, float spacing, Vec3 dirs[2]) const {
+    const Vec3 d = normalize(p - m_position);
+    Vec3 across = m_cameraToWorld.applyVector(Vec3(1, 0, 0));
+    across = across - d * dot(across, d);
+    if (!(lengthSquared(across) > 1e-8f)) {
+        across = m_cameraToWorld.applyVector(Vec3(0, 1, 0));
+        across = across - d * dot(across, d);
+    }
+    const Vec3 u = normalize(across), v = cross(d, u);
+    // One pixel spans 2 screenX / width at z = 1, the centre of the image.
+    const float step = spacing * 2.0f * m_screenX / float(m_width);
+    dirs[0] = normalize(d + u * step);
+    dirs[1] = normalize(d + v * step);
+}
+
 bool PerspectiveCamera::project(Vec3 world, float* px, float* py) const {
     Transform worldToCamera = m_cameraToWorld.inverse();
     Vec3 c = worldToCamera.applyPoint(world);

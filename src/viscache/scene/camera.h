@@ -25,6 +25,12 @@ public:
     /// Primary ray through continuous raster position (px, py) in [0, width] x [0, height].
     Ray generateRay(float px, float py) const;
 
+    /// pbrt-v4's approximate ray differentials for a point `p` that no camera ray reached
+    /// directly (a later bounce): the directions of two rays from the camera that pass
+    /// `spacing` pixels' angle (at the image centre) beside the ray towards p, in two
+    /// directions across it, into dirs[0] and dirs[1].
+    void approximateNeighbours(Vec3 p, float spacing, Vec3 dirs[2]) const;
+
     /// Raster position of a world-space point, false if it is behind the camera.
     bool project(Vec3 world, float* px, float* py) const;
 

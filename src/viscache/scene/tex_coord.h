@@ -8,9 +8,9 @@
 namespace viscache {
 
 /// A texture lookup point. `dx` and `dy` are how uv changes from one camera sample to the
-/// next in x and in y; they are zero where no differentials are known (vertices after the
-/// first bounce, as pbrt-v3 keeps them after diffuse and glossy bounces, and the cache's
-/// vertices, which store uv only): image maps are then looked up at their finest level.
+/// next in x and in y (at later bounces pbrt-v4's approximation from the camera); they are
+/// zero where nothing is known (the cache's vertices, which store uv only, and VPLs): image
+/// maps are then looked up at their finest level.
 struct TexCoord {
     Vec2 uv;
     Vec2 dx{0.0f, 0.0f};
