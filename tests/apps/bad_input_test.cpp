@@ -263,6 +263,16 @@ std::vector<Case> cases() {
                  render(),
                  1,
                  {"bad.pbrt:1:1: gaussian filter: its xwidth must be positive"}});
+    t.push_back({"UnknownSampler",
+                 {{"bad.pbrt", "Sampler \"metropolis\"\n" + kHead}},
+                 render(),
+                 1,
+                 {"bad.pbrt:1:1: unknown sampler \"metropolis\"", "zsobol"}});
+    t.push_back({"StratifiedStrataOutOfRange",
+                 {{"bad.pbrt", "Sampler \"stratified\" \"integer xsamples\" 0\n" + kHead}},
+                 render(),
+                 1,
+                 {"bad.pbrt:1:", "xsamples must be between 1 and 4096, got 0"}});
     t.push_back({"NoWorldBegin",
                  {{"bad.pbrt", "LookAt 0 0 5  0 0 0  0 1 0\n"}},
                  render(),
