@@ -167,6 +167,7 @@ nlohmann::json measureVisibility(const EmbreeScene& accel, const PerspectiveCame
     // Endpoint pairs: vertices of independent camera paths that face each other.
     std::vector<PathVertex> vertices =
         makeCameraPathVertices(accel, camera, 4 * pairCount, hashSeed(seed, 0x9a1));
+    if (vertices.empty()) throw Error("bench visibility: no camera ray hits the scene");
     std::vector<std::pair<uint32_t, uint32_t>> pairs;
     Rng rng(hashSeed(seed, 0xfa1));
     for (size_t tries = 0; pairs.size() < pairCount && tries < 100 * pairCount; ++tries) {

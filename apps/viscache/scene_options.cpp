@@ -65,8 +65,10 @@ void addSamplerOption(CLI::App& cmd, std::string& sampler) {
 
 SamplerDesc samplerFor(const Scene& scene, const std::string& override) {
     if (override.empty()) return scene.sampler;
-    SamplerDesc d;
-    d.type = *parseSamplerType(override);  // CLI11 checked the name
+    const SamplerType type = *parseSamplerType(override);  // CLI11 checked the name
+    // The scene's own parameters (stratified's strata) where it names the same kind.
+    SamplerDesc d = type == scene.sampler.type ? scene.sampler : SamplerDesc{};
+    d.type = type;
     d.name = override;
     return d;
 }

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <set>
+#include <tuple>
 #include <vector>
 
 #include "viscache/scene/sampler.h"
@@ -59,6 +60,23 @@ TEST(SampleSequence, StratifiedVisitsEveryStratumOncePerRound) {
         EXPECT_EQ(strata1D.size(), 12u) << round;
         EXPECT_EQ(strata2D.size(), 12u) << round;
     }
+}
+
+TEST(SampleSequence, HaltonKeepsItsStrataWhenScrambled) {
+    // The first b^k indices of a base-b radical inverse fall one in each interval of width
+    // b^-k; a digit scramble that permutes every position alike, leading zeros included, keeps
+    // that. Dimension 0 is base 2, 1 base 3, 23 base 89.
+    for (uint64_t seed : {4u, 5u})
+        for (auto [dim, base, count] : {std::tuple{0u, 2, 64}, std::tuple{1u, 3, 81},
+                                        std::tuple{23u, 89, 89}}) {
+            std::set<int> strata;
+            for (int i = 0; i < count; ++i) {
+                SequenceState s = state(SequenceKind::kHalton, seed, dim);
+                s.index = uint32_t(i);
+                strata.insert(int(sequence1D(s) * count));
+            }
+            EXPECT_EQ(int(strata.size()), count) << "dim " << dim << " base " << base;
+        }
 }
 
 TEST(SampleSequence, PermutationElementIsAPermutation) {

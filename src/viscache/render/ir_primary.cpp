@@ -111,10 +111,16 @@ bool InstantRadiosity::followCameraRay(Ray ray, bool found, SurfaceHit hit,
         if (dot(ns, ng) < 0) ns = ng;
         Frame frame = Frame::fromNormal(ns);
         Vec3 woLocal = frame.toLocal(wo);
-        // The footprint of the camera's own hit; after a mirror, none (as path does).
-        const TexCoord uv = chain == 0 && neighbours
-                                ? uvFootprint(m_scene, hit, ray.origin, neighbours[0], neighbours[1])
-                                : TexCoord(hit.uv);
+        // The camera's own hit has its differentials; after a mirror, the approximation
+        // from the camera, as path's later hits.
+        TexCoord uv(hit.uv);
+        if (chain == 0 && neighbours) {
+            uv = uvFootprint(m_scene, hit, ray.origin, neighbours[0], neighbours[1]);
+        } else if (m_settings.sampleSpacing > 0) {
+            Vec3 dirs[2];
+            m_camera.approximateNeighbours(hit.p, m_settings.sampleSpacing, dirs);
+            uv = uvFootprint(m_scene, hit, m_camera.position(), dirs[0], dirs[1]);
+        }
         if (material->hasSmoothLobes() && woLocal.z > 0) {
             sp->p = hit.p;
             sp->ng = ng;

@@ -68,7 +68,9 @@ struct BatchScratch {
 /// vertices (which know no triangle) none: their textures' finest level.
 TexCoord textureLookupPoint(const Scene& scene, const PerspectiveCamera& camera, float spacing,
                             const PathState& s, const SurfaceHit& hit) {
-    if (s.depth == 0 && s.differentials) return uvFootprint(scene, hit, s.prevP, s.dirDx, s.dirDy);
+    // The neighbours leave the camera (prevP may be a surface without material passed on the way).
+    if (s.depth == 0 && s.differentials)
+        return uvFootprint(scene, hit, camera.position(), s.dirDx, s.dirDy);
     if (spacing > 0 && hit.primId != kInvalidId) {
         Vec3 dirs[2];
         camera.approximateNeighbours(hit.p, spacing, dirs);

@@ -1,5 +1,6 @@
 #include "viscache/scene/camera.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace viscache {
@@ -34,7 +35,7 @@ void PerspectiveCamera::approximateNeighbours(Vec3 p, float spacing, Vec3 dirs[2
     }
     const Vec3 u = normalize(across), v = cross(d, u);
     // One pixel spans 2 screenX / width at z = 1, the centre of the image.
-    const float step = spacing * 2.0f * m_screenX / float(m_width);
+    const float step = std::max(spacing, 0.125f) * 2.0f * m_screenX / float(m_width);
     dirs[0] = normalize(d + u * step);
     dirs[1] = normalize(d + v * step);
 }

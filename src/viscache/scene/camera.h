@@ -25,10 +25,11 @@ public:
     /// Primary ray through continuous raster position (px, py) in [0, width] x [0, height].
     Ray generateRay(float px, float py) const;
 
-    /// pbrt-v4's approximate ray differentials for a point `p` that no camera ray reached
-    /// directly (a later bounce): the directions of two rays from the camera that pass
-    /// `spacing` pixels' angle (at the image centre) beside the ray towards p, in two
-    /// directions across it, into dirs[0] and dirs[1].
+    /// Approximate ray differentials for a point `p` that no camera ray reached directly (a
+    /// later bounce), after pbrt-v4: the directions of two rays from the camera that pass
+    /// `spacing` pixels' angle (at least 1/8, pbrt-v4's floor) beside the ray towards p, in
+    /// two directions across it, into dirs[0] and dirs[1]. The angle is the image centre's
+    /// (pbrt-v4 takes the smallest over the image, which is a little less).
     void approximateNeighbours(Vec3 p, float spacing, Vec3 dirs[2]) const;
 
     /// Raster position of a world-space point, false if it is behind the camera.

@@ -98,10 +98,13 @@ Color bilinearLookup(const Image& image, Vec2 st, WrapMode wrap) {
     float y = (1 - st.y) * image.height - 0.5f;
     if (!std::isfinite(x) || !std::isfinite(y)) return {};
     float fx = std::floor(x), fy = std::floor(y);
-    // Reduce far-away coordinates first so the int conversion cannot overflow.
+    // Reduce far-away coordinates first so the int conversion cannot overflow (fmod is
+    // exact, where subtracting a multiple loses the low bits of a large value).
     if (wrap == WrapMode::Repeat) {
-        fx -= image.width * std::floor(fx / image.width);
-        fy -= image.height * std::floor(fy / image.height);
+        fx = std::fmod(fx, float(image.width));
+        fy = std::fmod(fy, float(image.height));
+        if (fx < 0) fx += float(image.width);
+        if (fy < 0) fy += float(image.height);
     } else {
         fx = clamp(fx, -2.0f, float(image.width) + 1);
         fy = clamp(fy, -2.0f, float(image.height) + 1);
@@ -117,8 +120,17 @@ Color bilinearLookup(const Image& image, Vec2 st, WrapMode wrap) {
 }
 
 MipMap::MipMap(std::shared_ptr<const Image> image) : m_base(std::move(image)) {
-    // The levels above the first add at most a third of the image.
-    requireMemory(double(m_base->pixels.size()) * sizeof(Color) / 3.0 * 2.0,
+    // The levels above the first (a third of the image for square ones, as much again for a
+    // strip) and the half-resampled rows each level is built through.
+    double texels = 0, rows = 0;
+    for (double w = m_base->width, h = m_base->height; w > 1 || h > 1;) {
+        const double w2 = std::max(1.0, std::floor(w / 2)), h2 = std::max(1.0, std::floor(h / 2));
+        texels += w2 * h2;
+        rows = std::max(rows, w2 * h);
+        w = w2;
+        h = h2;
+    }
+    requireMemory((texels + rows) * sizeof(Color),
                   "the MIP levels of an image of " + std::to_string(m_base->width) + "x" +
                       std::to_string(m_base->height) + " pixels");
     m_levels.emplace_back();
@@ -159,11 +171,20 @@ Color MipMap::ewa(int i, Vec2 st, Vec2 axis0, Vec2 axis1, WrapMode wrap) const {
     if (!(det > 0) || !std::isfinite(x) || !std::isfinite(y))
         return bilinearLookup(image, st, wrap);
     const float halfX = 2 * std::sqrt(C / det), halfY = 2 * std::sqrt(A / det);
-    // Far-away coordinates (Repeat) are brought near the image first, as bilinearLookup does.
+    // An ellipse wider than a few hundred texels (a huge maxanisotropy) reads the next level.
+    if (halfX * halfY > 4096.0f && i + 1 < levels()) return ewa(i + 1, st, axis0, axis1, wrap);
+    // Far-away coordinates are brought near the image first (exactly, by fmod, for Repeat;
+    // for Clamp and Black, no nearer than the ellipse's reach outside the edge, which
+    // reads the same texels), so that the texel indices fit an int.
     float cx = x, cy = y;
     if (wrap == WrapMode::Repeat) {
-        cx -= w * std::floor(cx / w);
-        cy -= h * std::floor(cy / h);
+        cx = std::fmod(cx, w);
+        cy = std::fmod(cy, h);
+        if (cx < 0) cx += w;
+        if (cy < 0) cy += h;
+    } else {
+        cx = clamp(cx, -halfX - 2.0f, w + halfX + 1.0f);
+        cy = clamp(cy, -halfY - 2.0f, h + halfY + 1.0f);
     }
     const int x0 = int(std::ceil(cx - halfX)), x1 = int(std::floor(cx + halfX));
     const int y0 = int(std::ceil(cy - halfY)), y1 = int(std::floor(cy + halfY));
@@ -204,7 +225,9 @@ Color MipMap::lookup(Vec2 st, Vec2 dstdx, Vec2 dstdy, WrapMode wrap,
         minorLength *= scale;
     }
     const float finest = float(std::max(m_base->width, m_base->height));
-    const float lod = std::max(0.0f, std::log2(minorLength * finest));
+    const float lod =
+        clamp(std::log2(minorLength * finest), 0.0f, float(levels() - 1));  // NaN-free: finite
+    if (!std::isfinite(lod) || !std::isfinite(minorLength)) return bilinearLookup(*m_base, st, wrap);
     const int i = int(lod);
     const float f = lod - float(i);
     return ewa(i, st, major, minor, wrap) * (1 - f) + ewa(i + 1, st, major, minor, wrap) * f;

@@ -74,22 +74,26 @@ uint32_t seed32(uint64_t seed, uint64_t a, uint64_t b = 0) {
 
 float halton(uint32_t index, uint32_t dim, uint64_t seed) {
     static constexpr uint32_t kPrimes[] = {2,  3,  5,  7,  11, 13, 17, 19, 23, 29, 31,
-                                           37, 41, 43, 47, 53, 59, 61, 67, 71, 73, 79};
+                                           37, 41, 43, 47, 53, 59, 61, 67, 71, 73, 79,
+                                           83, 89, 97, 101, 103, 107, 109, 113};
     constexpr uint32_t kCount = sizeof(kPrimes) / sizeof(kPrimes[0]);
+    // Every dimension a stream draws from the sequence (and next2D's partner) has a base
+    // of its own: a reused base 2 would be dimension 0 flipped by a fixed mask.
+    static_assert(kCount > Rng::kSequenceDimensions);
     const uint32_t base = kPrimes[dim % kCount];
     // Each digit position permutes the digits its own way (random digit scrambling): plain
     // radical inverses of neighbouring large bases run in step (i/41 against i/43), which
-    // lines the points up. Past the index's last digit come zeros, each permuted to a random
-    // digit: together a uniform value below the last digit's place, drawn at once.
+    // lines the points up. The index's leading zeros are permuted too, by the same
+    // permutation as every other index's digit there, down to a float's precision: that
+    // keeps the points stratified.
     const uint64_t dimSeed = hashSeed(seed, dim, 0x4a17);
     double inverse = 0, scale = 1.0;
-    uint32_t digit = 0;
-    for (uint32_t i = index; i; ++digit, i /= base) {
+    uint32_t i = index;
+    for (uint32_t digit = 0; scale > 0x1p-24; ++digit, i /= base) {
         scale /= base;
         inverse += double(permutationElement(i % base, base, uint32_t(hashSeed(dimSeed, digit)))) *
                    scale;
     }
-    inverse += scale * double(hashSeed(dimSeed, digit, 0x7a11) >> 11) * 0x1p-53;
     return std::min(float(inverse), 0x1.fffffep-1f);
 }
 
