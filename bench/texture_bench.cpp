@@ -135,4 +135,3 @@ BENCHMARK(BM_OiioTextureAniso);
 BENCHMARK(BM_OiioTextureTrilinear);
 
 }  // namespace
-

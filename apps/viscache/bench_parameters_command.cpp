@@ -62,10 +62,10 @@ nlohmann::json measureCombination(const SceneSetup& setup, const BenchParameters
         {"agreement_one_end", visibility["one_end"]["agreement"]},
         {"uncovered_both_ends", visibility["both_ends"]["uncovered"]},
     };
-    for (const char* key : {"cache_snap_mrays_s", "snap_within_5_percent_of_exact",
-                            "snap_bvh_fallback_fraction", "cache_snap_paper_mrays_s",
-                            "snap_paper_within_5_percent_of_exact", "embree_mrays_s",
-                            "ratio_snap", "ratio_snap_paper", "light_sample_agreement"})
+    for (const char* key :
+         {"cache_snap_mrays_s", "snap_within_5_percent_of_exact", "snap_bvh_fallback_fraction",
+          "cache_snap_paper_mrays_s", "snap_paper_within_5_percent_of_exact", "embree_mrays_s",
+          "ratio_snap", "ratio_snap_paper", "light_sample_agreement"})
         run[key] = throughput.at(key);
     run["build_phases_s"] = buildJson(built)["build_phases_s"];
     return run;
@@ -74,8 +74,8 @@ nlohmann::json measureCombination(const SceneSetup& setup, const BenchParameters
 int runBenchParameters(const BenchParametersOptions& o) {
     auto threads = applyCommonOptions(o.common);
     auto setup = openScene(o.scene, o.common);
-    const double limit = (1.0 - kMemoryHeadroom) * double(physicalMemoryBytes()) -
-                         double(residentBytes());
+    const double limit =
+        (1.0 - kMemoryHeadroom) * double(physicalMemoryBytes()) - double(residentBytes());
     nlohmann::json runs = nlohmann::json::array();
     const size_t total = o.records.size() * o.mapResolutions.size();
     size_t done = 0;
@@ -98,8 +98,8 @@ int runBenchParameters(const BenchParametersOptions& o) {
                      records, res, formatBytes(need));
                 continue;
             }
-            info("bench parameters: {} records at map resolution {} ({} of {})", records, res,
-                 done, total);
+            info("bench parameters: {} records at map resolution {} ({} of {})", records, res, done,
+                 total);
             runs.push_back(measureCombination(*setup, o, config));
         }
     }
@@ -124,8 +124,9 @@ int runBenchParameters(const BenchParametersOptions& o) {
 void addBenchParametersCommand(CLI::App& bench, int& exitCode) {
     auto o = std::make_shared<BenchParametersOptions>();
     CLI::App* cmd = bench.add_subcommand(
-        "parameters", "Memory, build, refinement, agreement and snaps per record count and map "
-                      "resolution");
+        "parameters",
+        "Memory, build, refinement, agreement and snaps per record count and map "
+        "resolution");
     cmd->add_option("scene", o->scene, "Scene file (default: the built-in Cornell box)");
     cmd->add_option("--json", o->json, "Write the report here (default: standard output)");
     cmd->add_option("--records", o->records, "Comma-separated record counts")

@@ -140,8 +140,7 @@ nlohmann::json measureRefinement(const EmbreeScene& accel, const PerspectiveCame
                                  BuiltCache& built, int steps, uint64_t seed) {
     VisibilityCache& cache = *built.cache;
     // Utility is gathered like a renderer would between frames (refine_loop.h).
-    RefineLoopResult loop =
-        runRefinementLoop(accel, camera, cache, *built.refiner, steps, seed);
+    RefineLoopResult loop = runRefinementLoop(accel, camera, cache, *built.refiner, steps, seed);
     std::vector<double> stepMs;
     for (const StepTimings& t : loop.timings) stepMs.push_back(t.total());
     nlohmann::json variance = nlohmann::json::array();

@@ -19,8 +19,8 @@ namespace viscache::cli {
 struct BuiltCache {
     std::unique_ptr<VisibilityCache> cache;
     std::unique_ptr<CacheRefiner> refiner;  ///< refers to `cache`
-    double allocateSeconds = 0;  ///< allocating and backing the cache's storage
-    double buildSeconds = 0;     ///< the whole build, the allocation included
+    double allocateSeconds = 0;             ///< allocating and backing the cache's storage
+    double buildSeconds = 0;                ///< the whole build, the allocation included
     BuildTimings phases;
 };
 

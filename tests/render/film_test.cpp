@@ -65,7 +65,8 @@ TEST(Film, BothSamplingsConvergeToTheFilteredImage) {
     const int size = 12, passes = 2000;
     auto ramp = [](Vec2 p, Rng&) { return Color(1.0f + 0.25f * p.x + 0.5f * p.y); };
     for (FilterSampling sampling : {FilterSampling::kSplat, FilterSampling::kImportance}) {
-        for (FilterType type : {FilterType::kTriangle, FilterType::kGaussian, FilterType::kMitchell}) {
+        for (FilterType type :
+             {FilterType::kTriangle, FilterType::kGaussian, FilterType::kMitchell}) {
             Film film(size, size, PixelFilter(defaultFilter(type)), sampling);
             fill(film, passes, ramp);
             // Away from the edges, where the splatted filter is whole.
@@ -84,12 +85,15 @@ TEST(Film, ASplattedSampleReachesOnlyPixelsWithinTheFilter) {
     // it into the 3x3 pixels around it and no further.
     const int size = 11;
     Film film(size, size, tent(), FilterSampling::kSplat);
-    fill(film, 16, [](Vec2 p, Rng&) { return Color(int(p.x) == 5 && int(p.y) == 5 ? 1.0f : 0.0f); });
+    fill(film, 16,
+         [](Vec2 p, Rng&) { return Color(int(p.x) == 5 && int(p.y) == 5 ? 1.0f : 0.0f); });
     for (int y = 0; y < size; ++y)
         for (int x = 0; x < size; ++x) {
             const bool near = std::abs(x - 5) <= 1 && std::abs(y - 5) <= 1;
-            if (near) EXPECT_GT(film.pixel(x, y).r, 0.0f) << x << "," << y;
-            else EXPECT_EQ(film.pixel(x, y).r, 0.0f) << x << "," << y;
+            if (near)
+                EXPECT_GT(film.pixel(x, y).r, 0.0f) << x << "," << y;
+            else
+                EXPECT_EQ(film.pixel(x, y).r, 0.0f) << x << "," << y;
         }
     EXPECT_EQ(film.samplesPerPixel(), 16u);
 }

@@ -97,8 +97,10 @@ TEST(MipMap, EwaWeightsTheFootprintsEllipse) {
     const MipMap mip(image);
     const float thin = 1.0f / size, long_ = 16.0f / size;
     const Vec2 rightOfEdge(0.5f + 4.0f / size, 0.5f);
-    const Color along = mip.lookup(rightOfEdge, {0, long_}, {thin, 0}, WrapMode::Clamp, {false, 16});
-    const Color across = mip.lookup(rightOfEdge, {long_, 0}, {0, thin}, WrapMode::Clamp, {false, 16});
+    const Color along =
+        mip.lookup(rightOfEdge, {0, long_}, {thin, 0}, WrapMode::Clamp, {false, 16});
+    const Color across =
+        mip.lookup(rightOfEdge, {long_, 0}, {0, thin}, WrapMode::Clamp, {false, 16});
     EXPECT_GT(along.r, 0.95f);
     EXPECT_LT(across.r, 0.85f);
     EXPECT_GT(across.r, 0.4f);

@@ -39,8 +39,8 @@ TEST(SampleSequence, SobolPairsAreZeroTwoNets) {
                 const int nx = 1 << bx, ny = 1 << (k - bx);
                 std::set<int> cells;
                 for (Vec2 p : points) cells.insert(int(p.x * nx) * ny + int(p.y * ny));
-                EXPECT_EQ(int(cells.size()), n) << "seed " << seed << " dim " << dim << " " << nx
-                                                << "x" << ny;
+                EXPECT_EQ(int(cells.size()), n)
+                    << "seed " << seed << " dim " << dim << " " << nx << "x" << ny;
             }
         }
 }
@@ -67,8 +67,8 @@ TEST(SampleSequence, HaltonKeepsItsStrataWhenScrambled) {
     // b^-k; a digit scramble that permutes every position alike, leading zeros included, keeps
     // that. Dimension 0 is base 2, 1 base 3, 23 base 89.
     for (uint64_t seed : {4u, 5u})
-        for (auto [dim, base, count] : {std::tuple{0u, 2, 64}, std::tuple{1u, 3, 81},
-                                        std::tuple{23u, 89, 89}}) {
+        for (auto [dim, base, count] :
+             {std::tuple{0u, 2, 64}, std::tuple{1u, 3, 81}, std::tuple{23u, 89, 89}}) {
             std::set<int> strata;
             for (int i = 0; i < count; ++i) {
                 SequenceState s = state(SequenceKind::kHalton, seed, dim);

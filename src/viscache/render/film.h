@@ -51,7 +51,8 @@ public:
         float weight;
     };
     SamplePoint samplePoint(int x, int y, Vec2 u) const {
-        if (m_sampling == FilterSampling::kSplat) return {Vec2(float(x) + u.x, float(y) + u.y), 1.0f};
+        if (m_sampling == FilterSampling::kSplat)
+            return {Vec2(float(x) + u.x, float(y) + u.y), 1.0f};
         const PixelFilter::Sample s = m_filter.sample(u);
         return {Vec2(float(x) + 0.5f + s.offset.x, float(y) + 0.5f + s.offset.y), s.weight};
     }
@@ -67,10 +68,10 @@ public:
         }
         // Alone in its pixel (importance sampling, or a filter that reaches no neighbour):
         // added at once with its weight.
-        const double w = m_sampling == FilterSampling::kSplat
-                             ? double(m_filter.evaluate(point.raster - Vec2(float(x) + 0.5f,
-                                                                            float(y) + 0.5f)))
-                             : double(point.weight);
+        const double w =
+            m_sampling == FilterSampling::kSplat
+                ? double(m_filter.evaluate(point.raster - Vec2(float(x) + 0.5f, float(y) + 0.5f)))
+                : double(point.weight);
         m_sum[i][0] += w * value.r;
         m_sum[i][1] += w * value.g;
         m_sum[i][2] += w * value.b;
@@ -106,7 +107,7 @@ private:
     FilterSampling m_sampling;
     /// Pixels on each side whose samples a pixel's filter can reach (kSplat).
     int m_reachX = 0, m_reachY = 0, m_reach = 0;
-    std::vector<PendingSample> m_pending;  // kSplat with m_reach > 0: this pass's samples
+    std::vector<PendingSample> m_pending;      // kSplat with m_reach > 0: this pass's samples
     std::vector<std::array<double, 3>> m_sum;  // double: thousands of passes stay exact enough
     std::vector<double> m_weight;
     std::vector<uint32_t> m_count;

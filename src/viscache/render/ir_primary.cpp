@@ -11,7 +11,6 @@
 #include <vector>
 
 #include "viscache/render/film.h"
-#include "viscache/render/uv_footprint.h"
 #include "viscache/render/instant_radiosity.h"
 #include "viscache/render/uv_footprint.h"
 #include "viscache/util/flag_array.h"
@@ -82,8 +81,8 @@ bool InstantRadiosity::primaryVertex(float px, float py, Rng& rng, ShadingPoint*
     return followCameraRay(ray, found, hit, cameraNeighbours(px, py, neighbours), rng, sp);
 }
 
-bool InstantRadiosity::followCameraRay(Ray ray, bool found, SurfaceHit hit,
-                                       const Vec3* neighbours, Rng& rng, ShadingPoint* sp) const {
+bool InstantRadiosity::followCameraRay(Ray ray, bool found, SurfaceHit hit, const Vec3* neighbours,
+                                       Rng& rng, ShadingPoint* sp) const {
     Color beta(1.0f);
     sp->base = Color();
     sp->material = nullptr;
@@ -259,7 +258,8 @@ void InstantRadiosity::primaryBlock(int x0, int x1, int y0, int y1, const Film& 
         for (int x = x0; x < x1; ++x, ++n) {
             // Jittered per frame, as the per-pixel driver seeds it.
             s.pixel[size_t(n)] = size_t(y) * width + x;
-            s.rngs[size_t(n)] = pixelStream(m_settings.sampler, seed, s.pixel[size_t(n)], uint32_t(pass));
+            s.rngs[size_t(n)] =
+                pixelStream(m_settings.sampler, seed, s.pixel[size_t(n)], uint32_t(pass));
             const Film::SamplePoint point = film.samplePoint(x, y, s.rngs[size_t(n)].next2D());
             m_samplePoints[s.pixel[size_t(n)]] = point;
             s.rays[size_t(n)] = m_camera.generateRay(point.raster.x, point.raster.y);

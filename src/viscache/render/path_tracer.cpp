@@ -13,8 +13,11 @@ namespace viscache {
 
 PathTracer::PathTracer(const EmbreeScene& accel, const PerspectiveCamera& camera,
                        const PathTracerSettings& settings, const VisibilityBackend* backend)
-    : m_scene(accel.scene()), m_camera(camera), m_settings(settings),
-      m_lightSampler(accel.scene().lights), m_exact(accel),
+    : m_scene(accel.scene()),
+      m_camera(camera),
+      m_settings(settings),
+      m_lightSampler(accel.scene().lights),
+      m_exact(accel),
       m_backend(backend ? backend : &m_exact) {
     for (const auto& light : m_scene.lights)
         if (light->isInfinite()) m_infiniteLights.push_back(light.get());
@@ -86,9 +89,7 @@ BatchScratch& batchScratch() {
 
 }  // namespace
 
-float sampleSpacingFor(int spp) {
-    return spp > 0 ? 1.0f / std::sqrt(float(spp)) : 0.125f;
-}
+float sampleSpacingFor(int spp) { return spp > 0 ? 1.0f / std::sqrt(float(spp)) : 0.125f; }
 
 Ray PathTracer::cameraRay(float px, float py, Vec3* neighbours) const {
     const float h = m_settings.sampleSpacing;
@@ -250,18 +251,18 @@ void PathTracer::radianceBatch(const Ray* startRays, const Vec3* neighbours, siz
                         // shading normal suggests would leak light through it.
                         bool consistent =
                             material->isTransmissive() || (dot(ls->wi, ng) > 0) == (wiLocal.z > 0);
-                        Color f = consistent ? evalBsdf(wiLocal) *
-                                                   std::abs(wiLocal.z)
-                                             : Color();
+                        Color f = consistent ? evalBsdf(wiLocal) * std::abs(wiLocal.z) : Color();
                         if (!f.isBlack()) {
                             float w = 1.0f;
                             if (!ls->delta && useMis)
-                                w = powerHeuristic(1, ls->pdf * lightPmf, 1,
-                                                   pdfOfBsdf(wiLocal));
+                                w = powerHeuristic(1, ls->pdf * lightPmf, 1, pdfOfBsdf(wiLocal));
                             // Counted once the batch's visibility tests are answered.
-                            shadows[shadowCount] = {hit.p,        ng,
-                                                    ls->wi,       s.depth,
-                                                    ls->distance, rng.independentFloat(),
+                            shadows[shadowCount] = {hit.p,
+                                                    ng,
+                                                    ls->wi,
+                                                    s.depth,
+                                                    ls->distance,
+                                                    rng.independentFloat(),
                                                     uint32_t(lightIndex)};
                             shadowContribution[shadowCount] =
                                 s.beta * f * ls->Li * (w / (ls->pdf * lightPmf));
@@ -273,7 +274,8 @@ void PathTracer::radianceBatch(const Ray* startRays, const Vec3* neighbours, siz
 
             float uLobe = rng.nextFloat();
             Vec2 u = rng.next2D();
-            auto bs = built ? mix.sample(woLocal, uLobe, u) : material->sample(uv, woLocal, uLobe, u);
+            auto bs =
+                built ? mix.sample(woLocal, uLobe, u) : material->sample(uv, woLocal, uLobe, u);
             if (!bs || bs->pdf <= 0 || bs->f.isBlack()) continue;
             Vec3 wi = frame.toWorld(bs->wi);
             if (!material->isTransmissive() && dot(wi, ng) <= 0) continue;  // shading-normal leak

@@ -46,8 +46,10 @@ TexCoord uvFootprint(const Scene& scene, const SurfaceHit& hit, Vec3 origin, Vec
     const Vec3 an(std::abs(hit.ng.x), std::abs(hit.ng.y), std::abs(hit.ng.z));
     int a = 1, b = 2;
     if (an.x < an.y || an.x < an.z) {
-        if (an.y > an.z) a = 0, b = 2;
-        else a = 0, b = 1;
+        if (an.y > an.z)
+            a = 0, b = 2;
+        else
+            a = 0, b = 1;
     }
     const float m00 = dpdu[a], m01 = dpdv[a], m10 = dpdu[b], m11 = dpdv[b];
     const float mdet = m00 * m11 - m01 * m10;

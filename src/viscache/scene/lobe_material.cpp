@@ -17,7 +17,8 @@ float LobeMaterial::pdf(const TexCoord& uv, Vec3 wo, Vec3 wi) const {
     return mix.pdf(wo, wi);
 }
 
-std::optional<BsdfSample> LobeMaterial::sample(const TexCoord& uv, Vec3 wo, float uLobe, Vec2 u) const {
+std::optional<BsdfSample> LobeMaterial::sample(const TexCoord& uv, Vec3 wo, float uLobe,
+                                               Vec2 u) const {
     LobeMix mix(!isTransmissive());
     addLobes(uv, wo, mix);
     return mix.sample(wo, uLobe, u);

@@ -17,9 +17,9 @@ class LobeMix;
 /// f * |cos(wi)| / pdf. For delta lobes `specular` is true, pdf is the discrete probability of
 /// choosing that lobe, and f holds the delta's weight divided by |cos(wi)|.
 struct BsdfSample {
-    Vec3 wi;         ///< sampled incident direction, local frame
-    Color f;         ///< BSDF value
-    float pdf = 0;   ///< solid-angle pdf (or lobe probability for delta lobes)
+    Vec3 wi;        ///< sampled incident direction, local frame
+    Color f;        ///< BSDF value
+    float pdf = 0;  ///< solid-angle pdf (or lobe probability for delta lobes)
     bool specular = false;
     /// Relative index of refraction crossed (1 for reflection), for Russian roulette.
     float eta = 1.0f;
@@ -35,7 +35,8 @@ public:
     /// Solid-angle pdf with which `sample` returns wi (non-delta part only).
     virtual float pdf(const TexCoord& uv, Vec3 wo, Vec3 wi) const = 0;
     /// Samples wi; `uLobe` chooses among lobes, `u` drives the lobe's warp.
-    virtual std::optional<BsdfSample> sample(const TexCoord& uv, Vec3 wo, float uLobe, Vec2 u) const = 0;
+    virtual std::optional<BsdfSample> sample(const TexCoord& uv, Vec3 wo, float uLobe,
+                                             Vec2 u) const = 0;
     /// True if the BSDF has a non-delta part (next-event estimation is worthwhile).
     virtual bool hasSmoothLobes() const = 0;
     /// True if the BSDF at `uv` is exactly Lambertian, f = albedo / pi, with `albedo` set:

@@ -130,9 +130,9 @@ MipMap::MipMap(std::shared_ptr<const Image> image) : m_base(std::move(image)) {
         w = w2;
         h = h2;
     }
-    requireMemory((texels + rows) * sizeof(Color),
-                  "the MIP levels of an image of " + std::to_string(m_base->width) + "x" +
-                      std::to_string(m_base->height) + " pixels");
+    requireMemory((texels + rows) * sizeof(Color), "the MIP levels of an image of " +
+                                                       std::to_string(m_base->width) + "x" +
+                                                       std::to_string(m_base->height) + " pixels");
     m_levels.emplace_back();
     int w = m_base->width, h = m_base->height;
     while (w > 1 || h > 1) {
@@ -149,7 +149,8 @@ Color MipMap::trilinear(Vec2 st, float width, WrapMode wrap) const {
     if (lod >= float(levels() - 1)) return bilinearLookup(level(levels() - 1), st, wrap);
     const int i = int(lod);
     const float f = lod - float(i);
-    return bilinearLookup(level(i), st, wrap) * (1 - f) + bilinearLookup(level(i + 1), st, wrap) * f;
+    return bilinearLookup(level(i), st, wrap) * (1 - f) +
+           bilinearLookup(level(i + 1), st, wrap) * f;
 }
 
 Color MipMap::ewa(int i, Vec2 st, Vec2 axis0, Vec2 axis1, WrapMode wrap) const {
@@ -197,7 +198,8 @@ Color MipMap::ewa(int i, Vec2 st, Vec2 axis0, Vec2 axis1, WrapMode wrap) const {
             const float dx = float(tx) - cx;
             const float r2 = A * dx * dx + B * dx * dy + C * dy * dy;
             if (!(r2 < 1)) continue;
-            const float weight = table[size_t(std::min(int(r2 * kWeightTableSize), kWeightTableSize - 1))];
+            const float weight =
+                table[size_t(std::min(int(r2 * kWeightTableSize), kWeightTableSize - 1))];
             if (const Color* c = texel(image, tx, ty, wrap)) sum += *c * weight;
             weights += weight;
         }
@@ -227,7 +229,8 @@ Color MipMap::lookup(Vec2 st, Vec2 dstdx, Vec2 dstdy, WrapMode wrap,
     const float finest = float(std::max(m_base->width, m_base->height));
     const float lod =
         clamp(std::log2(minorLength * finest), 0.0f, float(levels() - 1));  // NaN-free: finite
-    if (!std::isfinite(lod) || !std::isfinite(minorLength)) return bilinearLookup(*m_base, st, wrap);
+    if (!std::isfinite(lod) || !std::isfinite(minorLength))
+        return bilinearLookup(*m_base, st, wrap);
     const int i = int(lod);
     const float f = lod - float(i);
     return ewa(i, st, major, minor, wrap) * (1 - f) + ewa(i + 1, st, major, minor, wrap) * f;

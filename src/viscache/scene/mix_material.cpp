@@ -17,7 +17,8 @@ float MixMaterial::pdf(const TexCoord& uv, Vec3 wo, Vec3 wi) const {
     return p * m_first->pdf(uv, wo, wi) + (1 - p) * m_second->pdf(uv, wo, wi);
 }
 
-std::optional<BsdfSample> MixMaterial::sample(const TexCoord& uv, Vec3 wo, float uLobe, Vec2 u) const {
+std::optional<BsdfSample> MixMaterial::sample(const TexCoord& uv, Vec3 wo, float uLobe,
+                                              Vec2 u) const {
     Color a = amount(uv);
     float p = a.average();
     bool first = uLobe < p;

@@ -15,12 +15,15 @@ class MixMaterial final : public Material {
 public:
     MixMaterial(std::shared_ptr<const Material> first, std::shared_ptr<const Material> second,
                 ColorTexturePtr amount)
-        : m_first(std::move(first)), m_second(std::move(second)), m_amount(std::move(amount)),
+        : m_first(std::move(first)),
+          m_second(std::move(second)),
+          m_amount(std::move(amount)),
           m_nested(std::min(1 + m_first->nestedMaterials() + m_second->nestedMaterials(),
                             kMaxNestedMaterials + 1)) {}
     Color eval(const TexCoord& uv, Vec3 wo, Vec3 wi) const override;
     float pdf(const TexCoord& uv, Vec3 wo, Vec3 wi) const override;
-    std::optional<BsdfSample> sample(const TexCoord& uv, Vec3 wo, float uLobe, Vec2 u) const override;
+    std::optional<BsdfSample> sample(const TexCoord& uv, Vec3 wo, float uLobe,
+                                     Vec2 u) const override;
     bool hasSmoothLobes() const override {
         return m_first->hasSmoothLobes() || m_second->hasSmoothLobes();
     }

@@ -7,10 +7,10 @@ namespace viscache {
 namespace {
 const std::map<std::string, SamplerType>& byName() {
     static const std::map<std::string, SamplerType> names = {
-        {"random", SamplerType::kRandom},         {"stratified", SamplerType::kStratified},
-        {"halton", SamplerType::kHalton},         {"sobol", SamplerType::kSobol},
-        {"zsobol", SamplerType::kSobol},          {"paddedsobol", SamplerType::kSobol},
-        {"lowdiscrepancy", SamplerType::kSobol},  {"02sequence", SamplerType::kSobol},
+        {"random", SamplerType::kRandom},        {"stratified", SamplerType::kStratified},
+        {"halton", SamplerType::kHalton},        {"sobol", SamplerType::kSobol},
+        {"zsobol", SamplerType::kSobol},         {"paddedsobol", SamplerType::kSobol},
+        {"lowdiscrepancy", SamplerType::kSobol}, {"02sequence", SamplerType::kSobol},
         {"maxmindist", SamplerType::kSobol},
     };
     return names;
@@ -34,10 +34,14 @@ const std::vector<std::string>& samplerNames() {
 
 std::string toString(SamplerType type) {
     switch (type) {
-        case SamplerType::kRandom: return "random";
-        case SamplerType::kStratified: return "stratified";
-        case SamplerType::kHalton: return "halton";
-        case SamplerType::kSobol: return "sobol";
+        case SamplerType::kRandom:
+            return "random";
+        case SamplerType::kStratified:
+            return "stratified";
+        case SamplerType::kHalton:
+            return "halton";
+        case SamplerType::kSobol:
+            return "sobol";
     }
     return "?";
 }

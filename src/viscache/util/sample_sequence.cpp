@@ -73,9 +73,9 @@ uint32_t seed32(uint64_t seed, uint64_t a, uint64_t b = 0) {
 }
 
 float halton(uint32_t index, uint32_t dim, uint64_t seed) {
-    static constexpr uint32_t kPrimes[] = {2,  3,  5,  7,  11, 13, 17, 19, 23, 29, 31,
-                                           37, 41, 43, 47, 53, 59, 61, 67, 71, 73, 79,
-                                           83, 89, 97, 101, 103, 107, 109, 113};
+    static constexpr uint32_t kPrimes[] = {2,  3,  5,  7,  11, 13,  17,  19,  23,  29,
+                                           31, 37, 41, 43, 47, 53,  59,  61,  67,  71,
+                                           73, 79, 83, 89, 97, 101, 103, 107, 109, 113};
     constexpr uint32_t kCount = sizeof(kPrimes) / sizeof(kPrimes[0]);
     // Every dimension a stream draws from the sequence (and next2D's partner) has a base
     // of its own: a reused base 2 would be dimension 0 flipped by a fixed mask.
@@ -91,8 +91,8 @@ float halton(uint32_t index, uint32_t dim, uint64_t seed) {
     uint32_t i = index;
     for (uint32_t digit = 0; scale > 0x1p-24; ++digit, i /= base) {
         scale /= base;
-        inverse += double(permutationElement(i % base, base, uint32_t(hashSeed(dimSeed, digit)))) *
-                   scale;
+        inverse +=
+            double(permutationElement(i % base, base, uint32_t(hashSeed(dimSeed, digit)))) * scale;
     }
     return std::min(float(inverse), 0x1.fffffep-1f);
 }

@@ -24,7 +24,7 @@ enum class SequenceKind : uint8_t { kIndependent, kSobol, kHalton, kStratified }
 /// Where a pixel's stream stands: the kind, the sample (pass) index, the next dimension.
 struct SequenceState {
     SequenceKind kind = SequenceKind::kIndependent;
-    bool jitter = true;      ///< kStratified: a random point in each stratum (else its centre)
+    bool jitter = true;  ///< kStratified: a random point in each stratum (else its centre)
     uint16_t xStrata = 1, yStrata = 1;  ///< kStratified: the 2D grid; 1D uses x * y strata
     uint32_t index = 0;
     uint32_t dim = 0;
