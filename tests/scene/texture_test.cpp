@@ -6,6 +6,8 @@
 
 #include "support/params.h"
 #include "support/temp_files.h"
+#include "viscache/scene/materials.h"
+#include "viscache/scene/mix_material.h"
 #include "viscache/scene/texture_factory.h"
 #include "viscache/scene/textures.h"
 #include "viscache/util/log.h"
@@ -123,6 +125,30 @@ TEST_F(TextureImageTest, IgnoreMissingWarnsAndFallsBackToGrey) {
     auto t = makeColorTexture("imagemap", ps, {}, m_ctx);
     EXPECT_EQ(warningCount(), before + 1);
     expectColor(t->eval(Vec2(0.3f, 0.9f)), Color(0.5f));
+}
+
+// The integrators compute a hit's uv footprint only where a material says one of its
+// textures reads it: an image map anywhere below it, through composites and mixes.
+TEST_F(TextureImageTest, FootprintFilteringIsKnownThroughCompositesAndMaterials) {
+    const ColorTexturePtr image = imageMap();
+    const ColorTexturePtr constant = std::make_shared<ConstantTexture<Color>>(Color(0.5f));
+    const FloatTexturePtr noSigma = std::make_shared<ConstantTexture<float>>(0.0f);
+    EXPECT_TRUE(image->filtersFootprint());
+    EXPECT_FALSE(constant->filtersFootprint());
+    EXPECT_TRUE(ScaleTexture<Color>(constant, image).filtersFootprint());
+    EXPECT_FALSE(ScaleTexture<Color>(constant, constant).filtersFootprint());
+    EXPECT_TRUE(CheckerboardTexture<Color>(constant, image, UvMapping{}).filtersFootprint());
+    EXPECT_TRUE(AverageTexture(image).filtersFootprint());
+
+    auto plain = std::make_shared<MatteMaterial>(constant, noSigma);
+    auto textured = std::make_shared<MatteMaterial>(image, noSigma);
+    EXPECT_FALSE(plain->filtersFootprint());
+    EXPECT_TRUE(textured->filtersFootprint());
+    EXPECT_TRUE(MixMaterial(plain, textured, constant).filtersFootprint());
+    EXPECT_FALSE(MixMaterial(plain, plain, constant).filtersFootprint());
+    EXPECT_TRUE(MixMaterial(plain, plain, image).filtersFootprint());
+    Roughness rough{std::make_shared<AverageTexture>(image), noSigma};
+    EXPECT_TRUE(PlasticMaterial(constant, constant, rough).filtersFootprint());
 }
 
 TEST(TextureChecker, AlternatesAndScales) {

@@ -113,7 +113,9 @@ bool InstantRadiosity::followCameraRay(Ray ray, bool found, SurfaceHit hit, cons
         // The camera's own hit has its differentials; after a mirror, the approximation
         // from the camera, as path's later hits.
         TexCoord uv(hit.uv);
-        if (chain == 0 && neighbours) {
+        if (!material->filtersFootprint()) {
+            // Its textures read the uv alone.
+        } else if (chain == 0 && neighbours) {
             uv = uvFootprint(m_scene, hit, ray.origin, neighbours[0], neighbours[1]);
         } else if (m_settings.sampleSpacing > 0) {
             Vec3 dirs[2];

@@ -36,9 +36,10 @@ struct PathState {
     float etaScale = 1.0f;
     int depth = 0;
     int surfacePasses = 0;
-    // Directions of the camera ray's neighbouring samples (ray differentials), if it has them.
+    // The camera sample's raster position, if its hit gets ray differentials: its neighbours'
+    // directions are made only where a material filters an image over the footprint.
     bool differentials = false;
-    Vec3 dirDx, dirDy;
+    Vec2 raster;
 };
 
 /// The arrays a batch of paths advances in, kept per thread from batch to batch: the batch
@@ -68,12 +69,17 @@ struct BatchScratch {
 
 /// Where `hit`'s textures are looked up for the path in `s`. The camera's hits have their own
 /// ray differentials; later exact hits pbrt-v4's approximation from the camera; cached
-/// vertices (which know no triangle) none: their textures' finest level.
+/// vertices (which know no triangle) none: their textures' finest level. Materials that
+/// filter no image skip the footprint: their textures read the uv alone.
 TexCoord textureLookupPoint(const Scene& scene, const PerspectiveCamera& camera, float spacing,
-                            const PathState& s, const SurfaceHit& hit) {
+                            const PathState& s, const SurfaceHit& hit, const Material& material) {
+    if (!material.filtersFootprint()) return TexCoord(hit.uv);
     // The neighbours leave the camera (prevP may be a surface without material passed on the way).
-    if (s.depth == 0 && s.differentials)
-        return uvFootprint(scene, hit, camera.position(), s.dirDx, s.dirDy);
+    if (s.depth == 0 && s.differentials) {
+        const Vec3 dirDx = camera.generateRay(s.raster.x + spacing, s.raster.y).dir;
+        const Vec3 dirDy = camera.generateRay(s.raster.x, s.raster.y + spacing).dir;
+        return uvFootprint(scene, hit, camera.position(), dirDx, dirDy);
+    }
     if (spacing > 0 && hit.primId != kInvalidId) {
         Vec3 dirs[2];
         camera.approximateNeighbours(hit.p, spacing, dirs);
@@ -91,33 +97,20 @@ BatchScratch& batchScratch() {
 
 float sampleSpacingFor(int spp) { return spp > 0 ? 1.0f / std::sqrt(float(spp)) : 0.125f; }
 
-Ray PathTracer::cameraRay(float px, float py, Vec3* neighbours) const {
-    const float h = m_settings.sampleSpacing;
-    if (h > 0) {
-        neighbours[0] = m_camera.generateRay(px + h, py).dir;
-        neighbours[1] = m_camera.generateRay(px, py + h).dir;
-    }
-    return m_camera.generateRay(px, py);
-}
-
 Color PathTracer::samplePixel(float px, float py, Rng& rng) const {
-    Vec3 neighbours[2];
-    const Ray ray = cameraRay(px, py, neighbours);
+    const Ray ray = m_camera.generateRay(px, py);
+    const Vec2 raster(px, py);
     Color L;
-    radianceBatch(&ray, m_settings.sampleSpacing > 0 ? neighbours : nullptr, 1, &rng, &L);
+    radianceBatch(&ray, m_settings.sampleSpacing > 0 ? &raster : nullptr, 1, &rng, &L);
     return L;
 }
 
 void PathTracer::sampleBatch(const Vec2* raster, size_t count, Rng* rngs, Color* out) const {
-    // Their own arrays: radianceBatch resizes the rest of the scratch.
+    // Its own array: radianceBatch resizes the rest of the scratch.
     static thread_local std::vector<Ray> rays;
-    static thread_local std::vector<Vec3> neighbours;
     rays.resize(count);
-    neighbours.resize(2 * count);
-    for (size_t i = 0; i < count; ++i)
-        rays[i] = cameraRay(raster[i].x, raster[i].y, &neighbours[2 * i]);
-    radianceBatch(rays.data(), m_settings.sampleSpacing > 0 ? neighbours.data() : nullptr, count,
-                  rngs, out);
+    for (size_t i = 0; i < count; ++i) rays[i] = m_camera.generateRay(raster[i].x, raster[i].y);
+    radianceBatch(rays.data(), m_settings.sampleSpacing > 0 ? raster : nullptr, count, rngs, out);
 }
 
 Color PathTracer::radiance(const Ray& ray, Rng& rng) const {
@@ -130,7 +123,7 @@ void PathTracer::radianceBatch(const Ray* rays, size_t count, Rng* rngs, Color* 
     radianceBatch(rays, nullptr, count, rngs, out);
 }
 
-void PathTracer::radianceBatch(const Ray* startRays, const Vec3* neighbours, size_t count,
+void PathTracer::radianceBatch(const Ray* startRays, const Vec2* raster, size_t count,
                                Rng* rngs, Color* out) const {
     const bool useLightSampling = m_settings.direct != DirectLighting::kBsdfOnly;
     const bool useMis = m_settings.direct == DirectLighting::kMis;
@@ -141,10 +134,9 @@ void PathTracer::radianceBatch(const Ray* startRays, const Vec3* neighbours, siz
     for (size_t i = 0; i < count; ++i) {
         paths[i].prevP = startRays[i].origin;
         paths[i].dir = startRays[i].dir;
-        if (neighbours) {
+        if (raster) {
             paths[i].differentials = true;
-            paths[i].dirDx = neighbours[2 * i];
-            paths[i].dirDy = neighbours[2 * i + 1];
+            paths[i].raster = raster[i];
         }
         active[i] = uint32_t(i);
     }
@@ -221,7 +213,7 @@ void PathTracer::radianceBatch(const Ray* startRays, const Vec3* neighbours, siz
             }
 
             const TexCoord uv =
-                textureLookupPoint(m_scene, m_camera, m_settings.sampleSpacing, s, hit);
+                textureLookupPoint(m_scene, m_camera, m_settings.sampleSpacing, s, hit, *material);
             const ShadingSide side = shadingSide(*material, hit.ng, hit.ns, wo);
             const Vec3 ng = side.ng;
             const Frame& frame = side.frame;

@@ -57,12 +57,10 @@ public:
     void radianceBatch(const Ray* rays, size_t count, Rng* rngs, Color* out) const;
 
 private:
-    /// Camera ray i's neighbours one sample spacing away in x and y leave along
-    /// neighbours[2 i] and [2 i + 1] (null: no differentials).
-    void radianceBatch(const Ray* rays, const Vec3* neighbours, size_t count, Rng* rngs,
+    /// Camera ray i goes through raster[i]: its hit gets ray differentials from the samples
+    /// one sample spacing away in x and y (null: no differentials).
+    void radianceBatch(const Ray* rays, const Vec2* raster, size_t count, Rng* rngs,
                        Color* out) const;
-    /// The camera ray through (px, py) and, with a sample spacing, its neighbours' directions.
-    Ray cameraRay(float px, float py, Vec3* neighbours) const;
 
     const Scene& m_scene;
     const PerspectiveCamera& m_camera;

@@ -42,6 +42,8 @@ struct Roughness {
     /// True if the roughness is constant and below TrowbridgeReitz::kSmoothAlpha: the lobe is
     /// then a delta everywhere.
     bool smoothEverywhere() const;
+    /// True if a roughness texture filters over the footprint.
+    bool filtersFootprint() const { return anyFiltersFootprint(u, v); }
 };
 
 }  // namespace viscache

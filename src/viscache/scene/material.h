@@ -63,6 +63,13 @@ public:
     virtual std::string typeName() const = 0;
     /// Materials one eval() visits, this one included (a mix adds both of its own).
     virtual uint64_t nestedMaterials() const { return 1; }
+    /// True if one of its textures filters an image over the uv footprint: only then is the
+    /// footprint (ray differentials) worth computing at a hit.
+    bool filtersFootprint() const { return m_filtersFootprint; }
+
+protected:
+    /// Set by the constructors from their textures (and nested materials).
+    bool m_filtersFootprint = false;
 };
 
 /// Mix materials whose eval() would visit more materials than this are refused when built:

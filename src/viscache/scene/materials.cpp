@@ -90,6 +90,8 @@ UberMaterial::UberMaterial(UberParams params) : m_p(std::move(params)) {
     const Color* kd = constantValue(m_p.kd);
     const Color* ks = constantValue(m_p.ks);
     m_hasSmooth = !(kd && kd->isBlack() && ks && ks->isBlack());
+    m_filtersFootprint = anyFiltersFootprint(m_p.kd, m_p.ks, m_p.kr, m_p.kt, m_p.opacity, m_p.eta) ||
+                         m_p.roughness.filtersFootprint();
 }
 
 bool UberMaterial::lambertian(const TexCoord& uv, Color* albedo) const {

@@ -10,7 +10,9 @@ namespace viscache {
 class MatteMaterial final : public LobeMaterial {
 public:
     MatteMaterial(ColorTexturePtr kd, FloatTexturePtr sigma)
-        : m_kd(std::move(kd)), m_sigma(std::move(sigma)) {}
+        : m_kd(std::move(kd)), m_sigma(std::move(sigma)) {
+        m_filtersFootprint = anyFiltersFootprint(m_kd, m_sigma);
+    }
     bool hasSmoothLobes() const override { return true; }
     /// Lambertian where sigma is 0 (Oren-Nayar otherwise).
     bool lambertian(const TexCoord& uv, Color* albedo) const override;
@@ -29,7 +31,9 @@ private:
 class PlasticMaterial final : public LobeMaterial {
 public:
     PlasticMaterial(ColorTexturePtr kd, ColorTexturePtr ks, Roughness roughness)
-        : m_kd(std::move(kd)), m_ks(std::move(ks)), m_roughness(std::move(roughness)) {}
+        : m_kd(std::move(kd)), m_ks(std::move(ks)), m_roughness(std::move(roughness)) {
+        m_filtersFootprint = anyFiltersFootprint(m_kd, m_ks) || m_roughness.filtersFootprint();
+    }
     bool hasSmoothLobes() const override { return true; }
     std::string typeName() const override { return "plastic"; }
 
@@ -45,7 +49,9 @@ private:
 class SubstrateMaterial final : public LobeMaterial {
 public:
     SubstrateMaterial(ColorTexturePtr kd, ColorTexturePtr ks, Roughness roughness)
-        : m_kd(std::move(kd)), m_ks(std::move(ks)), m_roughness(std::move(roughness)) {}
+        : m_kd(std::move(kd)), m_ks(std::move(ks)), m_roughness(std::move(roughness)) {
+        m_filtersFootprint = anyFiltersFootprint(m_kd, m_ks) || m_roughness.filtersFootprint();
+    }
     bool hasSmoothLobes() const override { return true; }
     std::string typeName() const override { return "substrate"; }
 
@@ -62,7 +68,9 @@ private:
 class MetalMaterial final : public LobeMaterial {
 public:
     MetalMaterial(ColorTexturePtr eta, ColorTexturePtr k, Roughness roughness)
-        : m_eta(std::move(eta)), m_k(std::move(k)), m_roughness(std::move(roughness)) {}
+        : m_eta(std::move(eta)), m_k(std::move(k)), m_roughness(std::move(roughness)) {
+        m_filtersFootprint = anyFiltersFootprint(m_eta, m_k) || m_roughness.filtersFootprint();
+    }
     bool hasSmoothLobes() const override { return !m_roughness.smoothEverywhere(); }
     std::string typeName() const override { return "metal"; }
 
@@ -77,7 +85,9 @@ private:
 /// "mirror": perfect specular reflection Kr, no Fresnel.
 class MirrorMaterial final : public LobeMaterial {
 public:
-    explicit MirrorMaterial(ColorTexturePtr kr) : m_kr(std::move(kr)) {}
+    explicit MirrorMaterial(ColorTexturePtr kr) : m_kr(std::move(kr)) {
+        m_filtersFootprint = anyFiltersFootprint(m_kr);
+    }
     bool hasSmoothLobes() const override { return false; }
     std::string typeName() const override { return "mirror"; }
 
@@ -94,7 +104,10 @@ class GlassMaterial final : public LobeMaterial {
 public:
     GlassMaterial(ColorTexturePtr kr, ColorTexturePtr kt, FloatTexturePtr eta, Roughness roughness)
         : m_kr(std::move(kr)), m_kt(std::move(kt)), m_eta(std::move(eta)),
-          m_roughness(std::move(roughness)) {}
+          m_roughness(std::move(roughness)) {
+        m_filtersFootprint =
+            anyFiltersFootprint(m_kr, m_kt, m_eta) || m_roughness.filtersFootprint();
+    }
     bool hasSmoothLobes() const override { return !m_roughness.smoothEverywhere(); }
     bool isTransmissive() const override { return true; }
     std::string typeName() const override { return "glass"; }

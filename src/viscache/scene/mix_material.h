@@ -19,7 +19,10 @@ public:
           m_second(std::move(second)),
           m_amount(std::move(amount)),
           m_nested(std::min(1 + m_first->nestedMaterials() + m_second->nestedMaterials(),
-                            kMaxNestedMaterials + 1)) {}
+                            kMaxNestedMaterials + 1)) {
+        m_filtersFootprint = m_first->filtersFootprint() || m_second->filtersFootprint() ||
+                             anyFiltersFootprint(m_amount);
+    }
     Color eval(const TexCoord& uv, Vec3 wo, Vec3 wi) const override;
     float pdf(const TexCoord& uv, Vec3 wo, Vec3 wi) const override;
     std::optional<BsdfSample> sample(const TexCoord& uv, Vec3 wo, float uLobe,

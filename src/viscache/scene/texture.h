@@ -23,7 +23,16 @@ public:
     virtual T eval(const TexCoord& tc) const = 0;
     /// Textures one eval() visits, this one included (composites add their inputs').
     virtual uint64_t lookups() const { return 1; }
+    /// True if eval() reads tc.dx / tc.dy (an image map is reachable): callers may then skip
+    /// computing the footprint for everything else.
+    virtual bool filtersFootprint() const { return false; }
 };
+
+/// True if any of `textures` (null ones allowed) filters over the footprint.
+template <typename... Textures>
+bool anyFiltersFootprint(const Textures&... textures) {
+    return ((textures && textures->filtersFootprint()) || ...);
+}
 
 /// Textures whose eval() would visit more textures than this are refused when built: a long
 /// chain of scale/mix textures would recurse that deep on every lookup, and a chain whose

@@ -46,13 +46,16 @@ class ScaleTexture final : public Texture<T> {
 public:
     ScaleTexture(std::shared_ptr<const Texture<T>> a, std::shared_ptr<const Texture<T>> b)
         : m_a(std::move(a)), m_b(std::move(b)),
-          m_lookups(compositeLookups({m_a->lookups(), m_b->lookups()})) {}
+          m_lookups(compositeLookups({m_a->lookups(), m_b->lookups()})),
+          m_filters(anyFiltersFootprint(m_a, m_b)) {}
     T eval(const TexCoord& tc) const override { return m_a->eval(tc) * m_b->eval(tc); }
     uint64_t lookups() const override { return m_lookups; }
+    bool filtersFootprint() const override { return m_filters; }
 
 private:
     std::shared_ptr<const Texture<T>> m_a, m_b;
     uint64_t m_lookups;
+    bool m_filters;
 };
 
 /// (1 - amount) tex1 + amount tex2.
@@ -62,17 +65,20 @@ public:
     MixTexture(std::shared_ptr<const Texture<T>> a, std::shared_ptr<const Texture<T>> b,
                FloatTexturePtr amount)
         : m_a(std::move(a)), m_b(std::move(b)), m_amount(std::move(amount)),
-          m_lookups(compositeLookups({m_a->lookups(), m_b->lookups(), m_amount->lookups()})) {}
+          m_lookups(compositeLookups({m_a->lookups(), m_b->lookups(), m_amount->lookups()})),
+          m_filters(anyFiltersFootprint(m_a, m_b, m_amount)) {}
     T eval(const TexCoord& tc) const override {
         float t = m_amount->eval(tc);
         return m_a->eval(tc) * (1 - t) + m_b->eval(tc) * t;
     }
     uint64_t lookups() const override { return m_lookups; }
+    bool filtersFootprint() const override { return m_filters; }
 
 private:
     std::shared_ptr<const Texture<T>> m_a, m_b;
     FloatTexturePtr m_amount;
     uint64_t m_lookups;
+    bool m_filters;
 };
 
 /// 2D checkerboard: tex1 where floor(s) + floor(t) is even, tex2 elsewhere (point-sampled:
@@ -83,8 +89,10 @@ public:
     CheckerboardTexture(std::shared_ptr<const Texture<T>> a, std::shared_ptr<const Texture<T>> b,
                         UvMapping mapping)
         : m_a(std::move(a)), m_b(std::move(b)), m_mapping(mapping),
-          m_lookups(compositeLookups({m_a->lookups(), m_b->lookups()})) {}
+          m_lookups(compositeLookups({m_a->lookups(), m_b->lookups()})),
+          m_filters(anyFiltersFootprint(m_a, m_b)) {}
     uint64_t lookups() const override { return m_lookups; }
+    bool filtersFootprint() const override { return m_filters; }
     T eval(const TexCoord& tc) const override {
         Vec2 st = m_mapping.map(tc.uv);
         long sum = long(std::floor(st.x)) + long(std::floor(st.y));
@@ -95,6 +103,7 @@ private:
     std::shared_ptr<const Texture<T>> m_a, m_b;
     UvMapping m_mapping;
     uint64_t m_lookups;
+    bool m_filters;
 };
 
 /// An image map: scale * image(st) filtered over the footprint, optionally inverted to
@@ -115,6 +124,7 @@ public:
         if constexpr (std::is_same_v<T, float>) return c.average();
         else return c;
     }
+    bool filtersFootprint() const override { return true; }
 
 private:
     std::shared_ptr<const MipMap> m_mip;
@@ -131,6 +141,7 @@ public:
     explicit GreyTexture(FloatTexturePtr tex) : m_tex(std::move(tex)) {}
     Color eval(const TexCoord& tc) const override { return Color(m_tex->eval(tc)); }
     uint64_t lookups() const override { return compositeLookups({m_tex->lookups()}); }
+    bool filtersFootprint() const override { return m_tex->filtersFootprint(); }
 
 private:
     FloatTexturePtr m_tex;
@@ -142,6 +153,7 @@ public:
     explicit AverageTexture(ColorTexturePtr tex) : m_tex(std::move(tex)) {}
     float eval(const TexCoord& tc) const override { return m_tex->eval(tc).average(); }
     uint64_t lookups() const override { return compositeLookups({m_tex->lookups()}); }
+    bool filtersFootprint() const override { return m_tex->filtersFootprint(); }
 
 private:
     ColorTexturePtr m_tex;
