@@ -17,6 +17,10 @@ option(VISCACHE_BUILD_BENCH "Build the Google Benchmark binary" ON)
 option(VISCACHE_SANITIZE
     "Instrument everything with AddressSanitizer + UndefinedBehaviorSanitizer (scripts/sanitize.sh)" OFF)
 option(VISCACHE_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang; scripts/fuzz.sh)" OFF)
+option(VISCACHE_BUILD_PYTHON "Build the Python module (build/python; needs pybind11-dev)" ON)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
 
 find_package(embree 3 REQUIRED)
 find_package(TBB REQUIRED)
@@ -61,6 +65,9 @@ endif()
 
 add_subdirectory(src/viscache)
 add_subdirectory(apps/viscache)
+if(VISCACHE_BUILD_PYTHON)
+    add_subdirectory(python)
+endif()
 if(VISCACHE_BUILD_TESTS)
     enable_testing()
     add_subdirectory(tests)
@@ -71,3 +78,23 @@ endif()
 if(VISCACHE_FUZZ)
     add_subdirectory(fuzz)
 endif()
+
+# `cmake --install build [--prefix P]`: the library, its public API header, the command-line
+# program, the CMake package (find_package(viscache), target viscache::viscache) and a
+# pkg-config file. Internal headers stay out: only api/viscache.h is the stable interface.
+install(TARGETS viscache_lib EXPORT viscacheTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS viscache RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES src/viscache/api/viscache.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/viscache/api)
+set(VISCACHE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/viscache)
+install(EXPORT viscacheTargets NAMESPACE viscache:: DESTINATION ${VISCACHE_CMAKE_DIR})
+configure_package_config_file(cmake/viscacheConfig.cmake.in
+    ${CMAKE_CURRENT_BINARY_DIR}/viscacheConfig.cmake INSTALL_DESTINATION ${VISCACHE_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/viscacheConfigVersion.cmake
+    COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/viscacheConfig.cmake
+    ${CMAKE_CURRENT_BINARY_DIR}/viscacheConfigVersion.cmake DESTINATION ${VISCACHE_CMAKE_DIR})
+# The .pc file finds its prefix from where it lies, so `--prefix` at install time holds.
+file(RELATIVE_PATH VISCACHE_PC_PREFIX_FROM_PCDIR
+    ${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig ${CMAKE_INSTALL_PREFIX})
+configure_file(cmake/viscache.pc.in ${CMAKE_CURRENT_BINARY_DIR}/viscache.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/viscache.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

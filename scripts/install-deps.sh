@@ -16,6 +16,7 @@ packages=(
     libgtest-dev libgmock-dev libbenchmark-dev
     clang libclang-rt-14-dev  # clang++ and libFuzzer + its sanitizer runtimes (scripts/fuzz.sh)
     python3-matplotlib     # scripts/plot_bench.py: the benches' plots
+    pybind11-dev python3-dev python3-numpy python3-pytest  # the Python module and its tests
 )
 
 sudo_cmd=()

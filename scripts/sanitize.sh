@@ -7,9 +7,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 # -O3 (Release) keeps the instrumented suite fast; -g comes with the sanitizer flags.
-# The benchmark binary is not a test, so it is not built here.
+# The benchmark binary is not a test, so it is not built here. Nor is the Python module: an
+# instrumented extension cannot be loaded by an uninstrumented python3.
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Release -DVISCACHE_SANITIZE=ON \
-    -DVISCACHE_BUILD_BENCH=OFF
+    -DVISCACHE_BUILD_BENCH=OFF -DVISCACHE_BUILD_PYTHON=OFF
 cmake --build build-asan --parallel "$(nproc)"
 
 # No suppressions: TBB, Embree and OpenImageIO leave no leak or report behind (checked with

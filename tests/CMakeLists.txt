@@ -169,3 +169,25 @@ add_test(NAME plot_bench_draws_scaling_and_parameters
         grep -q 'draws parameters, scaling' \"$d/err\""
         $<TARGET_FILE:viscache> ${CMAKE_CURRENT_BINARY_DIR} ${PROJECT_SOURCE_DIR}/scripts/plot_bench.py)
 set_tests_properties(plot_bench_draws_scaling_and_parameters PROPERTIES LABELS fast)
+
+# The installed package: examples/consumer built against it (find_package and pkg-config),
+# leaving its figures for the Python tests. Not in instrumented builds: the example is
+# built without the sanitizers that the installed library would then need.
+set(VISCACHE_CONSUMER_DIR ${CMAKE_BINARY_DIR}/tests/consumer)
+if(NOT VISCACHE_SANITIZE AND NOT VISCACHE_FUZZ)
+    add_test(NAME install_consumer_builds_against_the_package
+        COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer_test.sh ${CMAKE_BINARY_DIR}
+                ${PROJECT_SOURCE_DIR} ${VISCACHE_CONSUMER_DIR})
+    set_tests_properties(install_consumer_builds_against_the_package PROPERTIES
+        LABELS fast FIXTURES_SETUP consumer_figures)
+endif()
+
+# The Python module (python/), with Debian's interpreter, numpy and pytest.
+if(TARGET viscache_python)
+    add_test(NAME python_module_tests
+        COMMAND ${VISCACHE_PYTHON} -m pytest -q -p no:cacheprovider
+                ${PROJECT_SOURCE_DIR}/python/tests)
+    set_tests_properties(python_module_tests PROPERTIES LABELS fast
+        FIXTURES_REQUIRED consumer_figures
+        ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;VISCACHE_CLI=$<TARGET_FILE:viscache>;VISCACHE_CPP_FIGURES=${VISCACHE_CONSUMER_DIR}")
+endif()

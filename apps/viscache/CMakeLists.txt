@@ -11,7 +11,6 @@ add_executable(viscache
     cache_measurements.cpp
     compare_command.cpp
     cache_command.cpp
-    refine_loop.cpp
     cache_options.cpp
     ir_options.cpp
     bench_ir_command.cpp

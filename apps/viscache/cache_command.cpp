@@ -13,7 +13,7 @@
 #include "commands.h"
 #include "interrupt.h"
 #include "json_report.h"
-#include "refine_loop.h"
+#include "viscache/cache/refinement_loop.h"
 #include "scene_options.h"
 #include "viscache/accel/embree_scene.h"
 #include "viscache/cache/importance.h"

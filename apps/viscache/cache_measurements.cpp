@@ -7,7 +7,7 @@
 #include <chrono>
 
 #include "json_report.h"
-#include "refine_loop.h"
+#include "viscache/cache/refinement_loop.h"
 #include "viscache/analysis/ray_workload.h"
 #include "viscache/cache/path_extension.h"
 #include "viscache/cache/query.h"
@@ -139,7 +139,7 @@ nlohmann::json buildJson(const BuiltCache& built) {
 nlohmann::json measureRefinement(const EmbreeScene& accel, const PerspectiveCamera& camera,
                                  BuiltCache& built, int steps, uint64_t seed) {
     VisibilityCache& cache = *built.cache;
-    // Utility is gathered like a renderer would between frames (refine_loop.h).
+    // Utility is gathered like a renderer would between frames (cache/refinement_loop.h).
     RefineLoopResult loop = runRefinementLoop(accel, camera, cache, *built.refiner, steps, seed);
     std::vector<double> stepMs;
     for (const StepTimings& t : loop.timings) stepMs.push_back(t.total());

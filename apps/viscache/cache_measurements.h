@@ -31,7 +31,7 @@ BuiltCache buildCacheTimed(const EmbreeScene& accel, const PerspectiveCamera& ca
 /// `build_s` and `build_phases_s` of `built`.
 nlohmann::json buildJson(const BuiltCache& built);
 
-/// Runs `steps` refinement steps (refine_loop.h) on `built`: `steps`, `failed_placements`,
+/// Runs `steps` refinement steps (cache/refinement_loop.h) on `built`: `steps`, `failed_placements`,
 /// `step_ms_median`, `step_ms_p95`, `phases_ms`, `gamma_variance` (every 50 steps),
 /// `utility_gathering_s` and `utility`.
 nlohmann::json measureRefinement(const EmbreeScene& accel, const PerspectiveCamera& camera,

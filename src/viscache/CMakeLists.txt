@@ -64,6 +64,7 @@ add_library(viscache_lib
     cache/importance.cpp
     cache/placement.cpp
     cache/refinement.cpp
+    cache/refinement_loop.cpp
     cache/query.cpp
     cache/query_lanes.cpp
     cache/record_grid.cpp
@@ -88,12 +89,25 @@ add_library(viscache_lib
     # analysis
     analysis/image_metrics.cpp
     analysis/ray_workload.cpp
+    # api: the installed, stable interface (api/viscache.h)
+    api/scene_api.cpp
+    api/cache_api.cpp
+    api/render_api.cpp
 )
-target_include_directories(viscache_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(viscache_lib PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(viscache_lib
     PUBLIC fmt::fmt TBB::tbb nlohmann_json::nlohmann_json PkgConfig::IMATH
     PRIVATE embree PkgConfig::OIIO assimp::assimp nanoflann::nanoflann Threads::Threads hwy::hwy)
-set_target_properties(viscache_lib PROPERTIES OUTPUT_NAME viscache)
+# Position-independent, so that the Python module (a shared object) can link it; semantic
+# interposition off keeps the compiler inlining across the library's own functions as it
+# does without -fPIC.
+set_target_properties(viscache_lib PROPERTIES OUTPUT_NAME viscache POSITION_INDEPENDENT_CODE ON
+    EXPORT_NAME viscache)
+target_compile_options(viscache_lib PRIVATE -fno-semantic-interposition)
+set_source_files_properties(api/scene_api.cpp PROPERTIES
+    COMPILE_DEFINITIONS VISCACHE_VERSION="${PROJECT_VERSION}")
 
 # Instant radiosity's per-pixel loops (geometry terms, map projections in cache/query.h's
 # mapSeesBatch) and the grid's candidate weights (RecordGrid::pick) vectorise only when

@@ -1,6 +1,7 @@
 #pragma once
-// The refinement loop shared by `bench refine` and `cache build`: steps of CacheRefiner with
-// utility gathered between them the way a renderer would between frames (SPEC 5).
+// The refinement loop of `bench refine`, `cache build` and the library's Cache::refine: steps
+// of CacheRefiner with utility gathered between them the way a renderer would between frames
+// (SPEC 5).
 
 #include <atomic>
 #include <cstdint>
@@ -10,7 +11,7 @@
 #include "viscache/cache/refinement.h"
 #include "viscache/scene/camera.h"
 
-namespace viscache::cli {
+namespace viscache {
 
 /// Utility is refreshed once per this many steps (a "frame").
 inline constexpr int kStepsPerFrame = 10;
@@ -38,4 +39,4 @@ RefineLoopResult runRefinementLoop(const EmbreeScene& accel, const PerspectiveCa
                                    uint64_t seed, const char* label = "refine",
                                    const std::atomic<bool>* stop = nullptr);
 
-}  // namespace viscache::cli
+}  // namespace viscache

@@ -1,11 +1,11 @@
-#include "refine_loop.h"
+#include "viscache/cache/refinement_loop.h"
 
 #include <chrono>
 
 #include "viscache/util/progress.h"
 #include "viscache/util/rng.h"
 
-namespace viscache::cli {
+namespace viscache {
 
 RefineLoopResult runRefinementLoop(const EmbreeScene& accel, const PerspectiveCamera& camera,
                                    VisibilityCache& cache, CacheRefiner& refiner, int steps,
@@ -42,4 +42,4 @@ RefineLoopResult runRefinementLoop(const EmbreeScene& accel, const PerspectiveCa
     return result;
 }
 
-}  // namespace viscache::cli
+}  // namespace viscache
