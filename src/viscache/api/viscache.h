@@ -88,7 +88,7 @@ public:
     /// record to where the camera's paths need one), with the camera's utility gathered
     /// every 10 steps as a renderer would between frames.
     void refine(int steps);
-    /// Writes the cache to `path` (the file format of docs/cache_format.md).
+    /// Writes the cache to `path` (docs/cache_file_format.md).
     void save(const std::string& path) const;
 
     size_t records() const;  ///< live records
