@@ -14,7 +14,8 @@ if(NOT Python3_FOUND OR NOT pybind11_FOUND)
 endif()
 
 set(VISCACHE_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/viscache)
-pybind11_add_module(viscache_python viscache_module.cpp)
+# NO_EXTRAS: no link-time optimisation of the small module (the library it links has none).
+pybind11_add_module(viscache_python NO_EXTRAS viscache_module.cpp)
 target_link_libraries(viscache_python PRIVATE viscache_lib)
 set_target_properties(viscache_python PROPERTIES OUTPUT_NAME _viscache
     LIBRARY_OUTPUT_DIRECTORY ${VISCACHE_PYTHON_DIR})
