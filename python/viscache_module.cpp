@@ -77,12 +77,14 @@ Image renderInterruptibly(const Scene& scene, RenderOptions options) {
         py::gil_scoped_release release;
         result = std::async(std::launch::async, [&] { return render(scene, options); });
         while (result.wait_for(std::chrono::milliseconds(50)) != std::future_status::ready) {
+            if (stop) continue;  // KeyboardInterrupt is pending: let it be the error raised
             py::gil_scoped_acquire acquire;
             if (PyErr_CheckSignals() != 0) stop = true;
         }
     }
-    Image image = result.get();  // rethrows the render's error
+    // Ctrl-C wins over an error the render ended with after it (raised from `progress`, say).
     if (stop && PyErr_Occurred()) throw py::error_already_set();
+    Image image = result.get();  // rethrows the render's error
     return image;
 }
 

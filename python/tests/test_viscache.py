@@ -109,6 +109,10 @@ def test_bad_input_raises_with_the_file_and_line(tmp_path):
         viscache.load_scene(str(tmp_path / "absent.pbrt"))
     with pytest.raises(RuntimeError, match="integrator"):
         viscache.render(integrator="bidir", spp=1, resolution=SMALL)
+    with pytest.raises(RuntimeError, match="image size"):
+        viscache.render(spp=1, resolution=(20000, 10))
+    with pytest.raises(RuntimeError, match="threads"):
+        viscache.render(spp=1, resolution=SMALL, threads=100000)
     scene = viscache.cornell_box(resolution=SMALL)
     with pytest.raises(RuntimeError, match="not a viscache cache|cache"):
         viscache.Cache.load(str(bad), scene)

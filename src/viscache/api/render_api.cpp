@@ -18,6 +18,11 @@ namespace viscache::api {
 
 namespace {
 
+/// The command line's --res limit: a film side beyond it is a typo, not a render.
+constexpr int kMaxImageSide = 16384;
+/// More worker threads than this is a typo (each one gets an arena slot).
+constexpr int kMaxThreads = 4096;
+
 /// The integrator `o` names, over `cache` where it uses one.
 std::unique_ptr<Integrator> makeIntegrator(const Scene::Impl& s, const PerspectiveCamera& camera,
                                            const RenderOptions& o, const PathTracerSettings& path,
@@ -54,9 +59,14 @@ void checkOptions(const RenderOptions& o) {
     if (o.threads < 0) throw Error(fmt::format("threads {}: expected >= 0", o.threads));
     if (o.vpls < 1) throw Error(fmt::format("vpls {}: expected at least 1", o.vpls));
     if (o.maxDepth > 100000) throw Error(fmt::format("maxDepth {}: at most 100000", o.maxDepth));
-    if ((o.width == 0) != (o.height == 0) || o.width < 0 || o.height < 0)
-        throw Error(fmt::format("image size {}x{}: give both sides (or both 0 for the scene's)",
-                                o.width, o.height));
+    if ((o.width == 0) != (o.height == 0) || o.width < 0 || o.height < 0 ||
+        o.width > kMaxImageSide || o.height > kMaxImageSide)
+        throw Error(
+            fmt::format("image size {}x{}: give both sides, from 1 to {} (or both 0 for "
+                        "the scene's)",
+                        o.width, o.height, kMaxImageSide));
+    if (o.threads > kMaxThreads)
+        throw Error(fmt::format("threads {}: at most {}", o.threads, kMaxThreads));
 }
 
 Image renderHere(const Scene& handle, const RenderOptions& o) {

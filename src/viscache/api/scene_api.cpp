@@ -10,6 +10,7 @@
 #include "viscache/scene/subdivide.h"
 #include "viscache/util/error.h"
 #include "viscache/util/log.h"
+#include "viscache/util/memory.h"
 #include "viscache/util/simd.h"
 
 namespace viscache::api {
@@ -85,6 +86,8 @@ void exactVisibility(const Scene& scene, const float* a, const float* b, size_t 
 }
 
 SurfacePoints cameraPathPoints(const Scene& scene, size_t count, uint64_t seed) {
+    // 24 bytes per point, and the path vertices they come from: refused past physical memory.
+    requireMemory(count * (sizeof(PathVertex) + 6 * sizeof(float)), "camera path points");
     const std::vector<PathVertex> vertices =
         makeCameraPathVertices(*scene.impl().accel, *scene.impl().camera, count, seed);
     SurfacePoints s;

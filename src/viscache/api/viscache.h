@@ -72,7 +72,10 @@ struct CacheOptions {
     uint64_t seed = 1;        ///< the same seed builds the same cache
 };
 
-/// A visibility cache built for one scene from its camera. Movable, not copyable.
+/// A visibility cache built for one scene from its camera. Movable, not copyable (a moved-from
+/// Cache may only be assigned to or destroyed). visibility() and save() may run on several
+/// threads at once; refine() and renders that use the cache change it, so nothing else may
+/// use it meanwhile.
 class Cache {
 public:
     /// Places `options.records` records from the scene camera's paths and renders their maps.
@@ -139,12 +142,13 @@ struct RenderOptions {
     double timeLimit = 0;             ///< seconds instead of a sample count (0: none)
     uint64_t seed = 0;                ///< the same seed gives the same image
     int maxDepth = -1;                ///< maximum bounces; negative: the scene's
-    int threads = 0;                  ///< worker threads; 0: every core
-    /// Image size in pixels; 0 (the default): the scene's (SceneOptions). The field of view is
-    /// kept.
+    int threads = 0;                  ///< worker threads (at most 4096); 0: every core
+    /// Image size in pixels, 1 to 16384 a side; 0 (the default): the scene's (SceneOptions).
+    /// The field of view is kept.
     int width = 0, height = 0;
     /// cache-path, and ir with irVisibility "cache": the cache to use (it must be the
-    /// scene's, and outlive the render). Null: a cache is built with CacheOptions' defaults.
+    /// scene's, and outlive the render). The render refines it, so no other thread may use it
+    /// meanwhile. Null: a cache is built with CacheOptions' defaults.
     Cache* cache = nullptr;
     int cacheFromBounce = 2;  ///< cache-path: cached extensions from this bounce on
     /// cache-path: refinement steps between passes; negative: about 10% of the time.
