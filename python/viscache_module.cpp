@@ -66,6 +66,20 @@ Pairs pairsOf(const Floats& a, const Floats& b, const std::optional<Floats>& aN,
     return p;
 }
 
+/// The (N,) answers `ask(pairs, out)` gives for the pairs of a, b and their normals, asked
+/// without the GIL.
+template <typename Ask>
+py::array_t<float> answerPairs(const Floats& a, const Floats& b, const std::optional<Floats>& aN,
+                               const std::optional<Floats>& bN, Ask ask) {
+    const Pairs p = pairsOf(a, b, aN, bN);
+    std::vector<float> out(p.count);
+    {
+        py::gil_scoped_release release;
+        ask(p, out.data());
+    }
+    return adopt(std::move(out), {py::ssize_t(p.count)});
+}
+
 /// Renders on a worker thread while this (Python's) thread waits without the GIL, looking
 /// for Ctrl-C every 50 ms: a signal stops the render after its current pass and raises
 /// KeyboardInterrupt here.
@@ -171,13 +185,9 @@ PYBIND11_MODULE(_viscache, m) {
         "visibility",
         [](const Cache& cache, const Floats& a, const Floats& b, std::optional<Floats> aN,
            std::optional<Floats> bN) {
-            const Pairs p = pairsOf(a, b, aN, bN);
-            std::vector<float> out(p.count);
-            {
-                py::gil_scoped_release release;
-                cache.visibility(p.a, p.b, p.count, out.data(), p.aN, p.bN);
-            }
-            return adopt(std::move(out), {py::ssize_t(p.count)});
+            return answerPairs(a, b, aN, bN, [&](const Pairs& p, float* out) {
+                cache.visibility(p.a, p.b, p.count, out, p.aN, p.bN);
+            });
         },
         py::arg("cache"), py::arg("a"), py::arg("b"), py::arg("a_normals") = py::none(),
         py::arg("b_normals") = py::none(),
@@ -187,13 +197,9 @@ PYBIND11_MODULE(_viscache, m) {
         "exact_visibility",
         [](const Scene& scene, const Floats& a, const Floats& b, std::optional<Floats> aN,
            std::optional<Floats> bN) {
-            const Pairs p = pairsOf(a, b, aN, bN);
-            std::vector<float> out(p.count);
-            {
-                py::gil_scoped_release release;
-                exactVisibility(scene, p.a, p.b, p.count, out.data(), p.aN, p.bN);
-            }
-            return adopt(std::move(out), {py::ssize_t(p.count)});
+            return answerPairs(a, b, aN, bN, [&](const Pairs& p, float* out) {
+                exactVisibility(scene, p.a, p.b, p.count, out, p.aN, p.bN);
+            });
         },
         py::arg("scene"), py::arg("a"), py::arg("b"), py::arg("a_normals") = py::none(),
         py::arg("b_normals") = py::none(), "Embree's exact answer (1 or 0) for each pair.");

@@ -56,8 +56,9 @@ int runBenchIr(const BenchIrOptions& o) {
     // Before any rendering: a folder that cannot be made fails now, not after the reference.
     if (!o.outDir.empty()) std::filesystem::create_directories(o.outDir);
     const std::atomic<bool>& stop = installInterruptHandlers();
-    InstantRadiositySettings base =
-        irSettings(o.ir, maxDepth, o.cache.mapResolution, o.refineSteps);
+    PathTracerSettings paths;  // their depth; no ray differentials (as the reference's)
+    paths.maxDepth = maxDepth;
+    InstantRadiositySettings base = irSettings(o.ir, paths, o.cache.mapResolution, o.refineSteps);
 
     auto render = [&](VplVisibility mode, VisibilityCache* cache, int frames, uint64_t seed,
                       IrTimings* timings, double* seconds, double* vplsPerFrame,

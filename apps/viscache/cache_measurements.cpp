@@ -181,11 +181,7 @@ nlohmann::json measureVisibility(const EmbreeScene& accel, const PerspectiveCame
     tbb::parallel_for(size_t(0), pairs.size(), [&](size_t i) {
         const PathVertex& a = vertices[pairs[i].first];
         const PathVertex& b = vertices[pairs[i].second];
-        Vec3 from = accel.offsetOrigin(a.p, a.n, b.p - a.p);
-        Vec3 to = accel.offsetOrigin(b.p, b.n, a.p - b.p);
-        Vec3 d = to - from;
-        float len = length(d);
-        exact[i] = !accel.occluded(Ray{from, d / len, 0.0f, len});
+        exact[i] = accel.visibleBetween(a.p, a.n, b.p, b.n);
     });
     const double n = double(pairs.size());
     const size_t visible = size_t(std::count(exact.begin(), exact.end(), int8_t(1)));

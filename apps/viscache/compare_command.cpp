@@ -14,6 +14,7 @@
 #include "scene_options.h"
 #include "viscache/analysis/image_metrics.h"
 #include "viscache/render/cache_path_tracer.h"
+#include "viscache/render/integrator_factory.h"
 #include "viscache/render/film.h"
 #include "viscache/render/progressive.h"
 #include "viscache/util/error.h"
@@ -44,17 +45,11 @@ struct CompareOptions {
     CommonOptions common;
 };
 
-/// One method of the comparison.
+/// One method of the comparison: its name and what sets it apart (the integrator, the
+/// cache-path bounce and lookup, ir's visibility); the rest is the command's options.
 struct Run {
-    std::string name;        // output file stem and JSON key
-    int fromBounce = 0;      // cache-path: the bounce the cache takes over; 0: not cache-path
-    LookupMode lookup = LookupMode::kSnap;  // cache-path: checked snap, or the paper's
-    bool ir = false;
-    VplVisibility visibility = VplVisibility::kExact;
-    /// cache-path and ir with cache visibility build a visibility cache of their own.
-    bool needsCache() const {
-        return fromBounce > 0 || (ir && visibility == VplVisibility::kCache);
-    }
+    std::string name;  // output file stem and JSON key
+    IntegratorSettings method;
 };
 
 /// Parses "path,cache-path-b1,cache-path-b2,ir:exact,ir:shadowmap,ir:cache"; a cache-path
@@ -69,13 +64,15 @@ std::vector<Run> parseIntegrators(const std::string& list) {
         r.name = item;
         if (item == "path") {
         } else if (item == "cache-path-b1" || item == "cache-path-b2") {
-            r.fromBounce = item.back() - '0';
+            r.method.kind = IntegratorKind::kCachePath;
+            r.method.backend.fromBounce = item.back() - '0';
         } else if (item == "cache-path-b1-paper" || item == "cache-path-b2-paper") {
-            r.fromBounce = item[std::string("cache-path-b").size()] - '0';
-            r.lookup = LookupMode::kSnapPaper;
+            r.method.kind = IntegratorKind::kCachePath;
+            r.method.backend.fromBounce = item[std::string("cache-path-b").size()] - '0';
+            r.method.backend.lookup = LookupMode::kSnapPaper;
         } else if (item.rfind("ir:", 0) == 0 && parseVplVisibility(item.substr(3))) {
-            r.ir = true;
-            r.visibility = *parseVplVisibility(item.substr(3));
+            r.method.kind = IntegratorKind::kInstantRadiosity;
+            r.method.ir.visibility = *parseVplVisibility(item.substr(3));
             r.name = "ir-" + item.substr(3);
         } else {
             throw UsageError("--integrators: unknown method " + item +
@@ -155,7 +152,7 @@ int runCompare(const CompareOptions& o) {
     // the first is built (each cache checks only itself).
     const CacheConfig config = cacheConfig(o.cache);
     const auto cached =
-        std::count_if(runs.begin(), runs.end(), [](const Run& r) { return r.needsCache(); });
+        std::count_if(runs.begin(), runs.end(), [](const Run& r) { return r.method.needsCache(); });
     if (cached > 1)
         requireMemory(double(cached) * double(config.capacity) *
                           double(VisibilityCache::bytesPerRecord(config.mapResolution)),
@@ -171,27 +168,16 @@ int runCompare(const CompareOptions& o) {
         Method m;
         m.run = run;
         const auto t0 = Clock::now();
-        if (run.needsCache()) {
+        if (run.method.needsCache()) {
             m.cache = std::make_unique<VisibilityCache>(config);
             CacheRefiner(*setup->accel, *m.cache, o.seed).build(camera);
         }
-        if (run.ir) {
-            InstantRadiositySettings is =
-                withSampler(irSettings(o.ir, pathSettings.maxDepth, o.cache.mapResolution, 1),
-                            sampler, pathSettings.sampleSpacing);
-            is.visibility = run.visibility;
-            m.integrator = std::make_unique<InstantRadiosity>(*setup->accel, camera, is,
-                                                              m.cache.get(), o.seed);
-        } else if (run.fromBounce == 0) {
-            m.integrator = std::make_unique<PathTracer>(*setup->accel, camera, pathSettings);
-        } else {
-            CachePathSettings cs;
-            cs.path = pathSettings;
-            cs.backend.fromBounce = run.fromBounce;
-            cs.backend.lookup = run.lookup;
-            m.integrator =
-                std::make_unique<CachePathTracer>(*setup->accel, camera, *m.cache, cs, o.seed);
-        }
+        IntegratorSettings settings = run.method;
+        settings.path = pathSettings;
+        settings.ir = irSettings(o.ir, pathSettings, o.cache.mapResolution, 1);
+        settings.ir.sampler = sampler;
+        settings.ir.visibility = run.method.ir.visibility;
+        m.integrator = makeIntegrator(settings, *setup->accel, camera, m.cache.get(), o.seed);
         m.setupSeconds = secondsSince(t0);
         m.film = std::make_unique<Film>(camera.width(), camera.height(), filter, o.filterSampling);
         methods.push_back(std::move(m));

@@ -20,15 +20,16 @@ void addIrOptions(CLI::App& cmd, IrOptions& o, bool withVisibility) {
             ->capture_default_str();
 }
 
-InstantRadiositySettings irSettings(const IrOptions& o, int maxDepth, int mapResolution,
-                                    int refineSteps) {
+InstantRadiositySettings irSettings(const IrOptions& o, const PathTracerSettings& path,
+                                    int mapResolution, int refineSteps) {
     InstantRadiositySettings s;
     s.vplPaths = o.vpls;
     s.clamp = o.clamp;
     auto v = parseVplVisibility(o.visibility);
     if (!v) throw Error("--vpl-visibility " + o.visibility + ": expected exact, shadowmap or cache");
     s.visibility = *v;
-    s.maxDepth = maxDepth;
+    s.maxDepth = path.maxDepth;
+    s.sampleSpacing = path.sampleSpacing;
     s.mapResolution = mapResolution;
     s.refineSteps = refineSteps < 0 ? 1 : refineSteps;
     return s;

@@ -5,6 +5,7 @@
 
 #include "commands.h"
 #include "viscache/render/instant_radiosity.h"
+#include "viscache/render/path_tracer.h"
 
 namespace viscache::cli {
 
@@ -16,18 +17,10 @@ struct IrOptions {
 
 /// Adds --vpls, --clamp and --vpl-visibility (`withVisibility`: bench ir measures all three).
 void addIrOptions(CLI::App& cmd, IrOptions& options, bool withVisibility = true);
-/// `settings` drawing each pixel's camera samples from `sampler`, with ray differentials for
-/// a sample spacing of `sampleSpacing` pixels (PathTracerSettings::sampleSpacing).
-inline InstantRadiositySettings withSampler(InstantRadiositySettings settings,
-                                            const SamplerDesc& sampler, float sampleSpacing) {
-    settings.sampler = sampler;
-    settings.sampleSpacing = sampleSpacing;
-    return settings;
-}
-
-/// The settings the options describe, for camera paths of `maxDepth` bounces, cache maps of
-/// resolution `mapResolution` and `refineSteps` refinement steps per frame (negative: 1).
-InstantRadiositySettings irSettings(const IrOptions& options, int maxDepth, int mapResolution,
-                                    int refineSteps);
+/// The settings the options describe, for camera paths as deep as `path`'s, with its ray
+/// differentials (sample spacing), cache maps of resolution `mapResolution` and
+/// `refineSteps` refinement steps per frame (negative: 1). The sampler stays random.
+InstantRadiositySettings irSettings(const IrOptions& options, const PathTracerSettings& path,
+                                    int mapResolution, int refineSteps);
 
 }  // namespace viscache::cli

@@ -2,6 +2,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -14,6 +15,7 @@
 #include "viscache/render/film.h"
 #include "viscache/cache/persistence.h"
 #include "viscache/render/cache_path_tracer.h"
+#include "viscache/render/integrator_factory.h"
 #include "viscache/render/path_tracer.h"
 #include "viscache/render/progressive.h"
 #include "viscache/scene/camera_path.h"
@@ -73,7 +75,8 @@ int runRender(const RenderOptions& o) {
     // image (of the passes done, maybe none) and the signal's exit status.
     const std::atomic<bool>& stop = installInterruptHandlers();
     auto threads = applyCommonOptions(o.common);
-    if (o.integrator != "path" && o.integrator != "cache-path" && o.integrator != "ir")
+    const std::optional<IntegratorKind> kind = parseIntegratorKind(o.integrator);
+    if (!kind)
         throw UsageError("--integrator " + o.integrator +
                          ": unknown integrator (available: path, cache-path, ir)");
     auto [exrPath, pngPath] = outputPaths(o.out);
@@ -87,14 +90,20 @@ int runRender(const RenderOptions& o) {
     const int spp = o.spp > 0 ? o.spp : (o.time > 0 ? 0 : scene.pixelSamples);
     settings.sampleSpacing = sampleSpacingFor(spp);
     const SamplerDesc sampler = samplerFor(scene, o.sampler);
+    IntegratorSettings is;
+    is.kind = *kind;
+    is.path = settings;
+    is.backend.fromBounce = o.cacheFromBounce;
+    is.backend.lookup = parseLookup(o.lookup);
+    is.backend.shadowRays = o.cacheShadowRays == "on";
+    is.backend.checkedBounces = o.checkedBounces;
+    is.refineSteps = o.refineSteps;
+    is.ir = irSettings(o.ir, settings, o.cache.mapResolution, o.refineSteps);
+    is.ir.sampler = sampler;
     // cache-path: the cache is loaded or built from the scene camera before rendering.
     std::unique_ptr<VisibilityCache> cache;
     double cacheSeconds = 0;
-    std::unique_ptr<Integrator> integratorPtr;
-    const CachePathTracer* cachePath = nullptr;
-    const InstantRadiosity* ir = nullptr;
-    const bool irCache = o.integrator == "ir" && o.ir.visibility == "cache";
-    if (o.integrator == "cache-path" || irCache) {
+    if (is.needsCache()) {
         auto t0 = std::chrono::steady_clock::now();
         if (!o.cacheFile.empty()) {
             cache = loadCache(o.cacheFile, scene);
@@ -105,28 +114,11 @@ int runRender(const RenderOptions& o) {
         cacheSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         info("cache: {} records ({} bytes) in {:.2f} s", cache->size(), cache->bytes(), cacheSeconds);
     }
-    if (o.integrator == "ir") {
-        auto tracer = std::make_unique<InstantRadiosity>(
-            *setup->accel, camera,
-            withSampler(irSettings(o.ir, settings.maxDepth, o.cache.mapResolution, o.refineSteps),
-                        sampler, settings.sampleSpacing),
-            cache.get(), o.seed);
-        ir = tracer.get();
-        integratorPtr = std::move(tracer);
-    } else if (o.integrator == "cache-path") {
-        CachePathSettings cs;
-        cs.path = settings;
-        cs.backend.fromBounce = o.cacheFromBounce;
-        cs.backend.lookup = parseLookup(o.lookup);
-        cs.backend.shadowRays = o.cacheShadowRays == "on";
-        cs.backend.checkedBounces = o.checkedBounces;
-        cs.refineSteps = o.refineSteps;
-        auto tracer = std::make_unique<CachePathTracer>(*setup->accel, camera, *cache, cs, o.seed);
-        cachePath = tracer.get();
-        integratorPtr = std::move(tracer);
-    } else {
-        integratorPtr = std::make_unique<PathTracer>(*setup->accel, camera, settings);
-    }
+    std::unique_ptr<Integrator> integratorPtr =
+        makeIntegrator(is, *setup->accel, camera, cache.get(), o.seed);
+    // Their statistics go into --stats.
+    const auto* cachePath = dynamic_cast<const CachePathTracer*>(integratorPtr.get());
+    const auto* ir = dynamic_cast<const InstantRadiosity*>(integratorPtr.get());
     Integrator& integrator = *integratorPtr;
 
     ProgressiveSettings progressive;

@@ -3,33 +3,12 @@
 #include <fmt/format.h>
 
 #include <charconv>
-#include <chrono>
+#include <tuple>
 
 #include "viscache/render/film.h"
-#include "viscache/scene/default_scenes.h"
-#include "viscache/scene/scene_loader.h"
-#include "viscache/scene/subdivide.h"
 #include "viscache/util/error.h"
-#include "viscache/util/log.h"
 
 namespace viscache::cli {
-
-Scene loadSceneOrDefault(const std::string& path, const CommonOptions& options) {
-    Scene scene;
-    if (path.empty()) {
-        scene = makeCornellBox();
-    } else {
-        LoadOptions load;
-        load.ignoreMissing = options.ignoreMissing;
-        scene = loadScene(path, load);
-    }
-    if (options.subdivide > 0) {
-        subdivideScene(scene, options.subdivide);
-        info("subdivided {} times: {} triangles", options.subdivide,
-             scene.triangleCount());
-    }
-    return scene;
-}
 
 void addFilterOption(CLI::App& cmd, std::string& filter, FilterSampling& sampling) {
     cmd.add_option("--filter", filter,
@@ -73,8 +52,8 @@ SamplerDesc samplerFor(const Scene& scene, const std::string& override) {
     return d;
 }
 
-std::pair<int, int> resolveResolution(const std::string& res, const Scene& scene) {
-    if (res.empty()) return {scene.width, scene.height};
+std::pair<int, int> parseResolution(const std::string& res) {
+    if (res.empty()) return {0, 0};
     auto x = res.find_first_of("xX");
     int w = 0, h = 0;
     bool ok = x != std::string::npos;
@@ -84,34 +63,20 @@ std::pair<int, int> resolveResolution(const std::string& res, const Scene& scene
         ok = r1.ec == std::errc() && r1.ptr == res.data() + x && r2.ec == std::errc() &&
              r2.ptr == res.data() + res.size();
     }
-    // 16384^2 pixels of film need 6 GiB: beyond that it is a typo, not a render.
-    constexpr int kMaxSide = 16384;
-    if (!ok || w <= 0 || h <= 0 || w > kMaxSide || h > kMaxSide)
+    if (!ok || w <= 0 || h <= 0 || w > kMaxImageSide || h > kMaxImageSide)
         throw UsageError("--res " + res + ": expected WIDTHxHEIGHT with sides from 1 to " +
-                         std::to_string(kMaxSide) + ", e.g. 640x360");
+                         std::to_string(kMaxImageSide) + ", e.g. 640x360");
     return {w, h};
 }
 
 std::unique_ptr<SceneSetup> openScene(const std::string& path, const CommonOptions& options,
                                       const std::string& res) {
-    using Clock = std::chrono::steady_clock;
-    auto setup = std::make_unique<SceneSetup>();
-    auto t0 = Clock::now();
-    setup->scene = loadSceneOrDefault(path, options);
-    auto t1 = Clock::now();
-    setup->accel = std::make_unique<EmbreeScene>(setup->scene);
-    auto t2 = Clock::now();
-    auto [width, height] = resolveResolution(res, setup->scene);
-    // Refused here, before anything is rendered, naming what asked for the size.
-    requireFilmMemory(width, height,
-                      !res.empty() ? "--res " + res
-                      : setup->scene.filmLocation.file.empty()
-                          ? setup->scene.source
-                          : setup->scene.filmLocation.toString());
-    setup->camera = std::make_unique<PerspectiveCamera>(setup->scene.camera, width, height);
-    setup->loadSeconds = std::chrono::duration<double>(t1 - t0).count();
-    setup->buildSeconds = std::chrono::duration<double>(t2 - t1).count();
-    return setup;
+    SceneSetupOptions o;
+    o.ignoreMissing = options.ignoreMissing;
+    o.subdivide = options.subdivide;
+    std::tie(o.width, o.height) = parseResolution(res);  // a typo is reported before the load
+    if (!res.empty()) o.sizeSource = "--res " + res;
+    return viscache::openScene(path, o);
 }
 
 }  // namespace viscache::cli

@@ -8,13 +8,11 @@
 #include "commands.h"
 #include "viscache/accel/embree_scene.h"
 #include "viscache/render/film.h"
+#include "viscache/render/scene_setup.h"
 #include "viscache/scene/camera.h"
 #include "viscache/scene/scene.h"
 
 namespace viscache::cli {
-
-/// Loads `path` (the built-in Cornell box when empty) with the common options.
-Scene loadSceneOrDefault(const std::string& path, const CommonOptions& options);
 
 /// Adds --filter NAME to `cmd` (a pixel filter in place of the scene's PixelFilter) and
 /// --filter-sampling splat|importance (how the film uses it).
@@ -29,20 +27,11 @@ void addSamplerOption(CLI::App& cmd, std::string& sampler);
 /// scene's).
 SamplerDesc samplerFor(const Scene& scene, const std::string& override);
 
-/// Parses "WxH" (empty: the scene's own resolution); an Error names the bad value.
-std::pair<int, int> resolveResolution(const std::string& res, const Scene& scene);
+/// Parses "WxH" (empty: {0, 0}, the scene's own resolution); a UsageError names a bad value.
+std::pair<int, int> parseResolution(const std::string& res);
 
-/// A loaded scene with its BVH and camera: what every scene-taking command starts from.
-struct SceneSetup {
-    Scene scene;
-    std::unique_ptr<EmbreeScene> accel;  ///< refers to `scene`: the setup does not move
-    std::unique_ptr<PerspectiveCamera> camera;
-    double loadSeconds = 0;   ///< parsing and reading meshes and textures
-    double buildSeconds = 0;  ///< the BVH
-};
-
-/// Loads `path` (the built-in Cornell box when empty), builds the BVH and the camera at
-/// resolution `res` ("WxH"; empty: the scene's own).
+/// Loads `path` (the built-in Cornell box when empty) with the common options and sets it up
+/// at resolution `res` ("WxH"; empty: the scene's own).
 std::unique_ptr<SceneSetup> openScene(const std::string& path, const CommonOptions& options,
                                       const std::string& res = "");
 

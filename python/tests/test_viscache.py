@@ -116,6 +116,10 @@ def test_bad_input_raises_with_the_file_and_line(tmp_path):
     scene = viscache.cornell_box(resolution=SMALL)
     with pytest.raises(RuntimeError, match="not a viscache cache|cache"):
         viscache.Cache.load(str(bad), scene)
+    with pytest.raises(RuntimeError, match="capacity"):
+        viscache.Cache.build(scene, records=0)
+    with pytest.raises(RuntimeError, match="alpha"):
+        viscache.Cache.build(scene, records=10, map_resolution=16, alpha=2)
     cache = viscache.Cache.build(scene, records=50, map_resolution=16)
     with pytest.raises(ValueError, match=r"\(N, 3\)"):
         viscache.visibility(cache, np.zeros((4, 2)), np.zeros((4, 2)))

@@ -73,12 +73,14 @@ add_library(viscache_lib
     cache/persistence.cpp
     # render
     render/film.cpp
+    render/scene_setup.cpp
     render/progressive.cpp
     render/path_tracer.cpp
     render/uv_footprint.cpp
     render/visibility.cpp
     render/cache_backend.cpp
     render/cache_path_tracer.cpp
+    render/integrator_factory.cpp
     render/frame_refinement.cpp
     render/vpl.cpp
     render/instant_radiosity.cpp

@@ -84,6 +84,17 @@ public:
         return Ray{origin, toTarget / length, 0.0f,
                    length * (1.0f - relativeMargin) - m_epsilon};
     }
+    /// True if nothing lies between the surface points `a` and `b` (normals `aN`, `bN`): each
+    /// end is lifted off its surface on the side facing the other. An end without a normal
+    /// (zero) is not lifted; the segment stops epsilon() short of it instead.
+    bool visibleBetween(Vec3 a, Vec3 aN, Vec3 b, Vec3 bN) const {
+        const Vec3 from = offsetOrigin(a, aN, b - a), to = offsetOrigin(b, bN, a - b);
+        const Vec3 d = to - from;
+        const float len = viscache::length(d);
+        const float tMin = aN == Vec3() ? m_epsilon : 0.0f;
+        const float tMax = bN == Vec3() ? len - m_epsilon : len;
+        return !(tMax > tMin) || !occluded(Ray{from, d / len, tMin, tMax});
+    }
     const Scene& scene() const { return m_scene; }
     /// Bytes Embree holds for this scene now: its BVH and its copies of the meshes.
     size_t embreeBytes() const;

@@ -11,26 +11,14 @@
 
 namespace viscache::api {
 
-namespace {
-
-Vec3 pointAt(const float* xyz, size_t i) { return {xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]}; }
-Vec3 normalAt(const float* xyz, size_t i) { return xyz ? pointAt(xyz, i) : Vec3(); }
-
-}  // namespace
-
 Cache::Cache(std::unique_ptr<Impl> impl) : m_impl(std::move(impl)) {}
 Cache::Cache(Cache&&) noexcept = default;
 Cache& Cache::operator=(Cache&&) noexcept = default;
 Cache::~Cache() = default;
 
 Cache Cache::build(const Scene& scene, const CacheOptions& options) {
-    // The command line's checks (cache_options.cpp), as errors naming the value.
-    if (options.records < 1 || options.records > 10000000)
-        throw Error(fmt::format("records {}: expected 1 to 10000000", options.records));
-    if (options.mapResolution < 8 || options.mapResolution > 1024)
-        throw Error(fmt::format("map resolution {}: expected 8 to 1024", options.mapResolution));
-    if (!(options.alpha >= 0.0f && options.alpha <= 1.0f))
-        throw Error(fmt::format("alpha {}: expected 0 to 1", options.alpha));
+    // The cache refuses a capacity of 0, a map resolution out of range, an alpha outside
+    // [0, 1] and a size past physical memory.
     CacheConfig config;
     config.capacity = options.records;
     config.mapResolution = options.mapResolution;

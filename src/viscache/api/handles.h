@@ -4,21 +4,25 @@
 
 #include <memory>
 
-#include "viscache/accel/embree_scene.h"
 #include "viscache/api/viscache.h"
 #include "viscache/cache/refinement.h"
 #include "viscache/cache/visibility_cache.h"
-#include "viscache/scene/camera.h"
-#include "viscache/scene/scene.h"
+#include "viscache/render/scene_setup.h"
 
 namespace viscache::api {
 
-/// A scene, its BVH and its camera; built in place (the BVH refers to the scene).
-struct Scene::Impl {
-    viscache::Scene scene;
-    std::unique_ptr<EmbreeScene> accel;
-    std::unique_ptr<PerspectiveCamera> camera;
-};
+/// A scene, its BVH and its camera; set up in place (the BVH refers to the scene).
+struct Scene::Impl : SceneSetup {};
+
+/// Point i of an array of x, y, z floats.
+inline Vec3 pointAt(const float* xyz, size_t i) {
+    return {xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]};
+}
+/// Normal i of an optional array of them (null: zero, unknown).
+inline Vec3 normalAt(const float* xyz, size_t i) { return xyz ? pointAt(xyz, i) : Vec3(); }
+
+/// Refuses an image size other than both sides in 1..kMaxImageSide, or both 0 (the scene's).
+void checkImageSize(int width, int height);
 
 /// A cache and the scene it was built for (kept alive by the shared handle).
 struct Cache::Impl {

@@ -7,10 +7,8 @@
 #include <optional>
 
 #include "viscache/api/handles.h"
-#include "viscache/render/cache_path_tracer.h"
 #include "viscache/render/film.h"
-#include "viscache/render/instant_radiosity.h"
-#include "viscache/render/path_tracer.h"
+#include "viscache/render/integrator_factory.h"
 #include "viscache/render/progressive.h"
 #include "viscache/util/error.h"
 
@@ -23,36 +21,32 @@ constexpr int kMaxImageSide = 16384;
 /// More worker threads than this is a typo (each one gets an arena slot).
 constexpr int kMaxThreads = 4096;
 
-/// The integrator `o` names, over `cache` where it uses one.
-std::unique_ptr<Integrator> makeIntegrator(const Scene::Impl& s, const PerspectiveCamera& camera,
-                                           const RenderOptions& o, const PathTracerSettings& path,
-                                           const SamplerDesc& sampler, VisibilityCache* cache) {
-    if (o.integrator == "path") return std::make_unique<PathTracer>(*s.accel, camera, path);
-    if (o.integrator == "cache-path") {
-        if (o.cacheFromBounce < 1 || o.cacheFromBounce > 2)
-            throw Error(fmt::format("cacheFromBounce {}: expected 1 or 2", o.cacheFromBounce));
-        CachePathSettings cs;
-        cs.path = path;
-        cs.backend.fromBounce = o.cacheFromBounce;
-        cs.refineSteps = o.refineSteps;
-        return std::make_unique<CachePathTracer>(*s.accel, camera, *cache, cs, o.seed);
-    }
-    InstantRadiositySettings ir;
-    ir.vplPaths = o.vpls;
-    ir.visibility = *parseVplVisibility(o.irVisibility);  // checked by render()
-    ir.maxDepth = path.maxDepth;
-    ir.refineSteps = o.refineSteps < 0 ? 1 : o.refineSteps;
-    ir.sampler = sampler;
-    ir.sampleSpacing = path.sampleSpacing;
-    if (cache) ir.mapResolution = cache->config().mapResolution;
-    return std::make_unique<InstantRadiosity>(*s.accel, camera, ir, cache, o.seed);
+/// The integrator settings `o` describes (checked by checkOptions).
+IntegratorSettings integratorSettings(const RenderOptions& o, const PathTracerSettings& path,
+                                      const SamplerDesc& sampler) {
+    IntegratorSettings s;
+    s.kind = *parseIntegratorKind(o.integrator);
+    s.path = path;
+    s.backend.fromBounce = o.cacheFromBounce;
+    s.refineSteps = o.refineSteps;
+    s.ir.vplPaths = o.vpls;
+    s.ir.visibility = *parseVplVisibility(o.irVisibility);
+    s.ir.maxDepth = path.maxDepth;
+    s.ir.refineSteps = o.refineSteps < 0 ? 1 : o.refineSteps;
+    s.ir.sampler = sampler;
+    s.ir.sampleSpacing = path.sampleSpacing;
+    // Shadow maps as fine as the cache's maps, as the command line makes them.
+    if (o.cache) s.ir.mapResolution = o.cache->mapResolution();
+    return s;
 }
 
 void checkOptions(const RenderOptions& o) {
-    if (o.integrator != "path" && o.integrator != "cache-path" && o.integrator != "ir")
+    if (!parseIntegratorKind(o.integrator))
         throw Error("integrator " + o.integrator + ": expected path, cache-path or ir");
-    if (o.integrator == "ir" && !parseVplVisibility(o.irVisibility))
+    if (!parseVplVisibility(o.irVisibility))
         throw Error("irVisibility " + o.irVisibility + ": expected exact, shadowmap or cache");
+    if (o.cacheFromBounce < 1 || o.cacheFromBounce > 2)
+        throw Error(fmt::format("cacheFromBounce {}: expected 1 or 2", o.cacheFromBounce));
     if (o.spp < 0 || o.spp > (1 << 24))
         throw Error(fmt::format("spp {}: expected 0 to {}", o.spp, 1 << 24));
     if (!(o.timeLimit >= 0)) throw Error(fmt::format("timeLimit {}: expected >= 0", o.timeLimit));
@@ -77,11 +71,10 @@ Image renderHere(const Scene& handle, const RenderOptions& o) {
     path.sampleSpacing = sampleSpacingFor(spp);
 
     // A cache of the default size where the integrator needs one and none was given.
-    const bool needsCache =
-        o.integrator == "cache-path" || (o.integrator == "ir" && o.irVisibility == "cache");
+    const IntegratorSettings settings = integratorSettings(o, path, s.scene.sampler);
     std::optional<Cache> ownCache;
     VisibilityCache* cache = nullptr;
-    if (needsCache) {
+    if (settings.needsCache()) {
         if (!o.cache) {
             CacheOptions defaults;
             defaults.seed = o.seed;  // as `viscache render` builds its cache
@@ -94,13 +87,11 @@ Image renderHere(const Scene& handle, const RenderOptions& o) {
     }
     // The scene's camera, or the same view at the size asked for.
     std::optional<PerspectiveCamera> resized;
-    if (o.width > 0 && (o.width != s.camera->width() || o.height != s.camera->height())) {
-        requireFilmMemory(o.width, o.height, "render");
-        resized.emplace(s.scene.camera, o.width, o.height);
-    }
+    if (o.width > 0 && (o.width != s.camera->width() || o.height != s.camera->height()))
+        resized.emplace(s.scene.camera, o.width, o.height);  // the film checks its memory
     const PerspectiveCamera& camera = resized ? *resized : *s.camera;
     std::unique_ptr<Integrator> integrator =
-        makeIntegrator(s, camera, o, path, s.scene.sampler, cache);
+        makeIntegrator(settings, *s.accel, camera, cache, o.seed);
 
     ProgressiveSettings progressive;
     progressive.maxPasses = spp;

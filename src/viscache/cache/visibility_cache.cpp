@@ -16,6 +16,9 @@ namespace {
 /// (the record index) allocates anything from it.
 const CacheConfig& checkedConfig(const CacheConfig& config) {
     if (config.capacity == 0) throw Error("the visibility cache needs a capacity of at least 1");
+    if (!(config.alpha >= 0.0f && config.alpha <= 1.0f))
+        throw Error("the visibility cache's alpha must be between 0 and 1, got " +
+                    std::to_string(config.alpha));
     const double perRecord = double(VisibilityCache::bytesPerRecord(config.mapResolution));
     requireMemory(perRecord * config.capacity,
                   "a visibility cache of " + std::to_string(config.capacity) +

@@ -121,6 +121,9 @@ double filmBytes(int width, int height);
 /// Throws Error "`where`: a film of WxH pixels needs ..., more than this machine's ..." when
 /// filmBytes(width, height) exceeds physical memory; `where` names the input that asked for it.
 void requireFilmMemory(int width, int height, const std::string& where);
+/// The largest image side the command line and the API accept: 16384^2 pixels of film need
+/// 6 GiB, so a side beyond it is a typo, not a render.
+inline constexpr int kMaxImageSide = 16384;
 
 /// Writes `image` to `path`: linear float RGB for .exr (with `metadata` as string attributes),
 /// sRGB-encoded 8-bit for .png/.jpg. Throws Error naming the file when it cannot be written.

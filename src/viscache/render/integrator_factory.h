@@ -1,0 +1,50 @@
+#pragma once
+// The integrators by name, made from one settings struct: what `render`, `compare` and the
+// library's API choose from.
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "viscache/accel/embree_scene.h"
+#include "viscache/cache/visibility_cache.h"
+#include "viscache/render/cache_backend.h"
+#include "viscache/render/instant_radiosity.h"
+#include "viscache/render/integrator.h"
+#include "viscache/render/path_tracer.h"
+#include "viscache/scene/camera.h"
+
+namespace viscache {
+
+enum class IntegratorKind { kPath, kCachePath, kInstantRadiosity };
+
+/// "path", "cache-path" or "ir"; nullopt for any other name.
+std::optional<IntegratorKind> parseIntegratorKind(const std::string& name);
+
+/// Which integrator, and the settings of each.
+struct IntegratorSettings {
+    IntegratorKind kind = IntegratorKind::kPath;
+    PathTracerSettings path;       ///< path and cache-path: max depth, sample spacing
+    CacheBackendSettings backend;  ///< cache-path: the bounces the cache answers, and how
+    /// cache-path: refinement steps between passes (negative: about
+    /// CachePathTracer::kRefineShare of the time).
+    int refineSteps = -1;
+    InstantRadiositySettings ir;  ///< ir, all of it (its max depth and sampler included)
+
+    /// cache-path, and ir with cache visibility, render from a visibility cache.
+    bool needsCache() const {
+        return kind == IntegratorKind::kCachePath || (kind == IntegratorKind::kInstantRadiosity &&
+                                                      ir.visibility == VplVisibility::kCache);
+    }
+};
+
+/// The integrator `settings` describe, over `accel` and `camera` (both must outlive it).
+/// `cache` must be given (and outlive it) where settings.needsCache(); the integrator refines
+/// it. Elsewhere it is not used.
+std::unique_ptr<Integrator> makeIntegrator(const IntegratorSettings& settings,
+                                           const EmbreeScene& accel,
+                                           const PerspectiveCamera& camera, VisibilityCache* cache,
+                                           uint64_t seed);
+
+}  // namespace viscache
