@@ -138,13 +138,10 @@ private:
                       PrimaryScratch& scratch);
     /// The camera ray through (px, py) to the first vertex ir lights (false: none).
     bool primaryVertex(float px, float py, Rng& rng, ShadingPoint* sp) const;
-    /// primaryVertex once the camera ray's first hit is known (`found`, `hit`); `neighbours`:
-    /// the directions of the samples one sample spacing away in x and y (null: none).
-    bool followCameraRay(Ray ray, bool found, SurfaceHit hit, const Vec3* neighbours, Rng& rng,
+    /// primaryVertex once the camera ray's first hit is known (`found`, `hit`); the ray went
+    /// through the sample at `raster` (its hit's ray differentials come from there).
+    bool followCameraRay(Ray ray, bool found, SurfaceHit hit, Vec2 raster, Rng& rng,
                          ShadingPoint* sp) const;
-    /// The directions of (px + h, py) and (px, py + h) for the sample spacing h, into
-    /// `neighbours`; null where the settings ask for no ray differentials.
-    const Vec3* cameraNeighbours(float px, float py, Vec3* neighbours) const;
     /// Direct light at a camera vertex: light sampling and BSDF sampling with MIS.
     Color directLight(const ShadingPoint& sp, Rng& rng) const;
     /// directLight's random choices and rays, before the rays are traced ...

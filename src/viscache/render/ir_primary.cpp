@@ -65,24 +65,15 @@ struct InstantRadiosity::PrimaryScratch {
     }
 };
 
-const Vec3* InstantRadiosity::cameraNeighbours(float px, float py, Vec3* neighbours) const {
-    const float h = m_settings.sampleSpacing;
-    if (!(h > 0)) return nullptr;
-    neighbours[0] = m_camera.generateRay(px + h, py).dir;
-    neighbours[1] = m_camera.generateRay(px, py + h).dir;
-    return neighbours;
-}
-
 bool InstantRadiosity::primaryVertex(float px, float py, Rng& rng, ShadingPoint* sp) const {
     const Ray ray = m_camera.generateRay(px, py);
     SurfaceHit hit;
     const bool found = m_accel.intersect(ray, &hit);
-    Vec3 neighbours[2];
-    return followCameraRay(ray, found, hit, cameraNeighbours(px, py, neighbours), rng, sp);
+    return followCameraRay(ray, found, hit, Vec2(px, py), rng, sp);
 }
 
-bool InstantRadiosity::followCameraRay(Ray ray, bool found, SurfaceHit hit, const Vec3* neighbours,
-                                       Rng& rng, ShadingPoint* sp) const {
+bool InstantRadiosity::followCameraRay(Ray ray, bool found, SurfaceHit hit, Vec2 raster, Rng& rng,
+                                       ShadingPoint* sp) const {
     Color beta(1.0f);
     sp->base = Color();
     sp->material = nullptr;
@@ -112,16 +103,8 @@ bool InstantRadiosity::followCameraRay(Ray ray, bool found, SurfaceHit hit, cons
         Vec3 woLocal = frame.toLocal(wo);
         // The camera's own hit has its differentials; after a mirror, the approximation
         // from the camera, as path's later hits.
-        TexCoord uv(hit.uv);
-        if (!material->filtersFootprint()) {
-            // Its textures read the uv alone.
-        } else if (chain == 0 && neighbours) {
-            uv = uvFootprint(m_scene, hit, ray.origin, neighbours[0], neighbours[1]);
-        } else if (m_settings.sampleSpacing > 0) {
-            Vec3 dirs[2];
-            m_camera.approximateNeighbours(hit.p, m_settings.sampleSpacing, dirs);
-            uv = uvFootprint(m_scene, hit, m_camera.position(), dirs[0], dirs[1]);
-        }
+        const TexCoord uv = textureLookupPoint(m_scene, m_camera, m_settings.sampleSpacing, hit,
+                                               *material, chain == 0 ? &raster : nullptr);
         if (material->hasSmoothLobes() && woLocal.z > 0) {
             sp->p = hit.p;
             sp->ng = ng;
@@ -270,11 +253,8 @@ void InstantRadiosity::primaryBlock(int x0, int x1, int y0, int y1, const Film& 
     int lit = 0, shadows = 0, bsdfs = 0;
     for (int i = 0; i < n; ++i) {
         ShadingPoint& sp = m_points[s.pixel[size_t(i)]];
-        const Vec2 raster = m_samplePoints[s.pixel[size_t(i)]].raster;
-        Vec3 neighbours[2];
         if (!followCameraRay(s.rays[size_t(i)], s.found[size_t(i)], s.hits[size_t(i)],
-                             cameraNeighbours(raster.x, raster.y, neighbours), s.rngs[size_t(i)],
-                             &sp))
+                             m_samplePoints[s.pixel[size_t(i)]].raster, s.rngs[size_t(i)], &sp))
             continue;
         DirectSample& d = s.samples[size_t(lit)];
         d = sampleDirect(sp, s.rngs[size_t(i)]);

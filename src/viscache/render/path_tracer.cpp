@@ -36,9 +36,8 @@ struct PathState {
     float etaScale = 1.0f;
     int depth = 0;
     int surfacePasses = 0;
-    // The camera sample's raster position, if its hit gets ray differentials: its neighbours'
-    // directions are made only where a material filters an image over the footprint.
-    bool differentials = false;
+    // The camera sample's raster position: the first hit's ray differentials come from its
+    // neighbours, made only where a material filters an image over the footprint.
     Vec2 raster;
 };
 
@@ -67,27 +66,6 @@ struct BatchScratch {
     }
 };
 
-/// Where `hit`'s textures are looked up for the path in `s`. The camera's hits have their own
-/// ray differentials; later exact hits pbrt-v4's approximation from the camera; cached
-/// vertices (which know no triangle) none: their textures' finest level. Materials that
-/// filter no image skip the footprint: their textures read the uv alone.
-TexCoord textureLookupPoint(const Scene& scene, const PerspectiveCamera& camera, float spacing,
-                            const PathState& s, const SurfaceHit& hit, const Material& material) {
-    if (!material.filtersFootprint()) return TexCoord(hit.uv);
-    // The neighbours leave the camera (prevP may be a surface without material passed on the way).
-    if (s.depth == 0 && s.differentials) {
-        const Vec3 dirDx = camera.generateRay(s.raster.x + spacing, s.raster.y).dir;
-        const Vec3 dirDy = camera.generateRay(s.raster.x, s.raster.y + spacing).dir;
-        return uvFootprint(scene, hit, camera.position(), dirDx, dirDy);
-    }
-    if (spacing > 0 && hit.primId != kInvalidId) {
-        Vec3 dirs[2];
-        camera.approximateNeighbours(hit.p, spacing, dirs);
-        return uvFootprint(scene, hit, camera.position(), dirs[0], dirs[1]);
-    }
-    return TexCoord(hit.uv);
-}
-
 BatchScratch& batchScratch() {
     static thread_local BatchScratch scratch;
     return scratch;
@@ -101,7 +79,7 @@ Color PathTracer::samplePixel(float px, float py, Rng& rng) const {
     const Ray ray = m_camera.generateRay(px, py);
     const Vec2 raster(px, py);
     Color L;
-    radianceBatch(&ray, m_settings.sampleSpacing > 0 ? &raster : nullptr, 1, &rng, &L);
+    radianceBatch(&ray, &raster, 1, &rng, &L);
     return L;
 }
 
@@ -110,17 +88,7 @@ void PathTracer::sampleBatch(const Vec2* raster, size_t count, Rng* rngs, Color*
     static thread_local std::vector<Ray> rays;
     rays.resize(count);
     for (size_t i = 0; i < count; ++i) rays[i] = m_camera.generateRay(raster[i].x, raster[i].y);
-    radianceBatch(rays.data(), m_settings.sampleSpacing > 0 ? raster : nullptr, count, rngs, out);
-}
-
-Color PathTracer::radiance(const Ray& ray, Rng& rng) const {
-    Color L;
-    radianceBatch(&ray, nullptr, 1, &rng, &L);
-    return L;
-}
-
-void PathTracer::radianceBatch(const Ray* rays, size_t count, Rng* rngs, Color* out) const {
-    radianceBatch(rays, nullptr, count, rngs, out);
+    radianceBatch(rays.data(), raster, count, rngs, out);
 }
 
 void PathTracer::radianceBatch(const Ray* startRays, const Vec2* raster, size_t count,
@@ -134,10 +102,7 @@ void PathTracer::radianceBatch(const Ray* startRays, const Vec2* raster, size_t 
     for (size_t i = 0; i < count; ++i) {
         paths[i].prevP = startRays[i].origin;
         paths[i].dir = startRays[i].dir;
-        if (raster) {
-            paths[i].differentials = true;
-            paths[i].raster = raster[i];
-        }
+        paths[i].raster = raster[i];
         active[i] = uint32_t(i);
     }
     std::vector<ExtensionQuery>& extensions = scratch.extensions;
@@ -213,7 +178,8 @@ void PathTracer::radianceBatch(const Ray* startRays, const Vec2* raster, size_t 
             }
 
             const TexCoord uv =
-                textureLookupPoint(m_scene, m_camera, m_settings.sampleSpacing, s, hit, *material);
+                textureLookupPoint(m_scene, m_camera, m_settings.sampleSpacing, hit, *material,
+                                   s.depth == 0 ? &s.raster : nullptr);
             const ShadingSide side = shadingSide(*material, hit.ng, hit.ns, wo);
             const Vec3 ng = side.ng;
             const Frame& frame = side.frame;

@@ -49,16 +49,9 @@ public:
     void sampleBatch(const Vec2* raster, size_t count, Rng* rngs, Color* out) const override;
     std::string name() const override { return "path"; }
 
-    /// Radiance along `ray` (a camera ray or any other starting ray: without differentials).
-    Color radiance(const Ray& ray, Rng& rng) const;
-    /// Radiance along `count` rays, path i drawing its random numbers from rngs[i] in the
-    /// same order as radiance(): the paths advance one vertex at a time together, so the
-    /// backend answers each step for the whole batch (the cache overlaps its memory reads).
-    void radianceBatch(const Ray* rays, size_t count, Rng* rngs, Color* out) const;
-
 private:
-    /// Camera ray i goes through raster[i]: its hit gets ray differentials from the samples
-    /// one sample spacing away in x and y (null: no differentials).
+    /// Camera ray i goes through raster[i]: its hit's ray differentials come from the samples
+    /// one sample spacing away in x and y (uv_footprint.h's textureLookupPoint).
     void radianceBatch(const Ray* rays, const Vec2* raster, size_t count, Rng* rngs,
                        Color* out) const;
 

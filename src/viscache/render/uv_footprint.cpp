@@ -61,4 +61,21 @@ TexCoord uvFootprint(const Scene& scene, const SurfaceHit& hit, Vec3 origin, Vec
     return TexCoord(hit.uv, solve(dpdx), solve(dpdy));
 }
 
+TexCoord textureLookupPoint(const Scene& scene, const PerspectiveCamera& camera, float spacing,
+                            const SurfaceHit& hit, const Material& material,
+                            const Vec2* cameraRaster) {
+    if (!material.filtersFootprint() || !(spacing > 0)) return TexCoord(hit.uv);
+    // The neighbours leave the camera, also where the path passed surfaces without material.
+    Vec3 dirs[2];
+    if (cameraRaster) {
+        dirs[0] = camera.generateRay(cameraRaster->x + spacing, cameraRaster->y).dir;
+        dirs[1] = camera.generateRay(cameraRaster->x, cameraRaster->y + spacing).dir;
+    } else if (hit.primId != kInvalidId) {
+        camera.approximateNeighbours(hit.p, spacing, dirs);
+    } else {
+        return TexCoord(hit.uv);
+    }
+    return uvFootprint(scene, hit, camera.position(), dirs[0], dirs[1]);
+}
+
 }  // namespace viscache
