@@ -11,6 +11,7 @@ namespace viscache {
 /// A Material made of lobes; subclasses only say which lobes exist at uv.
 class LobeMaterial : public Material {
 public:
+    explicit LobeMaterial(bool filtersFootprint) : Material(filtersFootprint) {}
     Color eval(const TexCoord& uv, Vec3 wo, Vec3 wi) const final;
     float pdf(const TexCoord& uv, Vec3 wo, Vec3 wi) const final;
     std::optional<BsdfSample> sample(const TexCoord& uv, Vec3 wo, float uLobe, Vec2 u) const final;

@@ -68,8 +68,12 @@ public:
     bool filtersFootprint() const { return m_filtersFootprint; }
 
 protected:
-    /// Set by the constructors from their textures (and nested materials).
-    bool m_filtersFootprint = false;
+    /// `filtersFootprint`: from the material's textures (and nested materials), which every
+    /// material must say.
+    explicit Material(bool filtersFootprint) : m_filtersFootprint(filtersFootprint) {}
+
+private:
+    bool m_filtersFootprint;
 };
 
 /// Mix materials whose eval() would visit more materials than this are refused when built:

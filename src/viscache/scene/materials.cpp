@@ -82,7 +82,11 @@ void GlassMaterial::addLobes(const TexCoord& uv, Vec3, LobeMix& mix) const {
     mix.add<DielectricBxdf>(1.0f, kr, kt, eta, TrowbridgeReitz(ax, ay), smooth);
 }
 
-UberMaterial::UberMaterial(UberParams params) : m_p(std::move(params)) {
+UberMaterial::UberMaterial(UberParams params)
+    : LobeMaterial(anyFiltersFootprint(params.kd, params.ks, params.kr, params.kt, params.opacity,
+                                       params.eta) ||
+                   params.roughness.filtersFootprint()),
+      m_p(std::move(params)) {
     const Color* opacity = constantValue(m_p.opacity);
     const Color* kt = constantValue(m_p.kt);
     bool opaque = opacity && opacity->r >= 1 && opacity->g >= 1 && opacity->b >= 1;
@@ -90,8 +94,6 @@ UberMaterial::UberMaterial(UberParams params) : m_p(std::move(params)) {
     const Color* kd = constantValue(m_p.kd);
     const Color* ks = constantValue(m_p.ks);
     m_hasSmooth = !(kd && kd->isBlack() && ks && ks->isBlack());
-    m_filtersFootprint = anyFiltersFootprint(m_p.kd, m_p.ks, m_p.kr, m_p.kt, m_p.opacity, m_p.eta) ||
-                         m_p.roughness.filtersFootprint();
 }
 
 bool UberMaterial::lambertian(const TexCoord& uv, Color* albedo) const {

@@ -10,9 +10,8 @@ namespace viscache {
 class MatteMaterial final : public LobeMaterial {
 public:
     MatteMaterial(ColorTexturePtr kd, FloatTexturePtr sigma)
-        : m_kd(std::move(kd)), m_sigma(std::move(sigma)) {
-        m_filtersFootprint = anyFiltersFootprint(m_kd, m_sigma);
-    }
+        : LobeMaterial(anyFiltersFootprint(kd, sigma)), m_kd(std::move(kd)),
+          m_sigma(std::move(sigma)) {}
     bool hasSmoothLobes() const override { return true; }
     /// Lambertian where sigma is 0 (Oren-Nayar otherwise).
     bool lambertian(const TexCoord& uv, Color* albedo) const override;
@@ -31,9 +30,8 @@ private:
 class PlasticMaterial final : public LobeMaterial {
 public:
     PlasticMaterial(ColorTexturePtr kd, ColorTexturePtr ks, Roughness roughness)
-        : m_kd(std::move(kd)), m_ks(std::move(ks)), m_roughness(std::move(roughness)) {
-        m_filtersFootprint = anyFiltersFootprint(m_kd, m_ks) || m_roughness.filtersFootprint();
-    }
+        : LobeMaterial(anyFiltersFootprint(kd, ks) || roughness.filtersFootprint()),
+          m_kd(std::move(kd)), m_ks(std::move(ks)), m_roughness(std::move(roughness)) {}
     bool hasSmoothLobes() const override { return true; }
     std::string typeName() const override { return "plastic"; }
 
@@ -49,9 +47,8 @@ private:
 class SubstrateMaterial final : public LobeMaterial {
 public:
     SubstrateMaterial(ColorTexturePtr kd, ColorTexturePtr ks, Roughness roughness)
-        : m_kd(std::move(kd)), m_ks(std::move(ks)), m_roughness(std::move(roughness)) {
-        m_filtersFootprint = anyFiltersFootprint(m_kd, m_ks) || m_roughness.filtersFootprint();
-    }
+        : LobeMaterial(anyFiltersFootprint(kd, ks) || roughness.filtersFootprint()),
+          m_kd(std::move(kd)), m_ks(std::move(ks)), m_roughness(std::move(roughness)) {}
     bool hasSmoothLobes() const override { return true; }
     std::string typeName() const override { return "substrate"; }
 
@@ -68,9 +65,8 @@ private:
 class MetalMaterial final : public LobeMaterial {
 public:
     MetalMaterial(ColorTexturePtr eta, ColorTexturePtr k, Roughness roughness)
-        : m_eta(std::move(eta)), m_k(std::move(k)), m_roughness(std::move(roughness)) {
-        m_filtersFootprint = anyFiltersFootprint(m_eta, m_k) || m_roughness.filtersFootprint();
-    }
+        : LobeMaterial(anyFiltersFootprint(eta, k) || roughness.filtersFootprint()),
+          m_eta(std::move(eta)), m_k(std::move(k)), m_roughness(std::move(roughness)) {}
     bool hasSmoothLobes() const override { return !m_roughness.smoothEverywhere(); }
     std::string typeName() const override { return "metal"; }
 
@@ -85,9 +81,8 @@ private:
 /// "mirror": perfect specular reflection Kr, no Fresnel.
 class MirrorMaterial final : public LobeMaterial {
 public:
-    explicit MirrorMaterial(ColorTexturePtr kr) : m_kr(std::move(kr)) {
-        m_filtersFootprint = anyFiltersFootprint(m_kr);
-    }
+    explicit MirrorMaterial(ColorTexturePtr kr)
+        : LobeMaterial(anyFiltersFootprint(kr)), m_kr(std::move(kr)) {}
     bool hasSmoothLobes() const override { return false; }
     std::string typeName() const override { return "mirror"; }
 
@@ -103,11 +98,9 @@ private:
 class GlassMaterial final : public LobeMaterial {
 public:
     GlassMaterial(ColorTexturePtr kr, ColorTexturePtr kt, FloatTexturePtr eta, Roughness roughness)
-        : m_kr(std::move(kr)), m_kt(std::move(kt)), m_eta(std::move(eta)),
-          m_roughness(std::move(roughness)) {
-        m_filtersFootprint =
-            anyFiltersFootprint(m_kr, m_kt, m_eta) || m_roughness.filtersFootprint();
-    }
+        : LobeMaterial(anyFiltersFootprint(kr, kt, eta) || roughness.filtersFootprint()),
+          m_kr(std::move(kr)), m_kt(std::move(kt)), m_eta(std::move(eta)),
+          m_roughness(std::move(roughness)) {}
     bool hasSmoothLobes() const override { return !m_roughness.smoothEverywhere(); }
     bool isTransmissive() const override { return true; }
     std::string typeName() const override { return "glass"; }

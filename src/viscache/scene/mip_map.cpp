@@ -227,10 +227,8 @@ Color MipMap::lookup(Vec2 st, Vec2 dstdx, Vec2 dstdy, WrapMode wrap,
         minorLength *= scale;
     }
     const float finest = float(std::max(m_base->width, m_base->height));
-    const float lod =
-        clamp(std::log2(minorLength * finest), 0.0f, float(levels() - 1));  // NaN-free: finite
-    if (!std::isfinite(lod) || !std::isfinite(minorLength))
-        return bilinearLookup(*m_base, st, wrap);
+    // minorLength is positive and finite here, so the level is a number.
+    const float lod = clamp(std::log2(minorLength * finest), 0.0f, float(levels() - 1));
     const int i = int(lod);
     const float f = lod - float(i);
     return ewa(i, st, major, minor, wrap) * (1 - f) + ewa(i + 1, st, major, minor, wrap) * f;

@@ -41,13 +41,13 @@ public:
     /// units per pixel). A zero footprint is a bilinear lookup of the finest level.
     Color lookup(Vec2 st, Vec2 dstdx, Vec2 dstdy, WrapMode wrap, const MipFilter& filter) const;
 
+private:
     /// Trilinear: bilinear lookups of the two levels around `width` (st units), blended.
     Color trilinear(Vec2 st, float width, WrapMode wrap) const;
 
     /// EWA on level `i` over the ellipse of the two axes (st units).
     Color ewa(int i, Vec2 st, Vec2 axis0, Vec2 axis1, WrapMode wrap) const;
 
-private:
     std::shared_ptr<const Image> m_base;
     std::vector<Image> m_levels;  // [0] is empty: level 0 is m_base
 };

@@ -15,14 +15,13 @@ class MixMaterial final : public Material {
 public:
     MixMaterial(std::shared_ptr<const Material> first, std::shared_ptr<const Material> second,
                 ColorTexturePtr amount)
-        : m_first(std::move(first)),
+        : Material(first->filtersFootprint() || second->filtersFootprint() ||
+                   anyFiltersFootprint(amount)),
+          m_first(std::move(first)),
           m_second(std::move(second)),
           m_amount(std::move(amount)),
           m_nested(std::min(1 + m_first->nestedMaterials() + m_second->nestedMaterials(),
-                            kMaxNestedMaterials + 1)) {
-        m_filtersFootprint = m_first->filtersFootprint() || m_second->filtersFootprint() ||
-                             anyFiltersFootprint(m_amount);
-    }
+                            kMaxNestedMaterials + 1)) {}
     Color eval(const TexCoord& uv, Vec3 wo, Vec3 wi) const override;
     float pdf(const TexCoord& uv, Vec3 wo, Vec3 wi) const override;
     std::optional<BsdfSample> sample(const TexCoord& uv, Vec3 wo, float uLobe,

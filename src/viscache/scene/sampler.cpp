@@ -32,20 +32,6 @@ const std::vector<std::string>& samplerNames() {
     return names;
 }
 
-std::string toString(SamplerType type) {
-    switch (type) {
-        case SamplerType::kRandom:
-            return "random";
-        case SamplerType::kStratified:
-            return "stratified";
-        case SamplerType::kHalton:
-            return "halton";
-        case SamplerType::kSobol:
-            return "sobol";
-    }
-    return "?";
-}
-
 Rng pixelStream(const SamplerDesc& sampler, uint64_t seed, uint64_t pixel, uint32_t pass) {
     const uint64_t streamSeed = hashSeed(seed, pixel, pass);
     if (sampler.type == SamplerType::kRandom) return Rng(streamSeed);

@@ -33,7 +33,6 @@ struct SamplerDesc {
 std::optional<SamplerType> parseSamplerType(const std::string& name);
 /// The names parseSamplerType knows, for messages and --sampler's choices.
 const std::vector<std::string>& samplerNames();
-std::string toString(SamplerType type);
 
 /// The stream of pixel `pixel`'s sample `pass` under `seed`: for kRandom exactly the PCG32
 /// stream Rng(hashSeed(seed, pixel, pass)), otherwise the sequence's sample `pass`, randomised
