@@ -46,7 +46,7 @@ std::optional<BsdfSample> LobeMix::sample(Vec3 wo, float uLobe, Vec2 u) const {
         }
         start += m_weights[i];
     }
-    float uc = std::min((target - start) / m_weights[chosen], 0x1.fffffep-1f);
+    float uc = std::min((target - start) / m_weights[chosen], kOneMinusEpsilon);
     uc = std::max(uc, 0.0f);
     std::optional<BsdfSample> s = m_lobes[chosen]->sample(wo, uc, u);
     if (!s || rejects(wo, s->wi)) return std::nullopt;

@@ -24,7 +24,7 @@ std::optional<BsdfSample> MixMaterial::sample(const TexCoord& uv, Vec3 wo, float
     bool first = uLobe < p;
     // Rescale uLobe to [0, 1) inside the chosen interval for the material's own lobe choice.
     float uc = first ? uLobe / p : (uLobe - p) / (1 - p);
-    uc = clamp(uc, 0.0f, 0x1.fffffep-1f);
+    uc = clamp(uc, 0.0f, kOneMinusEpsilon);
     std::optional<BsdfSample> s = (first ? m_first : m_second)->sample(uv, wo, uc, u);
     if (!s) return std::nullopt;
     if (s->specular) {

@@ -9,6 +9,9 @@
 
 namespace viscache {
 
+/// The largest float below 1: samples are kept in [0, 1).
+inline constexpr float kOneMinusEpsilon = 0x1.fffffep-1f;
+
 inline constexpr float kPi = 3.14159265358979323846f;
 inline constexpr float kInvPi = 0.31830988618379067154f;
 inline constexpr float kInv2Pi = 0.15915494309189533577f;

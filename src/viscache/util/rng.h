@@ -7,21 +7,11 @@
 
 #include <cstdint>
 
+#include "viscache/util/hash.h"
 #include "viscache/util/math.h"
 #include "viscache/util/sample_sequence.h"
 
 namespace viscache {
-
-/// Mixes several integers into one well-distributed 64-bit seed (splitmix64 finaliser).
-inline uint64_t hashSeed(uint64_t a, uint64_t b = 0, uint64_t c = 0) {
-    auto mix = [](uint64_t z) {
-        z += 0x9e3779b97f4a7c15ull;
-        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-        z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-        return z ^ (z >> 31);
-    };
-    return mix(a ^ mix(b ^ mix(c)));
-}
 
 /// PCG32 (XSH RR variant): small state, good statistics, fast.
 class Rng {
@@ -64,13 +54,10 @@ public:
     /// A float that takes no dimension of the sequence: for choices that gain nothing from
     /// stratification (which cached record answers). PCG32's next float, as nextFloat() is
     /// for independent streams.
-    float independentFloat() { return std::min(float(nextUint() >> 8) * 0x1p-24f, 0x1.fffffep-1f); }
+    float independentFloat() { return unitFloat(nextUint()); }
 
-    /// Dimensions a sequence stream draws from its sequence; later ones are PCG32's. They
-    /// cover the camera sample and the first bounces, where stratification pays; deeper
-    /// dimensions of a scrambled sequence integrate no better than random numbers, and each
-    /// costs hashing.
-    static constexpr uint32_t kSequenceDimensions = 24;
+    /// Dimensions a sequence stream draws from its sequence (sample_sequence.h).
+    static constexpr uint32_t kSequenceDimensions = viscache::kSequenceDimensions;
 
 private:
     /// The sequence's value(s) at its current dimension, which then moves past them.

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <array>
 
-#include "viscache/util/rng.h"
+#include "viscache/util/hash.h"
 
 namespace viscache {
 
@@ -53,18 +53,13 @@ uint32_t sobol1(uint32_t i) {
            bytes[3][i >> 24];
 }
 
-float toUnit(uint32_t bits) { return std::min(float(bits >> 8) * 0x1p-24f, 0x1.fffffep-1f); }
-
 /// A dimension's two scramble seeds from one mix of the pixel's seed (a stream draws dozens
 /// of dimensions per sample: hashing is most of a value's cost).
 struct DimensionSeeds {
     uint32_t shuffle, scramble;
 };
 DimensionSeeds dimensionSeeds(uint64_t seed, uint32_t dim) {
-    uint64_t z = seed + (uint64_t(dim) + 1) * 0x9e3779b97f4a7c15ull;
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    z ^= z >> 31;
+    const uint64_t z = mix64(seed + uint64_t(dim) * 0x9e3779b97f4a7c15ull);
     return {uint32_t(z >> 32), uint32_t(z)};
 }
 
@@ -79,7 +74,7 @@ float halton(uint32_t index, uint32_t dim, uint64_t seed) {
     constexpr uint32_t kCount = sizeof(kPrimes) / sizeof(kPrimes[0]);
     // Every dimension a stream draws from the sequence (and next2D's partner) has a base
     // of its own: a reused base 2 would be dimension 0 flipped by a fixed mask.
-    static_assert(kCount > Rng::kSequenceDimensions);
+    static_assert(kCount > kSequenceDimensions);
     const uint32_t base = kPrimes[dim % kCount];
     // Each digit position permutes the digits its own way (random digit scrambling): plain
     // radical inverses of neighbouring large bases run in step (i/41 against i/43), which
@@ -94,12 +89,18 @@ float halton(uint32_t index, uint32_t dim, uint64_t seed) {
         inverse +=
             double(permutationElement(i % base, base, uint32_t(hashSeed(dimSeed, digit)))) * scale;
     }
-    return std::min(float(inverse), 0x1.fffffep-1f);
+    return std::min(float(inverse), kOneMinusEpsilon);
+}
+
+/// The stratum of `n` that sample `s.index` visits: each round of n samples visits every
+/// stratum once, in an order of its own per dimension and round.
+uint32_t stratumOf(const SequenceState& s, uint32_t n) {
+    return permutationElement(s.index % n, n, seed32(s.seed, s.dim, s.index / n));
 }
 
 /// A uniform value of its own for (seed, a, b, c): the jitter inside a stratum.
 float hashUnit(uint64_t seed, uint64_t a, uint64_t b, uint64_t c) {
-    return toUnit(uint32_t(hashSeed(hashSeed(seed, a), b, c) >> 32));
+    return unitFloat(uint32_t(hashSeed(hashSeed(seed, a), b, c) >> 32));
 }
 
 }  // namespace
@@ -141,17 +142,15 @@ float sequence1D(const SequenceState& s) {
     switch (s.kind) {
         case SequenceKind::kSobol: {
             const DimensionSeeds d = dimensionSeeds(s.seed, s.dim);
-            return toUnit(sobol0(owenScramble(s.index, d.shuffle)) ^ d.scramble);
+            return unitFloat(sobol0(owenScramble(s.index, d.shuffle)) ^ d.scramble);
         }
         case SequenceKind::kHalton:
             return halton(s.index, s.dim, s.seed);
         case SequenceKind::kStratified: {
             const uint32_t n = uint32_t(s.xStrata) * s.yStrata;
-            const uint32_t round = s.index / n;
-            const uint32_t stratum =
-                permutationElement(s.index % n, n, seed32(s.seed, s.dim, round));
+            const uint32_t stratum = stratumOf(s, n);
             const float u = s.jitter ? hashUnit(s.seed, s.dim, s.index, 1) : 0.5f;
-            return std::min((float(stratum) + u) / float(n), 0x1.fffffep-1f);
+            return std::min((float(stratum) + u) / float(n), kOneMinusEpsilon);
         }
         case SequenceKind::kIndependent:
             break;
@@ -165,18 +164,16 @@ Vec2 sequence2D(const SequenceState& s) {
             // One shuffle for the pair, so its two dimensions stay one (0, 2)-sequence.
             const DimensionSeeds d = dimensionSeeds(s.seed, s.dim);
             const uint32_t index = owenScramble(s.index, d.shuffle);
-            return {toUnit(sobol0(index) ^ d.scramble),
-                    toUnit(sobol1(index) ^ dimensionSeeds(s.seed, s.dim + 1).scramble)};
+            return {unitFloat(sobol0(index) ^ d.scramble),
+                    unitFloat(sobol1(index) ^ dimensionSeeds(s.seed, s.dim + 1).scramble)};
         }
         case SequenceKind::kStratified: {
-            const uint32_t nx = s.xStrata, ny = s.yStrata, n = nx * ny;
-            const uint32_t round = s.index / n;
-            const uint32_t stratum =
-                permutationElement(s.index % n, n, seed32(s.seed, s.dim, round));
+            const uint32_t nx = s.xStrata, ny = s.yStrata;
+            const uint32_t stratum = stratumOf(s, nx * ny);
             const float ux = s.jitter ? hashUnit(s.seed, s.dim, s.index, 1) : 0.5f;
             const float uy = s.jitter ? hashUnit(s.seed, s.dim, s.index, 2) : 0.5f;
-            return {std::min((float(stratum % nx) + ux) / float(nx), 0x1.fffffep-1f),
-                    std::min((float(stratum / nx) + uy) / float(ny), 0x1.fffffep-1f)};
+            return {std::min((float(stratum % nx) + ux) / float(nx), kOneMinusEpsilon),
+                    std::min((float(stratum / nx) + uy) / float(ny), kOneMinusEpsilon)};
         }
         default: {
             SequenceState next = s;

@@ -19,6 +19,12 @@
 
 namespace viscache {
 
+/// Dimensions a sequence stream (Rng) draws from its sequence; later ones are PCG32's. They
+/// cover the camera sample and the first bounces, where stratification pays; deeper
+/// dimensions of a scrambled sequence integrate no better than random numbers, and each
+/// costs hashing.
+inline constexpr uint32_t kSequenceDimensions = 24;
+
 enum class SequenceKind : uint8_t { kIndependent, kSobol, kHalton, kStratified };
 
 /// Where a pixel's stream stands: the kind, the sample (pass) index, the next dimension.

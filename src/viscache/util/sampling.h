@@ -6,9 +6,6 @@
 
 namespace viscache {
 
-/// The largest float below 1: samples are kept in [0, 1).
-inline constexpr float kOneMinusEpsilon = 0x1.fffffep-1f;
-
 /// Uniform direction on the unit sphere.
 inline Vec3 sampleUniformSphere(Vec2 u) {
     float z = 1.0f - 2.0f * u.x;
