@@ -2,10 +2,9 @@
 
 #include <array>
 #include <cmath>
-#include <map>
-#include <mutex>
 
 #include "viscache/util/memory.h"
+#include "viscache/util/weak_cache.h"
 
 namespace viscache {
 
@@ -237,20 +236,8 @@ Color MipMap::lookup(Vec2 st, Vec2 dstdx, Vec2 dstdy, WrapMode wrap,
 std::shared_ptr<const MipMap> mipMapShared(const std::shared_ptr<const Image>& image) {
     // Keyed by the image: a MIP map holds its image, so the key cannot be reused while the
     // entry lives.
-    static std::mutex mutex;
-    static std::map<const Image*, std::weak_ptr<const MipMap>> cache;
-    {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (auto it = cache.find(image.get()); it != cache.end())
-            if (auto existing = it->second.lock()) return existing;
-    }
-    // Built outside the lock, as images are decoded (image_cache.cpp); the first stored wins.
-    auto made = std::make_shared<const MipMap>(image);
-    std::lock_guard<std::mutex> lock(mutex);
-    auto& slot = cache[image.get()];
-    if (auto existing = slot.lock()) return existing;
-    slot = made;
-    return made;
+    static WeakCache<const Image*, MipMap> cache;
+    return cache.get(image.get(), [&] { return std::make_shared<const MipMap>(image); });
 }
 
 }  // namespace viscache
