@@ -163,7 +163,7 @@ void EmbreeScene::shadingAt(uint32_t meshId, uint32_t primId, Vec2 bary, Vec3* n
         len = length(n);
     }
     *ns = len > 0.0f ? n / len : Vec3(0, 0, 1);
-    // pbrt's default parameterisation of a triangle without uvs: (0,0), (1,0), (1,1).
+    // Without uvs, kDefaultTriangleUvs (mesh.h) interpolated: b0 (0,0) + b1 (1,0) + b2 (1,1).
     *uv = mesh.uvs.empty() ? Vec2(b1 + b2, b2)
                            : mesh.uvs[idx[0]] * b0 + mesh.uvs[idx[1]] * b1 + mesh.uvs[idx[2]] * b2;
 }

@@ -28,8 +28,8 @@ const Film::PendingSample kNoSample = {Vec2(-1e30f, -1e30f), Color()};
 }  // namespace
 
 double filmBytes(int width, int height) {
-    constexpr double kPerPixel = sizeof(std::array<double, 3>) + sizeof(double) +
-                                 sizeof(uint32_t) + sizeof(Vec2) + 2 * sizeof(Color) + 3;
+    constexpr double kPerPixel = sizeof(std::array<double, 3>) + sizeof(double) + sizeof(uint32_t) +
+                                 sizeof(Vec2) + 2 * sizeof(Color) + 3;
     return double(width) * double(height) * kPerPixel;
 }
 
@@ -57,8 +57,7 @@ Film::Film(int width, int height, const PixelFilter& filter, FilterSampling samp
     const Vec2 r = filter.desc().radius;
     m_reachX = int(std::ceil(std::min(r.x, float(width) + 1.0f) - 0.5f));
     m_reachY = int(std::ceil(std::min(r.y, float(height) + 1.0f) - 0.5f));
-    m_reach = std::max(m_reachX, m_reachY);
-    if (m_reach > 0) m_pending.resize(size_t(width) * height, kNoSample);
+    if (m_reachX > 0 || m_reachY > 0) m_pending.resize(size_t(width) * height, kNoSample);
 }
 
 void Film::finishPass() {
@@ -84,7 +83,8 @@ void Film::finishPass() {
             m_weight[i] += weight;
         }
     });
-    // A pixel left without a sample next pass must not splat this one again.
+    // A pixel left without a sample next pass (its sample was NaN and discarded, say) must
+    // not splat this one again.
     std::fill(m_pending.begin(), m_pending.end(), kNoSample);
 }
 

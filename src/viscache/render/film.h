@@ -62,7 +62,7 @@ public:
     void addSample(int x, int y, const SamplePoint& point, Color value) {
         size_t i = size_t(y) * m_width + x;
         m_count[i] += 1;
-        if (m_sampling == FilterSampling::kSplat && m_reach > 0) {
+        if (!m_pending.empty()) {  // kSplat with a filter that reaches neighbours
             m_pending[i] = {point.raster, value};
             return;
         }
@@ -106,8 +106,9 @@ private:
     PixelFilter m_filter;
     FilterSampling m_sampling;
     /// Pixels on each side whose samples a pixel's filter can reach (kSplat).
-    int m_reachX = 0, m_reachY = 0, m_reach = 0;
-    std::vector<PendingSample> m_pending;      // kSplat with m_reach > 0: this pass's samples
+    int m_reachX = 0, m_reachY = 0;
+    /// kSplat with a reach beyond the pixel: this pass's samples (empty otherwise).
+    std::vector<PendingSample> m_pending;
     std::vector<std::array<double, 3>> m_sum;  // double: thousands of passes stay exact enough
     std::vector<double> m_weight;
     std::vector<uint32_t> m_count;

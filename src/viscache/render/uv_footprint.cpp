@@ -25,10 +25,8 @@ TexCoord uvFootprint(const Scene& scene, const SurfaceHit& hit, Vec3 origin, Vec
     const TriangleMesh& mesh = scene.meshes[hit.meshId];
     if (3 * size_t(hit.primId) + 2 >= mesh.indices.size()) return none;
     const uint32_t* idx = &mesh.indices[3 * size_t(hit.primId)];
-    // pbrt's parameterisation of a triangle without uvs: (0,0), (1,0), (1,1).
-    const Vec2 uv0 = mesh.uvs.empty() ? Vec2(0, 0) : mesh.uvs[idx[0]];
-    const Vec2 uv1 = mesh.uvs.empty() ? Vec2(1, 0) : mesh.uvs[idx[1]];
-    const Vec2 uv2 = mesh.uvs.empty() ? Vec2(1, 1) : mesh.uvs[idx[2]];
+    const Vec2 uv0 = mesh.cornerUv(idx, 0), uv1 = mesh.cornerUv(idx, 1),
+               uv2 = mesh.cornerUv(idx, 2);
     const Vec3 dp02 = mesh.positions[idx[0]] - mesh.positions[idx[2]];
     const Vec3 dp12 = mesh.positions[idx[1]] - mesh.positions[idx[2]];
     const Vec2 duv02 = uv0 - uv2, duv12 = uv1 - uv2;

@@ -29,13 +29,12 @@ void unweldDefaultUvs(TriangleMesh& m) {
     positions.reserve(3 * triangles);
     uvs.reserve(3 * triangles);
     if (!m.normals.empty()) normals.reserve(3 * triangles);
-    const Vec2 corner[3] = {Vec2(0, 0), Vec2(1, 0), Vec2(1, 1)};
     for (size_t t = 0; t < triangles; ++t)
         for (int k = 0; k < 3; ++k) {
             const uint32_t v = m.indices[3 * t + size_t(k)];
             positions.push_back(m.positions[v]);
             if (!m.normals.empty()) normals.push_back(m.normals[v]);
-            uvs.push_back(corner[k]);
+            uvs.push_back(kDefaultTriangleUvs[k]);
             m.indices[3 * t + size_t(k)] = uint32_t(3 * t + size_t(k));
         }
     m.positions.swap(positions);
