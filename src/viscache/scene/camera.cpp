@@ -14,6 +14,8 @@ PerspectiveCamera::PerspectiveCamera(const CameraDesc& desc, int width, int heig
     m_screenX = (aspect >= 1.0f ? aspect : 1.0f) * tanHalf;
     m_screenY = (aspect >= 1.0f ? 1.0f : 1.0f / aspect) * tanHalf;
     m_position = m_cameraToWorld.applyPoint(Vec3(0, 0, 0));
+    m_right = m_cameraToWorld.applyVector(Vec3(1, 0, 0));
+    m_up = m_cameraToWorld.applyVector(Vec3(0, 1, 0));
 }
 
 Ray PerspectiveCamera::generateRay(float px, float py) const {
@@ -27,12 +29,8 @@ Ray PerspectiveCamera::generateRay(float px, float py) const {
 
 void PerspectiveCamera::approximateNeighbours(Vec3 p, float spacing, Vec3 dirs[2]) const {
     const Vec3 d = normalize(p - m_position);
-    Vec3 across = m_cameraToWorld.applyVector(Vec3(1, 0, 0));
-    across = across - d * dot(across, d);
-    if (!(lengthSquared(across) > 1e-8f)) {
-        across = m_cameraToWorld.applyVector(Vec3(0, 1, 0));
-        across = across - d * dot(across, d);
-    }
+    Vec3 across = m_right - d * dot(m_right, d);
+    if (!(lengthSquared(across) > 1e-8f)) across = m_up - d * dot(m_up, d);
     const Vec3 u = normalize(across), v = cross(d, u);
     // One pixel spans 2 screenX / width at z = 1, the centre of the image.
     const float step = std::max(spacing, 0.125f) * 2.0f * m_screenX / float(m_width);

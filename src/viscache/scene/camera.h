@@ -44,6 +44,7 @@ private:
     int m_width, m_height;
     float m_screenX, m_screenY;  // half extents of the screen window at z = 1
     Vec3 m_position;
+    Vec3 m_right, m_up;  // the camera's x and y axes in the world, for approximateNeighbours
 };
 
 }  // namespace viscache

@@ -119,26 +119,27 @@ Color bilinearLookup(const Image& image, Vec2 st, WrapMode wrap) {
 }
 
 MipMap::MipMap(std::shared_ptr<const Image> image) : m_base(std::move(image)) {
-    // The levels above the first (a third of the image for square ones, as much again for a
-    // strip) and the half-resampled rows each level is built through.
+    // The sizes of the levels above the first, each half the one before (at least 1).
+    std::vector<std::pair<int, int>> sizes;
+    for (int w = m_base->width, h = m_base->height; w > 1 || h > 1;) {
+        w = std::max(1, w / 2);
+        h = std::max(1, h / 2);
+        sizes.emplace_back(w, h);
+    }
+    // Their texels (a third of the image for square ones, as much again for a strip) and the
+    // half-resampled rows each level is built through.
     double texels = 0, rows = 0;
-    for (double w = m_base->width, h = m_base->height; w > 1 || h > 1;) {
-        const double w2 = std::max(1.0, std::floor(w / 2)), h2 = std::max(1.0, std::floor(h / 2));
-        texels += w2 * h2;
-        rows = std::max(rows, w2 * h);
-        w = w2;
-        h = h2;
+    int previousHeight = m_base->height;
+    for (const auto& [w, h] : sizes) {
+        texels += double(w) * h;
+        rows = std::max(rows, double(w) * previousHeight);
+        previousHeight = h;
     }
     requireMemory((texels + rows) * sizeof(Color), "the MIP levels of an image of " +
                                                        std::to_string(m_base->width) + "x" +
                                                        std::to_string(m_base->height) + " pixels");
     m_levels.emplace_back();
-    int w = m_base->width, h = m_base->height;
-    while (w > 1 || h > 1) {
-        w = std::max(1, w / 2);
-        h = std::max(1, h / 2);
-        m_levels.push_back(downsample(level(levels() - 1), w, h));
-    }
+    for (const auto& [w, h] : sizes) m_levels.push_back(downsample(level(levels() - 1), w, h));
 }
 
 Color MipMap::trilinear(Vec2 st, float width, WrapMode wrap) const {

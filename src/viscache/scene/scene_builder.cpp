@@ -176,15 +176,16 @@ void SceneBuilder::sampler(const std::string& type, const ParamSet& params,
     int spp = params.getInt("pixelsamples", m_scene.pixelSamples);
     if (d.type == SamplerType::kStratified) {
         // pbrt-v3's stratified sampler takes x by y strata, and that many samples.
-        d.xSamples = params.getInt("xsamples", 4);
-        d.ySamples = params.getInt("ysamples", 4);
-        d.jitter = params.getBool("jitter", true);
-        for (const char* axis : {"xsamples", "ysamples"}) {
-            const int n = std::string(axis) == "xsamples" ? d.xSamples : d.ySamples;
+        auto strata = [&](const char* axis) {
+            const int n = params.getInt(axis, 4);
             if (n < 1 || n > 4096)
                 throw Error(params.find(axis)->location,
                             fmt::format("{} must be between 1 and 4096, got {}", axis, n));
-        }
+            return n;
+        };
+        d.xSamples = strata("xsamples");
+        d.ySamples = strata("ysamples");
+        d.jitter = params.getBool("jitter", true);
         spp = d.xSamples * d.ySamples;
     }
     if (spp <= 0)
