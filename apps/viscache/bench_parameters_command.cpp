@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cache_measurements.h"
+#include "cache_options.h"
 #include "commands.h"
 #include "json_report.h"
 #include "scene_options.h"
@@ -131,11 +132,11 @@ void addBenchParametersCommand(CLI::App& bench, int& exitCode) {
     cmd->add_option("--json", o->json, "Write the report here (default: standard output)");
     cmd->add_option("--records", o->records, "Comma-separated record counts")
         ->delimiter(',')
-        ->check(CLI::Range(1u, 10000000u))
+        ->check(CLI::Range(1u, kMaxRecordsOption))
         ->capture_default_str();
     cmd->add_option("--map-res", o->mapResolutions, "Comma-separated map resolutions R (R x R)")
         ->delimiter(',')
-        ->check(CLI::Range(8, 1024))
+        ->check(CLI::Range(kMinMapResolutionOption, kMaxMapResolutionOption))
         ->capture_default_str();
     cmd->add_option("--steps", o->steps, "Refinement steps timed per cache")
         ->check(CLI::Range(0, 1000000))

@@ -106,9 +106,9 @@ int runBenchScaling(const BenchScalingOptions& o) {
         const nlohmann::json t = readJson(throughputJson), ir = readJson(irJson);
         nlohmann::json level = {{"subdivide", k},
                                 {"peak_rss_bytes", std::max(peakThroughput, peakIr)}};
-        for (const char* key : {"triangles", "bvh_build_s", "bvh_bytes", "embree_mrays_s",
-                                "cache_snap_mrays_s", "ratio_snap", "cache_snap_paper_mrays_s",
-                                "ratio_snap_paper", "lookup_ns"})
+        for (const char* key :
+             {"triangles", "bvh_build_s", "bvh_bytes", "embree_mrays_s", "cache_snap_mrays_s",
+              "ratio_snap", "cache_snap_paper_mrays_s", "ratio_snap_paper", "lookup_ns"})
             level[key] = t.at(key);
         for (const char* key :
              {"frame_ms_exact", "frame_ms_shadowmap", "frame_ms_cache", "frame_ms_all_visible",
@@ -140,11 +140,8 @@ void addBenchScalingCommand(CLI::App& bench, int& exitCode) {
     cmd->add_option("--frames", o->frames, "bench ir: frames per mode")->capture_default_str();
     cmd->add_option("--reference-frames", o->referenceFrames, "bench ir: frames of its reference")
         ->capture_default_str();
-    cmd->add_flag("--quiet,-q", o->common.quiet, "No progress or information output");
-    cmd->add_flag("--ignore-missing", o->common.ignoreMissing,
-                  "Warn about absent referenced files instead of failing");
-    cmd->add_option("--threads", o->common.threads, "Worker threads (default: all cores)")
-        ->check(CLI::Range(0, 4096));
+    // Its own --subdivide is the list of levels.
+    addCommonOptions(*cmd, o->common, /*withSubdivide=*/false);
     cmd->callback([o, &exitCode] { exitCode = runBenchScaling(*o); });
 }
 

@@ -9,12 +9,12 @@ namespace viscache::cli {
 
 void addCacheOptions(CLI::App& cmd, CacheOptions& o) {
     auto* records = cmd.add_option("--records", o.records, "Cache capacity in records (default 4000)")
-                        ->check(CLI::Range(1u, 10000000u));
+                        ->check(CLI::Range(1u, kMaxRecordsOption));
     cmd.add_option("--cache-memory", o.memory,
                    "Cache capacity as a memory budget in bytes (K, M, G suffixes: 1024-based)")
         ->excludes(records);
     cmd.add_option("--map-res", o.mapResolution, "Paraboloid map resolution R (R x R texels)")
-        ->check(CLI::Range(8, 1024))
+        ->check(CLI::Range(kMinMapResolutionOption, kMaxMapResolutionOption))
         ->capture_default_str();
     cmd.add_option("--alpha", o.alpha, "Importance weight of correlation against utility")
         ->check(CLI::Range(0.0f, 1.0f))

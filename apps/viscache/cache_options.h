@@ -8,6 +8,10 @@
 
 namespace viscache::cli {
 
+/// The ranges --records, --map-res and --alpha accept (and bench parameters' lists).
+inline constexpr uint32_t kMaxRecordsOption = 10000000;
+inline constexpr int kMinMapResolutionOption = 8, kMaxMapResolutionOption = 1024;
+
 struct CacheOptions {
     uint32_t records = 0;    ///< --records (0: from --cache-memory, else 4000)
     std::string memory;      ///< --cache-memory BYTES with K/M/G suffixes

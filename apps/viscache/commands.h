@@ -36,8 +36,9 @@ struct CommonOptions {
     int threads = 0;  ///< 0: all cores
     int subdivide = 0;  ///< --subdivide K: each triangle split into 4^K
 };
-/// Adds --quiet, --ignore-missing, --threads and --subdivide to `cmd`.
-void addCommonOptions(CLI::App& cmd, CommonOptions& options);
+/// Adds --quiet, --ignore-missing, --threads and (`withSubdivide`) --subdivide to `cmd`; a
+/// command with a list of levels of its own leaves --subdivide out.
+void addCommonOptions(CLI::App& cmd, CommonOptions& options, bool withSubdivide = true);
 /// Applies --quiet and --threads (the returned object limits oneTBB while it lives).
 std::shared_ptr<void> applyCommonOptions(const CommonOptions& options);
 

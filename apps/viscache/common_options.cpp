@@ -5,13 +5,14 @@
 
 namespace viscache::cli {
 
-void addCommonOptions(CLI::App& cmd, CommonOptions& options) {
+void addCommonOptions(CLI::App& cmd, CommonOptions& options, bool withSubdivide) {
     cmd.add_flag("--quiet,-q", options.quiet, "No progress or information output");
     cmd.add_flag("--ignore-missing", options.ignoreMissing,
                  "Warn about absent referenced files instead of failing: missing meshes are "
                  "skipped, missing textures become constants");
     cmd.add_option("--threads", options.threads, "Worker threads (default: all cores)")
         ->check(CLI::Range(0, 4096));
+    if (!withSubdivide) return;
     cmd.add_option("--subdivide", options.subdivide,
                    "Split every triangle into 4^K by its edge midpoints (the same surfaces, "
                    "more triangles)")
