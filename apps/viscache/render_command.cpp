@@ -18,6 +18,7 @@
 #include "viscache/render/integrator_factory.h"
 #include "viscache/render/path_tracer.h"
 #include "viscache/render/progressive.h"
+#include "viscache/render/render_metadata.h"
 #include "viscache/scene/camera_path.h"
 #include "viscache/util/error.h"
 #include "viscache/util/log.h"
@@ -54,10 +55,7 @@ struct RenderOptions {
 };
 
 LookupMode parseLookup(const std::string& s) {
-    if (s == "snap") return LookupMode::kSnap;
-    if (s == "snap-paper") return LookupMode::kSnapPaper;
-    if (s == "march") return LookupMode::kMarch;
-    if (s == "oracle") return LookupMode::kOracle;
+    if (std::optional<LookupMode> mode = parseLookupMode(s)) return *mode;
     throw Error("--lookup " + s + ": expected snap, snap-paper, march or oracle");
 }
 
@@ -146,21 +144,10 @@ int runRender(const RenderOptions& o) {
     Film film(width, height, pixelFilterFor(setup->scene, o.filter), o.filterSampling);
     RenderStats stats = renderProgressive(integrator, film, progressive, &stop);
 
-    ImageMetadata meta = {
-        {"viscache:integrator", integrator.name()},
-        {"viscache:scene", scene.source},
-        {"viscache:spp", std::to_string(film.samplesPerPixel())},
-        {"viscache:passes", std::to_string(stats.passes)},
-        {"viscache:render_time_s", fmt::format("{:.3f}", stats.seconds)},
-        {"viscache:seed", std::to_string(o.seed)},
-        {"viscache:max_depth", std::to_string(settings.maxDepth)},
-        {"viscache:filter", fmt::format("{} {}x{} {}", toString(film.filter().desc().type),
-                                        film.filter().desc().radius.x,
-                                        film.filter().desc().radius.y,
-                                        toString(film.sampling()))},
-        {"viscache:sampler", sampler.name},
-        {"viscache:interrupted", stats.interrupted ? "true" : "false"},
-    };
+    const ImageMetadata meta = renderMetadata(
+        scene, film,
+        {integrator.name(), stats.passes, stats.seconds, o.seed, settings.maxDepth, sampler,
+         stats.interrupted});
     if (cache && !o.saveCache.empty()) saveCache(*cache, scene, o.saveCache);
     Image image = film.toImage();
     writeImage(image, exrPath, meta);

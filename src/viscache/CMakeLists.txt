@@ -75,6 +75,7 @@ add_library(viscache_lib
     render/film.cpp
     render/scene_setup.cpp
     render/progressive.cpp
+    render/render_metadata.cpp
     render/path_tracer.cpp
     render/uv_footprint.cpp
     render/visibility.cpp
@@ -89,6 +90,7 @@ add_library(viscache_lib
     render/ir_lanes.cpp
     render/record_answers.cpp
     # analysis
+    analysis/cache_view.cpp
     analysis/image_metrics.cpp
     analysis/ray_workload.cpp
     # api: the installed, stable interface (api/viscache.h)

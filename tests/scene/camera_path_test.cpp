@@ -27,6 +27,19 @@ TEST(CameraPath, ParsesKeyframesAndPicksTheOneInEffect) {
     EXPECT_NEAR(r.dir.z, -1.0f, 1e-5f);
 }
 
+TEST(CameraPath, MirroredFlipsTheImagesXAxisAsPbrtsScale) {
+    auto path = parseCameraPath("0 0 1 5 0 1 0 0 1 0 40\n1 0 1 5 0 1 0 0 1 0 40 mirrored\n", "p.txt");
+    ASSERT_EQ(path.size(), 2u);
+    EXPECT_FALSE(path[0].mirrored);
+    EXPECT_TRUE(path[1].mirrored);
+    EXPECT_FALSE(path[0].camera().cameraToWorld.swapsHandedness());
+    EXPECT_TRUE(path[1].camera().cameraToWorld.swapsHandedness());
+    // The same view, left and right swapped.
+    PerspectiveCamera plain(path[0].camera(), 10, 10), mirrored(path[1].camera(), 10, 10);
+    const Ray a = plain.generateRay(1, 4), b = mirrored.generateRay(9, 4);
+    EXPECT_LT(length(a.dir - b.dir), 1e-5f);
+}
+
 TEST(CameraPath, MalformedLinesNameTheFileAndLine) {
     auto message = [](const std::string& text) {
         try {
@@ -38,6 +51,7 @@ TEST(CameraPath, MalformedLinesNameTheFileAndLine) {
     };
     EXPECT_THAT(message("0 0 1 5 0 1 0 0 1 0\n"), HasSubstr("cam.txt:1: expected PASS"));
     EXPECT_THAT(message("0 0 1 5 0 1 0 0 1 0 40 7\n"), HasSubstr("cam.txt:1: unexpected '7'"));
+    EXPECT_THAT(message("0 0 1 5 0 1 0 0 1 0 40 mirrored x\n"), HasSubstr("cam.txt:1: unexpected 'x' after 'mirrored'"));
     EXPECT_THAT(message("4 0 1 5 0 1 0 0 1 0 40\n2 0 1 5 0 1 0 0 1 0 40\n"),
                 HasSubstr("cam.txt:2: keyframes must be in increasing pass order"));
     EXPECT_THAT(message("0 0 1 5 0 1 5 0 1 0 40\n"), HasSubstr("cam.txt:1: eye and look-at coincide"));

@@ -8,6 +8,14 @@
 
 namespace viscache {
 
+std::optional<LookupMode> parseLookupMode(const std::string& name) {
+    if (name == "snap") return LookupMode::kSnap;
+    if (name == "snap-paper") return LookupMode::kSnapPaper;
+    if (name == "march") return LookupMode::kMarch;
+    if (name == "oracle") return LookupMode::kOracle;
+    return std::nullopt;
+}
+
 PathExtender::PathExtender(const EmbreeScene& accel, const VisibilityCache& cache,
                            const RecordGrid& grid)
     : m_accel(accel), m_cache(cache), m_grid(grid) {

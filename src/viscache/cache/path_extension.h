@@ -3,6 +3,8 @@
 // is read from a cache record's map instead of being found by tracing a ray through the BVH.
 
 #include <cstdint>
+#include <optional>
+#include <string>
 
 #include "viscache/accel/embree_scene.h"
 #include "viscache/cache/query.h"
@@ -20,6 +22,9 @@ enum class LookupMode {
     kMarch,      ///< march the true ray from x through the record's distance height field
     kOracle,     ///< an exact Embree ray (separates the cache's bias from integrator bugs)
 };
+
+/// "snap", "snap-paper", "march" or "oracle"; nullopt for any other name.
+std::optional<LookupMode> parseLookupMode(const std::string& name);
 
 /// The next path vertex as the cache reports it: the surface, and the record that found it.
 /// A vertex read from a texel knows its mesh but not its triangle (primId kInvalidId), and

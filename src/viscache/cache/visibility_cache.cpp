@@ -14,11 +14,15 @@ namespace {
 
 /// `config`, once its capacity is known to fit in memory: checked before the first member
 /// (the record index) allocates anything from it.
+void checkAlpha(float alpha) {
+    if (!(alpha >= 0.0f && alpha <= 1.0f))
+        throw Error("the visibility cache's alpha must be between 0 and 1, got " +
+                    std::to_string(alpha));
+}
+
 const CacheConfig& checkedConfig(const CacheConfig& config) {
     if (config.capacity == 0) throw Error("the visibility cache needs a capacity of at least 1");
-    if (!(config.alpha >= 0.0f && config.alpha <= 1.0f))
-        throw Error("the visibility cache's alpha must be between 0 and 1, got " +
-                    std::to_string(config.alpha));
+    checkAlpha(config.alpha);
     const double perRecord = double(VisibilityCache::bytesPerRecord(config.mapResolution));
     requireMemory(perRecord * config.capacity,
                   "a visibility cache of " + std::to_string(config.capacity) +
@@ -27,6 +31,11 @@ const CacheConfig& checkedConfig(const CacheConfig& config) {
 }
 
 }  // namespace
+
+void VisibilityCache::setAlpha(float alpha) {
+    checkAlpha(alpha);
+    m_config.alpha = alpha;
+}
 
 VisibilityCache::VisibilityCache(const CacheConfig& config)
     : m_config(checkedConfig(config)),

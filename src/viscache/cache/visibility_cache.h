@@ -38,6 +38,9 @@ public:
     size_t bytes() const;
 
     const CacheConfig& config() const { return m_config; }
+    /// Changes the importance weight alpha (SPEC 5) for the next refinement steps; Error
+    /// outside [0, 1].
+    void setAlpha(float alpha);
     const MapLayout& layout() const { return m_layout; }
     uint32_t capacity() const { return m_config.capacity; }
     /// Number of live records.

@@ -42,6 +42,7 @@ public:
         m_tracer.sampleBatch(raster, count, rngs, out);
     }
     std::string name() const override { return "cache-path"; }
+    const FrameRefinement* refinement() const override { return &m_refinement; }
 
     /// Seconds spent refining so far (to keep it a small share of the render).
     double refineSeconds() const { return m_refinement.seconds(); }

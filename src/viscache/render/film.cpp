@@ -117,6 +117,17 @@ float linearToSrgb(float v) {
     return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
 }
 
+void writeDisplayImage(const std::string& path, int width, int height, int channels,
+                       const uint8_t* pixels) {
+    auto out = OIIO::ImageOutput::create(path);
+    if (!out) throw Error(path + ": cannot write image: " + OIIO::geterror());
+    OIIO::ImageSpec spec(width, height, channels, OIIO::TypeDesc::UINT8);
+    spec.attribute("oiio:ColorSpace", "sRGB");
+    if (!out->open(path, spec)) throw Error(path + ": cannot write image: " + out->geterror());
+    if (!out->write_image(OIIO::TypeDesc::UINT8, pixels) || !out->close())
+        throw Error(path + ": writing the image failed: " + out->geterror());
+}
+
 void writeImage(const Image& image, const std::string& path, const ImageMetadata& metadata) {
     auto out = OIIO::ImageOutput::create(path);
     if (!out) throw Error(path + ": cannot write image: " + OIIO::geterror());

@@ -135,5 +135,10 @@ ImageMetadata readImageMetadata(const std::string& path);
 
 /// sRGB transfer function (linear [0,1] -> encoded [0,1]).
 float linearToSrgb(float v);
+/// Writes 8-bit pixels as they are (already display-encoded: a window's screenshot) to `path`
+/// (PNG or any 8-bit format OpenImageIO writes): `channels` bytes a pixel, row by row from
+/// the top. Error naming the file when it cannot.
+void writeDisplayImage(const std::string& path, int width, int height, int channels,
+                       const uint8_t* pixels);
 
 }  // namespace viscache

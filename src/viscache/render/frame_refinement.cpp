@@ -12,6 +12,8 @@ double FrameRefinement::refine(int pass, int steps) {
     if (steps <= 0) return 0.0;
     for (int s = 0; s < steps; ++s) {
         StepResult r = m_refiner.step();
+        m_lastImportance = r.importance;
+        if (r.added != kInvalidId) ++m_recordsMoved;
         // The grid copies record positions: refresh the cells around what moved.
         if (r.removed != kInvalidId) m_grid.updateAround(m_cache, r.removedAt);
         if (r.added != kInvalidId) m_grid.updateAround(m_cache, m_cache.record(r.added).p);

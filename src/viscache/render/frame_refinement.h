@@ -34,6 +34,12 @@ public:
     double stepSeconds() const { return m_stepSeconds; }
     /// Seconds spent in refine() so far.
     double seconds() const { return m_seconds; }
+    /// Records placed by refine() so far (each step that placed one moved a record, or
+    /// added one below capacity).
+    uint64_t recordsMoved() const { return m_recordsMoved; }
+    /// Gamma over the records before the last step (its variance is the paper's Figure 5);
+    /// all zero before the first step.
+    const ImportanceSummary& lastImportance() const { return m_lastImportance; }
 
 private:
     VisibilityCache& m_cache;
@@ -42,6 +48,8 @@ private:
     float m_utilityDecay;
     double m_stepSeconds = 2e-3;
     double m_seconds = 0;
+    uint64_t m_recordsMoved = 0;
+    ImportanceSummary m_lastImportance;
 };
 
 }  // namespace viscache

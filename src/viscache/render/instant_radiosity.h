@@ -96,6 +96,7 @@ public:
     /// One pixel against the current frame's VPLs (the same kernel, a tile of one pixel).
     Color samplePixel(float px, float py, Rng& rng) const override;
     std::string name() const override { return "ir"; }
+    const FrameRefinement* refinement() const override { return m_refinement.get(); }
 
     const InstantRadiositySettings& settings() const { return m_settings; }
     /// Phase times summed over the frames rendered so far.

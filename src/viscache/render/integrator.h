@@ -12,6 +12,7 @@
 namespace viscache {
 
 class Film;
+class FrameRefinement;
 
 /// Estimates radiance for camera samples. `samplePixel` is called concurrently from many
 /// threads and must not modify shared state except through atomics.
@@ -44,6 +45,9 @@ public:
     virtual void sampleBatch(const Vec2* raster, size_t count, Rng* rngs, Color* out) const {
         for (size_t i = 0; i < count; ++i) out[i] = samplePixel(raster[i].x, raster[i].y, rngs[i]);
     }
+    /// The cache refinement it runs between passes, or null (no cache, or one it does not
+    /// refine): what a viewer shows of it.
+    virtual const FrameRefinement* refinement() const { return nullptr; }
     /// Name for messages and metadata ("path", ...).
     virtual std::string name() const = 0;
 };

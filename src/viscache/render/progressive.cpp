@@ -45,6 +45,8 @@ RenderStats renderProgressive(Integrator& integrator, Film& film,
             tbb::parallel_for(
                 tbb::blocked_range2d<int>(0, height, tile, 0, width, tile),
                 [&](const tbb::blocked_range2d<int>& r) {
+                    if (settings.abandon && settings.abandon->load(std::memory_order_relaxed))
+                        return;
                     // The tile's samples go to the integrator as one batch; the arrays
                     // live on the thread, so tiles after the first allocate nothing.
                     static thread_local std::vector<Vec2> raster;
@@ -76,6 +78,11 @@ RenderStats renderProgressive(Integrator& integrator, Film& film,
                         }
                 });
         }
+        if (settings.abandon && settings.abandon->load()) {
+            integrator.endPass(pass);
+            stats.abandoned = true;
+            break;
+        }
         film.finishPass();
         integrator.endPass(pass);
         lastPassSeconds = elapsed() - passStart;
@@ -87,6 +94,39 @@ RenderStats renderProgressive(Integrator& integrator, Film& film,
     stats.seconds = elapsed();
     stats.nonFinite = nonFinite.load();
     return stats;
+}
+
+bool renderPreview(const Integrator& integrator, int width, int height, int block, uint64_t seed,
+                   Image* image, const std::atomic<bool>* abandon) {
+    image->width = width;
+    image->height = height;
+    image->pixels.assign(size_t(width) * height, Color());
+    const int bw = (width + block - 1) / block, bh = (height + block - 1) / block;
+    // The preview's own streams: seeded apart from every pass's (the top bit of the pass).
+    const SamplerDesc random{SamplerType::kRandom, "random"};
+    tbb::parallel_for(tbb::blocked_range2d<int>(0, bh, 8, 0, bw, 8), [&](const tbb::blocked_range2d<int>& r) {
+        if (abandon && abandon->load(std::memory_order_relaxed)) return;
+        std::vector<Vec2> raster;
+        std::vector<Rng> rngs;
+        for (int by = r.rows().begin(); by < r.rows().end(); ++by)
+            for (int bx = r.cols().begin(); bx < r.cols().end(); ++bx) {
+                rngs.push_back(pixelStream(random, seed, uint64_t(by) * bw + bx, 0x80000000u));
+                const Vec2 u = rngs.back().next2D();
+                raster.push_back(Vec2(std::min(float(bx * block) + u.x * float(block), float(width) - 0.5f),
+                                      std::min(float(by * block) + u.y * float(block), float(height) - 0.5f)));
+            }
+        std::vector<Color> colors(raster.size());
+        integrator.sampleBatch(raster.data(), raster.size(), rngs.data(), colors.data());
+        size_t i = 0;
+        for (int by = r.rows().begin(); by < r.rows().end(); ++by)
+            for (int bx = r.cols().begin(); bx < r.cols().end(); ++bx, ++i) {
+                const Color c = colors[i].isFinite() ? colors[i] : Color();
+                for (int y = by * block; y < std::min(height, (by + 1) * block); ++y)
+                    for (int x = bx * block; x < std::min(width, (bx + 1) * block); ++x)
+                        image->at(x, y) = c;
+            }
+    });
+    return !(abandon && abandon->load());
 }
 
 }  // namespace viscache

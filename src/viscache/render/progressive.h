@@ -27,6 +27,11 @@ struct ProgressiveSettings {
     /// Called before each pass, before the integrator's beginPass (a moving camera restarts
     /// the film here). May be empty.
     std::function<void(int pass, Film& film)> beforePass;
+    /// A pass under way is given up when this (may be null) becomes true: its remaining
+    /// tiles are skipped and the call returns with RenderStats::abandoned. The film then
+    /// holds part of a pass and must be cleared before it is used again (`view` restarts
+    /// when the camera moves, without waiting for the pass to end).
+    const std::atomic<bool>* abandon = nullptr;
 };
 
 /// What a render did.
@@ -34,6 +39,7 @@ struct RenderStats {
     int passes = 0;            ///< passes completed by this call = samples per pixel added
     double seconds = 0.0;      ///< wall time of the passes
     bool interrupted = false;  ///< stopped by a stop request (SIGINT/SIGTERM)
+    bool abandoned = false;    ///< a pass was given up (ProgressiveSettings::abandon)
     uint64_t nonFinite = 0;    ///< samples discarded because they were NaN or infinite
 };
 
@@ -42,5 +48,14 @@ struct RenderStats {
 RenderStats renderProgressive(Integrator& integrator, Film& film,
                               const ProgressiveSettings& settings,
                               const std::atomic<bool>* stop = nullptr);
+
+/// A quick look at the image before its first pass: one sample for each `block` x `block`
+/// pixels (at a random point of the block), spread over the block, into `image` (width x
+/// height, the integrator's raster). Not an estimate to accumulate: `view` shows it after a
+/// camera move while the first pass renders. For integrators that take samples one by one
+/// (sampleBatch; not those that shade whole frames in renderPass). False when `abandon` (may
+/// be null) became true before it finished.
+bool renderPreview(const Integrator& integrator, int width, int height, int block, uint64_t seed,
+                   Image* image, const std::atomic<bool>* abandon = nullptr);
 
 }  // namespace viscache

@@ -11,6 +11,8 @@ namespace viscache {
 CameraDesc CameraKeyframe::camera() const {
     CameraDesc desc;
     desc.cameraToWorld = Transform::lookAt(eye, target, up).inverse();
+    // pbrt's `Scale -1 1 1` before `LookAt`: the world-to-camera transform mirrored in x.
+    if (mirrored) desc.cameraToWorld = desc.cameraToWorld * Transform::scale(Vec3(-1, 1, 1));
     desc.fovDegrees = fovDegrees;
     return desc;
 }
@@ -29,7 +31,12 @@ std::vector<CameraKeyframe> parseCameraPath(const std::string& text, const std::
               k.target.z >> k.up.x >> k.up.y >> k.up.z >> k.fovDegrees))
             throw Error(where, "expected PASS, eye (3 numbers), look-at (3), up (3) and fov");
         std::string extra;
-        if (in >> extra) throw Error(where, "unexpected '" + extra + "' after the fov");
+        if (in >> extra) {
+            if (extra != "mirrored")
+                throw Error(where, "unexpected '" + extra + "' after the fov (expected nothing or 'mirrored')");
+            k.mirrored = true;
+            if (in >> extra) throw Error(where, "unexpected '" + extra + "' after 'mirrored'");
+        }
         if (k.pass < 0) throw Error(where, "the pass index must not be negative");
         if (!path.empty() && k.pass <= path.back().pass)
             throw Error(where, "keyframes must be in increasing pass order");
