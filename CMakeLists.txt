@@ -18,6 +18,8 @@ option(VISCACHE_SANITIZE
     "Instrument everything with AddressSanitizer + UndefinedBehaviorSanitizer (scripts/sanitize.sh)" OFF)
 option(VISCACHE_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang; scripts/fuzz.sh)" OFF)
 option(VISCACHE_BUILD_PYTHON "Build the Python module (build/python; needs pybind11-dev)" ON)
+option(VISCACHE_BUILD_VIEWER
+    "Build `viscache view` (needs libglfw3-dev, libepoxy-dev, libimgui-dev, libstb-dev)" ON)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -40,6 +42,16 @@ find_package(Threads REQUIRED)
 # SIMD kernels with runtime dispatch: compiled for every x86-64 target, the best one picked
 # on the user's CPU, so the portable default build runs AVX2 or AVX-512 code where it can.
 find_package(hwy REQUIRED)
+if(VISCACHE_BUILD_VIEWER)
+    # Debian's libimgui-dev is a static library with the GLFW and OpenGL 3 backends; its
+    # pkg-config file brings stb.
+    pkg_check_modules(VIEWER_GUI IMPORTED_TARGET glfw3 epoxy imgui)
+    if(NOT VIEWER_GUI_FOUND)
+        message(FATAL_ERROR "viscache view needs libglfw3-dev, libepoxy-dev, libimgui-dev and "
+            "libstb-dev (scripts/install-deps.sh installs them); configure with "
+            "-DVISCACHE_BUILD_VIEWER=OFF to build everything else without it")
+    endif()
+endif()
 
 add_compile_options(-Wall -Wextra)
 # Math functions need not set errno (nothing reads it): lets sqrt and friends vectorise.
@@ -64,6 +76,7 @@ if(VISCACHE_FUZZ)
 endif()
 
 add_subdirectory(src/viscache)
+add_subdirectory(apps/viewer)
 add_subdirectory(apps/viscache)
 if(VISCACHE_BUILD_PYTHON)
     add_subdirectory(python)

@@ -17,6 +17,8 @@ packages=(
     clang libclang-rt-14-dev  # clang++ and libFuzzer + its sanitizer runtimes (scripts/fuzz.sh)
     python3-matplotlib     # scripts/plot_bench.py: the benches' plots
     pybind11-dev python3-dev python3-numpy python3-pytest  # the Python module and its tests
+    libglfw3-dev libepoxy-dev libimgui-dev libstb-dev  # viscache view: window, OpenGL, panel
+    xvfb xauth libgl1-mesa-dri  # the viewer's scripted test: a virtual display, Mesa's llvmpipe
 )
 
 sudo_cmd=()

@@ -58,11 +58,15 @@ add_executable(viscache_tests
     render/instant_radiosity_test.cpp
     # analysis
     analysis/image_metrics_test.cpp
+    analysis/cache_view_test.cpp
+    # apps/viewer: what `view` does without a window
+    viewer/fly_camera_test.cpp
+    viewer/view_script_test.cpp
     # apps: the real program on bad input and signals
     apps/bad_input_test.cpp
     apps/interrupt_test.cpp
 )
-target_link_libraries(viscache_tests PRIVATE viscache_lib GTest::gtest_main GTest::gmock)
+target_link_libraries(viscache_tests PRIVATE viscache_lib viscache_viewer_core GTest::gtest_main GTest::gmock)
 target_include_directories(viscache_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(viscache_tests PRIVATE
     VISCACHE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -169,6 +173,21 @@ add_test(NAME plot_bench_draws_scaling_and_parameters
         grep -q 'draws parameters, scaling' \"$d/err\""
         $<TARGET_FILE:viscache> ${CMAKE_CURRENT_BINARY_DIR} ${PROJECT_SOURCE_DIR}/scripts/plot_bench.py)
 set_tests_properties(plot_bench_draws_scaling_and_parameters PROPERTIES LABELS fast)
+
+# `viscache view --script` in a real window, on a virtual display (Xvfb and Mesa's llvmpipe,
+# from scripts/install-deps.sh), its screenshots checked.
+if(VISCACHE_BUILD_VIEWER)
+    add_test(NAME viewer_script_runs_in_a_window
+        COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/view_window_test.sh $<TARGET_FILE:viscache>
+                ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/view_window)
+    set_tests_properties(viewer_script_runs_in_a_window PROPERTIES LABELS fast TIMEOUT 300)
+endif()
+# Without a display, `view` says so in one line and exits with status 1.
+add_test(NAME cli_view_without_a_display_says_so
+    COMMAND sh -c "out=$(env -u DISPLAY -u WAYLAND_DISPLAY \"$0\" view 2>&1); status=$?; echo \"$out\"
+        test $status -eq 1 && test $(echo \"$out\" | wc -l) -eq 1 && echo \"$out\" | grep -q 'no display'"
+        $<TARGET_FILE:viscache>)
+set_tests_properties(cli_view_without_a_display_says_so PROPERTIES LABELS fast)
 
 # The installed package: examples/consumer built against it (find_package and pkg-config),
 # leaving its figures for the Python tests. Not in instrumented builds: the example is

@@ -17,6 +17,13 @@ add_executable(viscache
     bench_scaling_command.cpp
     bench_parameters_command.cpp
     json_report.cpp
+    view_command.cpp
 )
 target_link_libraries(viscache PRIVATE viscache_lib CLI11::CLI11)
+if(VISCACHE_BUILD_VIEWER)
+    target_link_libraries(viscache PRIVATE viscache_viewer)
+    target_compile_definitions(viscache PRIVATE VISCACHE_HAVE_VIEWER=1)
+else()
+    target_link_libraries(viscache PRIVATE viscache_viewer_core)
+endif()
 target_compile_definitions(viscache PRIVATE VISCACHE_VERSION="${PROJECT_VERSION}")

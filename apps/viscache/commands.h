@@ -28,6 +28,8 @@ void addBenchScalingCommand(CLI::App& bench, int& exitCode);
 void addBenchParametersCommand(CLI::App& bench, int& exitCode);
 void addCacheCommand(CLI::App& app, int& exitCode);
 void addCompareCommand(CLI::App& app, int& exitCode);
+/// `view`: the progressive renderer in a window (a build without the viewer says so).
+void addViewCommand(CLI::App& app, int& exitCode);
 
 /// Options every scene-taking command shares.
 struct CommonOptions {

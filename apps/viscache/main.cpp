@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
     viscache::cli::addBenchCommand(app, exitCode);
     viscache::cli::addCompareCommand(app, exitCode);
     viscache::cli::addCacheCommand(app, exitCode);
+    viscache::cli::addViewCommand(app, exitCode);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
