@@ -28,7 +28,7 @@ struct Texture {
 /// The panel's column at the window's left; the image fills the rest.
 inline constexpr float kPanelWidth = 330.0f;
 /// The window is at least this tall, so the panel fits beside a wide, flat image.
-inline constexpr int kMinWindowHeight = 560;
+inline constexpr int kMinWindowHeight = 720;
 
 class ViewerApp : public ScriptHost {
 public:

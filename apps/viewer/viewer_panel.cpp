@@ -102,8 +102,8 @@ void ViewerApp::drawPanel() {
     }
     if (m_picked.valid &&
         ImGui::CollapsingHeader("Picked record", ImGuiTreeNodeFlags_DefaultOpen)) {
-        ImGui::Text("slot %u  gamma %.3f  rho %.3f  utility %.3g", m_picked.slot, m_picked.gamma,
-                    m_picked.rho, m_picked.utility);
+        ImGui::Text("slot %u  gamma %.3f  rho %.3f", m_picked.slot, m_picked.gamma, m_picked.rho);
+        ImGui::Text("utility %.3g", m_picked.utility);
         if (m_distanceMap.id)
             ImGui::Image(ImTextureID(intptr_t(m_distanceMap.id)), ImVec2(160, 160));
     }

@@ -10,11 +10,18 @@ import numpy as np
 from PIL import Image
 
 PANEL_WIDTH = 330  # apps/viewer/viewer_app.h: kPanelWidth; the image lies right of it
+RENDER_SIZE = (256, 256)  # view_window_test.sh: --res
 
 
 def image_part(path):
-    """The window's pixels right of the panel, as floats 0..255."""
-    return np.asarray(Image.open(path).convert("RGB"), dtype=np.float64)[:, PANEL_WIDTH:, :]
+    """The rendered image's pixels in the window (ViewerApp::imageRect), as floats 0..255."""
+    window = np.asarray(Image.open(path).convert("RGB"), dtype=np.float64)
+    area_w, area_h = window.shape[1] - PANEL_WIDTH, window.shape[0]
+    scale = min(area_w / RENDER_SIZE[0], area_h / RENDER_SIZE[1])
+    w, h = int(scale * RENDER_SIZE[0]), int(scale * RENDER_SIZE[1])
+    x0 = PANEL_WIDTH + (area_w - w) // 2
+    y0 = (area_h - h) // 2
+    return window[y0:y0 + h, x0:x0 + w, :]
 
 
 def blocks(img, size=16):
