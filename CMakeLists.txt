@@ -18,6 +18,8 @@ option(VISCACHE_SANITIZE
     "Instrument everything with AddressSanitizer + UndefinedBehaviorSanitizer (scripts/sanitize.sh)" OFF)
 option(VISCACHE_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang; scripts/fuzz.sh)" OFF)
 option(VISCACHE_BUILD_PYTHON "Build the Python module (build/python; needs pybind11-dev)" ON)
+option(VISCACHE_MPI
+    "mpirun -np N viscache render: passes shared by MPI ranks (where libopenmpi-dev is found)" ON)
 option(VISCACHE_BUILD_VIEWER
     "Build `viscache view` (needs libglfw3-dev, libepoxy-dev, libimgui-dev, libstb-dev)" ON)
 
@@ -42,6 +44,19 @@ find_package(Threads REQUIRED)
 # SIMD kernels with runtime dispatch: compiled for every x86-64 target, the best one picked
 # on the user's CPU, so the portable default build runs AVX2 or AVX-512 code where it can.
 find_package(hwy REQUIRED)
+# MPI: where it is found, `render` can run as the ranks of an MPI job; elsewhere (or with
+# VISCACHE_MPI off) the program is the same without it.
+set(VISCACHE_WITH_MPI OFF)
+if(VISCACHE_MPI)
+    # MPI's C interface, called from C++ (not the deprecated C++ bindings).
+    set(MPI_CXX_SKIP_MPICXX ON)
+    find_package(MPI COMPONENTS CXX)
+    if(MPI_CXX_FOUND)
+        set(VISCACHE_WITH_MPI ON)
+    else()
+        message(STATUS "MPI not found (libopenmpi-dev): viscache is built without mpirun support")
+    endif()
+endif()
 if(VISCACHE_BUILD_VIEWER)
     # Debian's libimgui-dev is a static library with the GLFW and OpenGL 3 backends; its
     # pkg-config file brings stb.

@@ -19,6 +19,7 @@ packages=(
     pybind11-dev python3-dev python3-numpy python3-pytest  # the Python module and its tests
     libglfw3-dev libepoxy-dev libimgui-dev libstb-dev  # viscache view: window, OpenGL, panel
     xvfb xauth libgl1-mesa-dri  # the viewer's scripted test: a virtual display, Mesa's llvmpipe
+    libopenmpi-dev openmpi-bin  # mpirun -np N viscache render (docs/distributed.md)
 )
 
 sudo_cmd=()

@@ -8,9 +8,12 @@ cd "$(dirname "$0")/.."
 
 # -O3 (Release) keeps the instrumented suite fast; -g comes with the sanitizer flags.
 # The benchmark binary is not a test, so it is not built here. Nor is the Python module: an
-# instrumented extension cannot be loaded by an uninstrumented python3.
+# instrumented extension cannot be loaded by an uninstrumented python3. Nor MPI: a program
+# that only calls MPI_Init and MPI_Finalize leaves 121 KB in 3350 blocks to LeakSanitizer
+# in every rank (Debian 12's OpenMPI 4.1); the ranks run viscache's own code, which this
+# suite covers in one process.
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Release -DVISCACHE_SANITIZE=ON \
-    -DVISCACHE_BUILD_BENCH=OFF -DVISCACHE_BUILD_PYTHON=OFF
+    -DVISCACHE_BUILD_BENCH=OFF -DVISCACHE_BUILD_PYTHON=OFF -DVISCACHE_MPI=OFF
 cmake --build build-asan --parallel "$(nproc)"
 
 # No suppressions: TBB, Embree and OpenImageIO leave no leak or report behind (checked with

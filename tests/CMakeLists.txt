@@ -189,6 +189,14 @@ add_test(NAME cli_view_without_a_display_says_so
         $<TARGET_FILE:viscache>)
 set_tests_properties(cli_view_without_a_display_says_so PROPERTIES LABELS fast)
 
+# mpirun -np 2 and 3 on this machine: path bit for bit, cache-path within noise, failing ranks.
+if(VISCACHE_WITH_MPI)
+    add_test(NAME mpi_render_across_ranks
+        COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/mpi_render_test.sh $<TARGET_FILE:viscache>
+                ${MPIEXEC_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/mpi_render)
+    set_tests_properties(mpi_render_across_ranks PROPERTIES LABELS fast TIMEOUT 300)
+endif()
+
 # The installed package: examples/consumer built against it (find_package and pkg-config),
 # leaving its figures for the Python tests. Not in instrumented builds: the example is
 # built without the sanitizers that the installed library would then need.

@@ -18,8 +18,13 @@ add_executable(viscache
     bench_parameters_command.cpp
     json_report.cpp
     view_command.cpp
+    mpi_job.cpp
 )
 target_link_libraries(viscache PRIVATE viscache_lib CLI11::CLI11)
+if(VISCACHE_WITH_MPI)
+    target_link_libraries(viscache PRIVATE MPI::MPI_CXX)
+    target_compile_definitions(viscache PRIVATE VISCACHE_HAVE_MPI=1)
+endif()
 if(VISCACHE_BUILD_VIEWER)
     target_link_libraries(viscache PRIVATE viscache_viewer)
     target_compile_definitions(viscache PRIVATE VISCACHE_HAVE_VIEWER=1)

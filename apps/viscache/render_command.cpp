@@ -4,11 +4,14 @@
 #include <fstream>
 #include <optional>
 
+#include <unistd.h>
+
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
 #include "cache_options.h"
 #include "interrupt.h"
+#include "mpi_job.h"
 #include "ir_options.h"
 #include "scene_options.h"
 #include "viscache/accel/embree_scene.h"
@@ -68,11 +71,40 @@ std::pair<std::string, std::string> outputPaths(const std::string& out) {
     throw UsageError("--out " + out + ": expected a file name ending in .exr or .png");
 }
 
-int runRender(const RenderOptions& o) {
+/// The cache on rank 0 on every rank of `job`, through the cache file format (each rank
+/// reads it as it would read a saved cache: the file's checks hold across the job too).
+std::unique_ptr<VisibilityCache> shareCache(const MpiJob& job, std::unique_ptr<VisibilityCache> cache,
+                                            const Scene& scene) {
+    const std::filesystem::path temp = std::filesystem::temp_directory_path() /
+                                       fmt::format("viscache-{}-rank{}.vcache", getpid(), job.rank());
+    std::vector<char> bytes;
+    if (job.rank() == 0) {
+        saveCache(*cache, scene, temp.string());
+        std::ifstream in(temp, std::ios::binary);
+        bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+        std::filesystem::remove(temp);
+    }
+    job.broadcast(bytes);
+    if (job.rank() == 0) return cache;
+    {
+        std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+        if (!out.write(bytes.data(), std::streamsize(bytes.size())))
+            throw Error(temp.string() + ": cannot write the cache rank 0 sent");
+    }
+    std::unique_ptr<VisibilityCache> copy = loadCache(temp.string(), scene);
+    std::filesystem::remove(temp);
+    return copy;
+}
+
+int renderOnRank(const RenderOptions& o, const MpiJob& job) {
     // From the start: a signal while the scene loads or the cache builds still ends in an
     // image (of the passes done, maybe none) and the signal's exit status.
     const std::atomic<bool>& stop = installInterruptHandlers();
     auto threads = applyCommonOptions(o.common);
+    if (job.rank() > 0) {  // rank 0 speaks for the job
+        setQuiet(true);
+        setWarningsShown(false);
+    }
     const std::optional<IntegratorKind> kind = parseIntegratorKind(o.integrator);
     if (!kind)
         throw UsageError("--integrator " + o.integrator +
@@ -103,12 +135,16 @@ int runRender(const RenderOptions& o) {
     double cacheSeconds = 0;
     if (is.needsCache()) {
         auto t0 = std::chrono::steady_clock::now();
-        if (!o.cacheFile.empty()) {
+        if (job.rank() > 0) {
+            // Rank 0's cache comes below.
+        } else if (!o.cacheFile.empty()) {
             cache = loadCache(o.cacheFile, scene);
         } else {
             cache = std::make_unique<VisibilityCache>(cacheConfig(o.cache));
             CacheRefiner(*setup->accel, *cache, o.seed).build(camera);
         }
+        // Each rank then refines its own copy from its own passes' utility (docs/distributed.md).
+        if (job.distributed()) cache = shareCache(job, std::move(cache), scene);
         cacheSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         info("cache: {} records ({} bytes) in {:.2f} s", cache->size(), cache->bytes(), cacheSeconds);
     }
@@ -124,6 +160,10 @@ int runRender(const RenderOptions& o) {
     progressive.timeLimit = o.time;
     progressive.seed = o.seed;
     progressive.sampler = sampler;
+    // An MPI job's ranks take passes rank, rank + N, ... of the one sequence.
+    progressive.firstPass = job.rank();
+    progressive.passStride = job.size();
+    if (spp > 0) progressive.maxPasses = (spp - job.rank() + job.size() - 1) / job.size();
     info("{}: {} triangles, {} lights, {}x{}, max depth {}, {}", scene.source,
          scene.triangleCount(), scene.lights.size(), width, height, settings.maxDepth,
          o.time > 0 ? fmt::format("{} s", o.time) : fmt::format("{} spp", progressive.maxPasses));
@@ -142,12 +182,27 @@ int runRender(const RenderOptions& o) {
         };
     }
     Film film(width, height, pixelFilterFor(setup->scene, o.filter), o.filterSampling);
-    RenderStats stats = renderProgressive(integrator, film, progressive, &stop);
+    job.barrier();  // the ranks start together: the render's time is the job's
+    const auto renderStart = std::chrono::steady_clock::now();
+    RenderStats stats;
+    // A rank with no pass of its own (more ranks than samples) only takes part in the sums.
+    if (progressive.maxPasses > 0 || spp == 0)
+        stats = renderProgressive(integrator, film, progressive, &stop);
+    const double ownSeconds = stats.seconds;
+    const auto reduceStart = std::chrono::steady_clock::now();
+    job.reduceFilm(film);
+    stats.interrupted = job.maximum(stats.interrupted ? 1.0 : 0.0) > 0;
+    const double reduceSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - reduceStart).count();
+    if (job.distributed()) {
+        stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - renderStart).count();
+        stats.passes = int(film.samplesPerPixel());  // every rank's, on rank 0
+    }
+    if (job.rank() > 0) return stats.interrupted ? interruptedExitCode() : 0;
 
-    const ImageMetadata meta = renderMetadata(
+    ImageMetadata meta = renderMetadata(
         scene, film,
         {integrator.name(), stats.passes, stats.seconds, o.seed, settings.maxDepth, sampler,
-         stats.interrupted});
+         stats.interrupted, job.size()});
     if (cache && !o.saveCache.empty()) saveCache(*cache, scene, o.saveCache);
     Image image = film.toImage();
     writeImage(image, exrPath, meta);
@@ -186,6 +241,10 @@ int runRender(const RenderOptions& o) {
             {"cache_s", cacheSeconds},
             {"refine_s", cachePath ? cachePath->refineSeconds() : 0.0},
             {"isa", simdTarget()},
+            {"ranks", job.size()},
+            // Rank 0's own passes, and its wait for the other ranks' films and their sum.
+            {"rank0_render_s", ownSeconds},
+            {"reduce_s", reduceSeconds},
         };
         if (cachePath) {
             // Thread time per cached lookup inside this render, against bench throughput's
@@ -225,6 +284,18 @@ int runRender(const RenderOptions& o) {
         return interruptedExitCode();
     }
     return 0;
+}
+
+int runRender(const RenderOptions& o) {
+    MpiJob job;
+    if (!job.distributed()) return renderOnRank(o, job);
+    try {
+        return renderOnRank(o, job);
+    } catch (const std::exception& e) {
+        // The other ranks would wait for this one in the next collective call: end them all.
+        std::fprintf(stderr, "error: rank %d of %d: %s\n", job.rank(), job.size(), e.what());
+        job.abort(dynamic_cast<const UsageError*>(&e) ? 2 : 1);
+    }
 }
 
 }  // namespace

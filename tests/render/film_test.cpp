@@ -100,3 +100,52 @@ TEST(Film, ASplattedSampleReachesOnlyPixelsWithinTheFilter) {
 
 }  // namespace
 }  // namespace viscache
+
+namespace viscache {
+namespace {
+
+/// Passes `first`, first + stride, ... below `end` of a film of values spanning twelve
+/// orders of magnitude, splatted through a wide filter.
+void passesInto(Film& film, int first, int stride, int end) {
+    for (int pass = first; pass < end; pass += stride) {
+        for (int y = 0; y < film.height(); ++y)
+            for (int x = 0; x < film.width(); ++x) {
+                Rng rng(hashSeed(3, uint64_t(y) * film.width() + x, pass));
+                const Film::SamplePoint p = film.samplePoint(x, y, rng.next2D());
+                const float scale = std::pow(10.0f, float(int(rng.nextFloat() * 12.0f)) - 6.0f);
+                film.addSample(x, y, p, Color(rng.nextFloat(), rng.nextFloat(), 1.0f) * scale);
+            }
+        film.finishPass();
+    }
+}
+
+TEST(Film, FilmsOfInterleavedPassesAddUpToOneFilmBitForBit) {
+    const PixelFilter filter(defaultFilter(FilterType::kGaussian));
+    Film all(9, 7, filter), even(9, 7, filter), odd(9, 7, filter), thirds[3] = {
+        Film(9, 7, filter), Film(9, 7, filter), Film(9, 7, filter)};
+    passesInto(all, 0, 1, 11);
+    passesInto(even, 0, 2, 11);
+    passesInto(odd, 1, 2, 11);
+    for (int r = 0; r < 3; ++r) passesInto(thirds[r], r, 3, 11);
+    odd.add(even);  // in either order
+    thirds[2].add(thirds[0]);
+    thirds[2].add(thirds[1]);
+    EXPECT_EQ(odd.samplesPerPixel(), 11u);
+    // The sums themselves, not only the float pixels (which would hide a last-bit difference
+    // of double sums added in another order).
+    for (size_t i = 0; i < 3 * all.pixelCount(); ++i) {
+        EXPECT_TRUE(odd.colourSums()[i] == all.colourSums()[i]) << i;
+        EXPECT_TRUE(thirds[2].colourSums()[i] == all.colourSums()[i]) << i;
+    }
+    for (size_t i = 0; i < all.pixelCount(); ++i) EXPECT_TRUE(odd.weightSums()[i] == all.weightSums()[i]);
+    for (int y = 0; y < 7; ++y)
+        for (int x = 0; x < 9; ++x)
+            for (int c = 0; c < 3; ++c) {
+                EXPECT_EQ(odd.pixel(x, y)[c], all.pixel(x, y)[c]);
+                EXPECT_EQ(thirds[2].pixel(x, y)[c], all.pixel(x, y)[c]);
+            }
+    EXPECT_THROW(all.add(Film(8, 7, filter)), Error);
+}
+
+}  // namespace
+}  // namespace viscache

@@ -28,7 +28,7 @@ const Film::PendingSample kNoSample = {Vec2(-1e30f, -1e30f), Color()};
 }  // namespace
 
 double filmBytes(int width, int height) {
-    constexpr double kPerPixel = sizeof(std::array<double, 3>) + sizeof(double) + sizeof(uint32_t) +
+    constexpr double kPerPixel = sizeof(std::array<FixedSum, 3>) + sizeof(FixedSum) + sizeof(uint32_t) +
                                  sizeof(Vec2) + 2 * sizeof(Color) + 3;
     return double(width) * double(height) * kPerPixel;
 }
@@ -47,8 +47,8 @@ Film::Film(int width, int height, const PixelFilter& filter, FilterSampling samp
       m_height(height),
       m_filter(filter),
       m_sampling(sampling),
-      m_sum(size_t(width) * height, {0.0, 0.0, 0.0}),
-      m_weight(size_t(width) * height, 0.0),
+      m_sum(size_t(width) * height, {0, 0, 0}),
+      m_weight(size_t(width) * height, 0),
       m_count(size_t(width) * height, 0) {
     if (sampling != FilterSampling::kSplat) return;
     // A sample of pixel q lies in [q, q + 1); pixel p's filter reaches it where it is within
@@ -79,8 +79,8 @@ void Film::finishPass() {
                     weight += w;
                 }
             const size_t i = size_t(y) * m_width + x;
-            for (int c = 0; c < 3; ++c) m_sum[i][c] += sum[c];
-            m_weight[i] += weight;
+            for (int c = 0; c < 3; ++c) m_sum[i][c] += toFixed(sum[c]);
+            m_weight[i] += toFixed(weight);
         }
     });
     // A pixel left without a sample next pass (its sample was NaN and discarded, say) must
@@ -90,9 +90,10 @@ void Film::finishPass() {
 
 Color Film::pixel(int x, int y) const {
     size_t i = size_t(y) * m_width + x;
-    if (m_weight[i] == 0.0) return {};
-    double inv = 1.0 / m_weight[i];
-    return {float(m_sum[i][0] * inv), float(m_sum[i][1] * inv), float(m_sum[i][2] * inv)};
+    if (m_weight[i] == 0) return {};
+    const double inv = 1.0 / fromFixed(m_weight[i]);
+    return {float(fromFixed(m_sum[i][0]) * inv), float(fromFixed(m_sum[i][1]) * inv),
+            float(fromFixed(m_sum[i][2]) * inv)};
 }
 
 Image Film::toImage() const {
@@ -107,9 +108,20 @@ Image Film::toImage() const {
 
 void Film::clear() {
     std::fill(m_pending.begin(), m_pending.end(), kNoSample);
-    std::fill(m_sum.begin(), m_sum.end(), std::array<double, 3>{0.0, 0.0, 0.0});
-    std::fill(m_weight.begin(), m_weight.end(), 0.0);
+    std::fill(m_sum.begin(), m_sum.end(), std::array<FixedSum, 3>{0, 0, 0});
+    std::fill(m_weight.begin(), m_weight.end(), 0);
     std::fill(m_count.begin(), m_count.end(), 0u);
+}
+
+void Film::add(const Film& other) {
+    if (other.m_width != m_width || other.m_height != m_height)
+        throw Error(fmt::format("cannot add a {}x{} film to a {}x{} one", other.m_width,
+                                other.m_height, m_width, m_height));
+    for (size_t i = 0; i < m_count.size(); ++i) {
+        for (int c = 0; c < 3; ++c) m_sum[i][c] += other.m_sum[i][c];
+        m_weight[i] += other.m_weight[i];
+        m_count[i] += other.m_count[i];
+    }
 }
 
 float linearToSrgb(float v) {

@@ -4,6 +4,8 @@
 // scene/pixel_filter.h), and writing it out as linear EXR or sRGB PNG through OpenImageIO.
 
 #include <array>
+#include <cmath>
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
@@ -13,6 +15,22 @@
 #include "viscache/util/math.h"
 
 namespace viscache {
+
+/// A film's sums, kept exactly: each term is rounded once to a multiple of 2^-kFixedPointBits
+/// and the sums are integers, so the same terms give the same sum in any order or grouping.
+/// Films of passes rendered apart (MPI ranks) then add up, bit for bit, to the film of one
+/// process. 2^-48 is below 1e-14: no radiance a scene gives is rounded visibly, and 2^127
+/// leaves room for 6e23 in a pixel.
+using FixedSum = __int128;
+inline constexpr int kFixedPointBits = 48;
+/// x rounded to the nearest multiple of 2^-kFixedPointBits (x finite).
+inline FixedSum toFixed(double x) {
+    const double scaled = std::ldexp(x, kFixedPointBits);
+    // Most terms fit 64 bits, whose conversion is one instruction; the rest take libgcc's.
+    if (std::abs(scaled) < 9.2e18) return FixedSum(int64_t(std::nearbyint(scaled)));
+    return FixedSum(std::nearbyint(scaled));
+}
+inline double fromFixed(FixedSum v) { return std::ldexp(double(v), -kFixedPointBits); }
 
 /// Extra attributes written into an image file's header (EXR keeps them all).
 using ImageMetadata = std::map<std::string, std::string>;
@@ -72,10 +90,10 @@ public:
             m_sampling == FilterSampling::kSplat
                 ? double(m_filter.evaluate(point.raster - Vec2(float(x) + 0.5f, float(y) + 0.5f)))
                 : double(point.weight);
-        m_sum[i][0] += w * value.r;
-        m_sum[i][1] += w * value.g;
-        m_sum[i][2] += w * value.b;
-        m_weight[i] += w;
+        m_sum[i][0] += toFixed(w * value.r);
+        m_sum[i][1] += toFixed(w * value.g);
+        m_sum[i][2] += toFixed(w * value.b);
+        m_weight[i] += toFixed(w);
     }
     /// Ends a pass: with kSplat, each pixel gathers the pass's samples of the pixels around
     /// it that its filter reaches (in parallel, a fixed order per pixel). Every pixel must
@@ -91,6 +109,16 @@ public:
     uint32_t samplesPerPixel() const { return m_count.empty() ? 0 : m_count[0]; }
     /// Forgets every sample (a moved camera restarts accumulation).
     void clear();
+    /// Adds the samples of `other` (same size; its passes disjoint from this film's): the
+    /// sum is exact, so the result does not depend on which film rendered which pass.
+    void add(const Film& other);
+
+    /// The exact sums, for reductions across processes (MPI): per pixel 3 colour sums and
+    /// the weight sum, and the sample counts.
+    FixedSum* colourSums() { return m_sum.data()->data(); }
+    FixedSum* weightSums() { return m_weight.data(); }
+    uint32_t* sampleCounts() { return m_count.data(); }
+    size_t pixelCount() const { return m_count.size(); }
 
     int width() const { return m_width; }
     int height() const { return m_height; }
@@ -109,8 +137,8 @@ private:
     int m_reachX = 0, m_reachY = 0;
     /// kSplat with a reach beyond the pixel: this pass's samples (empty otherwise).
     std::vector<PendingSample> m_pending;
-    std::vector<std::array<double, 3>> m_sum;  // double: thousands of passes stay exact enough
-    std::vector<double> m_weight;
+    std::vector<std::array<FixedSum, 3>> m_sum;
+    std::vector<FixedSum> m_weight;
     std::vector<uint32_t> m_count;
 };
 

@@ -3,6 +3,7 @@
 #include <tbb/blocked_range2d.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <chrono>
 #include <vector>
 
@@ -29,7 +30,7 @@ RenderStats renderProgressive(Integrator& integrator, Film& film,
     double lastPassSeconds = 0.0;
 
     for (int done = 0; settings.maxPasses <= 0 || done < settings.maxPasses; ++done) {
-        const int pass = settings.firstPass + done;
+        const int pass = settings.firstPass + done * std::max(1, settings.passStride);
         if (stop && stop->load()) {
             stats.interrupted = true;
             break;

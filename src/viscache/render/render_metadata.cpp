@@ -19,6 +19,7 @@ ImageMetadata renderMetadata(const Scene& scene, const Film& film,
                                         filter.radius.y, toString(film.sampling()))},
         {"viscache:sampler", render.sampler.name},
         {"viscache:interrupted", render.interrupted ? "true" : "false"},
+        {"viscache:ranks", std::to_string(render.ranks)},
     };
 }
 

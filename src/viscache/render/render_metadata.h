@@ -20,6 +20,7 @@ struct RenderDescription {
     int maxDepth = 0;
     SamplerDesc sampler;
     bool interrupted = false;
+    int ranks = 1;  ///< processes of an MPI job that rendered it
 };
 
 /// The `viscache:*` attributes of an image of `film` rendered from `scene` as `render` says.

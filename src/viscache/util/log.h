@@ -10,6 +10,9 @@ namespace viscache {
 /// Global verbosity: quiet suppresses info messages and progress output (not warnings).
 void setQuiet(bool quiet);
 bool isQuiet();
+/// Also no warnings (they are still counted): the ranks of an MPI job other than rank 0,
+/// which would repeat rank 0's.
+void setWarningsShown(bool shown);
 
 /// Prints "warning: <message>" to stderr.
 void logWarning(const std::string& message);

@@ -1,0 +1,47 @@
+#pragma once
+// `mpirun -np N viscache render ...` (docs/distributed.md): this process's place in an MPI
+// job, and what the ranks exchange. Without MPI (a build with -DVISCACHE_MPI=OFF, or a
+// process not started by mpirun) it is a job of one and nothing is exchanged.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "viscache/render/film.h"
+
+namespace viscache::cli {
+
+class MpiJob {
+public:
+    /// Joins the job mpirun started this process in (MPI_Init), or makes a job of one when
+    /// none did, so a plain `viscache render` never touches MPI.
+    MpiJob();
+    /// Leaves the job (MPI_Finalize).
+    ~MpiJob();
+    MpiJob(const MpiJob&) = delete;
+    MpiJob& operator=(const MpiJob&) = delete;
+
+    int rank() const { return m_rank; }
+    int size() const { return m_size; }
+    bool distributed() const { return m_size > 1; }
+
+    /// Adds every rank's film into rank 0's (exactly: Film's sums are fixed point).
+    void reduceFilm(Film& film) const;
+    /// Rank 0's `bytes` on every rank.
+    void broadcast(std::vector<char>& bytes) const;
+    /// The largest of every rank's `value`, on every rank.
+    double maximum(double value) const;
+    /// Waits for every rank.
+    void barrier() const;
+    /// Ends the whole job with `status` (a rank's error: the others would wait forever).
+    [[noreturn]] void abort(int status) const;
+
+private:
+    int m_rank = 0, m_size = 1;
+    bool m_initialised = false;
+};
+
+/// True when this process was started by mpirun (its environment says so).
+bool startedByMpirun();
+
+}  // namespace viscache::cli
