@@ -19,6 +19,7 @@ add_executable(viscache
     json_report.cpp
     view_command.cpp
     mpi_job.cpp
+    frame_files.cpp
 )
 target_link_libraries(viscache PRIVATE viscache_lib CLI11::CLI11)
 if(VISCACHE_WITH_MPI)

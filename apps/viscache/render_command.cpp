@@ -10,6 +10,7 @@
 
 #include "commands.h"
 #include "cache_options.h"
+#include "frame_files.h"
 #include "interrupt.h"
 #include "mpi_job.h"
 #include "ir_options.h"
@@ -53,6 +54,7 @@ struct RenderOptions {
     int refineSteps = -1;
     std::string cacheFile, saveCache;
     std::string cameraPath;
+    std::string framesOut;  ///< --frames-out PATTERN: each keyframe's passes into a file of its own
     CacheOptions cache;
     IrOptions ir;
 };
@@ -94,6 +96,47 @@ std::unique_ptr<VisibilityCache> shareCache(const MpiJob& job, std::unique_ptr<V
     std::unique_ptr<VisibilityCache> copy = loadCache(temp.string(), scene);
     std::filesystem::remove(temp);
     return copy;
+}
+
+/// --frames-out: keyframe k's passes, from its pass to the next keyframe's (the last one's to
+/// `spp`), into frameFileName(pattern, k). The ranks of a job take frames k = rank, rank + N,
+/// ...; each renders its frames whole and writes them, so a frame is the same whichever rank
+/// rendered it. Returns the exit status.
+int renderFrames(const RenderOptions& o, const MpiJob& job, SceneSetup& setup,
+                 Integrator& integrator, ProgressiveSettings progressive, const PixelFilter& filter,
+                 int spp, int maxDepth, const std::atomic<bool>& stop) {
+    const std::vector<CameraKeyframe> path = loadCameraPath(o.cameraPath);
+    if (path.back().pass >= spp)
+        throw UsageError(fmt::format("--frames-out: the last keyframe of {} starts at pass {}, not "
+                                     "before --spp {}: its frame would have no passes",
+                                     o.cameraPath, path.back().pass, spp));
+    const int width = setup.camera->width(), height = setup.camera->height();
+    progressive.passStride = 1;
+    progressive.beforePass = {};
+    bool interrupted = false;
+    for (size_t k = size_t(job.rank()); k < path.size() && !interrupted; k += size_t(job.size())) {
+        const int end = k + 1 < path.size() ? path[k + 1].pass : spp;
+        *setup.camera = PerspectiveCamera(path[k].camera(), width, height);
+        progressive.firstPass = path[k].pass;
+        progressive.maxPasses = end - path[k].pass;
+        Film film(width, height, filter, o.filterSampling);
+        const RenderStats stats = renderProgressive(integrator, film, progressive, &stop);
+        interrupted = stats.interrupted;
+        ImageMetadata meta = renderMetadata(
+            setup.scene, film,
+            {integrator.name(), stats.passes, stats.seconds, o.seed, maxDepth, progressive.sampler,
+             stats.interrupted, job.size()});
+        meta["viscache:frame"] = std::to_string(k);
+        meta["viscache:camera_path"] = o.cameraPath;
+        auto [exrPath, pngPath] = outputPaths(frameFileName(o.framesOut, int(k)));
+        const Image image = film.toImage();
+        writeImage(image, exrPath, meta);
+        writeImage(image, pngPath);
+        info("frame {} of {}: {} ({} spp in {:.2f} s)", k + 1, path.size(), exrPath, stats.passes,
+             stats.seconds);
+    }
+    interrupted = job.maximum(interrupted ? 1.0 : 0.0) > 0;
+    return interrupted ? interruptedExitCode() : 0;
 }
 
 int renderOnRank(const RenderOptions& o, const MpiJob& job) {
@@ -168,6 +211,11 @@ int renderOnRank(const RenderOptions& o, const MpiJob& job) {
          scene.triangleCount(), scene.lights.size(), width, height, settings.maxDepth,
          o.time > 0 ? fmt::format("{} s", o.time) : fmt::format("{} spp", progressive.maxPasses));
 
+    if (!o.framesOut.empty()) {
+        if (spp <= 0) throw UsageError("--frames-out needs a sample count (--spp), not --time");
+        return renderFrames(o, job, *setup, integrator, progressive,
+                            pixelFilterFor(setup->scene, o.filter), spp, settings.maxDepth, stop);
+    }
     // A camera path moves the camera between passes; each move restarts the accumulation.
     if (!o.cameraPath.empty()) {
         std::vector<CameraKeyframe> path = loadCameraPath(o.cameraPath);
@@ -347,6 +395,19 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
                     "Keyframes (pass eye look-at up fov per line, see docs/camera_path.md) that "
                     "move the camera between passes")
         ->check(CLI::ExistingFile);
+    cmd->add_option("--frames-out", o->framesOut,
+                    "With --camera-path: each keyframe's passes into an image of its own, named "
+                    "from this pattern (%d or %04d: the keyframe's index, e.g. frames/f%04d.exr); "
+                    "the ranks of an MPI job share the frames")
+        ->needs("--camera-path")
+        ->check([](const std::string& p) {
+            try {
+                checkFramePattern(p);
+            } catch (const UsageError& e) {
+                return std::string(e.what());
+            }
+            return std::string();
+        });
     cmd->add_option("--cache", o->cacheFile, "cache-path: start from this saved cache");
     cmd->add_option("--save-cache", o->saveCache, "cache-path: save the refined cache here");
     addCacheOptions(*cmd, o->cache);

@@ -6,7 +6,9 @@
 #     process as closely as two seeds of one process agree with each other;
 #  3. a rank that fails (bad input on one rank only) or is killed ends the job within
 #     seconds, with its error, and a non-zero status;
-#  4. Ctrl-C (SIGINT to mpirun) still writes the image of every rank's passes so far.
+#  4. Ctrl-C (SIGINT to mpirun) still writes the image of every rank's passes so far;
+#  5. --camera-path with --frames-out: the ranks share the frames, each the frame of one
+#     process bit for bit.
 # usage: mpi_render_test.sh VISCACHE_BINARY MPIRUN OUT_DIR
 set -euo pipefail
 bin=$1 mpirun=$2 out=$3
@@ -24,6 +26,17 @@ for np in 2 3; do
     oiiotool --info -v "$out/ranks$np.exr" | grep -q 'viscache:spp: "7"'
     echo "ok   path, $np ranks: bit for bit the image of one process"
 done
+
+printf '0 0.278 0.273 -0.8 0.278 0.273 0.2 0 1 0 39.3 mirrored\n2 0.2 0.3 -0.7 0.278 0.273 0.2 0 1 0 39.3 mirrored\n5 0.3 0.25 -0.9 0.25 0.3 0.2 0 1 0 35 mirrored\n' > "$out/path.txt"
+frames=(render --camera-path "$out/path.txt" --spp 7 --res 40x32 --seed 2 --quiet)
+"$bin" "${frames[@]}" --frames-out "$out/one-f%02d.exr"
+run_mpi -np 2 "$bin" "${frames[@]}" --frames-out "$out/ranks-f%02d.exr"
+for f in 00 01 02; do
+    idiff -fail 0 -failpercent 0 -warn 0 "$out/one-f$f.exr" "$out/ranks-f$f.exr" > /dev/null ||
+        { echo "FAIL frame $f of 2 ranks differs from one process's"; exit 1; }
+done
+oiiotool --info -v "$out/ranks-f02.exr" | grep -q 'viscache:spp: "2"'  # passes 5 and 6
+echo "ok   --frames-out, 2 ranks: 3 frames, each bit for bit one process's"
 
 cache=(render --integrator cache-path --spp 16 --res 40x32 --records 200 --map-res 32 --quiet)
 "$bin" "${cache[@]}" --seed 1 --out "$out/cache-seed1.exr"
