@@ -1,15 +1,46 @@
 #include "mpi_job.h"
 
+#include <fmt/format.h>
+#include <unistd.h>
+
 #include <cstdlib>
 #include <cstring>
-
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #ifdef VISCACHE_HAVE_MPI
 #include <mpi.h>
 #endif
 
+#include "viscache/cache/persistence.h"
 #include "viscache/util/error.h"
 
 namespace viscache::cli {
+
+std::unique_ptr<VisibilityCache> shareCache(const MpiJob& job,
+                                            std::unique_ptr<VisibilityCache> cache,
+                                            const Scene& scene) {
+    const std::filesystem::path temp =
+        std::filesystem::temp_directory_path() /
+        fmt::format("viscache-{}-rank{}.vcache", getpid(), job.rank());
+    std::vector<char> bytes;
+    if (job.rank() == 0) {
+        saveCache(*cache, scene, temp.string());
+        std::ifstream in(temp, std::ios::binary);
+        bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+        std::filesystem::remove(temp);
+    }
+    job.broadcast(bytes);
+    if (job.rank() == 0) return cache;
+    {
+        std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+        if (!out.write(bytes.data(), std::streamsize(bytes.size())))
+            throw Error(temp.string() + ": cannot write the cache rank 0 sent");
+    }
+    std::unique_ptr<VisibilityCache> copy = loadCache(temp.string(), scene);
+    std::filesystem::remove(temp);
+    return copy;
+}
 
 bool startedByMpirun() {
     // OpenMPI's launcher (and PMIx, which it uses) set these for every rank.
@@ -44,7 +75,8 @@ void check(int status, const char* what) {
 template <typename F>
 void inPieces(size_t count, F&& f) {
     constexpr size_t kPiece = size_t(1) << 28;
-    for (size_t begin = 0; begin < count; begin += kPiece) f(begin, std::min(kPiece, count - begin));
+    for (size_t begin = 0; begin < count; begin += kPiece)
+        f(begin, std::min(kPiece, count - begin));
 }
 
 }  // namespace
@@ -116,7 +148,8 @@ void MpiJob::abort(int status) const {
 
 MpiJob::MpiJob() {
     if (startedByMpirun())
-        throw Error("this viscache was built without MPI (-DVISCACHE_MPI=OFF): run it without mpirun");
+        throw Error(
+            "this viscache was built without MPI (-DVISCACHE_MPI=OFF): run it without mpirun");
 }
 MpiJob::~MpiJob() = default;
 void MpiJob::reduceFilm(Film&) const {}

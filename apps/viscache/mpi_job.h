@@ -4,10 +4,13 @@
 // process not started by mpirun) it is a job of one and nothing is exchanged.
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "viscache/cache/visibility_cache.h"
 #include "viscache/render/film.h"
+#include "viscache/scene/scene.h"
 
 namespace viscache::cli {
 
@@ -40,6 +43,13 @@ private:
     int m_rank = 0, m_size = 1;
     bool m_initialised = false;
 };
+
+/// The cache on rank 0 on every rank of `job`, through the cache file format (each rank
+/// reads it as it would read a saved cache: the file's checks hold across the job too);
+/// `cache` is null on the other ranks. Returns `cache` itself on rank 0.
+std::unique_ptr<VisibilityCache> shareCache(const MpiJob& job,
+                                            std::unique_ptr<VisibilityCache> cache,
+                                            const Scene& scene);
 
 /// True when this process was started by mpirun (its environment says so).
 bool startedByMpirun();

@@ -4,7 +4,6 @@
 #include <fstream>
 #include <optional>
 
-#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
@@ -71,31 +70,6 @@ std::pair<std::string, std::string> outputPaths(const std::string& out) {
     if (ext == ".exr") return {out, p.replace_extension(".png").string()};
     if (ext == ".png") return {std::filesystem::path(out).replace_extension(".exr").string(), out};
     throw UsageError("--out " + out + ": expected a file name ending in .exr or .png");
-}
-
-/// The cache on rank 0 on every rank of `job`, through the cache file format (each rank
-/// reads it as it would read a saved cache: the file's checks hold across the job too).
-std::unique_ptr<VisibilityCache> shareCache(const MpiJob& job, std::unique_ptr<VisibilityCache> cache,
-                                            const Scene& scene) {
-    const std::filesystem::path temp = std::filesystem::temp_directory_path() /
-                                       fmt::format("viscache-{}-rank{}.vcache", getpid(), job.rank());
-    std::vector<char> bytes;
-    if (job.rank() == 0) {
-        saveCache(*cache, scene, temp.string());
-        std::ifstream in(temp, std::ios::binary);
-        bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-        std::filesystem::remove(temp);
-    }
-    job.broadcast(bytes);
-    if (job.rank() == 0) return cache;
-    {
-        std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-        if (!out.write(bytes.data(), std::streamsize(bytes.size())))
-            throw Error(temp.string() + ": cannot write the cache rank 0 sent");
-    }
-    std::unique_ptr<VisibilityCache> copy = loadCache(temp.string(), scene);
-    std::filesystem::remove(temp);
-    return copy;
 }
 
 /// --frames-out: keyframe k's passes, from its pass to the next keyframe's (the last one's to
