@@ -183,7 +183,8 @@ int renderOnRank(const RenderOptions& o, const MpiJob& job) {
     if (spp > 0) progressive.maxPasses = (spp - job.rank() + job.size() - 1) / job.size();
     info("{}: {} triangles, {} lights, {}x{}, max depth {}, {}", scene.source,
          scene.triangleCount(), scene.lights.size(), width, height, settings.maxDepth,
-         o.time > 0 ? fmt::format("{} s", o.time) : fmt::format("{} spp", progressive.maxPasses));
+         (o.time > 0 ? fmt::format("{} s", o.time) : fmt::format("{} spp", spp)) +
+             (job.distributed() ? fmt::format(" on {} ranks", job.size()) : ""));
 
     if (!o.framesOut.empty()) {
         if (spp <= 0) throw UsageError("--frames-out needs a sample count (--spp), not --time");
