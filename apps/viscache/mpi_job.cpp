@@ -139,6 +139,40 @@ void MpiJob::barrier() const {
     if (distributed()) check(MPI_Barrier(MPI_COMM_WORLD), "MPI_Barrier");
 }
 
+MpiJob::PassCounter::PassCounter(const MpiJob& job, int end) : m_end(end) {
+    if (!job.distributed()) return;
+    MPI_Win window;
+    check(MPI_Win_allocate(job.rank() == 0 ? MPI_Aint(sizeof(int64_t)) : 0, sizeof(int64_t),
+                           MPI_INFO_NULL, MPI_COMM_WORLD, &m_value, &window),
+          "MPI_Win_allocate");
+    if (job.rank() == 0) {
+        MPI_Win_lock(MPI_LOCK_EXCLUSIVE, 0, 0, window);
+        *m_value = 0;
+        MPI_Win_unlock(0, window);
+    }
+    m_window = new MPI_Win(window);
+    MPI_Barrier(MPI_COMM_WORLD);  // the counter is 0 before anyone draws
+}
+
+MpiJob::PassCounter::~PassCounter() {
+    if (!m_window) return;
+    MPI_Win* window = static_cast<MPI_Win*>(m_window);
+    MPI_Win_free(window);
+    delete window;
+}
+
+int MpiJob::PassCounter::next() {
+    int64_t taken = m_local++;
+    if (m_window) {
+        const int64_t one = 1;
+        MPI_Win window = *static_cast<MPI_Win*>(m_window);
+        MPI_Win_lock(MPI_LOCK_SHARED, 0, 0, window);
+        check(MPI_Fetch_and_op(&one, &taken, MPI_INT64_T, 0, 0, MPI_SUM, window), "MPI_Fetch_and_op");
+        MPI_Win_unlock(0, window);
+    }
+    return m_end > 0 && taken >= m_end ? -1 : int(taken);
+}
+
 void MpiJob::abort(int status) const {
     if (m_initialised) MPI_Abort(MPI_COMM_WORLD, status);
     std::exit(status);
@@ -156,6 +190,9 @@ void MpiJob::reduceFilm(Film&) const {}
 void MpiJob::broadcast(std::vector<char>&) const {}
 double MpiJob::maximum(double value) const { return value; }
 void MpiJob::barrier() const {}
+MpiJob::PassCounter::PassCounter(const MpiJob&, int end) : m_end(end) {}
+MpiJob::PassCounter::~PassCounter() = default;
+int MpiJob::PassCounter::next() { return m_end > 0 && m_local >= m_end ? -1 : m_local++; }
 void MpiJob::abort(int status) const { std::exit(status); }
 
 #endif

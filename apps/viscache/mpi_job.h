@@ -36,6 +36,24 @@ public:
     double maximum(double value) const;
     /// Waits for every rank.
     void barrier() const;
+    /// A counter on rank 0 that every rank draws pass indices from (one-sided MPI: no rank
+    /// waits for another), 0, 1, 2, ... up to `end` (exclusive; 0: no end), then -1. Made
+    /// and freed by every rank together (collective).
+    class PassCounter {
+    public:
+        PassCounter(const MpiJob& job, int end);
+        ~PassCounter();
+        PassCounter(const PassCounter&) = delete;
+        PassCounter& operator=(const PassCounter&) = delete;
+        int next();
+
+    private:
+        int m_end;
+        int m_local = 0;  // a job of one counts here
+        void* m_window = nullptr;
+        int64_t* m_value = nullptr;
+    };
+
     /// Ends the whole job with `status` (a rank's error: the others would wait forever).
     [[noreturn]] void abort(int status) const;
 

@@ -177,10 +177,12 @@ int renderOnRank(const RenderOptions& o, const MpiJob& job) {
     progressive.timeLimit = o.time;
     progressive.seed = o.seed;
     progressive.sampler = sampler;
-    // An MPI job's ranks take passes rank, rank + N, ... of the one sequence.
-    progressive.firstPass = job.rank();
-    progressive.passStride = job.size();
-    if (spp > 0) progressive.maxPasses = (spp - job.rank() + job.size() - 1) / job.size();
+    // An MPI job's ranks take the next pass of the one sequence from a counter on rank 0.
+    std::optional<MpiJob::PassCounter> passes;
+    if (job.distributed() && o.framesOut.empty()) {
+        passes.emplace(job, spp);
+        progressive.nextPass = [&passes] { return passes->next(); };
+    }
     info("{}: {} triangles, {} lights, {}x{}, max depth {}, {}", scene.source,
          scene.triangleCount(), scene.lights.size(), width, height, settings.maxDepth,
          (o.time > 0 ? fmt::format("{} s", o.time) : fmt::format("{} spp", spp)) +

@@ -15,7 +15,7 @@ namespace viscache {
 RenderStats renderProgressive(Integrator& integrator, Film& film,
                               const ProgressiveSettings& settings,
                               const std::atomic<bool>* stop) {
-    if (settings.maxPasses <= 0 && settings.timeLimit <= 0)
+    if (settings.maxPasses <= 0 && settings.timeLimit <= 0 && !settings.nextPass)
         throw Error("progressive render needs a sample count or a time limit");
     using Clock = std::chrono::steady_clock;
     const auto start = Clock::now();
@@ -30,7 +30,6 @@ RenderStats renderProgressive(Integrator& integrator, Film& film,
     double lastPassSeconds = 0.0;
 
     for (int done = 0; settings.maxPasses <= 0 || done < settings.maxPasses; ++done) {
-        const int pass = settings.firstPass + done * std::max(1, settings.passStride);
         if (stop && stop->load()) {
             stats.interrupted = true;
             break;
@@ -39,6 +38,10 @@ RenderStats renderProgressive(Integrator& integrator, Film& film,
         // not started (the first pass always runs, so there is an image).
         if (settings.timeLimit > 0 && done > 0 && elapsed() + lastPassSeconds > settings.timeLimit)
             break;
+        // Taken only now: a pass taken from a shared counter is always rendered.
+        const int pass = settings.nextPass ? settings.nextPass()
+                                           : settings.firstPass + done * std::max(1, settings.passStride);
+        if (pass < 0) break;
         const double passStart = elapsed();
         if (settings.beforePass) settings.beforePass(pass, film);
         integrator.beginPass(pass);

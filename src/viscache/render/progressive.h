@@ -18,9 +18,13 @@ struct ProgressiveSettings {
     /// Index of the first pass (its seeds, beginPass): a render continued in several calls
     /// (`compare` interleaves its methods pass by pass) numbers on from the passes it has.
     int firstPass = 0;
-    /// Pass indices advance by this much: the ranks of an MPI job render passes rank,
-    /// rank + N, rank + 2N, ... of one sequence, so their films add up to one process's.
+    /// Pass indices advance by this much (passes firstPass, firstPass + stride, ...).
     int passStride = 1;
+    /// Where set, each pass's index comes from here instead (negative: no more passes): the
+    /// ranks of an MPI job take the next pass of one sequence from a shared counter, so a
+    /// slower rank takes fewer, and their films add up to one process's. maxPasses then
+    /// only bounds this call's passes (0: none).
+    std::function<int()> nextPass;
     double timeLimit = 0.0;   ///< seconds (0: none); a pass that would overrun it is not begun
     uint64_t seed = 0;        ///< the same seed gives the same image
     /// Each pixel's stream per pass (scene/sampler.h); independent random numbers unless set.
