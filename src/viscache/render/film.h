@@ -3,6 +3,7 @@
 // pixel filter, splatted as pbrt-v3's film does or drawn from it (filter importance sampling,
 // scene/pixel_filter.h), and writing it out as linear EXR or sRGB PNG through OpenImageIO.
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -19,13 +20,15 @@ namespace viscache {
 /// A film's sums, kept exactly: each term is rounded once to a multiple of 2^-kFixedPointBits
 /// and the sums are integers, so the same terms give the same sum in any order or grouping.
 /// Films of passes rendered apart (MPI ranks) then add up, bit for bit, to the film of one
-/// process. 2^-48 is below 1e-14: no radiance a scene gives is rounded visibly, and 2^127
-/// leaves room for 6e23 in a pixel.
+/// process. 2^-48 is below 1e-14: no radiance a scene gives is rounded visibly. A term is
+/// held to 2^52 (4.5e15; a sample beyond that is a firefly whatever its value), so that
+/// 2^127 leaves room for 2^27 such terms in a pixel and no conversion or sum overflows.
 using FixedSum = __int128;
 inline constexpr int kFixedPointBits = 48;
-/// x rounded to the nearest multiple of 2^-kFixedPointBits (x finite).
+/// x rounded to the nearest multiple of 2^-kFixedPointBits, held to +-2^52 (x finite).
 inline FixedSum toFixed(double x) {
-    const double scaled = std::ldexp(x, kFixedPointBits);
+    constexpr double kLimit = 0x1p100;  // 2^52 in units of 2^-48
+    const double scaled = std::clamp(std::ldexp(x, kFixedPointBits), -kLimit, kLimit);
     // Most terms fit 64 bits, whose conversion is one instruction; the rest take libgcc's.
     if (std::abs(scaled) < 9.2e18) return FixedSum(int64_t(std::nearbyint(scaled)));
     return FixedSum(std::nearbyint(scaled));
