@@ -177,12 +177,6 @@ void RenderWorker::run() {
             m_hitsCurrent = false;
             m_overlayAt = -1e9;
         }
-        if (m_cache && m_settings.overlay != Overlay::kOff &&
-            secondsNow() - m_overlayAt > kOverlayInterval)
-            publishOverlay();
-        if (m_pickedSlot) updatePicked();
-        if (restart && m_settings.integrator != "ir") publishPreview();  // ir shades frames
-
         ProgressiveSettings progressive;
         progressive.maxPasses = 1;
         progressive.firstPass = m_pass;
@@ -190,9 +184,27 @@ void RenderWorker::run() {
         progressive.sampler = m_setup.scene.sampler;
         progressive.showProgress = false;
         progressive.abandon = &m_abandon;
-        const double t0 = secondsNow();
+        double t0 = 0;
         RenderStats stats;
-        arena.execute([&] { stats = renderProgressive(*m_integrator, *m_film, progressive); });
+        try {
+            // In the arena: overlays and previews use no more threads than the passes.
+            arena.execute([&] {
+                if (m_cache && m_settings.overlay != Overlay::kOff &&
+                    secondsNow() - m_overlayAt > kOverlayInterval)
+                    publishOverlay();
+                if (m_pickedSlot) updatePicked();
+                if (restart && m_settings.integrator != "ir") publishPreview();  // ir: frames
+                t0 = secondsNow();
+                stats = renderProgressive(*m_integrator, *m_film, progressive);
+            });
+        } catch (const std::exception& e) {
+            // As for a failed setup: the panel says why, and rendering waits for new settings
+            // (an exception leaving this thread would end the program).
+            std::lock_guard lock(m_mutex);
+            m_status = std::string("error: ") + e.what();
+            m_integrator.reset();
+            continue;
+        }
         ++m_pass;
         if (stats.abandoned || stats.passes == 0) continue;
         ++m_passesSinceRestart;
