@@ -40,10 +40,14 @@ void FlyCamera::rotate(Vec3 axis, float degrees) {
     m_forward = normalize(rotated(m_forward, axis, degrees));
 }
 
+Vec3 FlyCamera::signedYawAxis() const {
+    return dot(cross(m_yawAxis, m_forward), m_right) >= 0.0f ? m_yawAxis : -m_yawAxis;
+}
+
 void FlyCamera::turn(float yawDegrees, float pitchDegrees) {
     // About an axis a, a positive angle takes v towards a x v: the yaw axis is signed so that
     // forward goes towards right, the pitch axis so that it goes towards up.
-    const Vec3 yawAxis = dot(cross(m_yawAxis, m_forward), m_right) >= 0.0f ? m_yawAxis : -m_yawAxis;
+    const Vec3 yawAxis = signedYawAxis();
     rotate(yawAxis, yawDegrees);
     // Past straight up or down the view would flip over: pitch stops short of it.
     const float elevation = std::asin(clamp(dot(m_forward, m_yawAxis), -1.0f, 1.0f)) * 180.0f / kPi;
@@ -55,7 +59,7 @@ void FlyCamera::turn(float yawDegrees, float pitchDegrees) {
 void FlyCamera::orbit(Vec3 pivot, float degX, float degY) {
     // The camera moves right by degX: the offset from the pivot turns the way the view turns
     // when it looks left (yaw -degX), and the axes with it, so the pivot stays in the image.
-    const Vec3 yawAxis = dot(cross(m_yawAxis, m_forward), m_right) >= 0.0f ? m_yawAxis : -m_yawAxis;
+    const Vec3 yawAxis = signedYawAxis();
     Vec3 offset = m_eye - pivot;
     offset = rotated(offset, yawAxis, -degX);
     rotate(yawAxis, -degX);

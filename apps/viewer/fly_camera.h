@@ -37,6 +37,9 @@ public:
     float fovDegrees() const { return m_fov; }
 
 private:
+    /// The starting up, signed so that a positive turn about it takes forward towards right
+    /// (the camera may mirror).
+    Vec3 signedYawAxis() const;
     /// Rotates the camera's axes (and, for an orbit, its position about `pivot`).
     void rotate(Vec3 axis, float degrees);
 

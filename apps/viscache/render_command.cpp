@@ -85,7 +85,6 @@ int renderFrames(const RenderOptions& o, const MpiJob& job, SceneSetup& setup,
                                      "before --spp {}: its frame would have no passes",
                                      o.cameraPath, path.back().pass, spp));
     const int width = setup.camera->width(), height = setup.camera->height();
-    progressive.passStride = 1;
     progressive.beforePass = {};
     bool interrupted = false;
     for (size_t k = size_t(job.rank()); k < path.size() && !interrupted; k += size_t(job.size())) {

@@ -39,8 +39,7 @@ RenderStats renderProgressive(Integrator& integrator, Film& film,
         if (settings.timeLimit > 0 && done > 0 && elapsed() + lastPassSeconds > settings.timeLimit)
             break;
         // Taken only now: a pass taken from a shared counter is always rendered.
-        const int pass = settings.nextPass ? settings.nextPass()
-                                           : settings.firstPass + done * std::max(1, settings.passStride);
+        const int pass = settings.nextPass ? settings.nextPass() : settings.firstPass + done;
         if (pass < 0) break;
         const double passStart = elapsed();
         if (settings.beforePass) settings.beforePass(pass, film);

@@ -18,8 +18,6 @@ struct ProgressiveSettings {
     /// Index of the first pass (its seeds, beginPass): a render continued in several calls
     /// (`compare` interleaves its methods pass by pass) numbers on from the passes it has.
     int firstPass = 0;
-    /// Pass indices advance by this much (passes firstPass, firstPass + stride, ...).
-    int passStride = 1;
     /// Where set, each pass's index comes from here instead (negative: no more passes): the
     /// ranks of an MPI job take the next pass of one sequence from a shared counter, so a
     /// slower rank takes fewer, and their films add up to one process's. maxPasses then
