@@ -67,6 +67,7 @@ add_library(viscache_lib
     cache/refinement_loop.cpp
     cache/query.cpp
     cache/query_lanes.cpp
+    cache/point_check_lanes.cpp
     cache/record_grid.cpp
     cache/path_extension.cpp
     cache/scene_fingerprint.cpp
@@ -124,4 +125,8 @@ set_source_files_properties(render/instant_radiosity.cpp render/ir_shading.cpp
 # correlation() in lanes must count what the scalar CorrelationEstimator::agreement counts
 # (a test holds it to that): no fused multiply-adds in either, whatever the target has.
 set_source_files_properties(cache/correlation.cpp cache/correlation_lanes.cpp
+    PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# The same for the ray points' checks: snapBatch's lanes and extend's scalar pointChecks
+# must pick the same texels.
+set_source_files_properties(cache/path_extension.cpp cache/point_check_lanes.cpp
     PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

@@ -401,5 +401,50 @@ TEST(CacheQuery, BatchedLookupsAnswerAsSingleOnes) {
     }
 }
 
+TEST(CacheQuery, RayPointChecksInLanesAreTheScalarChecks) {
+    // snapBatch projects its ray points in lanes, extend one by one: both must check the
+    // same entries against the same bits, or a batch and a single query would answer apart.
+    test::CornellBoxCache box(32, 200, 128, 5);
+    const std::vector<uint32_t> live = box.cache.liveSlots();
+    Rng rng(9);
+    for (int round = 0; round < 12; ++round) {
+        static PointCheckBatch batch;
+        batch.count = 0;
+        std::vector<uint32_t> slots;
+        std::vector<Vec3> points;
+        const int n = 240 + round % 16;  // the lanes' tail too
+        for (int k = 0; k < n; ++k) {
+            const uint32_t slot = live[rng.nextUint() % live.size()];
+            const Record& r = box.cache.record(slot);
+            // Points all around the record (below its horizon too), near and far, and now
+            // and then the record's own point.
+            const Vec3 q = k % 37 == 0 ? r.p
+                                       : r.p + sampleUniformSphere(rng.next2D()) *
+                                                   (1e-3f + 2.0f * sqr(rng.nextFloat()));
+            slots.push_back(slot);
+            points.push_back(q);
+            batch.add(r, q);
+        }
+        uint32_t entry[PointCheckBatch::kMax];
+        uint16_t bits[PointCheckBatch::kMax];
+        uint8_t valid[PointCheckBatch::kMax];
+        pointChecksBatch(box.cache.layout(), batch, entry, bits, valid);
+        int checked = 0;
+        for (int k = 0; k < n; ++k) {
+            const float along = 0.0f;
+            PointCheck expected;
+            const int count = pointChecks(box.cache, slots[size_t(k)], points[size_t(k)],
+                                          Vec3(0, 0, 1), &along, 1, &expected);
+            ASSERT_EQ(valid[k] != 0, count == 1) << k;
+            if (count == 0) continue;
+            ++checked;
+            EXPECT_EQ(entry[k], expected.entry) << k;
+            EXPECT_EQ(bits[k], expected.bits) << k;
+        }
+        EXPECT_GT(checked, n / 3);      // above the horizon: about half
+        EXPECT_LT(checked, n * 3 / 4);  // below it, or at the record: left out
+    }
+}
+
 }  // namespace
 }  // namespace viscache

@@ -62,9 +62,7 @@ PathExtender::Snap PathExtender::planeSnap(const Pick& pick, Vec3 x, Vec3 dir,
         // The record sees nothing along d; x's ray escapes too unless an occluder near x,
         // seen from the record's side, is in the way (the same points as below).
         s.state = Snap::kEscaped;
-        float at[kRayCheckPoints];
-        const int points = rayCheckPoints(pick.p, x, dir, m_marchMax, m_texelAngle, at);
-        s.points = pointChecks(m_cache, pick.record, x, dir, at, points, s.pointChecks);
+        s.rayPoints = rayCheckPoints(pick.p, x, dir, m_marchMax, m_texelAngle, s.pointAlong);
         return s;
     }
     fromTexel(pick.record, pick.texel, pick.p, hit);
@@ -89,10 +87,40 @@ PathExtender::Snap PathExtender::planeSnap(const Pick& pick, Vec3 x, Vec3 dir,
     s.p = p;
     s.along = along;
     s.state = Snap::kCheck;
-    float at[kRayCheckPoints];
-    const int points = rayCheckPoints(pick.p, x, dir, along, m_texelAngle, at);
-    s.points = pointChecks(m_cache, pick.record, x, dir, at, points, s.pointChecks);
+    s.rayPoints = rayCheckPoints(pick.p, x, dir, along, m_texelAngle, s.pointAlong);
     return s;
+}
+
+void PathExtender::checkRayPoints(const Pick& pick, Vec3 x, Vec3 dir, Snap* snap) const {
+    snap->points =
+        pointChecks(m_cache, pick.record, x, dir, snap->pointAlong, snap->rayPoints, snap->pointChecks);
+}
+
+void PathExtender::checkRayPointsBatch(const Pick* picks, const Query* queries, size_t count,
+                                       Snap* snaps) const {
+    static_assert(PointCheckBatch::kMax >= 64 * kRayCheckPoints, "a snap batch's points");
+    static thread_local PointCheckBatch batch;
+    uint32_t entry[PointCheckBatch::kMax];
+    uint16_t bits[PointCheckBatch::kMax];
+    uint8_t valid[PointCheckBatch::kMax];
+    batch.count = 0;
+    for (size_t i = 0; i < count; ++i) {
+        const Snap& s = snaps[i];
+        if (s.state == Snap::kExact) continue;
+        const Record& r = m_cache.record(picks[i].record);
+        const Query& q = queries[i];
+        // The point as pointChecks forms it, so that both round alike.
+        for (int k = 0; k < s.rayPoints; ++k) batch.add(r, q.x + q.dir * s.pointAlong[k]);
+    }
+    pointChecksBatch(m_cache.layout(), batch, entry, bits, valid);
+    int next = 0;
+    for (size_t i = 0; i < count; ++i) {
+        Snap& s = snaps[i];
+        if (s.state == Snap::kExact) continue;
+        s.points = 0;
+        for (int k = 0; k < s.rayPoints; ++k, ++next)
+            if (valid[next]) s.pointChecks[s.points++] = {entry[next], bits[next]};
+    }
 }
 
 Vec3 PathExtender::texelPoint(const Pick& pick, Vec3 texelDir, float t) const {
@@ -137,7 +165,9 @@ bool PathExtender::resolve(const Pick& pick, const Snap& s, Vec3 x, Vec3 n, Vec3
 }
 
 bool PathExtender::snap(const Pick& pick, Vec3 x, Vec3 n, Vec3 dir, CachedHit* hit) const {
-    return resolve(pick, planeSnap(pick, x, dir, hit), x, n, dir, hit);
+    Snap s = planeSnap(pick, x, dir, hit);
+    if (s.state != Snap::kExact) checkRayPoints(pick, x, dir, &s);
+    return resolve(pick, s, x, n, dir, hit);
 }
 
 bool PathExtender::march(uint32_t record, Vec3 x, Vec3 dir, CachedHit* hit) const {
@@ -278,6 +308,7 @@ void PathExtender::snapBatch(const Query* queries, size_t count, CachedHit* hits
                            ? Snap{}
                            : planeSnap(picks[i], q.x, q.dir, &hits[begin + i]);
         }
+        checkRayPointsBatch(picks, queries + begin, n, snaps);
         for (size_t i = 0; i < n; ++i) {
             if (snaps[i].state == Snap::kExact) continue;
             if (snaps[i].state == Snap::kCheck)

@@ -112,15 +112,23 @@ private:
         Vec3 p;              // where the query's ray meets the picked texel's plane (kCheck)
         float along = 0;     // p's distance along the ray
         float distance = 0;  // from the record to p
-        int points = 0;      // points of the ray from x to p the map checks too
+        int rayPoints = 0;   // points of the ray from x the map checks too (rayCheckPoints)
+        float pointAlong[kRayCheckPoints];  // their distances along the ray
+        int points = 0;      // their checks (pointChecks; points below the horizon tell nothing)
         PointCheck pointChecks[kRayCheckPoints];
     };
     /// The paper's snap (kSnapPaper): false where the texel saw nothing.
     bool snapPaper(const Pick& pick, Vec3 dir, CachedHit* hit) const;
     /// kSnap's first half: reads the picked texel (its payload goes into `hit`), meets its
     /// plane with the ray from x along dir and finds the texel that checks the vertex, the
-    /// one towards it from the record.
+    /// one towards it from the record, and the points of the ray the map checks as well
+    /// (their checks are left to checkRayPoints, or to snapBatch's lanes).
     Snap planeSnap(const Pick& pick, Vec3 x, Vec3 dir, CachedHit* hit) const;
+    /// The checks of the snap's ray points, one by one.
+    void checkRayPoints(const Pick& pick, Vec3 x, Vec3 dir, Snap* snap) const;
+    /// checkRayPoints for a batch's snaps, the points' projections in lanes.
+    void checkRayPointsBatch(const Pick* picks, const Query* queries, size_t count,
+                             Snap* snaps) const;
     /// kSnap's second half: true if the check's texel confirms the vertex (then `hit` gets
     /// its position, on the check's plane, and the check's payload); false where an exact
     /// ray must answer.

@@ -257,6 +257,36 @@ inline int pointChecks(const VisibilityCache& cache, uint32_t slot, Vec3 from, V
     return n;
 }
 
+/// Points for pointChecksBatch, as structure of arrays: each point, and the position and
+/// frame of the record that checks it (copied: the records differ from point to point).
+struct PointCheckBatch {
+    static constexpr int kMax = 256;
+    alignas(64) float x[kMax], y[kMax], z[kMax];     ///< the points
+    alignas(64) float px[kMax], py[kMax], pz[kMax];  ///< the checking records' positions
+    alignas(64) float tx[kMax], ty[kMax], tz[kMax];  ///< their frames: t,
+    alignas(64) float bx[kMax], by[kMax], bz[kMax];  ///< b
+    alignas(64) float nx[kMax], ny[kMax], nz[kMax];  ///< and n
+    int count = 0;
+
+    /// Point `q` (from + dir * along, as pointChecks forms it), checked by record `r`.
+    void add(const Record& r, Vec3 q) {
+        const int k = count++;
+        x[k] = q.x, y[k] = q.y, z[k] = q.z;
+        px[k] = r.p.x, py[k] = r.p.y, pz[k] = r.p.z;
+        tx[k] = r.frame.t.x, ty[k] = r.frame.t.y, tz[k] = r.frame.t.z;
+        bx[k] = r.frame.b.x, by[k] = r.frame.b.y, bz[k] = r.frame.b.z;
+        nx[k] = r.frame.n.x, ny[k] = r.frame.n.y, nz[k] = r.frame.n.z;
+    }
+};
+
+/// pointChecks for many points at once, each against its own record, in vector lanes as
+/// wide as the CPU has (point_check_lanes.cpp). Point k's check is {entry[k], bits[k]}
+/// where valid[k] is nonzero; zero where pointChecks would leave the point out (at the
+/// record itself, below its horizon, or in an empty row). The same entries and bits as
+/// pointChecks, bit for bit. The arrays hold at least points.count entries.
+void pointChecksBatch(const MapLayout& layout, const PointCheckBatch& points, uint32_t* entry,
+                      uint16_t* bits, uint8_t* valid);
+
 /// True if record `slot` sees past every checked point (no surface in front of one).
 inline bool pointsFree(const VisibilityCache& cache, uint32_t slot, const PointCheck* checks,
                        int count) {
