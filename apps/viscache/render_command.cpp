@@ -112,11 +112,208 @@ int renderFrames(const RenderOptions& o, const MpiJob& job, SceneSetup& setup,
     return interrupted ? interruptedExitCode() : 0;
 }
 
+/// The integrator's settings from the command line and the scene (its depth, its sampler).
+IntegratorSettings integratorSettings(const RenderOptions& o, IntegratorKind kind,
+                                      const Scene& scene, const SamplerDesc& sampler, int spp) {
+    PathTracerSettings path;
+    path.maxDepth = o.maxDepth >= 0 ? o.maxDepth : scene.maxDepth;
+    path.sampleSpacing = sampleSpacingFor(spp);
+    IntegratorSettings is;
+    is.kind = kind;
+    is.path = path;
+    is.backend.fromBounce = o.cacheFromBounce;
+    is.backend.lookup = parseLookup(o.lookup);
+    is.backend.shadowRays = o.cacheShadowRays == "on";
+    is.backend.checkedBounces = o.checkedBounces;
+    is.refineSteps = o.refineSteps;
+    is.ir = irSettings(o.ir, path, o.cache.mapResolution, o.refineSteps);
+    is.ir.sampler = sampler;
+    return is;
+}
+
+/// The cache an integrator renders from, loaded or built from the scene camera before the
+/// render, and the seconds that took (sending it to the ranks included).
+struct PreparedCache {
+    std::unique_ptr<VisibilityCache> cache;
+    double seconds = 0;
+};
+
+PreparedCache prepareCache(const RenderOptions& o, const MpiJob& job, const SceneSetup& setup) {
+    PreparedCache result;
+    auto t0 = std::chrono::steady_clock::now();
+    if (job.rank() > 0) {
+        // Rank 0's cache comes below.
+    } else if (!o.cacheFile.empty()) {
+        result.cache = loadCache(o.cacheFile, setup.scene);
+    } else {
+        result.cache = std::make_unique<VisibilityCache>(cacheConfig(o.cache));
+        CacheRefiner(*setup.accel, *result.cache, o.seed).build(*setup.camera);
+    }
+    // Each rank then refines its own copy from its own passes' utility (docs/distributed.md).
+    if (job.distributed()) result.cache = shareCache(job, std::move(result.cache), setup.scene);
+    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    info("cache: {} records ({} bytes) in {:.2f} s", result.cache->size(), result.cache->bytes(),
+         result.seconds);
+    return result;
+}
+
+/// --camera-path without --frames-out: the camera moves between passes, and each move
+/// restarts the accumulation.
+void followCameraPath(const std::string& file, PerspectiveCamera* camera,
+                      ProgressiveSettings& progressive) {
+    std::vector<CameraKeyframe> path = loadCameraPath(file);
+    const int width = camera->width(), height = camera->height();
+    progressive.beforePass = [path, camera, width, height, current = -1](int pass,
+                                                                         Film& f) mutable {
+        int k = keyframeAt(path, pass);
+        if (k < 0 || k == current) return;
+        *camera = PerspectiveCamera(path[size_t(k)].camera(), width, height);
+        f.clear();
+        current = k;
+    };
+}
+
+/// A render's statistics across the ranks of a job (one process: a job of one).
+struct JobRenderStats {
+    RenderStats stats;     ///< the job's: every rank's passes, from the common start
+    double ownSeconds = 0;     ///< this rank's own passes
+    double reduceSeconds = 0;  ///< its wait for the other ranks' films and their sum
+};
+
+/// Renders this rank's passes into `film`, then sums the ranks' films on rank 0.
+JobRenderStats renderAcrossRanks(const MpiJob& job, Integrator& integrator, Film& film,
+                                 const ProgressiveSettings& progressive, int spp,
+                                 const std::atomic<bool>& stop) {
+    using Clock = std::chrono::steady_clock;
+    auto since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
+    JobRenderStats r;
+    job.barrier();  // the ranks start together: the render's time is the job's
+    const auto renderStart = Clock::now();
+    // A rank with no pass of its own (more ranks than samples) only takes part in the sums.
+    if (progressive.maxPasses > 0 || spp == 0)
+        r.stats = renderProgressive(integrator, film, progressive, &stop);
+    r.ownSeconds = r.stats.seconds;
+    const auto reduceStart = Clock::now();
+    job.reduceFilm(film);
+    r.stats.interrupted = job.maximum(r.stats.interrupted ? 1.0 : 0.0) > 0;
+    r.reduceSeconds = since(reduceStart);
+    if (job.distributed()) {
+        r.stats.seconds = since(renderStart);
+        r.stats.passes = int(film.samplesPerPixel());  // every rank's, on rank 0
+    }
+    return r;
+}
+
+/// Samples per second of a render, in millions.
+double megasamplesPerSecond(const RenderStats& stats, const Film& film) {
+    return stats.seconds > 0
+               ? double(stats.passes) * film.width() * film.height() / stats.seconds * 1e-6
+               : 0.0;
+}
+
+/// What --stats writes: the render, its setup and, by integrator, its lookups or phases.
+nlohmann::json renderStatsJson(const RenderOptions& o, const MpiJob& job, const SceneSetup& setup,
+                               const Integrator& integrator, const Film& film,
+                               const JobRenderStats& r, const PreparedCache& cache, int maxDepth,
+                               const SamplerDesc& sampler, const std::string& exrPath) {
+    const Scene& scene = setup.scene;
+    const RenderStats& stats = r.stats;
+    const auto* cachePath = dynamic_cast<const CachePathTracer*>(&integrator);
+    nlohmann::json j = {
+        {"scene", scene.source},
+        {"integrator", integrator.name()},
+        {"width", film.width()},
+        {"height", film.height()},
+        {"spp", film.samplesPerPixel()},
+        {"passes", stats.passes},
+        {"render_s", stats.seconds},
+        {"load_s", setup.loadSeconds},
+        {"bvh_build_s", setup.buildSeconds},
+        {"triangles", scene.triangleCount()},
+        {"subdivide", o.common.subdivide},
+        {"filter", toString(film.filter().desc().type)},
+        {"filter_sampling", toString(film.sampling())},
+        {"sampler", sampler.name},
+        {"lights", scene.lights.size()},
+        {"max_depth", maxDepth},
+        {"seed", o.seed},
+        {"non_finite_samples", stats.nonFinite},
+        {"interrupted", stats.interrupted},
+        {"msamples_per_s", megasamplesPerSecond(stats, film)},
+        {"warnings", warningCount()},
+        {"output", exrPath},
+        {"cache_s", cache.seconds},
+        {"refine_s", cachePath ? cachePath->refineSeconds() : 0.0},
+        {"isa", simdTarget()},
+        {"ranks", job.size()},
+        // Rank 0's own passes, and its wait for the other ranks' films and their sum.
+        {"rank0_render_s", r.ownSeconds},
+        {"reduce_s", r.reduceSeconds},
+    };
+    if (cachePath) {
+        // Thread time per cached lookup inside this render, against bench throughput's
+        // lookup_ns (the same lookups on their own).
+        const LookupStats l = cachePath->lookupStats();
+        auto perLookup = [](double seconds, uint64_t n) { return n ? 1e9 * seconds / double(n) : 0.0; };
+        auto share = [](uint64_t part, uint64_t n) { return n ? double(part) / double(n) : 0.0; };
+        j["lookup_ns"] = {
+            {"extension", perLookup(l.extensionSeconds, l.extensions)},
+            // The two kinds of snap apart (bench throughput's snap and snap_paper).
+            {"extension_checked", perLookup(l.checkedSeconds, l.checkedExtensions)},
+            {"extension_paper", perLookup(l.extensionSeconds - l.checkedSeconds,
+                                          l.extensions - l.checkedExtensions)},
+            {"light_sample", perLookup(l.lightSeconds, l.lightSamples)}};
+        j["lookups"] = {{"extensions", l.extensions},
+                        {"extensions_exact_fraction", share(l.extensionsExact, l.extensions)},
+                        {"light_samples", l.lightSamples},
+                        {"light_samples_exact_fraction", share(l.lightSamplesExact, l.lightSamples)},
+                        {"seconds", l.extensionSeconds + l.lightSeconds}};
+    }
+    if (const auto* ir = dynamic_cast<const InstantRadiosity*>(&integrator)) {
+        const IrTimings& t = ir->timings();
+        j["ir"] = {{"visibility", toString(ir->settings().visibility)},
+                   {"vpl_paths_per_frame", ir->settings().vplPaths},
+                   {"vpls_per_frame", ir->frames() ? double(ir->totalVpls()) / ir->frames() : 0.0},
+                   {"clamp", ir->settings().clamp},
+                   {"uncaptured_queries", ir->uncapturedQueries()},
+                   {"seconds", {{"refine", t.refine}, {"vpls", t.vpls}, {"maps", t.maps},
+                                {"assign", t.assign}, {"primary", t.primary},
+                                {"shade", t.shade}}}};
+    }
+    return j;
+}
+
+/// Rank 0's outputs of a render: the image (EXR with its metadata, and PNG), the cache where
+/// --save-cache asks for it, and --stats.
+void writeRenderOutputs(const RenderOptions& o, const MpiJob& job, const SceneSetup& setup,
+                        const Integrator& integrator, const Film& film, const JobRenderStats& r,
+                        const PreparedCache& cache, int maxDepth, const SamplerDesc& sampler) {
+    const Scene& scene = setup.scene;
+    const RenderStats& stats = r.stats;
+    auto [exrPath, pngPath] = outputPaths(o.out);
+    ImageMetadata meta = renderMetadata(scene, film,
+                                        {integrator.name(), stats.passes, stats.seconds, o.seed,
+                                         maxDepth, sampler, stats.interrupted, job.size()});
+    if (cache.cache && !o.saveCache.empty()) saveCache(*cache.cache, scene, o.saveCache);
+    Image image = film.toImage();
+    writeImage(image, exrPath, meta);
+    writeImage(image, pngPath);
+    if (stats.nonFinite > 0)
+        warn("{} samples were NaN or infinite and were discarded", stats.nonFinite);
+    info("wrote {} and {}: {} spp in {:.2f} s ({:.2f} Msamples/s)", exrPath, pngPath,
+         stats.passes, stats.seconds, megasamplesPerSecond(stats, film));
+    if (o.stats.empty()) return;
+    const nlohmann::json j = renderStatsJson(o, job, setup, integrator, film, r, cache, maxDepth,
+                                             sampler, exrPath);
+    std::ofstream f(o.stats);
+    if (!(f << j.dump(2) << "\n")) throw Error(o.stats + ": cannot write the statistics file");
+}
+
 int renderOnRank(const RenderOptions& o, const MpiJob& job) {
     // From the start: a signal while the scene loads or the cache builds still ends in an
     // image (of the passes done, maybe none) and the signal's exit status.
     const std::atomic<bool>& stop = installInterruptHandlers();
-    auto threads = applyCommonOptions(o.common);
+    applyCommonOptions(o.common);
     if (job.rank() > 0) {  // rank 0 speaks for the job
         setQuiet(true);
         setWarningsShown(false);
@@ -125,51 +322,19 @@ int renderOnRank(const RenderOptions& o, const MpiJob& job) {
     if (!kind)
         throw UsageError("--integrator " + o.integrator +
                          ": unknown integrator (available: path, cache-path, ir)");
-    auto [exrPath, pngPath] = outputPaths(o.out);
+    outputPaths(o.out);  // a wrong --out fails before the scene loads
 
     auto setup = openScene(o.scene, o.common, o.res);
     const Scene& scene = setup->scene;
-    const PerspectiveCamera& camera = *setup->camera;
-    const int width = camera.width(), height = camera.height();
-    PathTracerSettings settings;
-    settings.maxDepth = o.maxDepth >= 0 ? o.maxDepth : scene.maxDepth;
+    const int width = setup->camera->width(), height = setup->camera->height();
     const int spp = o.spp > 0 ? o.spp : (o.time > 0 ? 0 : scene.pixelSamples);
-    settings.sampleSpacing = sampleSpacingFor(spp);
     const SamplerDesc sampler = samplerFor(scene, o.sampler);
-    IntegratorSettings is;
-    is.kind = *kind;
-    is.path = settings;
-    is.backend.fromBounce = o.cacheFromBounce;
-    is.backend.lookup = parseLookup(o.lookup);
-    is.backend.shadowRays = o.cacheShadowRays == "on";
-    is.backend.checkedBounces = o.checkedBounces;
-    is.refineSteps = o.refineSteps;
-    is.ir = irSettings(o.ir, settings, o.cache.mapResolution, o.refineSteps);
-    is.ir.sampler = sampler;
-    // cache-path: the cache is loaded or built from the scene camera before rendering.
-    std::unique_ptr<VisibilityCache> cache;
-    double cacheSeconds = 0;
-    if (is.needsCache()) {
-        auto t0 = std::chrono::steady_clock::now();
-        if (job.rank() > 0) {
-            // Rank 0's cache comes below.
-        } else if (!o.cacheFile.empty()) {
-            cache = loadCache(o.cacheFile, scene);
-        } else {
-            cache = std::make_unique<VisibilityCache>(cacheConfig(o.cache));
-            CacheRefiner(*setup->accel, *cache, o.seed).build(camera);
-        }
-        // Each rank then refines its own copy from its own passes' utility (docs/distributed.md).
-        if (job.distributed()) cache = shareCache(job, std::move(cache), scene);
-        cacheSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        info("cache: {} records ({} bytes) in {:.2f} s", cache->size(), cache->bytes(), cacheSeconds);
-    }
-    std::unique_ptr<Integrator> integratorPtr =
-        makeIntegrator(is, *setup->accel, camera, cache.get(), o.seed);
-    // Their statistics go into --stats.
-    const auto* cachePath = dynamic_cast<const CachePathTracer*>(integratorPtr.get());
-    const auto* ir = dynamic_cast<const InstantRadiosity*>(integratorPtr.get());
-    Integrator& integrator = *integratorPtr;
+    const IntegratorSettings is = integratorSettings(o, *kind, scene, sampler, spp);
+    const int maxDepth = is.path.maxDepth;
+    PreparedCache cache;
+    if (is.needsCache()) cache = prepareCache(o, job, *setup);
+    std::unique_ptr<Integrator> integrator =
+        makeIntegrator(is, *setup->accel, *setup->camera, cache.cache.get(), o.seed);
 
     ProgressiveSettings progressive;
     progressive.maxPasses = spp;
@@ -183,126 +348,22 @@ int renderOnRank(const RenderOptions& o, const MpiJob& job) {
         progressive.nextPass = [&passes] { return passes->next(); };
     }
     info("{}: {} triangles, {} lights, {}x{}, max depth {}, {}", scene.source,
-         scene.triangleCount(), scene.lights.size(), width, height, settings.maxDepth,
+         scene.triangleCount(), scene.lights.size(), width, height, maxDepth,
          (o.time > 0 ? fmt::format("{} s", o.time) : fmt::format("{} spp", spp)) +
              (job.distributed() ? fmt::format(" on {} ranks", job.size()) : ""));
 
     if (!o.framesOut.empty()) {
         if (spp <= 0) throw UsageError("--frames-out needs a sample count (--spp), not --time");
-        return renderFrames(o, job, *setup, integrator, progressive,
-                            pixelFilterFor(setup->scene, o.filter), spp, settings.maxDepth, stop);
+        return renderFrames(o, job, *setup, *integrator, progressive,
+                            pixelFilterFor(scene, o.filter), spp, maxDepth, stop);
     }
-    // A camera path moves the camera between passes; each move restarts the accumulation.
-    if (!o.cameraPath.empty()) {
-        std::vector<CameraKeyframe> path = loadCameraPath(o.cameraPath);
-        PerspectiveCamera* movable = setup->camera.get();
-        progressive.beforePass = [path, movable, width, height, current = -1](int pass,
-                                                                             Film& f) mutable {
-            int k = keyframeAt(path, pass);
-            if (k < 0 || k == current) return;
-            *movable = PerspectiveCamera(path[size_t(k)].camera(), width, height);
-            f.clear();
-            current = k;
-        };
-    }
-    Film film(width, height, pixelFilterFor(setup->scene, o.filter), o.filterSampling);
-    job.barrier();  // the ranks start together: the render's time is the job's
-    const auto renderStart = std::chrono::steady_clock::now();
-    RenderStats stats;
-    // A rank with no pass of its own (more ranks than samples) only takes part in the sums.
-    if (progressive.maxPasses > 0 || spp == 0)
-        stats = renderProgressive(integrator, film, progressive, &stop);
-    const double ownSeconds = stats.seconds;
-    const auto reduceStart = std::chrono::steady_clock::now();
-    job.reduceFilm(film);
-    stats.interrupted = job.maximum(stats.interrupted ? 1.0 : 0.0) > 0;
-    const double reduceSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - reduceStart).count();
-    if (job.distributed()) {
-        stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - renderStart).count();
-        stats.passes = int(film.samplesPerPixel());  // every rank's, on rank 0
-    }
+    if (!o.cameraPath.empty()) followCameraPath(o.cameraPath, setup->camera.get(), progressive);
+    Film film(width, height, pixelFilterFor(scene, o.filter), o.filterSampling);
+    const JobRenderStats r = renderAcrossRanks(job, *integrator, film, progressive, spp, stop);
+    const RenderStats& stats = r.stats;
     if (job.rank() > 0) return stats.interrupted ? interruptedExitCode() : 0;
 
-    ImageMetadata meta = renderMetadata(
-        scene, film,
-        {integrator.name(), stats.passes, stats.seconds, o.seed, settings.maxDepth, sampler,
-         stats.interrupted, job.size()});
-    if (cache && !o.saveCache.empty()) saveCache(*cache, scene, o.saveCache);
-    Image image = film.toImage();
-    writeImage(image, exrPath, meta);
-    writeImage(image, pngPath);
-    if (stats.nonFinite > 0)
-        warn("{} samples were NaN or infinite and were discarded", stats.nonFinite);
-    info("wrote {} and {}: {} spp in {:.2f} s ({:.2f} Msamples/s)", exrPath, pngPath,
-         stats.passes, stats.seconds,
-         stats.seconds > 0 ? double(stats.passes) * width * height / stats.seconds * 1e-6 : 0.0);
-
-    if (!o.stats.empty()) {
-        nlohmann::json j = {
-            {"scene", scene.source},
-            {"integrator", integrator.name()},
-            {"width", width},
-            {"height", height},
-            {"spp", film.samplesPerPixel()},
-            {"passes", stats.passes},
-            {"render_s", stats.seconds},
-            {"load_s", setup->loadSeconds},
-            {"bvh_build_s", setup->buildSeconds},
-            {"triangles", scene.triangleCount()},
-            {"subdivide", o.common.subdivide},
-            {"filter", toString(film.filter().desc().type)},
-            {"filter_sampling", toString(film.sampling())},
-            {"sampler", sampler.name},
-            {"lights", scene.lights.size()},
-            {"max_depth", settings.maxDepth},
-            {"seed", o.seed},
-            {"non_finite_samples", stats.nonFinite},
-            {"interrupted", stats.interrupted},
-            {"msamples_per_s",
-             stats.seconds > 0 ? double(stats.passes) * width * height / stats.seconds * 1e-6 : 0.0},
-            {"warnings", warningCount()},
-            {"output", exrPath},
-            {"cache_s", cacheSeconds},
-            {"refine_s", cachePath ? cachePath->refineSeconds() : 0.0},
-            {"isa", simdTarget()},
-            {"ranks", job.size()},
-            // Rank 0's own passes, and its wait for the other ranks' films and their sum.
-            {"rank0_render_s", ownSeconds},
-            {"reduce_s", reduceSeconds},
-        };
-        if (cachePath) {
-            // Thread time per cached lookup inside this render, against bench throughput's
-            // lookup_ns (the same lookups on their own).
-            const LookupStats l = cachePath->lookupStats();
-            auto perLookup = [](double seconds, uint64_t n) { return n ? 1e9 * seconds / double(n) : 0.0; };
-            auto share = [](uint64_t part, uint64_t n) { return n ? double(part) / double(n) : 0.0; };
-            j["lookup_ns"] = {
-                {"extension", perLookup(l.extensionSeconds, l.extensions)},
-                // The two kinds of snap apart (bench throughput's snap and snap_paper).
-                {"extension_checked", perLookup(l.checkedSeconds, l.checkedExtensions)},
-                {"extension_paper", perLookup(l.extensionSeconds - l.checkedSeconds,
-                                              l.extensions - l.checkedExtensions)},
-                {"light_sample", perLookup(l.lightSeconds, l.lightSamples)}};
-            j["lookups"] = {{"extensions", l.extensions},
-                            {"extensions_exact_fraction", share(l.extensionsExact, l.extensions)},
-                            {"light_samples", l.lightSamples},
-                            {"light_samples_exact_fraction", share(l.lightSamplesExact, l.lightSamples)},
-                            {"seconds", l.extensionSeconds + l.lightSeconds}};
-        }
-        if (ir) {
-            const IrTimings& t = ir->timings();
-            j["ir"] = {{"visibility", toString(ir->settings().visibility)},
-                       {"vpl_paths_per_frame", ir->settings().vplPaths},
-                       {"vpls_per_frame", ir->frames() ? double(ir->totalVpls()) / ir->frames() : 0.0},
-                       {"clamp", ir->settings().clamp},
-                       {"uncaptured_queries", ir->uncapturedQueries()},
-                       {"seconds", {{"refine", t.refine}, {"vpls", t.vpls}, {"maps", t.maps},
-                                    {"assign", t.assign}, {"primary", t.primary},
-                                    {"shade", t.shade}}}};
-        }
-        std::ofstream f(o.stats);
-        if (!(f << j.dump(2) << "\n")) throw Error(o.stats + ": cannot write the statistics file");
-    }
+    writeRenderOutputs(o, job, *setup, *integrator, film, r, cache, maxDepth, sampler);
     if (stats.interrupted) {
         info("render interrupted after {} passes; the image so far was saved", stats.passes);
         return interruptedExitCode();
