@@ -11,6 +11,7 @@ add_executable(viscache_tests
     support/process.cpp
     # util
     util/transform_test.cpp
+    util/text_file_test.cpp
     util/distribution_test.cpp
     util/sampling_test.cpp
     util/sample_sequence_test.cpp

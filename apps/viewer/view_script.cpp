@@ -1,12 +1,12 @@
 #include "view_script.h"
 
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <sstream>
 
 #include "view_settings.h"
 #include "viscache/util/error.h"
+#include "viscache/util/text_file.h"
 
 namespace viscache::view {
 
@@ -115,12 +115,9 @@ std::vector<ScriptAction> parseViewScript(const std::string& text, const std::st
 }
 
 std::vector<ScriptAction> loadViewScript(const std::string& path) {
-    std::ifstream f(path);
-    if (!f) throw MissingFileError(SourceLocation{path, 0, 0}, path);
-    std::stringstream ss;
-    ss << f.rdbuf();
+    const std::string text = readTextFile(path, "viewer script");
     const std::filesystem::path dir = std::filesystem::path(path).parent_path();
-    return parseViewScript(ss.str(), path, dir.empty() ? "." : dir.string());
+    return parseViewScript(text, path, dir.empty() ? "." : dir.string());
 }
 
 }  // namespace viscache::view

@@ -7,6 +7,7 @@ add_library(viscache_lib
     util/progress.cpp
     util/distribution.cpp
     util/simd.cpp
+    util/text_file.cpp
     util/sample_sequence.cpp
     # scene: parsing (tokenizer -> parser -> builder)
     scene/tokenizer.cpp

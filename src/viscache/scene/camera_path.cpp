@@ -1,10 +1,10 @@
 #include "viscache/scene/camera_path.h"
 
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 #include "viscache/util/error.h"
+#include "viscache/util/text_file.h"
 
 namespace viscache {
 
@@ -52,11 +52,7 @@ std::vector<CameraKeyframe> parseCameraPath(const std::string& text, const std::
 }
 
 std::vector<CameraKeyframe> loadCameraPath(const std::string& path) {
-    std::ifstream f(path);
-    if (!f) throw MissingFileError(SourceLocation{path, 0, 0}, path);
-    std::stringstream ss;
-    ss << f.rdbuf();
-    return parseCameraPath(ss.str(), path);
+    return parseCameraPath(readTextFile(path, "camera path"), path);
 }
 
 int keyframeAt(const std::vector<CameraKeyframe>& path, int pass) {

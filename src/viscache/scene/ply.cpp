@@ -8,8 +8,6 @@
 #include <climits>
 #include <cmath>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <limits>
 #include <optional>
 #include <sstream>
@@ -17,6 +15,7 @@
 
 #include "viscache/util/error.h"
 #include "viscache/util/log.h"
+#include "viscache/util/text_file.h"
 
 namespace viscache {
 
@@ -453,16 +452,7 @@ PlyMesh parsePly(std::string_view data, const std::string& name) {
 }
 
 PlyMesh readPly(const std::string& path) {
-    // An ifstream opens a directory and reads nothing: name the real problem.
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec))
-        throw Error(path + ": is a directory, not a PLY file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw MissingFileError(SourceLocation{}, path);
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    if (in.bad()) throw Error(SourceLocation{path, 0, 0}, "cannot read file");
-    return parsePly(ss.str(), path);
+    return parsePly(readTextFile(path, "PLY file"), path);
 }
 
 }  // namespace viscache

@@ -4,9 +4,8 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
+
+#include "viscache/util/text_file.h"
 
 namespace viscache {
 
@@ -31,16 +30,7 @@ Tokenizer::Tokenizer(std::string text, std::string fileName)
     : m_text(std::move(text)), m_file(std::move(fileName)) {}
 
 Tokenizer Tokenizer::fromFile(const std::string& path, const SourceLocation& includedFrom) {
-    // An ifstream opens a directory and reads it as empty: say so instead of parsing nothing.
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec))
-        throw Error(includedFrom, path + " is a directory, not a pbrt file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw MissingFileError(includedFrom, path);
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    if (in.bad()) throw Error(includedFrom, "cannot read " + path);
-    return Tokenizer(ss.str(), path);
+    return Tokenizer(readTextFile(path, "pbrt file", &includedFrom), path);
 }
 
 void Tokenizer::advance() {
