@@ -79,13 +79,6 @@ const std::map<std::string, Setter>& setters() {
 
 }  // namespace
 
-bool ViewSettings::rendersDifferently(const ViewSettings& o) const {
-    return integrator != o.integrator || cacheFromBounce != o.cacheFromBounce ||
-           lookup != o.lookup || cacheShadowRays != o.cacheShadowRays ||
-           irVisibility != o.irVisibility || vpls != o.vpls || maxDepth != o.maxDepth ||
-           alpha != o.alpha || records != o.records || refineSteps != o.refineSteps;
-}
-
 void setViewSetting(ViewSettings& settings, const std::string& key, const std::string& value) {
     auto it = setters().find(key);
     if (it == setters().end()) {

@@ -11,9 +11,9 @@ namespace viscache::view {
 enum class ToneMap { kClamp, kReinhard, kAces };
 enum class Overlay { kOff, kImportance, kUtility };
 
-/// Every setting of the viewer.
-struct ViewSettings {
-    // The render
+/// What the render depends on: a change restarts the accumulation. Every field takes part
+/// in the comparison, so a new one cannot be forgotten there.
+struct RenderChoices {
     std::string integrator = "path";     ///< path, cache-path or ir
     int cacheFromBounce = 2;             ///< cache-path: 1 or 2
     std::string lookup = "snap";         ///< cache-path: snap, snap-paper, march or oracle
@@ -26,14 +26,22 @@ struct ViewSettings {
     int records = 4000;  ///< capacity; a change rebuilds the cache
     int refineSteps =
         -1;  ///< refinement steps per pass (negative: cache-path ~10% of the time, ir 1)
-    // The display
+
+    bool operator==(const RenderChoices&) const = default;
+};
+
+/// The viewer's settings: the render's, and the display's, which only change how the
+/// image is shown.
+struct ViewSettings : RenderChoices {
     float exposure = 0.0f;  ///< stops
     ToneMap toneMap = ToneMap::kClamp;
     Overlay overlay = Overlay::kOff;
     float speed = 0.0f;  ///< fly speed: world units per second (0: a fifth of the scene's size)
 
     /// True when `o` renders a different image (the accumulation restarts).
-    bool rendersDifferently(const ViewSettings& o) const;
+    bool rendersDifferently(const ViewSettings& o) const {
+        return !(static_cast<const RenderChoices&>(*this) == static_cast<const RenderChoices&>(o));
+    }
     /// True when `o` needs a new cache (its record count differs).
     bool needsNewCache(const ViewSettings& o) const { return records != o.records; }
 };

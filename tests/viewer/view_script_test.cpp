@@ -71,6 +71,28 @@ TEST(ViewSettings, SetTakesEveryKeyAndTellsRenderChangesFromDisplayOnes) {
     for (const std::string& key : viewSettingKeys()) EXPECT_FALSE(key.empty());
 }
 
+TEST(ViewSettings, EveryRenderSettingRestartsTheRenderAndNoDisplaySettingDoes) {
+    const ViewSettings defaults;
+    const std::pair<const char*, const char*> render[] = {
+        {"integrator", "ir"}, {"bounce", "1"},    {"lookup", "oracle"},
+        {"cache-shadow-rays", "off"}, {"ir-visibility", "exact"}, {"vpls", "7"},
+        {"max-depth", "3"}, {"alpha", "0.25"}, {"records", "100"}, {"refine-steps", "5"}};
+    for (const auto& [key, value] : render) {
+        ViewSettings s;
+        setViewSetting(s, key, value);
+        EXPECT_TRUE(s.rendersDifferently(defaults)) << key;
+    }
+    const std::pair<const char*, const char*> display[] = {
+        {"exposure", "2"}, {"tone-map", "reinhard"}, {"overlay", "importance"}, {"speed", "3"}};
+    for (const auto& [key, value] : display) {
+        ViewSettings s;
+        setViewSetting(s, key, value);
+        EXPECT_FALSE(s.rendersDifferently(defaults)) << key;
+    }
+    // Every key is one or the other.
+    EXPECT_EQ(viewSettingKeys().size(), std::size(render) + std::size(display));
+}
+
 /// A viewer without a window: counts what the script asks of it.
 class FakeHost : public ScriptHost {
 public:
