@@ -1,13 +1,9 @@
 #include "mpi_job.h"
 
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <cstdlib>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
-#include <iterator>
 #ifdef VISCACHE_HAVE_MPI
 #include <mpi.h>
 #endif
@@ -20,26 +16,13 @@ namespace viscache::cli {
 std::unique_ptr<VisibilityCache> shareCache(const MpiJob& job,
                                             std::unique_ptr<VisibilityCache> cache,
                                             const Scene& scene) {
-    const std::filesystem::path temp =
-        std::filesystem::temp_directory_path() /
-        fmt::format("viscache-{}-rank{}.vcache", getpid(), job.rank());
+    // The cache file's bytes, held in memory: its checks travel with it, and no rank
+    // writes or reads a file of the cache's size.
     std::vector<char> bytes;
-    if (job.rank() == 0) {
-        saveCache(*cache, scene, temp.string());
-        std::ifstream in(temp, std::ios::binary);
-        bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-        std::filesystem::remove(temp);
-    }
+    if (job.rank() == 0) bytes = cacheToBytes(*cache, scene);
     job.broadcast(bytes);
     if (job.rank() == 0) return cache;
-    {
-        std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-        if (!out.write(bytes.data(), std::streamsize(bytes.size())))
-            throw Error(temp.string() + ": cannot write the cache rank 0 sent");
-    }
-    std::unique_ptr<VisibilityCache> copy = loadCache(temp.string(), scene);
-    std::filesystem::remove(temp);
-    return copy;
+    return cacheFromBytes(bytes, "the cache rank 0 sent", scene);
 }
 
 bool startedByMpirun() {

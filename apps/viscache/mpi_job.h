@@ -62,9 +62,9 @@ private:
     bool m_initialised = false;
 };
 
-/// The cache on rank 0 on every rank of `job`, through the cache file format (each rank
-/// reads it as it would read a saved cache: the file's checks hold across the job too);
-/// `cache` is null on the other ranks. Returns `cache` itself on rank 0.
+/// The cache on rank 0 on every rank of `job`, in the cache file format, sent in memory
+/// (each rank reads it as it would read a saved cache: the file's checks hold across the
+/// job too); `cache` is null on the other ranks. Returns `cache` itself on rank 0.
 std::unique_ptr<VisibilityCache> shareCache(const MpiJob& job,
                                             std::unique_ptr<VisibilityCache> cache,
                                             const Scene& scene);

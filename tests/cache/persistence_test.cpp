@@ -144,6 +144,28 @@ TEST_F(Persistence, LoadedCacheHoldsEveryRecordFieldAndTexel) {
     EXPECT_GT(linked, int(a.size()));  // links exist, so their equality means something
 }
 
+TEST_F(Persistence, InMemoryBytesAreTheFileAndLoadAsIt) {
+    // MPI ranks send the cache as these bytes: they must be the file's, byte for byte, and
+    // read back with the file's checks.
+    const std::vector<char> bytes = cacheToBytes(*s_cache, *s_scene);
+    EXPECT_EQ(bytes, readBytes(m_file));
+    std::unique_ptr<VisibilityCache> b = cacheFromBytes(bytes, "sent bytes", *s_scene);
+    ASSERT_EQ(b->liveSlots(), s_cache->liveSlots());
+    const uint32_t texels = s_cache->layout().texelCount();
+    for (uint32_t s : s_cache->liveSlots()) {
+        EXPECT_EQ(b->record(s).neighbours, s_cache->record(s).neighbours);
+        ASSERT_EQ(std::memcmp(b->texels(s), s_cache->texels(s), texels * sizeof(Texel)), 0);
+    }
+    // A damaged copy is refused under the name it was given.
+    std::vector<char> damaged = bytes;
+    damaged[kHeaderBytes + kEntryBytes + 5] ^= 0x40;
+    const std::string message = errorOf([&] { cacheFromBytes(damaged, "sent bytes", *s_scene); });
+    EXPECT_NE(message.find("sent bytes: corrupt cache file"), std::string::npos) << message;
+    std::vector<char> cut(bytes.begin(), bytes.end() - 100);
+    EXPECT_NE(errorOf([&] { cacheFromBytes(cut, "sent bytes", *s_scene); }).find("truncated"),
+              std::string::npos);
+}
+
 TEST_F(Persistence, LoadedCacheAnswersVisibilityQueriesIdentically) {
     std::unique_ptr<VisibilityCache> loaded = loadCache(m_file, *s_scene);
     // Surface points the camera sees: where the cache has records to answer from.

@@ -120,17 +120,50 @@ uint64_t sectionBytes(uint32_t texels) {
 
 bool finite(Vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
+/// A cache file's bytes held in memory, read as a stream.
+class ByteView : public std::streambuf {
+public:
+    ByteView(const char* data, size_t size) {
+        char* p = const_cast<char*>(data);  // only ever read
+        setg(p, p, p + size);
+    }
+};
+
+/// A stream's bytes appended to a vector.
+class ByteSink : public std::streambuf {
+public:
+    explicit ByteSink(std::vector<char>& out) : m_out(out) {}
+
+protected:
+    std::streamsize xsputn(const char* s, std::streamsize n) override {
+        m_out.insert(m_out.end(), s, s + n);
+        return n;
+    }
+    int_type overflow(int_type c) override {
+        if (!traits_type::eq_int_type(c, traits_type::eof())) m_out.push_back(char(c));
+        return traits_type::not_eof(c);
+    }
+
+private:
+    std::vector<char>& m_out;
+};
+
 /// Reads a cache file section by section, verifying each checksum before anything of the
 /// section is used. Every size is checked against the file's size before it is read or
 /// allocated, so a damaged file ends in an Error, never in a read out of bounds.
 class CacheFileReader {
 public:
-    explicit CacheFileReader(const std::string& path) : m_path(path) {
+    explicit CacheFileReader(const std::string& path) : m_path(path), m_in(&m_file) {
         std::error_code ec;
         m_fileBytes = std::filesystem::file_size(path, ec);
         if (ec) throw Error(path + ": cannot open the cache file (" + ec.message() + ")");
-        m_in.open(path, std::ios::binary);
-        if (!m_in) throw Error(path + ": cannot open the cache file");
+        m_file.open(path, std::ios::binary);
+        if (!m_file) throw Error(path + ": cannot open the cache file");
+        readHeader();
+    }
+    /// The `size` bytes of `in` (`name` names them in errors), as if they were a file.
+    CacheFileReader(const std::string& name, std::istream& in, uint64_t size)
+        : m_path(name), m_in(&in), m_fileBytes(size) {
         readHeader();
     }
 
@@ -177,7 +210,7 @@ private:
     void read(unsigned char* data, size_t bytes, const char* what) {
         // The total size was checked against the header, so a short read means the file
         // changed under us or the disk failed.
-        if (!m_in.read(reinterpret_cast<char*>(data), std::streamsize(bytes)))
+        if (!m_in->read(reinterpret_cast<char*>(data), std::streamsize(bytes)))
             throw Error(m_path + ": cannot read the cache file's " + what);
     }
 
@@ -275,7 +308,8 @@ private:
     }
 
     std::string m_path;
-    std::ifstream m_in;
+    std::ifstream m_file;  // where the reader opened the file itself
+    std::istream* m_in;
     uint64_t m_fileBytes = 0;
     Header m_header;
     uint32_t m_read = 0;
@@ -283,9 +317,9 @@ private:
     std::vector<unsigned char> m_section;
 };
 
-}  // namespace
-
-void saveCache(const VisibilityCache& cache, const Scene& scene, const std::string& path) {
+/// The whole cache file of `cache` into `out`; `name` names the destination in errors.
+void writeCache(const VisibilityCache& cache, const Scene& scene, std::ostream& out,
+                const std::string& name) {
     const CacheConfig& c = cache.config();
     const std::vector<uint32_t> slots = cache.liveSlots();
     const uint32_t texels = cache.layout().texelCount();
@@ -307,40 +341,50 @@ void saveCache(const VisibilityCache& cache, const Scene& scene, const std::stri
     h.u32(0);  // reserved
     h.u64(fnv1a(h.data().data(), h.data().size()));
 
+    auto write = [&](ByteWriter& w) {
+        if (!out.write(reinterpret_cast<const char*>(w.data().data()),
+                       std::streamsize(w.data().size())))
+            throw Error(name + ": cannot write the cache file (disk full?)");
+    };
+    write(h);
+    ByteWriter s;
+    for (uint32_t slot : slots) {
+        const Record& r = cache.record(slot);
+        s.data().clear();
+        s.u32(slot);
+        for (Vec3 v : {r.p, r.n}) {
+            s.f32(v.x);
+            s.f32(v.y);
+            s.f32(v.z);
+        }
+        for (uint32_t n : r.neighbours) s.u32(n);
+        s.f32(r.rho);
+        s.f32(r.gamma);
+        s.f32(cache.utility(slot));
+        s.u32(r.serial);
+        s.u32(0);  // flags: none defined yet (kept for later versions)
+        const size_t mapsAt = s.data().size();
+        s.bytes(cache.texels(slot), size_t(texels) * sizeof(Texel));
+        toLittleEndianTexels(s.data().data() + mapsAt, texels);
+        s.u64(fnv1a(s.data().data(), s.data().size()));
+        write(s);
+    }
+}
+
+/// The cache a reader's file holds, for `scene`.
+std::unique_ptr<VisibilityCache> readCache(CacheFileReader& reader, const std::string& name,
+                                           const Scene& scene);
+
+}  // namespace
+
+void saveCache(const VisibilityCache& cache, const Scene& scene, const std::string& path) {
     // Written under another name and renamed at the end: an interrupted or failed save must
     // not leave a truncated file where a good cache may have been.
     const std::string temp = path + ".partial";
     {
         std::ofstream out(temp, std::ios::binary | std::ios::trunc);
         if (!out) throw Error(path + ": cannot write the cache file");
-        auto write = [&](ByteWriter& w) {
-            if (!out.write(reinterpret_cast<const char*>(w.data().data()),
-                           std::streamsize(w.data().size())))
-                throw Error(path + ": cannot write the cache file (disk full?)");
-        };
-        write(h);
-        ByteWriter s;
-        for (uint32_t slot : slots) {
-            const Record& r = cache.record(slot);
-            s.data().clear();
-            s.u32(slot);
-            for (Vec3 v : {r.p, r.n}) {
-                s.f32(v.x);
-                s.f32(v.y);
-                s.f32(v.z);
-            }
-            for (uint32_t n : r.neighbours) s.u32(n);
-            s.f32(r.rho);
-            s.f32(r.gamma);
-            s.f32(cache.utility(slot));
-            s.u32(r.serial);
-            s.u32(0);  // flags: none defined yet (kept for later versions)
-            const size_t mapsAt = s.data().size();
-            s.bytes(cache.texels(slot), size_t(texels) * sizeof(Texel));
-            toLittleEndianTexels(s.data().data() + mapsAt, texels);
-            s.u64(fnv1a(s.data().data(), s.data().size()));
-            write(s);
-        }
+        writeCache(cache, scene, out, path);
         out.close();
         if (!out) throw Error(path + ": cannot write the cache file (disk full?)");
     }
@@ -352,21 +396,46 @@ void saveCache(const VisibilityCache& cache, const Scene& scene, const std::stri
     }
 }
 
+std::vector<char> cacheToBytes(const VisibilityCache& cache, const Scene& scene) {
+    std::vector<char> bytes;
+    bytes.reserve(kHeaderBytes +
+                  cache.size() * size_t(sectionBytes(cache.layout().texelCount())));
+    ByteSink sink(bytes);
+    std::ostream out(&sink);
+    writeCache(cache, scene, out, "the cache in memory");
+    return bytes;
+}
+
+std::unique_ptr<VisibilityCache> cacheFromBytes(const std::vector<char>& bytes,
+                                                const std::string& name, const Scene& scene) {
+    ByteView view(bytes.data(), bytes.size());
+    std::istream in(&view);
+    CacheFileReader reader(name, in, bytes.size());
+    return readCache(reader, name, scene);
+}
+
 std::unique_ptr<VisibilityCache> loadCache(const std::string& path, const Scene& scene) {
     CacheFileReader reader(path);
+    return readCache(reader, path, scene);
+}
+
+namespace {
+
+std::unique_ptr<VisibilityCache> readCache(CacheFileReader& reader, const std::string& name,
+                                           const Scene& scene) {
     const Header& h = reader.header();
     const uint64_t fingerprint = sceneFingerprint(scene);
     if (h.fingerprint != fingerprint)
         throw Error(fmt::format("{}: was built for another scene (fingerprint {:016x}, this "
                                 "scene's is {:016x}); rebuild it with `viscache cache build`",
-                                path, h.fingerprint, fingerprint));
+                                name, h.fingerprint, fingerprint));
     // Capacity is the one size the file's length does not bound (a cache may be mostly
     // empty): refuse what this machine cannot hold rather than fail inside the allocator.
     const size_t need = VisibilityCache::bytesPerRecord(h.config.mapResolution) * h.config.capacity;
     if (need > physicalMemoryBytes())
         throw Error(fmt::format("{}: the cache needs {:.1f} GiB ({} records), more than this "
                                 "machine's memory",
-                                path, double(need) / double(1ull << 30), h.config.capacity));
+                                name, double(need) / double(1ull << 30), h.config.capacity));
 
     auto cache = std::make_unique<VisibilityCache>(h.config);
     const uint32_t texels = h.texels;
@@ -406,6 +475,8 @@ std::unique_ptr<VisibilityCache> loadCache(const std::string& path, const Scene&
     cache->setScale(h.scale);
     return cache;
 }
+
+}  // namespace
 
 CacheFileSummary readCacheSummary(const std::string& path) {
     CacheFileReader reader(path);

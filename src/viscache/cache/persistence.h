@@ -31,6 +31,14 @@ void saveCache(const VisibilityCache& cache, const Scene& scene, const std::stri
 /// field does not match) or built for another scene.
 std::unique_ptr<VisibilityCache> loadCache(const std::string& path, const Scene& scene);
 
+/// The bytes saveCache would write, in memory: for sending a cache to other processes (the
+/// ranks of an MPI job) without a file.
+std::vector<char> cacheToBytes(const VisibilityCache& cache, const Scene& scene);
+
+/// loadCache from such bytes, with all of its checks; `name` names them in errors.
+std::unique_ptr<VisibilityCache> cacheFromBytes(const std::vector<char>& bytes,
+                                                const std::string& name, const Scene& scene);
+
 /// What a cache file holds, read without its scene (`viscache cache inspect`).
 struct CacheFileSummary {
     uint32_t version = 0;
