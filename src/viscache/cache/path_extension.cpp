@@ -92,13 +92,13 @@ PathExtender::Snap PathExtender::planeSnap(const Pick& pick, Vec3 x, Vec3 dir,
 }
 
 void PathExtender::checkRayPoints(const Pick& pick, Vec3 x, Vec3 dir, Snap* snap) const {
-    snap->points =
-        pointChecks(m_cache, pick.record, x, dir, snap->pointAlong, snap->rayPoints, snap->pointChecks);
+    snap->points = pointChecks(m_cache, pick.record, x, dir, snap->pointAlong, snap->rayPoints,
+                               snap->pointChecks);
 }
 
 void PathExtender::checkRayPointsBatch(const Pick* picks, const Query* queries, size_t count,
                                        Snap* snaps) const {
-    static_assert(PointCheckBatch::kMax >= 64 * kRayCheckPoints, "a snap batch's points");
+    static_assert(PointCheckBatch::kMax >= kSnapGroup * kRayCheckPoints, "a group's points");
     static thread_local PointCheckBatch batch;
     uint32_t entry[PointCheckBatch::kMax];
     uint16_t bits[PointCheckBatch::kMax];
@@ -273,12 +273,11 @@ void PathExtender::snapBatch(const Query* queries, size_t count, CachedHit* hits
     // then their texels. Each prefetch sits in a loop of its own: a prefetch that misses the
     // TLB holds its place in the reorder buffer until the page walk ends, and with a pick's
     // arithmetic between two of them only one or two walks would overlap.
-    constexpr size_t kBatch = 64;
-    Candidate candidates[kBatch];
-    Pick picks[kBatch];
-    Snap snaps[kBatch];
-    for (size_t begin = 0; begin < count; begin += kBatch) {
-        const size_t n = std::min(kBatch, count - begin);
+    Candidate candidates[kSnapGroup];
+    Pick picks[kSnapGroup];
+    Snap snaps[kSnapGroup];
+    for (size_t begin = 0; begin < count; begin += kSnapGroup) {
+        const size_t n = std::min(kSnapGroup, count - begin);
         for (size_t i = 0; i < n; ++i) {
             const Query& q = queries[begin + i];
             m_grid.prefetch(q.x, q.n);

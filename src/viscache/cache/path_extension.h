@@ -72,6 +72,8 @@ public:
     void snapBatch(const Query* queries, size_t count, CachedHit* hits, bool* found,
                    bool paper = false) const;
 
+    /// Queries snapBatch looks up together, each pass over them prefetching for the next.
+    static constexpr size_t kSnapGroup = 64;
     /// Steps of the march along the ray (geometric in t) before the bisection.
     static constexpr int kMarchSteps = 48;
     /// Snapping meets the texel's plane only where the ray is steeper than this to it.
@@ -126,7 +128,8 @@ private:
     Snap planeSnap(const Pick& pick, Vec3 x, Vec3 dir, CachedHit* hit) const;
     /// The checks of the snap's ray points, one by one.
     void checkRayPoints(const Pick& pick, Vec3 x, Vec3 dir, Snap* snap) const;
-    /// checkRayPoints for a batch's snaps, the points' projections in lanes.
+    /// checkRayPoints for a group's snaps (at most kSnapGroup), the points' projections in
+    /// lanes.
     void checkRayPointsBatch(const Pick* picks, const Query* queries, size_t count,
                              Snap* snaps) const;
     /// kSnap's second half: true if the check's texel confirms the vertex (then `hit` gets
