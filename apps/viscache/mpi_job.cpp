@@ -18,11 +18,11 @@ std::unique_ptr<VisibilityCache> shareCache(const MpiJob& job,
                                             const Scene& scene) {
     // The cache file's bytes, held in memory: its checks travel with it, and no rank
     // writes or reads a file of the cache's size.
-    std::vector<char> bytes;
+    LargeArray<char> bytes;
     if (job.rank() == 0) bytes = cacheToBytes(*cache, scene);
     job.broadcast(bytes);
     if (job.rank() == 0) return cache;
-    return cacheFromBytes(bytes, "the cache rank 0 sent", scene);
+    return cacheFromBytes(bytes.data(), bytes.size(), "the cache rank 0 sent", scene);
 }
 
 bool startedByMpirun() {
@@ -101,11 +101,11 @@ void MpiJob::reduceFilm(Film& film) const {
     MPI_Type_free(&fixed);
 }
 
-void MpiJob::broadcast(std::vector<char>& bytes) const {
+void MpiJob::broadcast(LargeArray<char>& bytes) const {
     if (!distributed()) return;
     uint64_t size = bytes.size();
     check(MPI_Bcast(&size, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD), "broadcasting a size");
-    bytes.resize(size);
+    if (rank() > 0) bytes = LargeArray<char>(size);
     inPieces(size, [&](size_t begin, size_t n) {
         check(MPI_Bcast(bytes.data() + begin, int(n), MPI_BYTE, 0, MPI_COMM_WORLD), "broadcasting");
     });
@@ -170,7 +170,7 @@ MpiJob::MpiJob() {
 }
 MpiJob::~MpiJob() = default;
 void MpiJob::reduceFilm(Film&) const {}
-void MpiJob::broadcast(std::vector<char>&) const {}
+void MpiJob::broadcast(LargeArray<char>&) const {}
 double MpiJob::maximum(double value) const { return value; }
 void MpiJob::barrier() const {}
 MpiJob::PassCounter::PassCounter(const MpiJob&, int end) : m_end(end) {}

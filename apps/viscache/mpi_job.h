@@ -6,11 +6,11 @@
 #include <cstdint>
 #include <memory>
 #include <string>
-#include <vector>
 
 #include "viscache/cache/visibility_cache.h"
 #include "viscache/render/film.h"
 #include "viscache/scene/scene.h"
+#include "viscache/util/large_array.h"
 
 namespace viscache::cli {
 
@@ -31,7 +31,7 @@ public:
     /// Adds every rank's film into rank 0's (exactly: Film's sums are fixed point).
     void reduceFilm(Film& film) const;
     /// Rank 0's `bytes` on every rank.
-    void broadcast(std::vector<char>& bytes) const;
+    void broadcast(LargeArray<char>& bytes) const;
     /// The largest of every rank's `value`, on every rank.
     double maximum(double value) const;
     /// Waits for every rank.

@@ -147,9 +147,11 @@ TEST_F(Persistence, LoadedCacheHoldsEveryRecordFieldAndTexel) {
 TEST_F(Persistence, InMemoryBytesAreTheFileAndLoadAsIt) {
     // MPI ranks send the cache as these bytes: they must be the file's, byte for byte, and
     // read back with the file's checks.
-    const std::vector<char> bytes = cacheToBytes(*s_cache, *s_scene);
+    const LargeArray<char> sent = cacheToBytes(*s_cache, *s_scene);
+    const std::vector<char> bytes(sent.data(), sent.data() + sent.size());
     EXPECT_EQ(bytes, readBytes(m_file));
-    std::unique_ptr<VisibilityCache> b = cacheFromBytes(bytes, "sent bytes", *s_scene);
+    std::unique_ptr<VisibilityCache> b =
+        cacheFromBytes(bytes.data(), bytes.size(), "sent bytes", *s_scene);
     ASSERT_EQ(b->liveSlots(), s_cache->liveSlots());
     const uint32_t texels = s_cache->layout().texelCount();
     for (uint32_t s : s_cache->liveSlots()) {
@@ -159,10 +161,12 @@ TEST_F(Persistence, InMemoryBytesAreTheFileAndLoadAsIt) {
     // A damaged copy is refused under the name it was given.
     std::vector<char> damaged = bytes;
     damaged[kHeaderBytes + kEntryBytes + 5] ^= 0x40;
-    const std::string message = errorOf([&] { cacheFromBytes(damaged, "sent bytes", *s_scene); });
+    const std::string message = errorOf(
+        [&] { cacheFromBytes(damaged.data(), damaged.size(), "sent bytes", *s_scene); });
     EXPECT_NE(message.find("sent bytes: corrupt cache file"), std::string::npos) << message;
     std::vector<char> cut(bytes.begin(), bytes.end() - 100);
-    EXPECT_NE(errorOf([&] { cacheFromBytes(cut, "sent bytes", *s_scene); }).find("truncated"),
+    EXPECT_NE(errorOf([&] { cacheFromBytes(cut.data(), cut.size(), "sent bytes", *s_scene); })
+                  .find("truncated"),
               std::string::npos);
 }
 

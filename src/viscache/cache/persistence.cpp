@@ -2,6 +2,7 @@
 
 #include <array>
 #include <bit>
+#include <cassert>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -9,6 +10,7 @@
 #include <limits>
 
 #include <fmt/format.h>
+#include <tbb/parallel_for.h>
 
 #include "viscache/cache/scene_fingerprint.h"
 #include "viscache/util/error.h"
@@ -127,25 +129,6 @@ public:
         char* p = const_cast<char*>(data);  // only ever read
         setg(p, p, p + size);
     }
-};
-
-/// A stream's bytes appended to a vector.
-class ByteSink : public std::streambuf {
-public:
-    explicit ByteSink(std::vector<char>& out) : m_out(out) {}
-
-protected:
-    std::streamsize xsputn(const char* s, std::streamsize n) override {
-        m_out.insert(m_out.end(), s, s + n);
-        return n;
-    }
-    int_type overflow(int_type c) override {
-        if (!traits_type::eq_int_type(c, traits_type::eof())) m_out.push_back(char(c));
-        return traits_type::not_eof(c);
-    }
-
-private:
-    std::vector<char>& m_out;
 };
 
 /// Reads a cache file section by section, verifying each checksum before anything of the
@@ -317,13 +300,10 @@ private:
     std::vector<unsigned char> m_section;
 };
 
-/// The whole cache file of `cache` into `out`; `name` names the destination in errors.
-void writeCache(const VisibilityCache& cache, const Scene& scene, std::ostream& out,
-                const std::string& name) {
+/// The file's header for `cache` (kHeaderBytes, its checksum included).
+std::vector<unsigned char> encodeHeader(const VisibilityCache& cache, const Scene& scene,
+                                        uint32_t records) {
     const CacheConfig& c = cache.config();
-    const std::vector<uint32_t> slots = cache.liveSlots();
-    const uint32_t texels = cache.layout().texelCount();
-
     ByteWriter h;
     h.bytes(kMagic, sizeof(kMagic));
     h.u32(kCacheFileVersion);
@@ -335,40 +315,40 @@ void writeCache(const VisibilityCache& cache, const Scene& scene, std::ostream& 
     h.i32(c.correlationDirections);
     h.i32(c.neighbourCandidates);
     h.f32(cache.scale());
-    h.u32(uint32_t(slots.size()));
-    h.u32(texels);
+    h.u32(records);
+    h.u32(cache.layout().texelCount());
     h.u32(kEntryBytes);
     h.u32(0);  // reserved
     h.u64(fnv1a(h.data().data(), h.data().size()));
+    return std::move(h.data());
+}
 
-    auto write = [&](ByteWriter& w) {
-        if (!out.write(reinterpret_cast<const char*>(w.data().data()),
-                       std::streamsize(w.data().size())))
-            throw Error(name + ": cannot write the cache file (disk full?)");
-    };
-    write(h);
+/// Record `slot`'s section (sectionBytes of the layout: fields, maps, checksum) into `out`.
+void encodeSection(const VisibilityCache& cache, uint32_t slot, unsigned char* out) {
+    const uint32_t texels = cache.layout().texelCount();
+    const Record& r = cache.record(slot);
     ByteWriter s;
-    for (uint32_t slot : slots) {
-        const Record& r = cache.record(slot);
-        s.data().clear();
-        s.u32(slot);
-        for (Vec3 v : {r.p, r.n}) {
-            s.f32(v.x);
-            s.f32(v.y);
-            s.f32(v.z);
-        }
-        for (uint32_t n : r.neighbours) s.u32(n);
-        s.f32(r.rho);
-        s.f32(r.gamma);
-        s.f32(cache.utility(slot));
-        s.u32(r.serial);
-        s.u32(0);  // flags: none defined yet (kept for later versions)
-        const size_t mapsAt = s.data().size();
-        s.bytes(cache.texels(slot), size_t(texels) * sizeof(Texel));
-        toLittleEndianTexels(s.data().data() + mapsAt, texels);
-        s.u64(fnv1a(s.data().data(), s.data().size()));
-        write(s);
+    s.u32(slot);
+    for (Vec3 v : {r.p, r.n}) {
+        s.f32(v.x);
+        s.f32(v.y);
+        s.f32(v.z);
     }
+    for (uint32_t n : r.neighbours) s.u32(n);
+    s.f32(r.rho);
+    s.f32(r.gamma);
+    s.f32(cache.utility(slot));
+    s.u32(r.serial);
+    s.u32(0);  // flags: none defined yet (kept for later versions)
+    assert(s.data().size() == kEntryBytes);
+    std::memcpy(out, s.data().data(), kEntryBytes);
+    unsigned char* maps = out + kEntryBytes;
+    std::memcpy(maps, cache.texels(slot), size_t(texels) * sizeof(Texel));
+    toLittleEndianTexels(maps, texels);
+    const size_t body = kEntryBytes + size_t(texels) * sizeof(Texel);
+    ByteWriter sum;
+    sum.u64(fnv1a(out, body));
+    std::memcpy(out + body, sum.data().data(), kChecksumBytes);
 }
 
 /// The cache a reader's file holds, for `scene`.
@@ -384,7 +364,18 @@ void saveCache(const VisibilityCache& cache, const Scene& scene, const std::stri
     {
         std::ofstream out(temp, std::ios::binary | std::ios::trunc);
         if (!out) throw Error(path + ": cannot write the cache file");
-        writeCache(cache, scene, out, path);
+        auto write = [&](const unsigned char* data, size_t bytes) {
+            if (!out.write(reinterpret_cast<const char*>(data), std::streamsize(bytes)))
+                throw Error(path + ": cannot write the cache file (disk full?)");
+        };
+        const std::vector<uint32_t> slots = cache.liveSlots();
+        const std::vector<unsigned char> header = encodeHeader(cache, scene, uint32_t(slots.size()));
+        write(header.data(), header.size());
+        std::vector<unsigned char> section(size_t(sectionBytes(cache.layout().texelCount())));
+        for (uint32_t slot : slots) {
+            encodeSection(cache, slot, section.data());
+            write(section.data(), section.size());
+        }
         out.close();
         if (!out) throw Error(path + ": cannot write the cache file (disk full?)");
     }
@@ -396,21 +387,25 @@ void saveCache(const VisibilityCache& cache, const Scene& scene, const std::stri
     }
 }
 
-std::vector<char> cacheToBytes(const VisibilityCache& cache, const Scene& scene) {
-    std::vector<char> bytes;
-    bytes.reserve(kHeaderBytes +
-                  cache.size() * size_t(sectionBytes(cache.layout().texelCount())));
-    ByteSink sink(bytes);
-    std::ostream out(&sink);
-    writeCache(cache, scene, out, "the cache in memory");
+LargeArray<char> cacheToBytes(const VisibilityCache& cache, const Scene& scene) {
+    const std::vector<uint32_t> slots = cache.liveSlots();
+    const std::vector<unsigned char> header = encodeHeader(cache, scene, uint32_t(slots.size()));
+    const size_t section = size_t(sectionBytes(cache.layout().texelCount()));
+    LargeArray<char> bytes(header.size() + slots.size() * section);
+    std::memcpy(bytes.data(), header.data(), header.size());
+    auto* sections = reinterpret_cast<unsigned char*>(bytes.data() + header.size());
+    // The sections are independent (each has its own checksum): encoded on every core.
+    tbb::parallel_for(size_t(0), slots.size(), [&](size_t i) {
+        encodeSection(cache, slots[i], sections + i * section);
+    });
     return bytes;
 }
 
-std::unique_ptr<VisibilityCache> cacheFromBytes(const std::vector<char>& bytes,
+std::unique_ptr<VisibilityCache> cacheFromBytes(const char* data, size_t size,
                                                 const std::string& name, const Scene& scene) {
-    ByteView view(bytes.data(), bytes.size());
+    ByteView view(data, size);
     std::istream in(&view);
-    CacheFileReader reader(name, in, bytes.size());
+    CacheFileReader reader(name, in, size);
     return readCache(reader, name, scene);
 }
 

@@ -11,6 +11,7 @@
 
 #include "viscache/cache/visibility_cache.h"
 #include "viscache/scene/scene.h"
+#include "viscache/util/large_array.h"
 
 namespace viscache {
 
@@ -31,12 +32,14 @@ void saveCache(const VisibilityCache& cache, const Scene& scene, const std::stri
 /// field does not match) or built for another scene.
 std::unique_ptr<VisibilityCache> loadCache(const std::string& path, const Scene& scene);
 
-/// The bytes saveCache would write, in memory: for sending a cache to other processes (the
-/// ranks of an MPI job) without a file.
-std::vector<char> cacheToBytes(const VisibilityCache& cache, const Scene& scene);
+/// The bytes saveCache would write, in memory (huge pages: hundreds of megabytes are
+/// written once): for sending a cache to other processes (the ranks of an MPI job) without a
+/// file.
+LargeArray<char> cacheToBytes(const VisibilityCache& cache, const Scene& scene);
 
-/// loadCache from such bytes, with all of its checks; `name` names them in errors.
-std::unique_ptr<VisibilityCache> cacheFromBytes(const std::vector<char>& bytes,
+/// loadCache from the `size` bytes at `data` (as cacheToBytes makes them), with all of its
+/// checks; `name` names them in errors.
+std::unique_ptr<VisibilityCache> cacheFromBytes(const char* data, size_t size,
                                                 const std::string& name, const Scene& scene);
 
 /// What a cache file holds, read without its scene (`viscache cache inspect`).
