@@ -89,6 +89,14 @@ add_test(NAME cli_renders_default_scene
             --out ${CMAKE_CURRENT_BINARY_DIR}/cli_default.exr)
 set_tests_properties(cli_renders_default_scene PROPERTIES LABELS fast)
 
+# --threads holds for the whole render, and --stats says how many threads rendered.
+add_test(NAME cli_render_keeps_to_its_threads
+    COMMAND sh -c "set -e; rm -f \"$1/cli_threads.json\"
+        \"$0\" render --spp 2 --res 32x32 --threads 1 --quiet --out \"$1/cli_threads.exr\" --stats \"$1/cli_threads.json\"
+        grep -q '\"threads\": 1,' \"$1/cli_threads.json\""
+        $<TARGET_FILE:viscache> ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli_render_keeps_to_its_threads PROPERTIES LABELS fast)
+
 # Cache files end to end: build the built-in Cornell box's cache, then inspect and draw it.
 add_test(NAME cli_cache_build_inspect_visualize
     COMMAND sh -c "set -e

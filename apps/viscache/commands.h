@@ -41,7 +41,8 @@ struct CommonOptions {
 /// Adds --quiet, --ignore-missing, --threads and (`withSubdivide`) --subdivide to `cmd`; a
 /// command with a list of levels of its own leaves --subdivide out.
 void addCommonOptions(CLI::App& cmd, CommonOptions& options, bool withSubdivide = true);
-/// Applies --quiet and --threads (the returned object limits oneTBB while it lives).
-std::shared_ptr<void> applyCommonOptions(const CommonOptions& options);
+/// Applies --quiet and --threads (the returned object limits oneTBB while it lives: keep it
+/// for the command's whole run).
+[[nodiscard]] std::shared_ptr<void> applyCommonOptions(const CommonOptions& options);
 
 }  // namespace viscache::cli

@@ -26,6 +26,7 @@
 #include "viscache/util/error.h"
 #include "viscache/util/log.h"
 #include "viscache/util/simd.h"
+#include "viscache/util/threads.h"
 
 namespace viscache::cli {
 
@@ -245,6 +246,7 @@ nlohmann::json renderStatsJson(const RenderOptions& o, const MpiJob& job, const 
         {"cache_s", cache.seconds},
         {"refine_s", cachePath ? cachePath->refineSeconds() : 0.0},
         {"isa", simdTarget()},
+        {"threads", workerThreads()},  // per rank
         {"ranks", job.size()},
         // Rank 0's own passes, and its wait for the other ranks' films and their sum.
         {"rank0_render_s", r.ownSeconds},
@@ -313,7 +315,7 @@ int renderOnRank(const RenderOptions& o, const MpiJob& job) {
     // From the start: a signal while the scene loads or the cache builds still ends in an
     // image (of the passes done, maybe none) and the signal's exit status.
     const std::atomic<bool>& stop = installInterruptHandlers();
-    applyCommonOptions(o.common);
+    const auto threads = applyCommonOptions(o.common);  // --threads holds while it lives
     if (job.rank() > 0) {  // rank 0 speaks for the job
         setQuiet(true);
         setWarningsShown(false);
