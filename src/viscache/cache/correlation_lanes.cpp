@@ -10,6 +10,7 @@
 
 #include "viscache/cache/correlation.h"
 #include "viscache/cache/half_lanes-inl.h"
+#include "viscache/cache/paraboloid_lanes-inl.h"
 
 HWY_BEFORE_NAMESPACE();
 namespace viscache {
@@ -25,8 +26,6 @@ int AgreeingDirections(const VisibilityCache& cache, uint32_t b, const SeenPoint
     const int R = layout.resolution();
     const DistanceMap map = cache.distanceMap(b);
     const auto* base = reinterpret_cast<const int32_t*>(map.base);
-    static_assert(sizeof(MapLayout::Row) == 3 * sizeof(int32_t));
-    const auto* rows = reinterpret_cast<const int32_t*>(&layout.row(0));
     const float footprint = 4.0f / float(R);
 
     const auto zero = hn::Zero(d), one = hn::Set(d, 1.0f);
@@ -57,18 +56,10 @@ int AgreeingDirections(const VisibilityCache& cache, uint32_t b, const SeenPoint
                            hn::Mul(uz, hn::Set(d, a.z)));
         };
         const auto lx = localDot(f.t), ly = localDot(f.b), lz = localDot(f.n);
-        const auto s = hn::Div(one, hn::Add(one, lz));
-        const auto u = hn::Mul(lx, s), v = hn::Mul(ly, s);
-        const auto scale = hn::Set(d, float(R));
-        auto ix = hn::ConvertTo(di, hn::Mul(hn::Mul(hn::Add(u, one), hn::Set(d, 0.5f)), scale));
-        auto iy = hn::ConvertTo(di, hn::Mul(hn::Mul(hn::Add(v, one), hn::Set(d, 0.5f)), scale));
-        ix = hn::Min(hn::Max(ix, hn::Zero(di)), hn::Set(di, R - 1));
-        iy = hn::Min(hn::Max(iy, hn::Zero(di)), hn::Set(di, R - 1));
-        const auto rowIndex = hn::Mul(iy, hn::Set(di, 3));
-        const auto begin = hn::GatherIndex(di, rows, rowIndex);
-        const auto end = hn::GatherIndex(di, rows, hn::Add(rowIndex, hn::Set(di, 1)));
-        const auto captured = hn::AndNot(hn::Lt(lz, zero), hn::RebindMask(d, hn::Gt(end, begin)));
-        ix = hn::Min(hn::Max(ix, begin), hn::Sub(end, hn::Set(di, 1)));
+        hn::Vec<decltype(di)> ix, iy;
+        hn::Mask<decltype(d)> stored;
+        NearestTexel(d, di, layout, lx, ly, lz, ix, iy, stored);
+        const auto captured = hn::AndNot(hn::Lt(lz, zero), stored);
         // Inside the disc's rows the padded copy holds every texel; empty rows read the
         // border, which is in the map too, and do not count.
         ix = hn::Max(ix, hn::Set(di, -1));

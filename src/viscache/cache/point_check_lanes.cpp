@@ -10,6 +10,7 @@
 #include <hwy/highway.h>
 
 #include "viscache/cache/half_lanes-inl.h"
+#include "viscache/cache/paraboloid_lanes-inl.h"
 #include "viscache/cache/query.h"
 
 #ifndef VISCACHE_POINT_CHECK_LANES_ONCE
@@ -48,9 +49,6 @@ void PointChecksBatch(const MapLayout& layout, const PointCheckBatch& b, uint32_
     const hn::ScalableTag<float> d;
     const hn::RebindToSigned<decltype(d)> di;
     const size_t N = hn::Lanes(d);
-    const int R = layout.resolution();
-    static_assert(sizeof(MapLayout::Row) == 3 * sizeof(int32_t));
-    const auto* rows = reinterpret_cast<const int32_t*>(&layout.row(0));
     const auto zero = hn::Zero(d), one = hn::Set(d, 1.0f);
     const auto side = hn::Set(di, layout.paddedSide());
     alignas(64) int32_t laneEntry[hn::MaxLanes(di)], laneBits[hn::MaxLanes(di)],
@@ -70,19 +68,11 @@ void PointChecksBatch(const MapLayout& layout, const PointCheckBatch& b, uint32_
         };
         const auto lx = dot3(b.tx, b.ty, b.tz), ly = dot3(b.bx, b.by, b.bz),
                    lz = dot3(b.nx, b.ny, b.nz);
-        const auto s = hn::Div(one, hn::Add(one, lz));
-        const auto u = hn::Mul(lx, s), v = hn::Mul(ly, s);
-        const auto scale = hn::Set(d, float(R));
-        auto ix = hn::ConvertTo(di, hn::Mul(hn::Mul(hn::Add(u, one), hn::Set(d, 0.5f)), scale));
-        auto iy = hn::ConvertTo(di, hn::Mul(hn::Mul(hn::Add(v, one), hn::Set(d, 0.5f)), scale));
-        ix = hn::Min(hn::Max(ix, hn::Zero(di)), hn::Set(di, R - 1));
-        iy = hn::Min(hn::Max(iy, hn::Zero(di)), hn::Set(di, R - 1));
-        const auto rowIndex = hn::Mul(iy, hn::Set(di, 3));
-        const auto begin = hn::GatherIndex(di, rows, rowIndex);
-        const auto end = hn::GatherIndex(di, rows, hn::Add(rowIndex, hn::Set(di, 1)));
-        ix = hn::Min(hn::Max(ix, begin), hn::Sub(end, hn::Set(di, 1)));
+        hn::Vec<decltype(di)> ix, iy;
+        hn::Mask<decltype(d)> stored;
+        NearestTexel(d, di, layout, lx, ly, lz, ix, iy, stored);
         auto ok = hn::And(hn::Gt(dist, zero), hn::Not(hn::Lt(lz, zero)));
-        ok = hn::And(ok, hn::RebindMask(d, hn::Gt(end, begin)));
+        ok = hn::And(ok, stored);
         const auto e = hn::Add(hn::Mul(hn::Add(iy, hn::Set(di, 1)), side), hn::Add(ix, hn::Set(di, 1)));
         const auto h = HalfBitsAtMost(d, di, hn::Mul(dist, hn::Set(d, 1.0f - kDepthBias)));
         hn::Store(e, di, laneEntry);
