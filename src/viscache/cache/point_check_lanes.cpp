@@ -3,7 +3,7 @@
 // position and frame come with the point), finds the nearest stored texel as
 // MapLayout::nearestTexel does (the rows' extents gathered) and the half-float bits the
 // point's distance must reach, with pointChecks' operations in the same order. Points past
-// the last whole vector are checked one by one, with the same arithmetic.
+// the last whole vector are checked one by one (pointCheck).
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "viscache/cache/point_check_lanes.cpp"
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
@@ -12,32 +12,6 @@
 #include "viscache/cache/half_lanes-inl.h"
 #include "viscache/cache/paraboloid_lanes-inl.h"
 #include "viscache/cache/query.h"
-
-#ifndef VISCACHE_POINT_CHECK_LANES_ONCE
-#define VISCACHE_POINT_CHECK_LANES_ONCE
-namespace viscache::detail {
-
-/// Point k of the batch as pointChecks checks it.
-inline void pointCheckOne(const MapLayout& layout, const PointCheckBatch& b, int k,
-                          uint32_t* entry, uint16_t* bits, uint8_t* valid) {
-    valid[k] = 0;
-    const Vec3 offset = Vec3(b.x[k], b.y[k], b.z[k]) - Vec3(b.px[k], b.py[k], b.pz[k]);
-    const float dist = length(offset);
-    if (!(dist > 0.0f)) return;
-    Frame frame;
-    frame.t = Vec3(b.tx[k], b.ty[k], b.tz[k]);
-    frame.b = Vec3(b.bx[k], b.by[k], b.bz[k]);
-    frame.n = Vec3(b.nx[k], b.ny[k], b.nz[k]);
-    const Vec3 local = frame.toLocal(offset / dist);
-    int ix, iy;
-    if (local.z < 0.0f || !layout.nearestTexel(local, &ix, &iy)) return;
-    entry[k] = layout.paddedIndex(ix, iy);
-    bits[k] = uint16_t(halfBitsAtMost(dist * (1.0f - kDepthBias)));
-    valid[k] = 1;
-}
-
-}  // namespace viscache::detail
-#endif
 
 HWY_BEFORE_NAMESPACE();
 namespace viscache {
@@ -84,8 +58,17 @@ void PointChecksBatch(const MapLayout& layout, const PointCheckBatch& b, uint32_
             valid[k + j] = laneValid[j] != 0;
         }
     }
-    for (size_t k = whole; k < size_t(b.count); ++k)
-        detail::pointCheckOne(layout, b, int(k), entry, bits, valid);
+    for (size_t k = whole; k < size_t(b.count); ++k) {
+        Frame frame;
+        frame.t = Vec3(b.tx[k], b.ty[k], b.tz[k]);
+        frame.b = Vec3(b.bx[k], b.by[k], b.bz[k]);
+        frame.n = Vec3(b.nx[k], b.ny[k], b.nz[k]);
+        PointCheck check{};
+        valid[k] = pointCheck(layout, Vec3(b.px[k], b.py[k], b.pz[k]), frame,
+                              Vec3(b.x[k], b.y[k], b.z[k]), &check);
+        entry[k] = check.entry;
+        bits[k] = check.bits;
+    }
 }
 
 }  // namespace HWY_NAMESPACE

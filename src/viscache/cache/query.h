@@ -237,23 +237,31 @@ struct PointCheck {
     uint16_t bits;
 };
 
-/// The checks of the points `from + dir * along[k]` against record `slot`'s map (the nearest
-/// texel towards each, with kDepthBias); points below the record's horizon tell nothing and
-/// are left out. Returns how many; reads the record, not its map (callers prefetch).
+/// The check of `point` against the map of a record at `origin` with `frame` (the nearest
+/// texel towards it, with kDepthBias): false where the point tells nothing (at the record
+/// itself, below its horizon, or in a row that stores no texel). pointChecksBatch's lanes
+/// do the same operations in the same order.
+inline bool pointCheck(const MapLayout& layout, Vec3 origin, const Frame& frame, Vec3 point,
+                       PointCheck* out) {
+    const Vec3 offset = point - origin;
+    const float dist = length(offset);
+    if (!(dist > 0.0f)) return false;
+    const Vec3 local = frame.toLocal(offset / dist);
+    int ix, iy;
+    if (local.z < 0.0f || !layout.nearestTexel(local, &ix, &iy)) return false;
+    *out = {layout.paddedIndex(ix, iy), uint16_t(detail::halfBitsAtMost(dist * (1.0f - kDepthBias)))};
+    return true;
+}
+
+/// The checks of the points `from + dir * along[k]` against record `slot`'s map (pointCheck);
+/// points that tell nothing are left out. Returns how many; reads the record, not its map
+/// (callers prefetch).
 inline int pointChecks(const VisibilityCache& cache, uint32_t slot, Vec3 from, Vec3 dir,
                        const float* along, int count, PointCheck* out) {
     const Record& r = cache.record(slot);
     int n = 0;
-    for (int k = 0; k < count; ++k) {
-        const Vec3 offset = from + dir * along[k] - r.p;
-        const float dist = length(offset);
-        if (!(dist > 0.0f)) continue;
-        const Vec3 local = r.frame.toLocal(offset / dist);
-        int ix, iy;
-        if (local.z < 0.0f || !cache.layout().nearestTexel(local, &ix, &iy)) continue;
-        out[n++] = {cache.layout().paddedIndex(ix, iy),
-                    uint16_t(detail::halfBitsAtMost(dist * (1.0f - kDepthBias)))};
-    }
+    for (int k = 0; k < count; ++k)
+        n += pointCheck(cache.layout(), r.p, r.frame, from + dir * along[k], &out[n]);
     return n;
 }
 
