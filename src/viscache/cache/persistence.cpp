@@ -152,6 +152,8 @@ public:
 
     const Header& header() const { return m_header; }
     uint64_t fileBytes() const { return m_fileBytes; }
+    /// The file's path, or the name its bytes were given.
+    const std::string& name() const { return m_path; }
 
     /// Reads the next record section; its maps stay in the reader's buffer (distances, then
     /// payload, as little-endian bytes) until the next call.
@@ -352,72 +354,8 @@ void encodeSection(const VisibilityCache& cache, uint32_t slot, unsigned char* o
 }
 
 /// The cache a reader's file holds, for `scene`.
-std::unique_ptr<VisibilityCache> readCache(CacheFileReader& reader, const std::string& name,
-                                           const Scene& scene);
-
-}  // namespace
-
-void saveCache(const VisibilityCache& cache, const Scene& scene, const std::string& path) {
-    // Written under another name and renamed at the end: an interrupted or failed save must
-    // not leave a truncated file where a good cache may have been.
-    const std::string temp = path + ".partial";
-    {
-        std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-        if (!out) throw Error(path + ": cannot write the cache file");
-        auto write = [&](const unsigned char* data, size_t bytes) {
-            if (!out.write(reinterpret_cast<const char*>(data), std::streamsize(bytes)))
-                throw Error(path + ": cannot write the cache file (disk full?)");
-        };
-        const std::vector<uint32_t> slots = cache.liveSlots();
-        const std::vector<unsigned char> header = encodeHeader(cache, scene, uint32_t(slots.size()));
-        write(header.data(), header.size());
-        std::vector<unsigned char> section(size_t(sectionBytes(cache.layout().texelCount())));
-        for (uint32_t slot : slots) {
-            encodeSection(cache, slot, section.data());
-            write(section.data(), section.size());
-        }
-        out.close();
-        if (!out) throw Error(path + ": cannot write the cache file (disk full?)");
-    }
-    std::error_code ec;
-    std::filesystem::rename(temp, path, ec);
-    if (ec) {
-        std::filesystem::remove(temp, ec);
-        throw Error(path + ": cannot write the cache file (" + ec.message() + ")");
-    }
-}
-
-LargeArray<char> cacheToBytes(const VisibilityCache& cache, const Scene& scene) {
-    const std::vector<uint32_t> slots = cache.liveSlots();
-    const std::vector<unsigned char> header = encodeHeader(cache, scene, uint32_t(slots.size()));
-    const size_t section = size_t(sectionBytes(cache.layout().texelCount()));
-    LargeArray<char> bytes(header.size() + slots.size() * section);
-    std::memcpy(bytes.data(), header.data(), header.size());
-    auto* sections = reinterpret_cast<unsigned char*>(bytes.data() + header.size());
-    // The sections are independent (each has its own checksum): encoded on every core.
-    tbb::parallel_for(size_t(0), slots.size(), [&](size_t i) {
-        encodeSection(cache, slots[i], sections + i * section);
-    });
-    return bytes;
-}
-
-std::unique_ptr<VisibilityCache> cacheFromBytes(const char* data, size_t size,
-                                                const std::string& name, const Scene& scene) {
-    ByteView view(data, size);
-    std::istream in(&view);
-    CacheFileReader reader(name, in, size);
-    return readCache(reader, name, scene);
-}
-
-std::unique_ptr<VisibilityCache> loadCache(const std::string& path, const Scene& scene) {
-    CacheFileReader reader(path);
-    return readCache(reader, path, scene);
-}
-
-namespace {
-
-std::unique_ptr<VisibilityCache> readCache(CacheFileReader& reader, const std::string& name,
-                                           const Scene& scene) {
+std::unique_ptr<VisibilityCache> readCache(CacheFileReader& reader, const Scene& scene) {
+    const std::string& name = reader.name();
     const Header& h = reader.header();
     const uint64_t fingerprint = sceneFingerprint(scene);
     if (h.fingerprint != fingerprint)
@@ -471,7 +409,65 @@ std::unique_ptr<VisibilityCache> readCache(CacheFileReader& reader, const std::s
     return cache;
 }
 
+
 }  // namespace
+
+void saveCache(const VisibilityCache& cache, const Scene& scene, const std::string& path) {
+    // Written under another name and renamed at the end: an interrupted or failed save must
+    // not leave a truncated file where a good cache may have been.
+    const std::string temp = path + ".partial";
+    {
+        std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+        if (!out) throw Error(path + ": cannot write the cache file");
+        auto write = [&](const unsigned char* data, size_t bytes) {
+            if (!out.write(reinterpret_cast<const char*>(data), std::streamsize(bytes)))
+                throw Error(path + ": cannot write the cache file (disk full?)");
+        };
+        const std::vector<uint32_t> slots = cache.liveSlots();
+        const std::vector<unsigned char> header = encodeHeader(cache, scene, uint32_t(slots.size()));
+        write(header.data(), header.size());
+        std::vector<unsigned char> section(size_t(sectionBytes(cache.layout().texelCount())));
+        for (uint32_t slot : slots) {
+            encodeSection(cache, slot, section.data());
+            write(section.data(), section.size());
+        }
+        out.close();
+        if (!out) throw Error(path + ": cannot write the cache file (disk full?)");
+    }
+    std::error_code ec;
+    std::filesystem::rename(temp, path, ec);
+    if (ec) {
+        std::filesystem::remove(temp, ec);
+        throw Error(path + ": cannot write the cache file (" + ec.message() + ")");
+    }
+}
+
+LargeArray<char> cacheToBytes(const VisibilityCache& cache, const Scene& scene) {
+    const std::vector<uint32_t> slots = cache.liveSlots();
+    const std::vector<unsigned char> header = encodeHeader(cache, scene, uint32_t(slots.size()));
+    const size_t section = size_t(sectionBytes(cache.layout().texelCount()));
+    LargeArray<char> bytes(header.size() + slots.size() * section);
+    std::memcpy(bytes.data(), header.data(), header.size());
+    auto* sections = reinterpret_cast<unsigned char*>(bytes.data() + header.size());
+    // The sections are independent (each has its own checksum): encoded on every core.
+    tbb::parallel_for(size_t(0), slots.size(), [&](size_t i) {
+        encodeSection(cache, slots[i], sections + i * section);
+    });
+    return bytes;
+}
+
+std::unique_ptr<VisibilityCache> cacheFromBytes(const char* data, size_t size,
+                                                const std::string& name, const Scene& scene) {
+    ByteView view(data, size);
+    std::istream in(&view);
+    CacheFileReader reader(name, in, size);
+    return readCache(reader, scene);
+}
+
+std::unique_ptr<VisibilityCache> loadCache(const std::string& path, const Scene& scene) {
+    CacheFileReader reader(path);
+    return readCache(reader, scene);
+}
 
 CacheFileSummary readCacheSummary(const std::string& path) {
     CacheFileReader reader(path);
