@@ -111,11 +111,11 @@ void MpiJob::broadcast(LargeArray<char>& bytes) const {
     });
 }
 
-double MpiJob::maximum(double value) const {
+bool MpiJob::anyRank(bool value) const {
     if (!distributed()) return value;
-    double result = value;
-    check(MPI_Allreduce(&value, &result, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD), "MPI_Allreduce");
-    return result;
+    int mine = value ? 1 : 0, any = mine;
+    check(MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_LOR, MPI_COMM_WORLD), "MPI_Allreduce");
+    return any != 0;
 }
 
 void MpiJob::barrier() const {
@@ -145,13 +145,15 @@ MpiJob::PassCounter::~PassCounter() {
 }
 
 int MpiJob::PassCounter::next() {
-    int64_t taken = m_local++;
+    int64_t taken = 0;
     if (m_window) {
         const int64_t one = 1;
         MPI_Win window = *static_cast<MPI_Win*>(m_window);
-        MPI_Win_lock(MPI_LOCK_SHARED, 0, 0, window);
+        check(MPI_Win_lock(MPI_LOCK_SHARED, 0, 0, window), "MPI_Win_lock");
         check(MPI_Fetch_and_op(&one, &taken, MPI_INT64_T, 0, 0, MPI_SUM, window), "MPI_Fetch_and_op");
-        MPI_Win_unlock(0, window);
+        check(MPI_Win_unlock(0, window), "MPI_Win_unlock");
+    } else {
+        taken = m_local++;
     }
     return m_end > 0 && taken >= m_end ? -1 : int(taken);
 }
@@ -171,7 +173,7 @@ MpiJob::MpiJob() {
 MpiJob::~MpiJob() = default;
 void MpiJob::reduceFilm(Film&) const {}
 void MpiJob::broadcast(LargeArray<char>&) const {}
-double MpiJob::maximum(double value) const { return value; }
+bool MpiJob::anyRank(bool value) const { return value; }
 void MpiJob::barrier() const {}
 MpiJob::PassCounter::PassCounter(const MpiJob&, int end) : m_end(end) {}
 MpiJob::PassCounter::~PassCounter() = default;

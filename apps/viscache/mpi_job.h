@@ -32,8 +32,8 @@ public:
     void reduceFilm(Film& film) const;
     /// Rank 0's `bytes` on every rank.
     void broadcast(LargeArray<char>& bytes) const;
-    /// The largest of every rank's `value`, on every rank.
-    double maximum(double value) const;
+    /// True on every rank where `value` is true on any (an interruption, say).
+    bool anyRank(bool value) const;
     /// Waits for every rank.
     void barrier() const;
     /// A counter on rank 0 that every rank draws pass indices from (one-sided MPI: no rank

@@ -73,6 +73,14 @@ std::pair<std::string, std::string> outputPaths(const std::string& out) {
     throw UsageError("--out " + out + ": expected a file name ending in .exr or .png");
 }
 
+/// A film as the EXR at `exrPath` (with `meta`) and the PNG at `pngPath`.
+void writeFilm(const Film& film, const std::string& exrPath, const std::string& pngPath,
+               const ImageMetadata& meta) {
+    const Image image = film.toImage();
+    writeImage(image, exrPath, meta);
+    writeImage(image, pngPath);
+}
+
 /// --frames-out: keyframe k's passes, from its pass to the next keyframe's (the last one's to
 /// `spp`), into frameFileName(pattern, k). The ranks of a job take frames k = rank, rank + N,
 /// ...; each renders its frames whole and writes them, so a frame is the same whichever rank
@@ -103,13 +111,11 @@ int renderFrames(const RenderOptions& o, const MpiJob& job, SceneSetup& setup,
         meta["viscache:frame"] = std::to_string(k);
         meta["viscache:camera_path"] = o.cameraPath;
         auto [exrPath, pngPath] = outputPaths(frameFileName(o.framesOut, int(k)));
-        const Image image = film.toImage();
-        writeImage(image, exrPath, meta);
-        writeImage(image, pngPath);
+        writeFilm(film, exrPath, pngPath, meta);
         info("frame {} of {}: {} ({} spp in {:.2f} s)", k + 1, path.size(), exrPath, stats.passes,
              stats.seconds);
     }
-    interrupted = job.maximum(interrupted ? 1.0 : 0.0) > 0;
+    interrupted = job.anyRank(interrupted);
     return interrupted ? interruptedExitCode() : 0;
 }
 
@@ -196,7 +202,7 @@ JobRenderStats renderAcrossRanks(const MpiJob& job, Integrator& integrator, Film
     r.ownSeconds = r.stats.seconds;
     const auto reduceStart = Clock::now();
     job.reduceFilm(film);
-    r.stats.interrupted = job.maximum(r.stats.interrupted ? 1.0 : 0.0) > 0;
+    r.stats.interrupted = job.anyRank(r.stats.interrupted);
     r.reduceSeconds = since(reduceStart);
     if (job.distributed()) {
         r.stats.seconds = since(renderStart);
@@ -297,9 +303,7 @@ void writeRenderOutputs(const RenderOptions& o, const MpiJob& job, const SceneSe
                                         {integrator.name(), stats.passes, stats.seconds, o.seed,
                                          maxDepth, sampler, stats.interrupted, job.size()});
     if (cache.cache && !o.saveCache.empty()) saveCache(*cache.cache, scene, o.saveCache);
-    Image image = film.toImage();
-    writeImage(image, exrPath, meta);
-    writeImage(image, pngPath);
+    writeFilm(film, exrPath, pngPath, meta);
     if (stats.nonFinite > 0)
         warn("{} samples were NaN or infinite and were discarded", stats.nonFinite);
     info("wrote {} and {}: {} spp in {:.2f} s ({:.2f} Msamples/s)", exrPath, pngPath,
