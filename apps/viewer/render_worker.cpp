@@ -38,13 +38,10 @@ IntegratorSettings integratorSettings(const ViewSettings& v, const Scene& scene,
     is.backend.lookup = *parseLookupMode(v.lookup);
     is.backend.shadowRays = v.cacheShadowRays;
     is.refineSteps = v.refineSteps;
-    is.ir.vplPaths = v.vpls;
-    is.ir.visibility = *parseVplVisibility(v.irVisibility);
-    is.ir.maxDepth = is.path.maxDepth;
-    is.ir.sampleSpacing = is.path.sampleSpacing;
-    is.ir.mapResolution = mapResolution;
-    is.ir.refineSteps = v.refineSteps < 0 ? 1 : v.refineSteps;
-    is.ir.sampler = scene.sampler;
+    VplChoices vpls;
+    vpls.paths = v.vpls;
+    vpls.visibility = *parseVplVisibility(v.irVisibility);
+    is.ir = irSettingsFor(vpls, is.path, scene.sampler, mapResolution, v.refineSteps);
     return is;
 }
 

@@ -58,7 +58,10 @@ int runBenchIr(const BenchIrOptions& o) {
     const std::atomic<bool>& stop = installInterruptHandlers();
     PathTracerSettings paths;  // their depth; no ray differentials (as the reference's)
     paths.maxDepth = maxDepth;
-    InstantRadiositySettings base = irSettings(o.ir, paths, o.cache.mapResolution, o.refineSteps);
+    // Independent random numbers per pixel, as the reference's.
+    const SamplerDesc random{SamplerType::kRandom, "random"};
+    InstantRadiositySettings base =
+        irSettings(o.ir, paths, random, o.cache.mapResolution, o.refineSteps);
 
     auto render = [&](VplVisibility mode, VisibilityCache* cache, int frames, uint64_t seed,
                       IrTimings* timings, double* seconds, double* vplsPerFrame,

@@ -174,8 +174,7 @@ int runCompare(const CompareOptions& o) {
         }
         IntegratorSettings settings = run.method;
         settings.path = pathSettings;
-        settings.ir = irSettings(o.ir, pathSettings, o.cache.mapResolution, 1);
-        settings.ir.sampler = sampler;
+        settings.ir = irSettings(o.ir, pathSettings, sampler, o.cache.mapResolution, 1);
         settings.ir.visibility = run.method.ir.visibility;
         m.integrator = makeIntegrator(settings, *setup->accel, camera, m.cache.get(), o.seed);
         m.setupSeconds = secondsSince(t0);

@@ -21,18 +21,11 @@ void addIrOptions(CLI::App& cmd, IrOptions& o, bool withVisibility) {
 }
 
 InstantRadiositySettings irSettings(const IrOptions& o, const PathTracerSettings& path,
-                                    int mapResolution, int refineSteps) {
-    InstantRadiositySettings s;
-    s.vplPaths = o.vpls;
-    s.clamp = o.clamp;
+                                    const SamplerDesc& sampler, int mapResolution,
+                                    int refineSteps) {
     auto v = parseVplVisibility(o.visibility);
     if (!v) throw Error("--vpl-visibility " + o.visibility + ": expected exact, shadowmap or cache");
-    s.visibility = *v;
-    s.maxDepth = path.maxDepth;
-    s.sampleSpacing = path.sampleSpacing;
-    s.mapResolution = mapResolution;
-    s.refineSteps = refineSteps < 0 ? 1 : refineSteps;
-    return s;
+    return irSettingsFor({o.vpls, o.clamp, *v}, path, sampler, mapResolution, refineSteps);
 }
 
 }  // namespace viscache::cli

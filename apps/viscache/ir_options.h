@@ -4,8 +4,7 @@
 #include <string>
 
 #include "commands.h"
-#include "viscache/render/instant_radiosity.h"
-#include "viscache/render/path_tracer.h"
+#include "viscache/render/integrator_factory.h"
 
 namespace viscache::cli {
 
@@ -17,10 +16,9 @@ struct IrOptions {
 
 /// Adds --vpls, --clamp and --vpl-visibility (`withVisibility`: bench ir measures all three).
 void addIrOptions(CLI::App& cmd, IrOptions& options, bool withVisibility = true);
-/// The settings the options describe, for camera paths as deep as `path`'s, with its ray
-/// differentials (sample spacing), cache maps of resolution `mapResolution` and
-/// `refineSteps` refinement steps per frame (negative: 1). The sampler stays random.
+/// The settings the options describe (irSettingsFor, after checking --vpl-visibility).
 InstantRadiositySettings irSettings(const IrOptions& options, const PathTracerSettings& path,
-                                    int mapResolution, int refineSteps);
+                                    const SamplerDesc& sampler, int mapResolution,
+                                    int refineSteps);
 
 }  // namespace viscache::cli

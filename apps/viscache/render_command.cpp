@@ -133,8 +133,7 @@ IntegratorSettings integratorSettings(const RenderOptions& o, IntegratorKind kin
     is.backend.shadowRays = o.cacheShadowRays == "on";
     is.backend.checkedBounces = o.checkedBounces;
     is.refineSteps = o.refineSteps;
-    is.ir = irSettings(o.ir, path, o.cache.mapResolution, o.refineSteps);
-    is.ir.sampler = sampler;
+    is.ir = irSettings(o.ir, path, sampler, o.cache.mapResolution, o.refineSteps);
     return is;
 }
 

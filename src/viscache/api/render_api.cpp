@@ -29,14 +29,12 @@ IntegratorSettings integratorSettings(const RenderOptions& o, const PathTracerSe
     s.path = path;
     s.backend.fromBounce = o.cacheFromBounce;
     s.refineSteps = o.refineSteps;
-    s.ir.vplPaths = o.vpls;
-    s.ir.visibility = *parseVplVisibility(o.irVisibility);
-    s.ir.maxDepth = path.maxDepth;
-    s.ir.refineSteps = o.refineSteps < 0 ? 1 : o.refineSteps;
-    s.ir.sampler = sampler;
-    s.ir.sampleSpacing = path.sampleSpacing;
+    VplChoices vpls;
+    vpls.paths = o.vpls;
+    vpls.visibility = *parseVplVisibility(o.irVisibility);
     // Shadow maps as fine as the cache's maps, as the command line makes them.
-    if (o.cache) s.ir.mapResolution = o.cache->mapResolution();
+    const int mapResolution = o.cache ? o.cache->mapResolution() : CacheConfig{}.mapResolution;
+    s.ir = irSettingsFor(vpls, path, sampler, mapResolution, o.refineSteps);
     return s;
 }
 

@@ -12,6 +12,21 @@ std::optional<IntegratorKind> parseIntegratorKind(const std::string& name) {
     return std::nullopt;
 }
 
+InstantRadiositySettings irSettingsFor(const VplChoices& choices, const PathTracerSettings& path,
+                                       const SamplerDesc& sampler, int mapResolution,
+                                       int refineSteps) {
+    InstantRadiositySettings s;
+    s.vplPaths = choices.paths;
+    s.clamp = choices.clamp;
+    s.visibility = choices.visibility;
+    s.sampler = sampler;
+    s.maxDepth = path.maxDepth;
+    s.sampleSpacing = path.sampleSpacing;
+    s.mapResolution = mapResolution;
+    s.refineSteps = refineSteps < 0 ? 1 : refineSteps;
+    return s;
+}
+
 std::unique_ptr<Integrator> makeIntegrator(const IntegratorSettings& settings,
                                            const EmbreeScene& accel,
                                            const PerspectiveCamera& camera, VisibilityCache* cache,

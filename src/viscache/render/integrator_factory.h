@@ -39,6 +39,22 @@ struct IntegratorSettings {
     }
 };
 
+/// What a front end (the command line, the viewer, the API) lets a user choose of `ir`; the
+/// rest of its settings follows from the camera paths' (irSettingsFor).
+struct VplChoices {
+    int paths = 500;  ///< light paths per frame
+    float clamp = kDefaultVplClamp;
+    VplVisibility visibility = VplVisibility::kExact;
+};
+
+/// ir's settings for `choices`, for camera paths as deep as `path`'s with its ray
+/// differentials (sample spacing), pixel streams from `sampler`, shadow maps as fine as the
+/// cache's maps (`mapResolution`) and `refineSteps` cache refinement steps per frame
+/// (negative, cache-path's "about a share of the time": 1).
+InstantRadiositySettings irSettingsFor(const VplChoices& choices, const PathTracerSettings& path,
+                                       const SamplerDesc& sampler, int mapResolution,
+                                       int refineSteps);
+
 /// The integrator `settings` describe, over `accel` and `camera` (both must outlive it).
 /// `cache` must be given (and outlive it) where settings.needsCache(); the integrator refines
 /// it. Elsewhere it is not used.
