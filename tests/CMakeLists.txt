@@ -183,6 +183,19 @@ add_test(NAME plot_bench_draws_scaling_and_parameters
         $<TARGET_FILE:viscache> ${CMAKE_CURRENT_BINARY_DIR} ${PROJECT_SOURCE_DIR}/scripts/plot_bench.py)
 set_tests_properties(plot_bench_draws_scaling_and_parameters PROPERTIES LABELS fast)
 
+# Every image README.md and docs/ show (Markdown ![...](file)) is in the source tree: the
+# plots and screenshots are committed, not only drawn on the machine that measured them.
+add_test(NAME docs_images_are_in_the_tree
+    COMMAND sh -c "set -e; cd \"$0\"; n=0
+        for md in README.md docs/*.md; do
+            for f in $(grep -o '!\\[[^]]*\\]([^)]*)' \"$md\" | sed 's/.*(\\(.*\\))/\\1/'); do
+                n=$((n + 1)); test -f \"$(dirname \"$md\")/$f\" || { echo \"$md shows $f, which is not there\"; exit 1; }
+            done
+        done
+        test $n -ge 5"
+        ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs_images_are_in_the_tree PROPERTIES LABELS fast)
+
 # `viscache view --script` in a real window, on a virtual display (Xvfb and Mesa's llvmpipe,
 # from scripts/install-deps.sh), its screenshots checked.
 if(VISCACHE_BUILD_VIEWER)
