@@ -57,6 +57,7 @@ add_executable(viscache_tests
     render/cornell_box_test.cpp
     render/cache_path_test.cpp
     render/instant_radiosity_test.cpp
+    render/ir_lanes_test.cpp
     # analysis
     analysis/image_metrics_test.cpp
     analysis/cache_view_test.cpp

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 
+#include "viscache/util/frame.h"
 #include "viscache/util/math.h"
 
 namespace viscache {
@@ -31,6 +32,21 @@ struct VplGeometry {
 /// lit[c] tells whether chunk c has a pixel with G > 0; returns whether any has.
 bool geometryTerms(const TileGeometry& tile, const VplGeometry& vpl, float minDistanceSquared,
                    float* G, uint8_t* lit);
+
+/// (ux, uy, uz)[i] = normalize(target - p[i]) for `count` points (a multiple of kIrChunk):
+/// the directions from the pixels towards a VPL, or from a VPL towards them negated.
+void directionsTowards(const float* px, const float* py, const float* pz, int count, Vec3 target,
+                       float* ux, float* uy, float* uz);
+
+/// (lx, ly, lz)[i] = frame.toLocal((x, y, z)[i]) for `count` directions (a multiple of
+/// kIrChunk).
+void toLocal(const float* x, const float* y, const float* z, int count, const Frame& frame,
+             float* lx, float* ly, float* lz);
+
+/// The k < count whose pixel pixels[k] is lit (GV > 0), in order, into `which`, and their
+/// GV into `gv`; returns how many. Both outputs need room for count + kIrChunk entries (the
+/// lanes store whole vectors).
+int litAmong(const float* GV, const int32_t* pixels, int count, int32_t* which, float* gv);
 
 /// GV[i] = G[i] * max(0, V[i]), 0 where that is not positive (or NaN): G times the
 /// visibility, for `count` pixels (a multiple of kIrChunk).

@@ -24,8 +24,15 @@ struct InstantRadiosity::Tile {
     std::vector<float> px, py, pz, nx, ny, nz, gx, gy, gz, G, GV, visibility, dr, dg, db,
         lambertian;
     std::vector<Color> glossy;  // other pixels: sum of f_x f_y Phi G V (dr, dg, db: of G V)
-    std::vector<int> active, glossyPixels;
-    std::vector<uint8_t> litChunks;  // per kIrChunk pixels: some pixel is lit
+    std::vector<int32_t> active, glossyPixels;
+    // The glossy pixels' positions (padded to whole chunks), and the directions from them,
+    // or from every pixel, towards the VPL at hand (directionsTowards).
+    std::vector<float> glossyX, glossyY, glossyZ, ux, uy, uz;
+    int glossyPadded = 0;
+    std::vector<int32_t> litGlossy;   // the glossy pixels (indices into glossyPixels) a VPL lights
+    std::vector<float> litGV;         // and their GV
+    std::vector<int32_t> everyPixel;  // 0, 1, ... padded - 1: litAmong over the whole tile
+    std::vector<uint8_t> litChunks;   // per kIrChunk pixels: some pixel is lit
     /// Room for a LobeMix (built in place: its lobes point into it, so it never moves).
     struct LobeMixStorage {
         alignas(LobeMix) std::byte bytes[sizeof(LobeMix)];
@@ -33,8 +40,8 @@ struct InstantRadiosity::Tile {
     std::vector<LobeMixStorage> lobeStorage;  // per glossy pixel
     std::vector<const LobeMix*> lobes;        // per pixel: its BSDF's lobes, null if none
     RecordAnswers answers;                    // cache mode: records' answers for the tile
-    int count = 0;   // pixels
-    int padded = 0;  // pixels rounded up to whole chunks
+    int count = 0;                            // pixels
+    int padded = 0;                           // pixels rounded up to whole chunks
 
     // A glossy pixel's BSDF is evaluated for the VPLs that light it a batch at a time, in
     // lanes: per glossy pixel (index into glossyPixels) up to kBsdfLanes pairs, each a world
@@ -46,14 +53,14 @@ struct InstantRadiosity::Tile {
     std::vector<int> pairCount;
     // One batch of directions in a BSDF's local frame and its values (pairs, glossy VPLs).
     std::vector<float> bx, by, bz, fr, fg, fb;
-    std::vector<int> batchPixel;
+    std::vector<int32_t> batchPixel;
 
     /// Loads `n` shading points (n > 0), their glossy BSDFs built once for the frame.
     void load(const ShadingPoint* points, int n) {
         count = n;
         padded = (n + kIrChunk - 1) / kIrChunk * kIrChunk;
-        for (auto* v : {&px, &py, &pz, &nx, &ny, &nz, &gx, &gy, &gz, &G, &GV, &visibility, &dr,
-                        &dg, &db, &lambertian})
+        for (auto* v : {&px, &py, &pz, &nx, &ny, &nz, &gx, &gy, &gz, &G, &GV, &visibility, &dr, &dg,
+                        &db, &lambertian})
             v->assign(size_t(padded), 0.0f);
         glossy.assign(size_t(padded), Color());
         active.resize(size_t(padded));
@@ -75,23 +82,35 @@ struct InstantRadiosity::Tile {
             auto* mix = new (lobeStorage[g].bytes) LobeMix(!s.material->isTransmissive());
             if (s.material->lobes(s.uv, s.woLocal, mix)) lobes[size_t(glossyPixels[g])] = mix;
         }
+        glossyPadded = int((glossyPixels.size() + kIrChunk - 1) / kIrChunk * kIrChunk);
+        for (auto* v : {&glossyX, &glossyY, &glossyZ}) v->assign(size_t(glossyPadded), 0.0f);
+        for (size_t g = 0; g < glossyPixels.size(); ++g) {
+            const Vec3 p = points[glossyPixels[g]].p;
+            glossyX[g] = p.x, glossyY[g] = p.y, glossyZ[g] = p.z;
+        }
+        for (auto* v : {&ux, &uy, &uz}) v->resize(size_t(std::max(padded, glossyPadded)));
+        const size_t lanesRoom = size_t(std::max(padded, glossyPadded)) + kIrChunk;
+        litGlossy.resize(lanesRoom);
+        litGV.resize(lanesRoom);
+        everyPixel.resize(size_t(padded));
+        for (int i = 0; i < padded; ++i) everyPixel[size_t(i)] = i;
         const size_t pairs = glossyPixels.size() * kPairs;
         for (auto* v : {&pairX, &pairY, &pairZ, &pairR, &pairG, &pairB}) v->resize(pairs);
         pairCount.assign(glossyPixels.size(), 0);
         glossyIndex.assign(size_t(padded), -1);
-        for (size_t g = 0; g < glossyPixels.size(); ++g) glossyIndex[size_t(glossyPixels[g])] = int(g);
-        const size_t batch = size_t(std::max(padded, kPairs));
+        for (size_t g = 0; g < glossyPixels.size(); ++g)
+            glossyIndex[size_t(glossyPixels[g])] = int(g);
+        const size_t batch = size_t(std::max(padded, kPairs)) + kIrChunk;  // litAmong's room
         for (auto* v : {&bx, &by, &bz, &fr, &fg, &fb}) v->resize(batch);
         batchPixel.resize(batch);
     }
-    std::vector<int> glossyIndex;  // per pixel: its index into glossyPixels, -1 if Lambertian
+    std::vector<int> glossyIndex;   // per pixel: its index into glossyPixels, -1 if Lambertian
     std::vector<int> pendingPixel;  // a glossy VPL's glossy pixels, waiting for the batch
     std::vector<Color> pendingLight;
 
-    /// Light `w` arriving at glossy pixel i from world direction `dir`, to go through its
-    /// BSDF with the pixel's next batch.
-    void addPair(const ShadingPoint* points, int i, Vec3 dir, Color w) {
-        const int g = glossyIndex[size_t(i)];
+    /// Light `w` arriving at glossy pixel glossyPixels[g] from world direction `dir`, to go
+    /// through its BSDF with the pixel's next batch.
+    void addPair(const ShadingPoint* points, int g, Vec3 dir, Color w) {
         const size_t k = size_t(g) * kPairs + size_t(pairCount[size_t(g)]);
         pairX[k] = dir.x, pairY[k] = dir.y, pairZ[k] = dir.z;
         pairR[k] = w.r, pairG[k] = w.g, pairB[k] = w.b;
@@ -104,13 +123,12 @@ struct InstantRadiosity::Tile {
         const int i = glossyPixels[size_t(g)];
         const ShadingPoint& s = points[i];
         const size_t base = size_t(g) * kPairs;
-        for (int k = 0; k < kPairs; ++k) {
-            // Padding: a direction along the normal, carrying nothing.
-            const Vec3 local = k < n ? s.frame.toLocal(Vec3(pairX[base + k], pairY[base + k],
-                                                            pairZ[base + k]))
-                                     : Vec3(0, 0, 1);
-            bx[size_t(k)] = local.x, by[size_t(k)] = local.y, bz[size_t(k)] = local.z;
-        }
+        static_assert(kPairs % kIrChunk == 0);
+        ::viscache::toLocal(&pairX[base], &pairY[base], &pairZ[base], kPairs, s.frame, bx.data(),
+                            by.data(), bz.data());
+        // Padding: a direction along the normal, carrying nothing.
+        for (int k = n; k < kPairs; ++k)
+            bx[size_t(k)] = 0.0f, by[size_t(k)] = 0.0f, bz[size_t(k)] = 1.0f;
         evaluate(s, lobes[size_t(i)], s.woLocal, kPairs);
         Color sum;
         for (int k = 0; k < n; ++k)
@@ -132,13 +150,14 @@ struct InstantRadiosity::Tile {
             return;
         }
         for (int k = 0; k < n; ++k) {
-            const Color f = material->eval(uv, wo, Vec3(bx[size_t(k)], by[size_t(k)], bz[size_t(k)]));
+            const Color f =
+                material->eval(uv, wo, Vec3(bx[size_t(k)], by[size_t(k)], bz[size_t(k)]));
             fr[size_t(k)] = f.r, fg[size_t(k)] = f.g, fb[size_t(k)] = f.b;
         }
     }
     TileGeometry geometry() const {
-        return {px.data(), py.data(), pz.data(), nx.data(), ny.data(), nz.data(),
-                gx.data(), gy.data(), gz.data(), padded};
+        return {px.data(), py.data(), pz.data(), nx.data(), ny.data(),
+                nz.data(), gx.data(), gy.data(), gz.data(), padded};
     }
 };
 
@@ -146,7 +165,8 @@ void InstantRadiosity::shade(const ShadingPoint* points, int count, Color* out) 
     if (count == 0) return;  // a tile of background
     static thread_local Tile tile;
     tile.load(points, count);
-    const bool cacheMode = m_settings.visibility == VplVisibility::kCache && !m_settings.assumeVisible;
+    const bool cacheMode =
+        m_settings.visibility == VplVisibility::kCache && !m_settings.assumeVisible;
     if (cacheMode) tile.answers.reset(tile.padded);
     const TileGeometry geometry = tile.geometry();
     uint64_t uncaptured = 0;
@@ -160,9 +180,15 @@ void InstantRadiosity::shade(const ShadingPoint* points, int count, Color* out) 
             allVisible(tile);
         } else {
             switch (m_settings.visibility) {
-                case VplVisibility::kCache: uncaptured += cacheVisibility(v, tile); break;
-                case VplVisibility::kExact: rayVisibility(v, tile); break;
-                case VplVisibility::kShadowMap: shadowMapVisibility(v, tile); break;
+                case VplVisibility::kCache:
+                    uncaptured += cacheVisibility(v, tile);
+                    break;
+                case VplVisibility::kExact:
+                    rayVisibility(v, tile);
+                    break;
+                case VplVisibility::kShadowMap:
+                    shadowMapVisibility(v, tile);
+                    break;
             }
         }
         addVplLight(v, points, count, tile);
@@ -182,7 +208,8 @@ uint64_t InstantRadiosity::cacheVisibility(uint32_t v, Tile& tile) const {
     const TargetBatch targets{tile.px.data(), tile.py.data(), tile.pz.data(), tile.gx.data(),
                               tile.gy.data(), tile.gz.data(), tile.padded};
     for (int r = 0; r < records.count; ++r)
-        rows[r] = tile.answers.answersFor(*m_cache, records.slot[r], targets, tile.litChunks.data());
+        rows[r] =
+            tile.answers.answersFor(*m_cache, records.slot[r], targets, tile.litChunks.data());
     // Unlit pixels (G = 0) read answers of chunks not computed: finite, and unused.
     float utility[kAssignedRecords] = {};
     const int lost = combineAssignedAnswers(records, rows, tile.G.data(), tile.padded,
@@ -203,8 +230,8 @@ template <typename Source>
 void packedVisibility(const float* px, const float* py, const float* pz, const float* gx,
                       const float* gy, const float* gz, const float* G, int padded, int* active,
                       float* GV, Source&& visibility) {
-    alignas(64) float ax[kMaxBatch], ay[kMaxBatch], az[kMaxBatch], anx[kMaxBatch],
-        any[kMaxBatch], anz[kMaxBatch], V[kMaxBatch];
+    alignas(64) float ax[kMaxBatch], ay[kMaxBatch], az[kMaxBatch], anx[kMaxBatch], any[kMaxBatch],
+        anz[kMaxBatch], V[kMaxBatch];
     int lit = 0;
     for (int i = 0; i < padded; ++i) {
         GV[i] = 0.0f;
@@ -230,32 +257,31 @@ void packedVisibility(const float* px, const float* py, const float* pz, const f
 
 void InstantRadiosity::rayVisibility(uint32_t v, Tile& tile) const {
     const Vpl& vpl = m_vpls[v];
-    packedVisibility(
-        tile.px.data(), tile.py.data(), tile.pz.data(), tile.gx.data(), tile.gy.data(),
-        tile.gz.data(), tile.G.data(), tile.padded, tile.active.data(), tile.GV.data(),
-        [&](const TargetBatch& b, float* V) {
-            // One stream per batch: the rays share their end, so Embree traces them in
-            // packets.
-            Ray rays[kMaxBatch];
-            bool blocked[kMaxBatch];
-            for (int k = 0; k < b.count; ++k) {
-                const Vec3 x(b.x[k], b.y[k], b.z[k]), g(b.nx[k], b.ny[k], b.nz[k]);
-                const Vec3 d = vpl.p - x;
-                const float dist = length(d);
-                rays[k] = m_accel.shadowRay(x, g, d / dist, dist, 1e-3f);
-            }
-            m_accel.occludedStream(rays, size_t(b.count), blocked, true);
-            for (int k = 0; k < b.count; ++k)
-                V[k] = rays[k].tMax <= 0.0f || !blocked[k] ? 1.0f : 0.0f;
-        });
+    packedVisibility(tile.px.data(), tile.py.data(), tile.pz.data(), tile.gx.data(), tile.gy.data(),
+                     tile.gz.data(), tile.G.data(), tile.padded, tile.active.data(), tile.GV.data(),
+                     [&](const TargetBatch& b, float* V) {
+                         // One stream per batch: the rays share their end, so Embree traces them in
+                         // packets.
+                         Ray rays[kMaxBatch];
+                         bool blocked[kMaxBatch];
+                         for (int k = 0; k < b.count; ++k) {
+                             const Vec3 x(b.x[k], b.y[k], b.z[k]), g(b.nx[k], b.ny[k], b.nz[k]);
+                             const Vec3 d = vpl.p - x;
+                             const float dist = length(d);
+                             rays[k] = m_accel.shadowRay(x, g, d / dist, dist, 1e-3f);
+                         }
+                         m_accel.occludedStream(rays, size_t(b.count), blocked, true);
+                         for (int k = 0; k < b.count; ++k)
+                             V[k] = rays[k].tMax <= 0.0f || !blocked[k] ? 1.0f : 0.0f;
+                     });
 }
 
 void InstantRadiosity::shadowMapVisibility(uint32_t v, Tile& tile) const {
     const DistanceMap map{&m_maps[v * m_mapLayout->paddedCount()],
                           uint32_t(m_mapLayout->paddedSide())};
-    packedVisibility(tile.px.data(), tile.py.data(), tile.pz.data(), tile.gx.data(),
-                     tile.gy.data(), tile.gz.data(), tile.G.data(), tile.padded,
-                     tile.active.data(), tile.GV.data(), [&](const TargetBatch& b, float* V) {
+    packedVisibility(tile.px.data(), tile.py.data(), tile.pz.data(), tile.gx.data(), tile.gy.data(),
+                     tile.gz.data(), tile.G.data(), tile.padded, tile.active.data(), tile.GV.data(),
+                     [&](const TargetBatch& b, float* V) {
                          mapSeesBatch(*m_mapLayout, map, m_vpls[v].p, m_mapFrames[v], b, V);
                      });
 }
@@ -270,16 +296,20 @@ void InstantRadiosity::addVplLight(uint32_t v, const ShadingPoint* points, int c
     const Vpl& vpl = m_vpls[v];
     const float* GV = tile.GV.data();
     const float* lam = tile.lambertian.data();
+    const float *ux = tile.ux.data(), *uy = tile.uy.data(), *uz = tile.uz.data();
     if (vpl.lambertian) {
         // Lambertian pairs in lanes (GV is 0 where unlit, lam 0 for glossy pixels); a
         // glossy pixel evaluates its BSDF for the pair.
         const Color c = m_vplColor[v];
-        accumulateWeighted(GV, lam, c, tile.padded, tile.dr.data(), tile.dg.data(),
-                           tile.db.data());
-        for (const int i : tile.glossyPixels) {
-            const float gv = GV[i];
-            if (!(gv > 0.0f)) continue;
-            tile.addPair(points, i, normalize(vpl.p - points[i].p), c * gv);
+        accumulateWeighted(GV, lam, c, tile.padded, tile.dr.data(), tile.dg.data(), tile.db.data());
+        if (tile.glossyPixels.empty()) return;
+        directionsTowards(tile.glossyX.data(), tile.glossyY.data(), tile.glossyZ.data(),
+                          tile.glossyPadded, vpl.p, tile.ux.data(), tile.uy.data(), tile.uz.data());
+        const int lit = litAmong(GV, tile.glossyPixels.data(), int(tile.glossyPixels.size()),
+                                 tile.litGlossy.data(), tile.litGV.data());
+        for (int k = 0; k < lit; ++k) {
+            const int g = tile.litGlossy[size_t(k)];
+            tile.addPair(points, g, Vec3(ux[g], uy[g], uz[g]), c * tile.litGV[size_t(k)]);
         }
         return;
     }
@@ -288,16 +318,21 @@ void InstantRadiosity::addVplLight(uint32_t v, const ShadingPoint* points, int c
     std::optional<LobeMix> vplLobes;
     vplLobes.emplace(!vm->isTransmissive());
     if (!vm->lobes(vpl.uv, vpl.woLocal, &*vplLobes)) vplLobes.reset();
-    int n = 0;
-    for (int i = 0; i < count; ++i) {
-        if (!(GV[i] > 0.0f)) continue;
-        const Vec3 wiLocal = vpl.frame.toLocal(normalize(points[i].p - vpl.p));
-        tile.bx[size_t(n)] = wiLocal.x, tile.by[size_t(n)] = wiLocal.y, tile.bz[size_t(n)] = wiLocal.z;
-        tile.batchPixel[size_t(n++)] = i;
-    }
+    directionsTowards(tile.px.data(), tile.py.data(), tile.pz.data(), tile.padded, vpl.p,
+                      tile.ux.data(), tile.uy.data(), tile.uz.data());
+    // The lit pixels, their directions from the VPL in its frame (toLocal of the negated
+    // direction towards it is the negated toLocal, exactly) in the batch arrays.
+    const int n =
+        litAmong(GV, tile.everyPixel.data(), count, tile.batchPixel.data(), tile.litGV.data());
     const int padded = (n + kBsdfLanes - 1) / kBsdfLanes * kBsdfLanes;
-    for (int k = n; k < padded; ++k)
-        tile.bx[size_t(k)] = 0.0f, tile.by[size_t(k)] = 0.0f, tile.bz[size_t(k)] = 1.0f;
+    float *bx = tile.bx.data(), *by = tile.by.data(), *bz = tile.bz.data();
+    for (int k = 0; k < n; ++k) {
+        const int i = tile.batchPixel[size_t(k)];
+        bx[k] = ux[i], by[k] = uy[i], bz[k] = uz[i];
+    }
+    toLocal(bx, by, bz, padded, vpl.frame, bx, by, bz);
+    for (int k = 0; k < n; ++k) bx[k] = -bx[k], by[k] = -by[k], bz[k] = -bz[k];
+    for (int k = n; k < padded; ++k) bx[k] = 0.0f, by[k] = 0.0f, bz[k] = 1.0f;
     tile.evaluateAt(vplLobes ? &*vplLobes : nullptr, vm, vpl.uv, vpl.woLocal, padded);
     for (int k = 0; k < n; ++k) {
         const int i = tile.batchPixel[size_t(k)];
@@ -316,7 +351,8 @@ void InstantRadiosity::addVplLight(uint32_t v, const ShadingPoint* points, int c
     }
     for (size_t k = 0; k < tile.pendingPixel.size(); ++k) {
         const int i = tile.pendingPixel[k];
-        tile.addPair(points, i, normalize(vpl.p - points[i].p), tile.pendingLight[k]);
+        tile.addPair(points, tile.glossyIndex[size_t(i)], Vec3(ux[i], uy[i], uz[i]),
+                     tile.pendingLight[k]);
     }
     tile.pendingPixel.clear();
     tile.pendingLight.clear();
