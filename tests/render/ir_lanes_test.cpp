@@ -68,6 +68,17 @@ TEST(IrLanes, LitAmongKeepsTheLitPixelsInOrder) {
         for (int k = 0; k < count; ++k)
             if (GV[size_t(pixels[size_t(k)])] > 0.0f) expected.push_back(k);
         ASSERT_EQ(n, int(expected.size())) << count << " pixels";
+        // Without a pixel list: the first `count` pixels themselves.
+        std::vector<int32_t> first(size_t(count) + kIrChunk);
+        const int m = litAmong(GV.data(), nullptr, count, first.data(), gv.data());
+        int expectedFirst = 0;
+        for (int k = 0; k < count; ++k) {
+            if (!(GV[size_t(k)] > 0.0f)) continue;
+            ASSERT_LT(expectedFirst, m);
+            EXPECT_EQ(first[size_t(expectedFirst++)], k);
+        }
+        EXPECT_EQ(m, expectedFirst);
+        litAmong(GV.data(), pixels.data(), count, which.data(), gv.data());
         for (int k = 0; k < n; ++k) {
             EXPECT_EQ(which[size_t(k)], expected[size_t(k)]);
             EXPECT_EQ(gv[size_t(k)], GV[size_t(pixels[size_t(expected[size_t(k)])])]);

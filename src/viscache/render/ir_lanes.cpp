@@ -92,13 +92,14 @@ int LitAmong(const float* GV, const int32_t* pixels, int count, int32_t* which, 
     const auto zero = hn::Zero(d);
     size_t n = 0, k = 0;
     for (; k + N <= size_t(count); k += N) {
-        const auto v = hn::GatherIndex(d, GV, hn::LoadU(di, pixels + k));
+        const auto v =
+            pixels ? hn::GatherIndex(d, GV, hn::LoadU(di, pixels + k)) : hn::LoadU(d, GV + k);
         const auto lit = hn::Gt(v, zero);
         hn::CompressStore(hn::Iota(di, int32_t(k)), hn::RebindMask(di, lit), di, which + n);
         n += hn::CompressStore(v, lit, d, gv + n);
     }
     for (; k < size_t(count); ++k) {
-        const float v = GV[pixels[k]];
+        const float v = GV[pixels ? size_t(pixels[k]) : k];
         if (!(v > 0.0f)) continue;
         which[n] = int32_t(k);
         gv[n++] = v;

@@ -43,7 +43,8 @@ void directionsTowards(const float* px, const float* py, const float* pz, int co
 void toLocal(const float* x, const float* y, const float* z, int count, const Frame& frame,
              float* lx, float* ly, float* lz);
 
-/// The k < count whose pixel pixels[k] is lit (GV > 0), in order, into `which`, and their
+/// The k < count whose pixel pixels[k] (k itself where `pixels` is null) is lit (GV > 0), in
+/// order, into `which`, and their
 /// GV into `gv`; returns how many. Both outputs need room for count + kIrChunk entries (the
 /// lanes store whole vectors).
 int litAmong(const float* GV, const int32_t* pixels, int count, int32_t* which, float* gv);

@@ -29,10 +29,9 @@ struct InstantRadiosity::Tile {
     // or from every pixel, towards the VPL at hand (directionsTowards).
     std::vector<float> glossyX, glossyY, glossyZ, ux, uy, uz;
     int glossyPadded = 0;
-    std::vector<int32_t> litGlossy;   // the glossy pixels (indices into glossyPixels) a VPL lights
-    std::vector<float> litGV;         // and their GV
-    std::vector<int32_t> everyPixel;  // 0, 1, ... padded - 1: litAmong over the whole tile
-    std::vector<uint8_t> litChunks;   // per kIrChunk pixels: some pixel is lit
+    std::vector<int32_t> litGlossy;  // the glossy pixels (indices into glossyPixels) a VPL lights
+    std::vector<float> litGV;        // and their GV
+    std::vector<uint8_t> litChunks;  // per kIrChunk pixels: some pixel is lit
     /// Room for a LobeMix (built in place: its lobes point into it, so it never moves).
     struct LobeMixStorage {
         alignas(LobeMix) std::byte bytes[sizeof(LobeMix)];
@@ -92,8 +91,6 @@ struct InstantRadiosity::Tile {
         const size_t lanesRoom = size_t(std::max(padded, glossyPadded)) + kIrChunk;
         litGlossy.resize(lanesRoom);
         litGV.resize(lanesRoom);
-        everyPixel.resize(size_t(padded));
-        for (int i = 0; i < padded; ++i) everyPixel[size_t(i)] = i;
         const size_t pairs = glossyPixels.size() * kPairs;
         for (auto* v : {&pairX, &pairY, &pairZ, &pairR, &pairG, &pairB}) v->resize(pairs);
         pairCount.assign(glossyPixels.size(), 0);
@@ -322,8 +319,7 @@ void InstantRadiosity::addVplLight(uint32_t v, const ShadingPoint* points, int c
                       tile.ux.data(), tile.uy.data(), tile.uz.data());
     // The lit pixels, their directions from the VPL in its frame (toLocal of the negated
     // direction towards it is the negated toLocal, exactly) in the batch arrays.
-    const int n =
-        litAmong(GV, tile.everyPixel.data(), count, tile.batchPixel.data(), tile.litGV.data());
+    const int n = litAmong(GV, nullptr, count, tile.batchPixel.data(), tile.litGV.data());
     const int padded = (n + kBsdfLanes - 1) / kBsdfLanes * kBsdfLanes;
     float *bx = tile.bx.data(), *by = tile.by.data(), *bz = tile.bz.data();
     for (int k = 0; k < n; ++k) {
