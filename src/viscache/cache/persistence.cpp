@@ -1,5 +1,6 @@
 #include "viscache/cache/persistence.h"
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cassert>
@@ -155,18 +156,36 @@ public:
     /// The file's path, or the name its bytes were given.
     const std::string& name() const { return m_path; }
 
-    /// Reads the next record section; its maps stay in the reader's buffer (distances, then
-    /// payload, as little-endian bytes) until the next call.
-    Entry next() {
-        const uint32_t index = m_read++;
-        const size_t bytes = size_t(sectionBytes(m_header.texels));
-        m_section.resize(bytes);
-        read(m_section.data(), bytes, "record section");
-        ByteReader tail(m_section.data() + bytes - kChecksumBytes);
-        if (fnv1a(m_section.data(), bytes - kChecksumBytes) != tail.u64())
+    /// Sections read at a time: their checksums are verified on every core.
+    static constexpr uint32_t kBatch = 64;
+
+    /// Reads the next min(kBatch, records left) record sections into the reader's buffer
+    /// (overwriting the last batch) and verifies their checksums; returns how many.
+    /// section(k) then gives their fields, in order.
+    uint32_t readBatch() {
+        const uint32_t count = std::min(kBatch, m_header.records - m_batchFirst - m_batchCount);
+        m_batchFirst += m_batchCount;
+        m_batchCount = count;
+        const size_t bytes = sectionBytes(m_header.texels);
+        m_sections.resize(size_t(count) * bytes);
+        read(m_sections.data(), m_sections.size(), "record sections");
+        m_intact.assign(count, 0);
+        tbb::parallel_for(uint32_t(0), count, [&](uint32_t k) {
+            const unsigned char* s = sectionData(k);
+            ByteReader tail(s + bytes - kChecksumBytes);
+            m_intact[k] = fnv1a(s, bytes - kChecksumBytes) == tail.u64();
+        });
+        return count;
+    }
+
+    /// The fields of section k of the last batch (k ascending from 0: records are checked in
+    /// the file's order, so the first damaged one is the one reported).
+    Entry section(uint32_t k) {
+        const uint32_t index = m_batchFirst + k;
+        if (!m_intact[k])
             throw corrupt(fmt::format("checksum mismatch in record {} of {}", index + 1,
                                       m_header.records));
-        ByteReader r(m_section.data());
+        ByteReader r(sectionData(k));
         Entry e;
         e.slot = r.u32();
         for (Vec3* v : {&e.p, &e.n}) {
@@ -184,14 +203,18 @@ public:
         return e;
     }
 
-    /// The current section's map (texels() * 16 bytes).
-    const unsigned char* texelBytes() const { return m_section.data() + kEntryBytes; }
+    /// The map of section k of the last batch (texels() * 16 bytes, little-endian).
+    const unsigned char* texelBytes(uint32_t k) const { return sectionData(k) + kEntryBytes; }
 
     Error corrupt(const std::string& what) const {
         return Error(m_path + ": corrupt cache file (" + what + ")");
     }
 
 private:
+    const unsigned char* sectionData(uint32_t k) const {
+        return m_sections.data() + size_t(k) * sectionBytes(m_header.texels);
+    }
+
     void read(unsigned char* data, size_t bytes, const char* what) {
         // The total size was checked against the header, so a short read means the file
         // changed under us or the disk failed.
@@ -297,9 +320,10 @@ private:
     std::istream* m_in;
     uint64_t m_fileBytes = 0;
     Header m_header;
-    uint32_t m_read = 0;
+    uint32_t m_batchFirst = 0, m_batchCount = 0;  // the records in m_sections
     uint32_t m_lastSlot = 0;
-    std::vector<unsigned char> m_section;
+    std::vector<unsigned char> m_sections;
+    std::vector<uint8_t> m_intact;  // per section of the batch: its checksum matched
 };
 
 /// The file's header for `cache` (kHeaderBytes, its checksum included).
@@ -378,26 +402,34 @@ std::unique_ptr<VisibilityCache> readCache(CacheFileReader& reader, const Scene&
     std::vector<uint32_t> slotOf(h.config.capacity, kInvalidId);
     std::vector<uint32_t> placeholders;
     uint32_t nextSlot = 0;
-    for (uint32_t i = 0; i < h.records; ++i) {
-        const Entry e = reader.next();
-        for (; nextSlot < e.slot; ++nextSlot)
+    std::vector<uint32_t> batchSlots;
+    while (const uint32_t count = reader.readBatch()) {
+        batchSlots.resize(count);
+        for (uint32_t k = 0; k < count; ++k) {
+            const Entry e = reader.section(k);
+            for (; nextSlot < e.slot; ++nextSlot)
             placeholders.push_back(cache->addRecord(Vec3(), Vec3(0.0f, 0.0f, 1.0f)));
-        const uint32_t slot = cache->addRecord(e.p, e.n);
-        nextSlot = e.slot + 1;
-        slotOf[e.slot] = slot;
-        Record& r = cache->record(slot);
-        // addRecord normalises n again, which may move it by an ulp: store the saved bits.
-        r.n = e.n;
-        r.frame = Frame::fromNormal(e.n);
-        r.neighbours = e.neighbours;  // saved slots, mapped once every record is placed
-        r.rho = e.rho;
-        r.gamma = e.gamma;
-        r.serial = e.serial;
-        cache->addUtility(slot, e.utility);
-        auto* t = reinterpret_cast<unsigned char*>(cache->texels(slot));
-        std::memcpy(t, reader.texelBytes(), size_t(texels) * sizeof(Texel));
-        toLittleEndianTexels(t, texels);
-        cache->syncDistances(slot);
+            const uint32_t slot = cache->addRecord(e.p, e.n);
+            nextSlot = e.slot + 1;
+            slotOf[e.slot] = slot;
+            batchSlots[k] = slot;
+            Record& r = cache->record(slot);
+            // addRecord normalises n again, which may move it by an ulp: store the saved bits.
+            r.n = e.n;
+            r.frame = Frame::fromNormal(e.n);
+            r.neighbours = e.neighbours;  // saved slots, mapped once every record is placed
+            r.rho = e.rho;
+            r.gamma = e.gamma;
+            r.serial = e.serial;
+            cache->addUtility(slot, e.utility);
+        }
+        // Every slot's maps are its own: copied on every core.
+        tbb::parallel_for(uint32_t(0), count, [&](uint32_t k) {
+            auto* t = reinterpret_cast<unsigned char*>(cache->texels(batchSlots[k]));
+            std::memcpy(t, reader.texelBytes(k), size_t(texels) * sizeof(Texel));
+            toLittleEndianTexels(t, texels);
+            cache->syncDistances(batchSlots[k]);
+        });
     }
     for (uint32_t s : placeholders) cache->removeRecord(s);
     // A link to a slot that held no record when saved (never written by refinement, which
@@ -482,11 +514,13 @@ CacheFileSummary readCacheSummary(const std::string& path) {
     s.rho.reserve(h.records);
     s.gamma.reserve(h.records);
     s.utility.reserve(h.records);
-    for (uint32_t i = 0; i < h.records; ++i) {
-        const Entry e = reader.next();  // verifies the section's checksum, maps included
-        s.rho.push_back(e.rho);
-        s.gamma.push_back(e.gamma);
-        s.utility.push_back(e.utility);
+    while (const uint32_t count = reader.readBatch()) {
+        for (uint32_t k = 0; k < count; ++k) {
+            const Entry e = reader.section(k);  // its checksum was verified, maps included
+            s.rho.push_back(e.rho);
+            s.gamma.push_back(e.gamma);
+            s.utility.push_back(e.utility);
+        }
     }
     return s;
 }
