@@ -273,6 +273,22 @@ TEST_F(Persistence, RefusesAFlippedByteAsCorrupt) {
         message = errorOf([&] { readCacheSummary(bad.string()); });
         EXPECT_NE(message.find("corrupt"), std::string::npos) << offset << ": " << message;
     }
+    // Sections are verified in batches on every core; the error names the first damaged
+    // record in the file, whichever the threads found first.
+    const size_t records = (original.size() - kHeaderBytes) / section;
+    ASSERT_GE(records, 10u);
+    std::vector<char> twice = original;
+    for (size_t record : {size_t(9), size_t(2), records - 1})
+        twice[kHeaderBytes + record * section + kEntryBytes + 301] ^= 0x10;
+    writeBytes(bad, twice);
+    const std::string expected =
+        fmt::format("checksum mismatch in record 3 of {}", records);
+    for (int round = 0; round < 4; ++round) {
+        EXPECT_NE(errorOf([&] { loadCache(bad.string(), *s_scene); }).find(expected),
+                  std::string::npos);
+        EXPECT_NE(errorOf([&] { readCacheSummary(bad.string()); }).find(expected),
+                  std::string::npos);
+    }
 }
 
 TEST_F(Persistence, RefusesOtherFilesAndVersionsAndTrailingBytes) {
