@@ -458,10 +458,16 @@ void saveCache(const VisibilityCache& cache, const Scene& scene, const std::stri
         const std::vector<uint32_t> slots = cache.liveSlots();
         const std::vector<unsigned char> header = encodeHeader(cache, scene, uint32_t(slots.size()));
         write(header.data(), header.size());
-        std::vector<unsigned char> section(size_t(sectionBytes(cache.layout().texelCount())));
-        for (uint32_t slot : slots) {
-            encodeSection(cache, slot, section.data());
-            write(section.data(), section.size());
+        // Encoded (checksums included) on every core, a batch of sections at a time.
+        const size_t section = size_t(sectionBytes(cache.layout().texelCount()));
+        constexpr size_t kBatch = 64;
+        std::vector<unsigned char> batch(std::min(kBatch, slots.size()) * section);
+        for (size_t first = 0; first < slots.size(); first += kBatch) {
+            const size_t count = std::min(kBatch, slots.size() - first);
+            tbb::parallel_for(size_t(0), count, [&](size_t k) {
+                encodeSection(cache, slots[first + k], batch.data() + k * section);
+            });
+            write(batch.data(), count * section);
         }
         out.close();
         if (!out) throw Error(path + ": cannot write the cache file (disk full?)");
