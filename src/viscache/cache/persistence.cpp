@@ -28,6 +28,9 @@ constexpr char kMagic[8] = {'V', 'I', 'S', 'C', 'A', 'C', 'H', 'E'};
 constexpr uint32_t kHeaderBytes = 72;       // including its trailing checksum
 constexpr uint32_t kEntryBytes = 64;        // a record's fields, before its maps
 constexpr uint32_t kChecksumBytes = 8;
+// Sections encoded or verified at a time, on every core, while the file is written or read
+// in order (13 MB at the default resolution).
+constexpr uint32_t kSectionBatch = 64;
 constexpr uint32_t kTexelBytes = sizeof(Texel);
 static_assert(kTexelBytes == 16);
 
@@ -156,14 +159,12 @@ public:
     /// The file's path, or the name its bytes were given.
     const std::string& name() const { return m_path; }
 
-    /// Sections read at a time: their checksums are verified on every core.
-    static constexpr uint32_t kBatch = 64;
-
-    /// Reads the next min(kBatch, records left) record sections into the reader's buffer
+    /// Reads the next min(kSectionBatch, records left) record sections into the reader's buffer
     /// (overwriting the last batch) and verifies their checksums; returns how many.
     /// section(k) then gives their fields, in order.
     uint32_t readBatch() {
-        const uint32_t count = std::min(kBatch, m_header.records - m_batchFirst - m_batchCount);
+        const uint32_t count =
+            std::min(kSectionBatch, m_header.records - m_batchFirst - m_batchCount);
         m_batchFirst += m_batchCount;
         m_batchCount = count;
         const size_t bytes = sectionBytes(m_header.texels);
@@ -460,10 +461,10 @@ void saveCache(const VisibilityCache& cache, const Scene& scene, const std::stri
         write(header.data(), header.size());
         // Encoded (checksums included) on every core, a batch of sections at a time.
         const size_t section = size_t(sectionBytes(cache.layout().texelCount()));
-        constexpr size_t kBatch = 64;
-        std::vector<unsigned char> batch(std::min(kBatch, slots.size()) * section);
-        for (size_t first = 0; first < slots.size(); first += kBatch) {
-            const size_t count = std::min(kBatch, slots.size() - first);
+        const size_t perBatch = kSectionBatch;
+        std::vector<unsigned char> batch(std::min(perBatch, slots.size()) * section);
+        for (size_t first = 0; first < slots.size(); first += perBatch) {
+            const size_t count = std::min(perBatch, slots.size() - first);
             tbb::parallel_for(size_t(0), count, [&](size_t k) {
                 encodeSection(cache, slots[first + k], batch.data() + k * section);
             });
