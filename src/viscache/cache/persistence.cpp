@@ -28,9 +28,11 @@ constexpr char kMagic[8] = {'V', 'I', 'S', 'C', 'A', 'C', 'H', 'E'};
 constexpr uint32_t kHeaderBytes = 72;       // including its trailing checksum
 constexpr uint32_t kEntryBytes = 64;        // a record's fields, before its maps
 constexpr uint32_t kChecksumBytes = 8;
-// Sections encoded or verified at a time, on every core, while the file is written or read
-// in order (13 MB at the default resolution).
+// Sections are encoded or verified on every core a batch at a time, while the file is
+// written or read in order: 64 of them (13 MB at the default resolution), fewer where they
+// are large, so that the batch stays within 32 MB unless one section alone is larger.
 constexpr uint32_t kSectionBatch = 64;
+constexpr uint64_t kSectionBatchBytes = uint64_t(32) << 20;
 constexpr uint32_t kTexelBytes = sizeof(Texel);
 static_assert(kTexelBytes == 16);
 
@@ -124,6 +126,11 @@ uint64_t sectionBytes(uint32_t texels) {
     return uint64_t(kEntryBytes) + uint64_t(texels) * kTexelBytes + kChecksumBytes;
 }
 
+uint32_t sectionsPerBatch(uint32_t texels) {
+    return uint32_t(std::clamp<uint64_t>(kSectionBatchBytes / sectionBytes(texels), 1,
+                                         kSectionBatch));
+}
+
 bool finite(Vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 /// A cache file's bytes held in memory, read as a stream.
@@ -159,12 +166,13 @@ public:
     /// The file's path, or the name its bytes were given.
     const std::string& name() const { return m_path; }
 
-    /// Reads the next min(kSectionBatch, records left) record sections into the reader's buffer
+    /// Reads the next min(sectionsPerBatch, records left) record sections into the reader's buffer
     /// (overwriting the last batch) and verifies their checksums; returns how many.
     /// section(k) then gives their fields, in order.
     uint32_t readBatch() {
         const uint32_t count =
-            std::min(kSectionBatch, m_header.records - m_batchFirst - m_batchCount);
+            std::min(sectionsPerBatch(m_header.texels),
+                     m_header.records - m_batchFirst - m_batchCount);
         m_batchFirst += m_batchCount;
         m_batchCount = count;
         const size_t bytes = sectionBytes(m_header.texels);
@@ -461,7 +469,7 @@ void saveCache(const VisibilityCache& cache, const Scene& scene, const std::stri
         write(header.data(), header.size());
         // Encoded (checksums included) on every core, a batch of sections at a time.
         const size_t section = size_t(sectionBytes(cache.layout().texelCount()));
-        const size_t perBatch = kSectionBatch;
+        const size_t perBatch = sectionsPerBatch(cache.layout().texelCount());
         std::vector<unsigned char> batch(std::min(perBatch, slots.size()) * section);
         for (size_t first = 0; first < slots.size(); first += perBatch) {
             const size_t count = std::min(perBatch, slots.size() - first);
