@@ -43,10 +43,9 @@ void directionsTowards(const float* px, const float* py, const float* pz, int co
 void toLocal(const float* x, const float* y, const float* z, int count, const Frame& frame,
              float* lx, float* ly, float* lz);
 
-/// The k < count whose pixel pixels[k] (k itself where `pixels` is null) is lit (GV > 0), in
-/// order, into `which`, and their
-/// GV into `gv`; returns how many. Both outputs need room for count + kIrChunk entries (the
-/// lanes store whole vectors).
+/// The k < count whose pixel pixels[k] (k itself where `pixels` is null) is lit (GV > 0),
+/// in order, into `which`, and their GV into `gv`; returns how many. Both outputs need room
+/// for `count` entries (the lanes store whole vectors, but never past that).
 int litAmong(const float* GV, const int32_t* pixels, int count, int32_t* which, float* gv);
 
 /// GV[i] = G[i] * max(0, V[i]), 0 where that is not positive (or NaN): G times the

@@ -88,16 +88,15 @@ struct InstantRadiosity::Tile {
             glossyX[g] = p.x, glossyY[g] = p.y, glossyZ[g] = p.z;
         }
         for (auto* v : {&ux, &uy, &uz}) v->resize(size_t(std::max(padded, glossyPadded)));
-        const size_t lanesRoom = size_t(std::max(padded, glossyPadded)) + kIrChunk;
-        litGlossy.resize(lanesRoom);
-        litGV.resize(lanesRoom);
+        litGlossy.resize(glossyPixels.size());
+        litGV.resize(size_t(padded));  // litAmong over the glossy pixels or the whole tile
         const size_t pairs = glossyPixels.size() * kPairs;
         for (auto* v : {&pairX, &pairY, &pairZ, &pairR, &pairG, &pairB}) v->resize(pairs);
         pairCount.assign(glossyPixels.size(), 0);
         glossyIndex.assign(size_t(padded), -1);
         for (size_t g = 0; g < glossyPixels.size(); ++g)
             glossyIndex[size_t(glossyPixels[g])] = int(g);
-        const size_t batch = size_t(std::max(padded, kPairs)) + kIrChunk;  // litAmong's room
+        const size_t batch = size_t(std::max(padded, kPairs));
         for (auto* v : {&bx, &by, &bz, &fr, &fg, &fb}) v->resize(batch);
         batchPixel.resize(batch);
     }
