@@ -166,8 +166,8 @@ public:
     /// The file's path, or the name its bytes were given.
     const std::string& name() const { return m_path; }
 
-    /// Reads the next min(sectionsPerBatch, records left) record sections into the reader's buffer
-    /// (overwriting the last batch) and verifies their checksums; returns how many.
+    /// Reads the next min(sectionsPerBatch, records left) record sections into the reader's
+    /// buffer (overwriting the last batch) and verifies their checksums; returns how many.
     /// section(k) then gives their fields, in order.
     uint32_t readBatch() {
         const uint32_t count =
@@ -417,7 +417,7 @@ std::unique_ptr<VisibilityCache> readCache(CacheFileReader& reader, const Scene&
         for (uint32_t k = 0; k < count; ++k) {
             const Entry e = reader.section(k);
             for (; nextSlot < e.slot; ++nextSlot)
-            placeholders.push_back(cache->addRecord(Vec3(), Vec3(0.0f, 0.0f, 1.0f)));
+                placeholders.push_back(cache->addRecord(Vec3(), Vec3(0.0f, 0.0f, 1.0f)));
             const uint32_t slot = cache->addRecord(e.p, e.n);
             nextSlot = e.slot + 1;
             slotOf[e.slot] = slot;
@@ -449,7 +449,6 @@ std::unique_ptr<VisibilityCache> readCache(CacheFileReader& reader, const Scene&
     cache->setScale(h.scale);
     return cache;
 }
-
 
 }  // namespace
 

@@ -59,10 +59,8 @@ void PointChecksBatch(const MapLayout& layout, const PointCheckBatch& b, uint32_
         }
     }
     for (size_t k = whole; k < size_t(b.count); ++k) {
-        Frame frame;
-        frame.t = Vec3(b.tx[k], b.ty[k], b.tz[k]);
-        frame.b = Vec3(b.bx[k], b.by[k], b.bz[k]);
-        frame.n = Vec3(b.nx[k], b.ny[k], b.nz[k]);
+        const Frame frame(Vec3(b.tx[k], b.ty[k], b.tz[k]), Vec3(b.bx[k], b.by[k], b.bz[k]),
+                          Vec3(b.nx[k], b.ny[k], b.nz[k]));
         PointCheck check{};
         valid[k] = pointCheck(layout, Vec3(b.px[k], b.py[k], b.pz[k]), frame,
                               Vec3(b.x[k], b.y[k], b.z[k]), &check);

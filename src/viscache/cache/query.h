@@ -249,7 +249,8 @@ inline bool pointCheck(const MapLayout& layout, Vec3 origin, const Frame& frame,
     const Vec3 local = frame.toLocal(offset / dist);
     int ix, iy;
     if (local.z < 0.0f || !layout.nearestTexel(local, &ix, &iy)) return false;
-    *out = {layout.paddedIndex(ix, iy), uint16_t(detail::halfBitsAtMost(dist * (1.0f - kDepthBias)))};
+    *out = {layout.paddedIndex(ix, iy),
+            uint16_t(detail::halfBitsAtMost(dist * (1.0f - kDepthBias)))};
     return true;
 }
 
