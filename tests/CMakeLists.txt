@@ -184,26 +184,9 @@ add_test(NAME plot_bench_draws_scaling_and_parameters
         $<TARGET_FILE:viscache> ${CMAKE_CURRENT_BINARY_DIR} ${PROJECT_SOURCE_DIR}/scripts/plot_bench.py)
 set_tests_properties(plot_bench_draws_scaling_and_parameters PROPERTIES LABELS fast)
 
-# Every image README.md and docs/ show (Markdown ![...](file), a title after the file
-# allowed) is in the source tree, and committed where the tree is a git checkout: the plots
-# and screenshots, not only drawn on the machine that measured them. Remote images are not
-# checked.
+# Every image the docs show is in the tree and committed (the script says how).
 add_test(NAME docs_images_are_in_the_tree
-    COMMAND sh -c "set -e; cd \"$0\"; n=0; git=no; list=$(mktemp)
-        if git rev-parse --is-inside-work-tree >/dev/null 2>&1; then git=yes; fi
-        for md in README.md docs/*.md; do
-            grep -o '!\\[[^]]*\\]([^)]*)' \"$md\" | sed 's/^[^(]*(//; s/)$//; s/[[:space:]]\\{1,\\}\".*\"$//' > \"$list\" || true
-            while IFS= read -r f; do
-                case \"$f\" in http://*|https://*) continue ;; esac
-                p=\"$(dirname \"$md\")/$f\"; n=$((n + 1))
-                test -f \"$p\" || { echo \"$md shows $f, which is not there\"; exit 1; }
-                if [ $git = yes ] && ! git ls-files --error-unmatch \"$p\" >/dev/null 2>&1; then
-                    echo \"$md shows $f, which is not committed\"; exit 1
-                fi
-            done < \"$list\"
-        done
-        rm -f \"$list\"; test $n -ge 5"
-        ${PROJECT_SOURCE_DIR})
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/docs_images_test.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs_images_are_in_the_tree PROPERTIES LABELS fast)
 
 # `viscache view --script` in a real window, on a virtual display (Xvfb and Mesa's llvmpipe,
