@@ -80,9 +80,12 @@ private:
         float ax = std::abs(n.x), ay = std::abs(n.y), az = std::abs(n.z);
         const int isX = int(ax >= ay) & int(ax >= az);
         const int isY = (isX ^ 1) & int(ay >= az);
-        const int axis = isY + 2 * ((isX | isY) ^ 1);
-        const float along = isX ? n.x : isY ? n.y : n.z;
-        return 2 * axis + int(along < 0.0f);
+        const int isZ = (isX | isY) ^ 1;
+        // The sign of the chosen component as integer masks: a conditional choice of the
+        // component itself compiles to jumps.
+        const int negative = (isX & int(n.x < 0.0f)) | (isY & int(n.y < 0.0f)) |
+                             (isZ & int(n.z < 0.0f));
+        return 2 * (isY + 2 * isZ) + negative;
     }
     size_t cellOf(Vec3 p, Vec3* centre = nullptr) const {
         int x = clamp(int((p.x - m_lo.x) * m_invCell), 0, m_dims[0] - 1);
