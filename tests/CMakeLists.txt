@@ -46,6 +46,7 @@ add_executable(viscache_tests
     cache/correlation_test.cpp
     cache/refinement_test.cpp
     cache/query_test.cpp
+    cache/record_grid_test.cpp
     cache/persistence_test.cpp
     cache/path_extension_test.cpp
     # render

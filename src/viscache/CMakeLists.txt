@@ -70,6 +70,7 @@ add_library(viscache_lib
     cache/query_lanes.cpp
     cache/point_check_lanes.cpp
     cache/record_grid.cpp
+    cache/grid_pick_lanes.cpp
     cache/path_extension.cpp
     cache/scene_fingerprint.cpp
     cache/persistence.cpp
@@ -121,8 +122,13 @@ set_source_files_properties(api/scene_api.cpp PROPERTIES
 # floating-point exception flags.
 set_source_files_properties(render/instant_radiosity.cpp render/ir_shading.cpp
     render/record_answers.cpp
-    cache/record_grid.cpp
     PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
+# The grid's pick one query at a time and in lanes (pickBatch) must choose alike: no fused
+# multiply-adds in either.
+set_source_files_properties(cache/record_grid.cpp
+    PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-ffp-contract=off")
+set_source_files_properties(cache/grid_pick_lanes.cpp
+    PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 # correlation() in lanes must count what the scalar CorrelationEstimator::agreement counts
 # (a test holds it to that): no fused multiply-adds in either, whatever the target has.
 set_source_files_properties(cache/correlation.cpp cache/correlation_lanes.cpp

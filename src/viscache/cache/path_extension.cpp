@@ -227,6 +227,16 @@ PathExtender::Candidate PathExtender::choose(Vec3 x, Vec3 n, Vec3 dir, float u) 
     return result;
 }
 
+void PathExtender::chooseBatch(const Query* queries, size_t count, Candidate* out) const {
+    RecordGrid::PickQuery picks[kSnapGroup];
+    uint32_t slot[kSnapGroup], serial[kSnapGroup];
+    for (size_t i = 0; i < count; ++i)
+        picks[i] = {queries[i].x, queries[i].n, queries[i].dir, queries[i].u};
+    m_grid.pickBatch(picks, count, slot, serial);
+    for (size_t i = 0; i < count; ++i)
+        out[i] = slot[i] == kInvalidId ? Candidate{} : Candidate{slot[i], serial[i]};
+}
+
 int32_t PathExtender::texelTowards(const Record& r, Vec3 dir, Vec3* centre) const {
     const Vec3 local = r.frame.toLocal(dir);
     const MapLayout& layout = m_cache.layout();
@@ -282,10 +292,7 @@ void PathExtender::snapBatch(const Query* queries, size_t count, CachedHit* hits
             const Query& q = queries[begin + i];
             m_grid.prefetch(q.x, q.n);
         }
-        for (size_t i = 0; i < n; ++i) {
-            const Query& q = queries[begin + i];
-            candidates[i] = choose(q.x, q.n, q.dir, q.u);
-        }
+        chooseBatch(queries + begin, n, candidates);
         for (size_t i = 0; i < n; ++i)
             if (candidates[i].slot != kInvalidId) m_cache.prefetchRecord(candidates[i].slot);
         for (size_t i = 0; i < n; ++i) picks[i] = locate(candidates[i], queries[begin + i].dir);

@@ -101,6 +101,8 @@ private:
         uint32_t serial = 0;
     };
     Candidate choose(Vec3 x, Vec3 n, Vec3 dir, float u) const;
+    /// choose for up to kSnapGroup queries at once (RecordGrid::pickBatch).
+    void chooseBatch(const Query* queries, size_t count, Candidate* out) const;
     /// The texel of record r's map holding world direction dir (-1: none), and the world
     /// direction of its centre.
     int32_t texelTowards(const Record& r, Vec3 dir, Vec3* centre) const;

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "viscache/cache/grid_pick_lanes.h"
 #include "viscache/cache/neighbours.h"
 #include "viscache/util/lanes.h"
 
@@ -218,6 +219,34 @@ bool RecordGrid::pick(Vec3 p, Vec3 n, Vec3 dir, float u, uint32_t* slot, uint32_
     *slot = list.slot[chosen];
     *serial = list.serial[chosen];
     return true;
+}
+
+void RecordGrid::pickBatch(const PickQuery* queries, size_t count, uint32_t* slot,
+                           uint32_t* serial) const {
+    GridPickBatch batch;
+    alignas(64) int32_t chosen[GridPickBatch::kMax];
+    for (size_t begin = 0; begin < count; begin += GridPickBatch::kMax) {
+        const int n = int(std::min<size_t>(GridPickBatch::kMax, count - begin));
+        // Whole vectors of every target: the padding repeats the last query.
+        batch.count = std::min(GridPickBatch::kMax, (n + 15) / 16 * 16);
+        for (int i = 0; i < batch.count; ++i) {
+            const PickQuery& q = queries[begin + size_t(std::min(i, n - 1))];
+            Vec3 centre;
+            batch.list[i] = int32_t(cellOf(q.p, &centre) * 6 + size_t(normalBin(q.n)));
+            const Vec3 origin = centre - q.p;  // as laneWeights forms it
+            batch.ox[i] = origin.x, batch.oy[i] = origin.y, batch.oz[i] = origin.z;
+            batch.nx[i] = q.n.x, batch.ny[i] = q.n.y, batch.nz[i] = q.n.z;
+            batch.dx[i] = q.dir.x, batch.dy[i] = q.dir.y, batch.dz[i] = q.dir.z;
+            batch.u[i] = q.u;
+        }
+        pickLanes(m_lists.data(), batch, m_cell / kOffsetSteps, m_invScale, chosen);
+        for (int i = 0; i < n; ++i) {
+            const CandidateList& list = m_lists[size_t(batch.list[i])];
+            const int c = chosen[i];
+            slot[begin + size_t(i)] = c < 0 ? kInvalidId : list.slot[c];
+            serial[begin + size_t(i)] = c < 0 ? 0 : list.serial[c];
+        }
+    }
 }
 
 }  // namespace viscache

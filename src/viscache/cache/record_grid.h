@@ -70,6 +70,17 @@ public:
     /// `dir`, with probability proportional to w, by `u` in [0, 1): weightedNearest and the
     /// choice in one pass over the list. False if no such candidate has w > 0.
     bool pick(Vec3 p, Vec3 n, Vec3 dir, float u, uint32_t* slot, uint32_t* serial) const;
+    /// pick's arguments, for pickBatch.
+    struct PickQuery {
+        Vec3 p, n, dir;
+        float u;
+    };
+    /// pick for `count` queries at once, their arithmetic in vector lanes (one query a lane,
+    /// grid_pick_lanes.cpp): the same choices bit for bit, where pick's one query at a time
+    /// is a long chain of dependent operations. slot[i] is kInvalidId where pick returns
+    /// false.
+    void pickBatch(const PickQuery* queries, size_t count, uint32_t* slot,
+                   uint32_t* serial) const;
 
     size_t cellCount() const { return m_lists.size() / 6; }
 

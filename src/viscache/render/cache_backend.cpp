@@ -185,8 +185,8 @@ float CacheBackend::lightVisibility(const ShadowQuery& q) const {
 void CacheBackend::lightVisibilities(const ShadowQuery* queries, size_t count,
                                      float* visibility) const {
     // Exact ones at once; the cached ones in passes over groups, as snapping does (see
-    // PathExtender::snapBatch): request the grid cells, then pick each test's record from
-    // its cell and request it, then locate the record's texels, then request those, then
+    // PathExtender::snapBatch): request the grid cells, then pick the tests' records from
+    // their cells (in lanes) and request them, then locate the record's texels, then request those, then
     // answer. Prefetches run in loops of their own so that their page walks overlap. The
     // results equal lightVisibility's one by one.
     static thread_local std::vector<uint32_t> cachedQueries;
@@ -201,6 +201,7 @@ void CacheBackend::lightVisibilities(const ShadowQuery* queries, size_t count,
     const auto start = std::chrono::steady_clock::now();
     constexpr size_t kBatch = 64;
     uint32_t slot[kBatch], serial[kBatch];
+    RecordGrid::PickQuery picks[kBatch];
     ShadowLookup lookups[kBatch];
     uint64_t exactAnswers = 0;
     for (size_t begin = 0; begin < cachedQueries.size(); begin += kBatch) {
@@ -212,8 +213,9 @@ void CacheBackend::lightVisibilities(const ShadowQuery* queries, size_t count,
         }
         for (size_t i = 0; i < n; ++i) {
             const ShadowQuery& q = queries[index[i]];
-            if (!m_grid.pick(q.p, q.ng, q.wi, q.u, &slot[i], &serial[i])) slot[i] = kInvalidId;
+            picks[i] = {q.p, q.ng, q.wi, q.u};
         }
+        m_grid.pickBatch(picks, n, slot, serial);
         for (size_t i = 0; i < n; ++i)
             if (slot[i] != kInvalidId) m_cache.prefetchRecord(slot[i]);
         for (size_t i = 0; i < n; ++i)
