@@ -1,28 +1,18 @@
 #include "viscache/cache/record_grid.h"
 
 #include <gtest/gtest.h>
-#include <hwy/targets.h>
 
 #include <vector>
 
 #include "support/cornell_cache.h"
+#include "support/highway_targets.h"
 #include "viscache/util/rng.h"
 #include "viscache/util/sampling.h"
 
 namespace viscache {
 namespace {
 
-/// Runs `body` on every Highway target this build has and the CPU supports, then restores
-/// the normal choice.
-template <typename F>
-void onEveryTarget(F&& body) {
-    for (const int64_t target : hwy::SupportedAndGeneratedTargets()) {
-        hwy::SetSupportedTargetsForTest(target);
-        SCOPED_TRACE(hwy::TargetName(target));
-        body();
-    }
-    hwy::SetSupportedTargetsForTest(0);
-}
+using test::onEveryTarget;
 
 /// Queries as path vertices make them: near records (within the scale, so that several
 /// candidates compete), anywhere in and around the box (past the grid's bounds too), with

@@ -1,13 +1,14 @@
 #include "viscache/render/ir_lanes.h"
 
 #include <gtest/gtest.h>
-#include <hwy/targets.h>
 
 #include <algorithm>
 #include <cstring>
 #include <limits>
 #include <random>
 #include <vector>
+
+#include "support/highway_targets.h"
 
 namespace viscache {
 namespace {
@@ -18,17 +19,7 @@ bool close(Vec3 a, Vec3 b) { return length(a - b) <= 1e-6f * std::max(1.0f, leng
 
 constexpr int kPoints = 3 * kIrChunk;
 
-/// Runs `body` on every Highway target this build has and the CPU supports (a test would
-/// otherwise run only the CPU's best one), then restores the normal choice.
-template <typename F>
-void onEveryTarget(F&& body) {
-    for (const int64_t target : hwy::SupportedAndGeneratedTargets()) {
-        hwy::SetSupportedTargetsForTest(target);
-        SCOPED_TRACE(hwy::TargetName(target));
-        body();
-    }
-    hwy::SetSupportedTargetsForTest(0);
-}
+using test::onEveryTarget;
 
 TEST(IrLanes, DirectionsTowardsAreTheScalarNormalize) {
     onEveryTarget([] {
