@@ -30,101 +30,116 @@ namespace viscache {
 namespace HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
+/// One vector of queries: their lists (as word indices) and pick's arguments.
 template <class D>
-struct Candidates {
-    hn::Vec<D> w[kGridCandidates], faces[kGridCandidates];
+struct QueryLanes {
+    hn::Vec<hn::RebindToSigned<D>> list;
+    hn::Vec<D> ox, oy, oz, nx, ny, nz, dx, dy, dz;
 };
 
-/// w and the hemisphere test of candidate k of each lane's list.
-template <int k, class D, class DI>
-void CandidateWeight(D d, DI di, const int32_t* words, hn::Vec<DI> list, hn::Vec<D> ox,
-                     hn::Vec<D> oy, hn::Vec<D> oz, hn::Vec<D> nx, hn::Vec<D> ny, hn::Vec<D> nz,
-                     hn::Vec<D> dx, hn::Vec<D> dy, hn::Vec<D> dz, hn::Vec<D> step,
-                     hn::Vec<D> invScale, Candidates<D>& out) {
-    using detail::kNormalWord;
-    using detail::kOffsetWord;
+/// Candidate k's w and hemisphere test for each lane's query.
+template <class D>
+struct CandidateLanes {
+    hn::Vec<D> w, faces;
+};
+
+/// Candidate k of each lane's list: offset[a][k] is the low (k even) or high half of word
+/// kOffsetWord + 2a + k / 2, normal[a][k] byte k of word kNormalWord + a, sign-extended by
+/// shifts; then w as RecordGrid::laneWeights forms it and pick's hemisphere test, in their
+/// order.
+template <int k, class D>
+CandidateLanes<D> Candidate(D d, const int32_t* words, const QueryLanes<D>& q, hn::Vec<D> step,
+                            hn::Vec<D> invScale) {
+    const hn::RebindToSigned<D> di;
     const auto zero = hn::Zero(d), one = hn::Set(d, 1.0f), unit = hn::Set(d, 1.0f / 127.0f);
-    // offset[a][k]: the low (k even) or high half of word kOffsetWord + 2a + k / 2;
-    // normal[a][k]: byte k of word kNormalWord + a. Sign-extended by shifts.
+    auto word = [&](int w) { return hn::GatherIndex(di, words, hn::Add(q.list, hn::Set(di, w))); };
     auto offset = [&](int a) {
-        const auto word = hn::GatherIndex(di, words, hn::Add(list, hn::Set(di, kOffsetWord + 2 * a + k / 2)));
-        const auto v = k % 2 == 0 ? hn::ShiftRight<16>(hn::ShiftLeft<16>(word)) : hn::ShiftRight<16>(word);
-        return hn::ConvertTo(d, v);
+        const auto w = word(detail::kOffsetWord + 2 * a + k / 2);
+        return hn::ConvertTo(
+            d, k % 2 == 0 ? hn::ShiftRight<16>(hn::ShiftLeft<16>(w)) : hn::ShiftRight<16>(w));
     };
     auto normal = [&](int a) {
-        const auto word = hn::GatherIndex(di, words, hn::Add(list, hn::Set(di, kNormalWord + a)));
-        return hn::ConvertTo(d, hn::ShiftRight<24>(hn::ShiftLeft<24 - 8 * k>(word)));
+        const auto w = word(detail::kNormalWord + a);
+        return hn::Mul(hn::ConvertTo(d, hn::ShiftRight<24>(hn::ShiftLeft<24 - 8 * k>(w))), unit);
     };
-    // RecordGrid::laneWeights, in its order.
-    const auto cx = hn::Add(ox, hn::Mul(offset(0), step));
-    const auto cy = hn::Add(oy, hn::Mul(offset(1), step));
-    const auto cz = hn::Add(oz, hn::Mul(offset(2), step));
-    const auto mx = hn::Mul(normal(0), unit), my = hn::Mul(normal(1), unit),
-               mz = hn::Mul(normal(2), unit);
-    const auto dist = hn::Sqrt(hn::Add(hn::Add(hn::Mul(cx, cx), hn::Mul(cy, cy)), hn::Mul(cz, cz)));
-    auto c = hn::Add(hn::Add(hn::Mul(mx, nx), hn::Mul(my, ny)), hn::Mul(mz, nz));
+    const auto cx = hn::Add(q.ox, hn::Mul(offset(0), step));
+    const auto cy = hn::Add(q.oy, hn::Mul(offset(1), step));
+    const auto cz = hn::Add(q.oz, hn::Mul(offset(2), step));
+    const auto mx = normal(0), my = normal(1), mz = normal(2);
+    auto dot = [](auto ax, auto ay, auto az, auto bx, auto by, auto bz) {
+        return hn::Add(hn::Add(hn::Mul(ax, bx), hn::Mul(ay, by)), hn::Mul(az, bz));
+    };
+    const auto dist = hn::Sqrt(dot(cx, cy, cz, cx, cy, cz));
+    auto c = dot(mx, my, mz, q.nx, q.ny, q.nz);
     c = hn::IfThenElse(hn::Gt(c, zero), c, zero);
     const auto c2 = hn::Mul(c, c);
-    const auto signedAlong = hn::Add(hn::Add(hn::Mul(cx, nx), hn::Mul(cy, ny)), hn::Mul(cz, nz));
-    const auto along =
-        hn::IfThenElse(hn::Lt(signedAlong, zero), hn::Neg(signedAlong), signedAlong);
+    const auto signedAlong = dot(cx, cy, cz, q.nx, q.ny, q.nz);
+    const auto along = hn::IfThenElse(hn::Lt(signedAlong, zero), hn::Neg(signedAlong), signedAlong);
     const auto apart = hn::Gt(hn::Mul(dist, invScale), hn::Set(d, 1e-6f));
     const auto num = hn::Sub(dist, hn::IfThenElse(hn::Lt(along, dist), along, dist));
     const auto den = hn::Mul(dist, hn::Add(one, hn::Mul(dist, invScale)));
     const auto factors = hn::IfThenElse(apart, hn::Div(num, hn::IfThenElse(apart, den, one)), one);
-    out.w[k] = hn::Mul(hn::Mul(c2, c2), factors);
-    // RecordGrid::pick's hemisphere test.
-    out.faces[k] = hn::Add(hn::Add(hn::Mul(mx, dx), hn::Mul(my, dy)), hn::Mul(mz, dz));
+    return {hn::Mul(hn::Mul(c2, c2), factors), dot(mx, my, mz, q.dx, q.dy, q.dz)};
+}
+
+/// e_k: w_k where candidate k is among the kPicked highest (ties in list order, as
+/// laneRanks ranks them), faces the direction and has w > 0; zero elsewhere.
+template <class D>
+void KeptWeights(D d, const CandidateLanes<D>* c, hn::Vec<D>* e) {
+    const hn::RebindToSigned<D> di;
+    for (int k = 0; k < kGridCandidates; ++k) {
+        auto above = hn::Zero(di);
+        for (int j = 0; j < kGridCandidates; ++j) {
+            if (j == k) continue;
+            const auto ranksAbove = j < k ? hn::Ge(c[j].w, c[k].w) : hn::Gt(c[j].w, c[k].w);
+            above = hn::Sub(above, hn::VecFromMask(di, hn::RebindMask(di, ranksAbove)));
+        }
+        const auto ranked = hn::RebindMask(d, hn::Lt(above, hn::Set(di, RecordGrid::kPicked)));
+        const auto keep =
+            hn::And(ranked, hn::And(hn::Ge(c[k].faces, hn::Zero(d)), hn::Gt(c[k].w, hn::Zero(d))));
+        e[k] = hn::IfThenElseZero(keep, c[k].w);
+    }
+}
+
+/// The candidate whose interval of the running sum of e holds u * total: the last kept one
+/// starting at or below it (-1 where the total is not positive). The sums as pick adds
+/// them: {0, e0, e1 + e0, (e2 + e1) + e0}.
+template <class D>
+hn::Vec<hn::RebindToSigned<D>> Choice(D d, const hn::Vec<D>* e, hn::Vec<D> u) {
+    const hn::RebindToSigned<D> di;
+    const auto zero = hn::Zero(d);
+    const hn::Vec<D> before[kGridCandidates] = {zero, e[0], hn::Add(e[1], e[0]),
+                                                hn::Add(hn::Add(e[2], e[1]), e[0])};
+    const auto total = hn::Add(before[3], e[3]);
+    const auto scaled = hn::Mul(u, total);
+    const auto target = hn::IfThenElse(hn::Gt(scaled, zero), scaled, zero);
+    auto chosen = hn::Zero(di);
+    for (int k = 1; k < kGridCandidates; ++k) {
+        const auto holds = hn::And(hn::Gt(e[k], zero), hn::Le(before[k], target));
+        chosen = hn::IfThenElse(hn::RebindMask(di, holds), hn::Set(di, k), chosen);
+    }
+    return hn::IfThenElse(hn::RebindMask(di, hn::Gt(total, zero)), chosen, hn::Set(di, -1));
 }
 
 void PickLanes(const CandidateList* lists, const GridPickBatch& b, float stepValue,
                float invScaleValue, int32_t* chosen) {
-    hn::ScalableTag<float> d;
-    hn::RebindToSigned<decltype(d)> di;
+    const hn::ScalableTag<float> d;
+    const hn::RebindToSigned<decltype(d)> di;
     const size_t N = hn::Lanes(d);
     const int32_t* words = reinterpret_cast<const int32_t*>(lists);
-    const auto zero = hn::Zero(d), step = hn::Set(d, stepValue), invScale = hn::Set(d, invScaleValue);
-    for (size_t q = 0; q < size_t(b.count); q += N) {
-        const auto list = hn::Mul(hn::Load(di, b.list + q), hn::Set(di, detail::kListWords));
-        const auto ox = hn::Load(d, b.ox + q), oy = hn::Load(d, b.oy + q), oz = hn::Load(d, b.oz + q);
-        const auto nx = hn::Load(d, b.nx + q), ny = hn::Load(d, b.ny + q), nz = hn::Load(d, b.nz + q);
-        const auto dx = hn::Load(d, b.dx + q), dy = hn::Load(d, b.dy + q), dz = hn::Load(d, b.dz + q);
-        Candidates<decltype(d)> c;
-        CandidateWeight<0>(d, di, words, list, ox, oy, oz, nx, ny, nz, dx, dy, dz, step, invScale, c);
-        CandidateWeight<1>(d, di, words, list, ox, oy, oz, nx, ny, nz, dx, dy, dz, step, invScale, c);
-        CandidateWeight<2>(d, di, words, list, ox, oy, oz, nx, ny, nz, dx, dy, dz, step, invScale, c);
-        CandidateWeight<3>(d, di, words, list, ox, oy, oz, nx, ny, nz, dx, dy, dz, step, invScale, c);
-        // e_k: w_k where candidate k ranks among the kPicked highest (ties in list order),
-        // faces dir and has w > 0; as laneRanks counts, a candidate is out when kPicked
-        // others rank above it.
-        hn::Vec<decltype(d)> e[kGridCandidates];
-        for (int k = 0; k < kGridCandidates; ++k) {
-            auto above = hn::Zero(di);
-            for (int j = 0; j < kGridCandidates; ++j) {
-                if (j == k) continue;
-                const auto ranksAbove = j < k ? hn::Ge(c.w[j], c.w[k]) : hn::Gt(c.w[j], c.w[k]);
-                above = hn::Sub(above, hn::VecFromMask(di, hn::RebindMask(di, ranksAbove)));
-            }
-            const auto keep = hn::And(hn::RebindMask(d, hn::Lt(above, hn::Set(di, RecordGrid::kPicked))),
-                                      hn::And(hn::Ge(c.faces[k], zero), hn::Gt(c.w[k], zero)));
-            e[k] = hn::IfThenElseZero(keep, c.w[k]);
-        }
-        // The running sums as pick adds them: {0, e0, e1 + e0, (e2 + e1) + e0}.
-        const auto before1 = e[0], before2 = hn::Add(e[1], e[0]);
-        const auto before3 = hn::Add(hn::Add(e[2], e[1]), e[0]);
-        const auto total = hn::Add(before3, e[3]);
-        const auto scaled = hn::Mul(hn::Load(d, b.u + q), total);
-        const auto target = hn::IfThenElse(hn::Gt(scaled, zero), scaled, zero);
-        // The last kept candidate whose interval starts at or below the target.
-        auto pick = hn::Set(di, 0);
-        auto holds = [&](hn::Vec<decltype(d)> ek, hn::Vec<decltype(d)> before) {
-            return hn::RebindMask(di, hn::And(hn::Gt(ek, zero), hn::Le(before, target)));
-        };
-        pick = hn::IfThenElse(holds(e[1], before1), hn::Set(di, 1), pick);
-        pick = hn::IfThenElse(holds(e[2], before2), hn::Set(di, 2), pick);
-        pick = hn::IfThenElse(holds(e[3], before3), hn::Set(di, 3), pick);
-        pick = hn::IfThenElse(hn::RebindMask(di, hn::Gt(total, zero)), pick, hn::Set(di, -1));
-        hn::Store(pick, di, chosen + q);
+    const auto step = hn::Set(d, stepValue), invScale = hn::Set(d, invScaleValue);
+    for (size_t i = 0; i < size_t(b.count); i += N) {
+        QueryLanes<hn::ScalableTag<float>> q;
+        q.list = hn::Mul(hn::Load(di, b.list + i), hn::Set(di, detail::kListWords));
+        q.ox = hn::Load(d, b.ox + i), q.oy = hn::Load(d, b.oy + i), q.oz = hn::Load(d, b.oz + i);
+        q.nx = hn::Load(d, b.nx + i), q.ny = hn::Load(d, b.ny + i), q.nz = hn::Load(d, b.nz + i);
+        q.dx = hn::Load(d, b.dx + i), q.dy = hn::Load(d, b.dy + i), q.dz = hn::Load(d, b.dz + i);
+        const CandidateLanes<hn::ScalableTag<float>> c[kGridCandidates] = {
+            Candidate<0>(d, words, q, step, invScale), Candidate<1>(d, words, q, step, invScale),
+            Candidate<2>(d, words, q, step, invScale), Candidate<3>(d, words, q, step, invScale)};
+        hn::Vec<hn::ScalableTag<float>> e[kGridCandidates];
+        KeptWeights(d, c, e);
+        hn::StoreU(Choice(d, e, hn::Load(d, b.u + i)), di, chosen + i);
     }
 }
 
@@ -137,8 +152,8 @@ namespace viscache {
 
 HWY_EXPORT(PickLanes);
 
-void pickLanes(const CandidateList* lists, const GridPickBatch& batch, float step,
-               float invScale, int32_t* chosen) {
+void pickLanes(const CandidateList* lists, const GridPickBatch& batch, float step, float invScale,
+               int32_t* chosen) {
     HWY_DYNAMIC_DISPATCH(PickLanes)(lists, batch, step, invScale, chosen);
 }
 
