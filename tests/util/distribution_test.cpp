@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <vector>
+
 #include "support/chi_square.h"
 #include "viscache/util/rng.h"
 
@@ -100,6 +103,33 @@ TEST(Distribution1D, ExtremeUNeverPicksZeroPieces) {
         float x = d.sampleContinuous(u, &pdf);
         EXPECT_GT(pdf, 0.0f) << "u = " << u;
         EXPECT_LT(x, 1.0f);
+    }
+}
+
+TEST(Distribution1D, SmallAndLargeDistributionsPickTheSamePieces) {
+    // Few pieces are found by counting, many by binary search: a distribution of the same
+    // values repeated past kCountedPieces must pick piece i where the short one picks i,
+    // for every u (its cdf entries and their neighbours, the ends, NaN), zeros included.
+    const std::vector<float> small = testFunction();
+    ASSERT_LE(small.size(), Distribution1D::kCountedPieces);
+    std::vector<float> large = small;  // small, then zeros: the same cdf over the first part
+    large.resize(4 * Distribution1D::kCountedPieces, 0.0f);
+    const Distribution1D a(small), b(large);
+    std::vector<float> us = {0.0f, kOneMinusEpsilon, 1.0f, -1.0f, 2.0f, std::nanf("")};
+    double total = 0.0, sum = 0.0;
+    for (float f : small) total += f;
+    for (float f : small) {  // each cdf entry, as the constructor computes it, and around it
+        sum += f;
+        const float c = float(sum / total);
+        us.insert(us.end(), {c, std::nextafter(c, 0.0f), std::nextafter(c, 1.0f)});
+    }
+    Rng rng(8);
+    for (int i = 0; i < 1000; ++i) us.push_back(rng.nextFloat());
+    for (float u : us) {
+        const size_t pa = a.sampleDiscrete(u, nullptr);
+        const size_t pb = b.sampleDiscrete(u, nullptr);
+        EXPECT_EQ(pa, std::min(pb, small.size() - 1)) << "u = " << u;
+        if (u >= 0.0f && u < 1.0f) EXPECT_GT(small[pa], 0.0f) << "u = " << u;
     }
 }
 

@@ -25,8 +25,17 @@ Distribution1D::Distribution1D(const float* f, size_t n) : m_func(std::max<size_
 size_t Distribution1D::findPiece(float u) const {
     // The last index whose cdf is <= u; empty pieces share their cdf with the next piece, so
     // they are skipped (the search lands on the last of equal entries).
-    auto it = std::upper_bound(m_cdf.begin(), m_cdf.end() - 1, u);
-    size_t i = size_t(it - m_cdf.begin());
+    size_t i;
+    if (count() <= kCountedPieces) {
+        // What upper_bound finds, counted without branches: a scene's few lights and a
+        // light's few triangles are chosen at random, and each step of a binary search over
+        // them is a coin flip for the branch predictor. The cdf is sorted, so the entries
+        // that u is not below are a prefix (all of them for a NaN u, as upper_bound says).
+        i = 0;
+        for (size_t k = 0; k < count(); ++k) i += size_t(!(u < m_cdf[k]));
+    } else {
+        i = size_t(std::upper_bound(m_cdf.begin(), m_cdf.end() - 1, u) - m_cdf.begin());
+    }
     return std::min(i == 0 ? 0 : i - 1, count() - 1);
 }
 

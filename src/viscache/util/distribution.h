@@ -18,6 +18,8 @@ public:
     Distribution1D(const float* f, size_t n);
     explicit Distribution1D(const std::vector<float>& f) : Distribution1D(f.data(), f.size()) {}
 
+    /// Up to this many pieces a sample's piece is counted, not searched for (the same piece).
+    static constexpr size_t kCountedPieces = 16;
     /// Number of pieces.
     size_t count() const { return m_func.size(); }
     /// Integral of the (clamped) function over [0, 1): the mean of the values.
