@@ -117,18 +117,19 @@ set_source_files_properties(api/scene_api.cpp PROPERTIES
     COMPILE_DEFINITIONS VISCACHE_VERSION="${PROJECT_VERSION}")
 
 # Instant radiosity's per-pixel loops (geometry terms, map projections in cache/query.h's
-# mapSeesBatch) and the grid's candidate weights (RecordGrid::pick) vectorise only when
-# floating-point comparisons and selects may not trap; nothing in viscache reads
-# floating-point exception flags.
+# mapSeesBatch) vectorise only when floating-point comparisons and selects may not trap;
+# nothing in viscache reads floating-point exception flags.
 set_source_files_properties(render/instant_radiosity.cpp render/ir_shading.cpp
     render/record_answers.cpp
     PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
-# The grid's pick one query at a time and in lanes (pickBatch) must choose alike: no fused
-# multiply-adds in either.
+# The grid's pick: its candidate weights (RecordGrid::laneWeights) if-convert only without
+# trapping math, as above; and one query at a time (pick) and in lanes (pickBatch) it must
+# choose alike, so no fused multiply-adds in either. The lanes read a list's 16- and 8-bit
+# copies as 32-bit words (gathers), which strict aliasing would not allow.
 set_source_files_properties(cache/record_grid.cpp
     PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-ffp-contract=off")
 set_source_files_properties(cache/grid_pick_lanes.cpp
-    PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+    PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-strict-aliasing")
 # correlation() in lanes must count what the scalar CorrelationEstimator::agreement counts
 # (a test holds it to that): no fused multiply-adds in either, whatever the target has.
 set_source_files_properties(cache/correlation.cpp cache/correlation_lanes.cpp

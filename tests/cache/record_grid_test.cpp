@@ -2,9 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "support/cornell_cache.h"
+#include "viscache/cache/grid_pick_lanes.h"
 #include "support/highway_targets.h"
 #include "viscache/util/rng.h"
 #include "viscache/util/sampling.h"
@@ -21,21 +24,33 @@ std::vector<RecordGrid::PickQuery> randomQueries(const VisibilityCache& cache, s
     Rng rng(11);
     const std::vector<uint32_t> slots = cache.liveSlots();
     std::vector<RecordGrid::PickQuery> queries(count);
+    // Each draw in a statement of its own: the order of a call's arguments is unspecified.
+    auto unitVector = [&] {
+        const Vec2 u = rng.next2D();
+        return sampleUniformSphere(u);
+    };
     for (size_t i = 0; i < count; ++i) {
         RecordGrid::PickQuery& q = queries[i];
         if (i % 3 != 2) {
             const Record& r = cache.record(slots[rng.nextUint() % slots.size()]);
-            q.p = r.p + sampleUniformSphere(rng.next2D()) * (rng.nextFloat() * cache.scale());
-            q.n = i % 3 == 0 ? r.n : sampleUniformSphere(rng.next2D());
+            const Vec3 away = unitVector();
+            q.p = r.p + away * (rng.nextFloat() * cache.scale());
+            q.n = i % 3 == 0 ? r.n : unitVector();
         } else {
-            q.p = Vec3(rng.nextFloat(), rng.nextFloat(), rng.nextFloat()) * 800.0f -
-                  Vec3(100.0f, 100.0f, 100.0f);
-            q.n = sampleUniformSphere(rng.next2D());
+            const float x = rng.nextFloat(), y = rng.nextFloat(), z = rng.nextFloat();
+            q.p = Vec3(x, y, z) * 800.0f - Vec3(100.0f, 100.0f, 100.0f);
+            q.n = unitVector();
         }
-        q.dir = sampleUniformSphere(rng.next2D());
+        q.dir = unitVector();
         q.u = i % 17 == 0 ? 0.0f : i % 19 == 0 ? kOneMinusEpsilon : rng.nextFloat();
     }
     return queries;
+}
+
+/// pick's choice for `q` (kInvalidId for none).
+uint32_t scalarPick(const RecordGrid& grid, const RecordGrid::PickQuery& q) {
+    uint32_t slot = kInvalidId, serial = 0;
+    return grid.pick(q.p, q.n, q.dir, q.u, &slot, &serial) ? slot : kInvalidId;
 }
 
 TEST(RecordGrid, PickBatchChoosesWhatPickChooses) {
@@ -49,10 +64,12 @@ TEST(RecordGrid, PickBatchChoosesWhatPickChooses) {
     size_t found = 0;
     for (size_t i = 0; i < queries.size(); ++i) {
         const RecordGrid::PickQuery& q = queries[i];
-        if (grid.pick(q.p, q.n, q.dir, q.u, &expectedSlot[i], &expectedSerial[i]))
+        if (grid.pick(q.p, q.n, q.dir, q.u, &expectedSlot[i], &expectedSerial[i])) {
             ++found;
-        else
-            expectedSlot[i] = kInvalidId, expectedSerial[i] = 0;
+        } else {
+            expectedSlot[i] = kInvalidId;
+            expectedSerial[i] = 0;
+        }
     }
     // Both outcomes occur: picks, and queries no candidate can answer.
     ASSERT_GT(found, queries.size() / 4);
@@ -66,6 +83,69 @@ TEST(RecordGrid, PickBatchChoosesWhatPickChooses) {
                 if (slot[i] != kInvalidId) ASSERT_EQ(serial[i], expectedSerial[i]) << i;
             }
         }
+    });
+}
+
+TEST(RecordGrid, PickBatchFlipsWherePickFlips) {
+    // Random u rarely lands near a boundary between two candidates' intervals, where a
+    // rounding of w or of the running sums one ulp apart from pick's would change the
+    // choice. For each query, find by bisection over the floats the smallest u at which
+    // pick's choice changes, and hold pickBatch to pick there and one float below.
+    test::CornellBoxCache c(32, 200, 16, 3);
+    const RecordGrid grid(c.cache);
+    std::vector<RecordGrid::PickQuery> queries = randomQueries(c.cache, 600);
+    std::vector<RecordGrid::PickQuery> atFlips;
+    for (RecordGrid::PickQuery q : queries) {
+        q.u = 0.0f;
+        const uint32_t first = scalarPick(grid, q);
+        q.u = kOneMinusEpsilon;
+        if (first == kInvalidId || scalarPick(grid, q) == first) continue;
+        float lo = 0.0f, hi = kOneMinusEpsilon;  // pick(lo) == first != pick(hi)
+        while (std::nextafter(lo, 1.0f) < hi) {
+            q.u = 0.5f * (lo + hi);
+            if (q.u <= lo || q.u >= hi) q.u = std::nextafter(lo, 1.0f);
+            (scalarPick(grid, q) == first ? lo : hi) = q.u;
+        }
+        q.u = hi;
+        atFlips.push_back(q);
+        q.u = lo;
+        atFlips.push_back(q);
+    }
+    ASSERT_GT(atFlips.size(), 200u);
+    onEveryTarget([&] {
+        std::vector<uint32_t> slot(atFlips.size()), serial(atFlips.size());
+        grid.pickBatch(atFlips.data(), atFlips.size(), slot.data(), serial.data());
+        for (size_t i = 0; i < atFlips.size(); ++i)
+            ASSERT_EQ(slot[i], scalarPick(grid, atFlips[i])) << "query " << i << ", u "
+                                                             << atFlips[i].u;
+    });
+}
+
+TEST(RecordGrid, PickLanesKeepTheFirstOfTiedCandidates) {
+    // Four candidates with the same w (the same copy, in the query's tangent plane): pick
+    // ranks ties in list order, so the three it chooses among are the first three, each
+    // with a third of the interval. Worked out by hand, not by pick.
+    CandidateList list{};
+    for (int k = 0; k < kGridCandidates; ++k) {
+        list.slot[k] = uint32_t(10 + k);
+        list.normal[1][k] = 127;  // +y
+    }
+    GridPickBatch batch;
+    const float us[] = {0.0f, 0.3f, 0.34f, 0.6f, 0.67f, kOneMinusEpsilon};
+    const int expected[] = {0, 0, 1, 1, 2, 2};
+    batch.count = GridPickBatch::kLanePadding;
+    for (int i = 0; i < batch.count; ++i) {
+        const int j = std::min(i, 5);
+        batch.list[i] = 0;
+        batch.ox[i] = 1.0f, batch.oy[i] = 0.0f, batch.oz[i] = 0.0f;  // 1 away along x
+        batch.nx[i] = 0.0f, batch.ny[i] = 1.0f, batch.nz[i] = 0.0f;  // the same normal
+        batch.dx[i] = 0.0f, batch.dy[i] = 1.0f, batch.dz[i] = 0.0f;
+        batch.u[i] = us[j];
+    }
+    onEveryTarget([&] {
+        int32_t chosen[GridPickBatch::kMax];
+        pickLanes(&list, batch, 1.0f, 1.0f, chosen);
+        for (int i = 0; i < 6; ++i) EXPECT_EQ(chosen[i], expected[i]) << "u " << us[i];
     });
 }
 

@@ -7,6 +7,7 @@
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 #include <hwy/highway.h>
 
+#include <bit>
 #include <cstddef>
 
 #include "viscache/cache/grid_pick_lanes.h"
@@ -21,6 +22,9 @@ inline constexpr int kOffsetWord = int(offsetof(CandidateList, offset) / 4);
 inline constexpr int kNormalWord = int(offsetof(CandidateList, normal) / 4);
 static_assert(offsetof(CandidateList, offset) % 4 == 0 && offsetof(CandidateList, normal) % 4 == 0);
 static_assert(kGridCandidates == 4, "two offsets per word, four normals per word");
+static_assert(kNormalWord - kOffsetWord == 6, "three axes of four 16-bit offsets");
+static_assert(std::endian::native == std::endian::little,
+              "the candidates' halves and bytes are unpacked from words by shifts");
 
 }  // namespace viscache::detail
 #endif
@@ -30,36 +34,39 @@ namespace viscache {
 namespace HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-/// One vector of queries: their lists (as word indices) and pick's arguments.
+static_assert(GridPickBatch::kLanePadding % HWY_LANES(float) == 0,
+              "a padded batch is whole vectors of this target");
+
+/// One vector of queries: pick's arguments and the words of their lists that hold the
+/// candidates' offsets (kOffsetWords) and normals (kNormalWords), each gathered once.
 template <class D>
-struct QueryLanes {
-    hn::Vec<hn::RebindToSigned<D>> list;
+struct PickQueryLanes {
+    static constexpr int kOffsetWords = 6, kNormalWords = 3;
+    hn::Vec<hn::RebindToSigned<D>> offsets[kOffsetWords], normals[kNormalWords];
     hn::Vec<D> ox, oy, oz, nx, ny, nz, dx, dy, dz;
 };
 
-/// Candidate k's w and hemisphere test for each lane's query.
+/// A candidate's w and hemisphere test, for each lane's query.
 template <class D>
-struct CandidateLanes {
+struct WeightAndSide {
     hn::Vec<D> w, faces;
 };
 
-/// Candidate k of each lane's list: offset[a][k] is the low (k even) or high half of word
-/// kOffsetWord + 2a + k / 2, normal[a][k] byte k of word kNormalWord + a, sign-extended by
-/// shifts; then w as RecordGrid::laneWeights forms it and pick's hemisphere test, in their
-/// order.
+/// Candidate k of each lane's list: offset[a][k] is the low (k even) or high half of the
+/// list's word kOffsetWord + 2a + k / 2, normal[a][k] byte k of word kNormalWord + a,
+/// sign-extended by shifts; then w as RecordGrid::laneWeights forms it and pick's
+/// hemisphere test, in their order.
 template <int k, class D>
-CandidateLanes<D> Candidate(D d, const int32_t* words, const QueryLanes<D>& q, hn::Vec<D> step,
-                            hn::Vec<D> invScale) {
-    const hn::RebindToSigned<D> di;
+HWY_INLINE WeightAndSide<D> Candidate(D d, const PickQueryLanes<D>& q, hn::Vec<D> step,
+                                      hn::Vec<D> invScale) {
     const auto zero = hn::Zero(d), one = hn::Set(d, 1.0f), unit = hn::Set(d, 1.0f / 127.0f);
-    auto word = [&](int w) { return hn::GatherIndex(di, words, hn::Add(q.list, hn::Set(di, w))); };
     auto offset = [&](int a) {
-        const auto w = word(detail::kOffsetWord + 2 * a + k / 2);
+        const auto w = q.offsets[2 * a + k / 2];
         return hn::ConvertTo(
             d, k % 2 == 0 ? hn::ShiftRight<16>(hn::ShiftLeft<16>(w)) : hn::ShiftRight<16>(w));
     };
     auto normal = [&](int a) {
-        const auto w = word(detail::kNormalWord + a);
+        const auto w = q.normals[a];
         return hn::Mul(hn::ConvertTo(d, hn::ShiftRight<24>(hn::ShiftLeft<24 - 8 * k>(w))), unit);
     };
     const auto cx = hn::Add(q.ox, hn::Mul(offset(0), step));
@@ -85,7 +92,7 @@ CandidateLanes<D> Candidate(D d, const int32_t* words, const QueryLanes<D>& q, h
 /// e_k: w_k where candidate k is among the kPicked highest (ties in list order, as
 /// laneRanks ranks them), faces the direction and has w > 0; zero elsewhere.
 template <class D>
-void KeptWeights(D d, const CandidateLanes<D>* c, hn::Vec<D>* e) {
+HWY_INLINE void KeptWeights(D d, const WeightAndSide<D>* c, hn::Vec<D>* e) {
     const hn::RebindToSigned<D> di;
     for (int k = 0; k < kGridCandidates; ++k) {
         auto above = hn::Zero(di);
@@ -105,7 +112,7 @@ void KeptWeights(D d, const CandidateLanes<D>* c, hn::Vec<D>* e) {
 /// starting at or below it (-1 where the total is not positive). The sums as pick adds
 /// them: {0, e0, e1 + e0, (e2 + e1) + e0}.
 template <class D>
-hn::Vec<hn::RebindToSigned<D>> Choice(D d, const hn::Vec<D>* e, hn::Vec<D> u) {
+HWY_INLINE hn::Vec<hn::RebindToSigned<D>> Choice(D d, const hn::Vec<D>* e, hn::Vec<D> u) {
     const hn::RebindToSigned<D> di;
     const auto zero = hn::Zero(d);
     const hn::Vec<D> before[kGridCandidates] = {zero, e[0], hn::Add(e[1], e[0]),
@@ -128,16 +135,31 @@ void PickLanes(const CandidateList* lists, const GridPickBatch& b, float stepVal
     const size_t N = hn::Lanes(d);
     const int32_t* words = reinterpret_cast<const int32_t*>(lists);
     const auto step = hn::Set(d, stepValue), invScale = hn::Set(d, invScaleValue);
-    for (size_t i = 0; i < size_t(b.count); i += N) {
-        QueryLanes<hn::ScalableTag<float>> q;
-        q.list = hn::Mul(hn::Load(di, b.list + i), hn::Set(di, detail::kListWords));
-        q.ox = hn::Load(d, b.ox + i), q.oy = hn::Load(d, b.oy + i), q.oz = hn::Load(d, b.oz + i);
-        q.nx = hn::Load(d, b.nx + i), q.ny = hn::Load(d, b.ny + i), q.nz = hn::Load(d, b.nz + i);
-        q.dx = hn::Load(d, b.dx + i), q.dy = hn::Load(d, b.dy + i), q.dz = hn::Load(d, b.dz + i);
-        const CandidateLanes<hn::ScalableTag<float>> c[kGridCandidates] = {
-            Candidate<0>(d, words, q, step, invScale), Candidate<1>(d, words, q, step, invScale),
-            Candidate<2>(d, words, q, step, invScale), Candidate<3>(d, words, q, step, invScale)};
-        hn::Vec<hn::ScalableTag<float>> e[kGridCandidates];
+    // Whole vectors only: the caller pads the batch (GridPickBatch::kLanePadding).
+    for (size_t i = 0; i + N <= size_t(b.count); i += N) {
+        using D = hn::ScalableTag<float>;
+        PickQueryLanes<D> q;
+        const auto list = hn::Mul(hn::Load(di, b.list + i), hn::Set(di, detail::kListWords));
+        auto gather = [&](int word) {
+            return hn::GatherIndex(di, words, hn::Add(list, hn::Set(di, word)));
+        };
+        for (int w = 0; w < PickQueryLanes<D>::kOffsetWords; ++w)
+            q.offsets[w] = gather(detail::kOffsetWord + w);
+        for (int w = 0; w < PickQueryLanes<D>::kNormalWords; ++w)
+            q.normals[w] = gather(detail::kNormalWord + w);
+        q.ox = hn::Load(d, b.ox + i);
+        q.oy = hn::Load(d, b.oy + i);
+        q.oz = hn::Load(d, b.oz + i);
+        q.nx = hn::Load(d, b.nx + i);
+        q.ny = hn::Load(d, b.ny + i);
+        q.nz = hn::Load(d, b.nz + i);
+        q.dx = hn::Load(d, b.dx + i);
+        q.dy = hn::Load(d, b.dy + i);
+        q.dz = hn::Load(d, b.dz + i);
+        const WeightAndSide<D> c[kGridCandidates] = {
+            Candidate<0>(d, q, step, invScale), Candidate<1>(d, q, step, invScale),
+            Candidate<2>(d, q, step, invScale), Candidate<3>(d, q, step, invScale)};
+        hn::Vec<D> e[kGridCandidates];
         KeptWeights(d, c, e);
         hn::StoreU(Choice(d, e, hn::Load(d, b.u + i)), di, chosen + i);
     }

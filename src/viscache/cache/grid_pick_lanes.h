@@ -3,17 +3,18 @@
 // the CPU has (grid_pick_lanes.cpp): one lane per query, the candidates of its list as four
 // vectors, so that their ranking and the choice by w are lane-wise comparisons.
 
-#include <cstddef>
 #include <cstdint>
 
 #include "viscache/cache/record_grid.h"
 
 namespace viscache {
 
-/// Queries of pickLanes as structure of arrays, padded to whole vectors (kMax is a multiple
-/// of every target's lane count).
+/// Queries of pickLanes as structure of arrays. `count` must be a multiple of kLanePadding
+/// (the caller repeats a query to get there), which every target's vector length divides
+/// (each target's kernel asserts it), as it divides kMax.
 struct GridPickBatch {
     static constexpr int kMax = 64;
+    static constexpr int kLanePadding = 16;
     alignas(64) int32_t list[kMax];                  ///< index of the query's CandidateList
     alignas(64) float ox[kMax], oy[kMax], oz[kMax];  ///< cell centre minus the query point
     alignas(64) float nx[kMax], ny[kMax], nz[kMax];  ///< the query's normal
@@ -22,7 +23,8 @@ struct GridPickBatch {
     int count = 0;
 };
 
-/// For each query of `batch` the candidate (0..kGridCandidates-1) of its list that
+/// For each query of `batch` (count a multiple of kLanePadding) the candidate
+/// (0..kGridCandidates-1) of its list that
 /// RecordGrid::pick chooses, or -1 where pick returns false; `step` is the list offsets'
 /// unit and `invScale` 1 / the cache's scale. The same operations in the same order as
 /// pick, so the same choices bit for bit.

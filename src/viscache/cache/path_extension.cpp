@@ -1,5 +1,6 @@
 #include "viscache/cache/path_extension.h"
 
+#include <cassert>
 #include <cmath>
 
 #include "viscache/cache/map_renderer.h"
@@ -228,6 +229,7 @@ PathExtender::Candidate PathExtender::choose(Vec3 x, Vec3 n, Vec3 dir, float u) 
 }
 
 void PathExtender::chooseBatch(const Query* queries, size_t count, Candidate* out) const {
+    assert(count <= kSnapGroup);
     RecordGrid::PickQuery picks[kSnapGroup];
     uint32_t slot[kSnapGroup], serial[kSnapGroup];
     for (size_t i = 0; i < count; ++i)

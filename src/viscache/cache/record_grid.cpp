@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 
 #include "viscache/cache/grid_pick_lanes.h"
@@ -18,6 +19,11 @@ namespace {
 const Vec3 kBinNormals[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
 // At most this many cells per axis: a degenerate scale must not allocate without bound.
 constexpr int kMaxCellsPerAxis = 256;
+// pickLanes gathers a list's words by 32-bit indices: every word of the largest grid must
+// have one.
+static_assert(double(kMaxCellsPerAxis + 1) * (kMaxCellsPerAxis + 1) * (kMaxCellsPerAxis + 1) * 6 *
+                  (sizeof(CandidateList) / 4) <
+              double(INT32_MAX));
 
 }  // namespace
 
@@ -228,7 +234,9 @@ void RecordGrid::pickBatch(const PickQuery* queries, size_t count, uint32_t* slo
     for (size_t begin = 0; begin < count; begin += GridPickBatch::kMax) {
         const int n = int(std::min<size_t>(GridPickBatch::kMax, count - begin));
         // Whole vectors of every target: the padding repeats the last query.
-        batch.count = std::min(GridPickBatch::kMax, (n + 15) / 16 * 16);
+        constexpr int kPad = GridPickBatch::kLanePadding;
+        static_assert(GridPickBatch::kMax % kPad == 0);
+        batch.count = (n + kPad - 1) / kPad * kPad;
         for (int i = 0; i < batch.count; ++i) {
             const PickQuery& q = queries[begin + size_t(std::min(i, n - 1))];
             Vec3 centre;

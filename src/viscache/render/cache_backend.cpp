@@ -186,9 +186,9 @@ void CacheBackend::lightVisibilities(const ShadowQuery* queries, size_t count,
                                      float* visibility) const {
     // Exact ones at once; the cached ones in passes over groups, as snapping does (see
     // PathExtender::snapBatch): request the grid cells, then pick the tests' records from
-    // their cells (in lanes) and request them, then locate the record's texels, then request those, then
-    // answer. Prefetches run in loops of their own so that their page walks overlap. The
-    // results equal lightVisibility's one by one.
+    // their cells (in lanes) and request them, then locate the records' texels, then
+    // request those, then answer. Prefetches run in loops of their own so that their page
+    // walks overlap. The results equal lightVisibility's one by one.
     static thread_local std::vector<uint32_t> cachedQueries;
     cachedQueries.clear();
     for (size_t i = 0; i < count; ++i) {
