@@ -290,10 +290,6 @@ void PathExtender::snapBatch(const Query* queries, size_t count, CachedHit* hits
     Snap snaps[kSnapGroup];
     for (size_t begin = 0; begin < count; begin += kSnapGroup) {
         const size_t n = std::min(kSnapGroup, count - begin);
-        for (size_t i = 0; i < n; ++i) {
-            const Query& q = queries[begin + i];
-            m_grid.prefetch(q.x, q.n);
-        }
         chooseBatch(queries + begin, n, candidates);
         for (size_t i = 0; i < n; ++i)
             if (candidates[i].slot != kInvalidId) m_cache.prefetchRecord(candidates[i].slot);

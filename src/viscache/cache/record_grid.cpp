@@ -231,18 +231,27 @@ void RecordGrid::pickBatch(const PickQuery* queries, size_t count, uint32_t* slo
                            uint32_t* serial) const {
     GridPickBatch batch;
     alignas(64) int32_t chosen[GridPickBatch::kMax];
+    constexpr int kPad = GridPickBatch::kLanePadding;
+    static_assert(GridPickBatch::kMax % kPad == 0);
     for (size_t begin = 0; begin < count; begin += GridPickBatch::kMax) {
         const int n = int(std::min<size_t>(GridPickBatch::kMax, count - begin));
         // Whole vectors of every target: the padding repeats the last query.
-        constexpr int kPad = GridPickBatch::kLanePadding;
-        static_assert(GridPickBatch::kMax % kPad == 0);
         batch.count = (n + kPad - 1) / kPad * kPad;
+        auto query = [&](int i) -> const PickQuery& {
+            return queries[begin + size_t(std::min(i, n - 1))];
+        };
         for (int i = 0; i < batch.count; ++i) {
-            const PickQuery& q = queries[begin + size_t(std::min(i, n - 1))];
+            const PickQuery& q = query(i);
             Vec3 centre;
             batch.list[i] = int32_t(cellOf(q.p, &centre) * 6 + size_t(normalBin(q.n)));
             const Vec3 origin = centre - q.p;  // as laneWeights forms it
             batch.ox[i] = origin.x, batch.oy[i] = origin.y, batch.oz[i] = origin.z;
+        }
+        // The lists requested in a loop of their own (see PathExtender::snapBatch), while
+        // the rest of the arguments are laid out.
+        for (int i = 0; i < n; ++i) __builtin_prefetch(&m_lists[size_t(batch.list[i])]);
+        for (int i = 0; i < batch.count; ++i) {
+            const PickQuery& q = query(i);
             batch.nx[i] = q.n.x, batch.ny[i] = q.n.y, batch.nz[i] = q.n.z;
             batch.dx[i] = q.dir.x, batch.dy[i] = q.dir.y, batch.dz[i] = q.dir.z;
             batch.u[i] = q.u;

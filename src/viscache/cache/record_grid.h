@@ -52,11 +52,6 @@ public:
     /// scale s), up to 128 cells from the centre.
     static constexpr float kOffsetSteps = 256.0f;
 
-    /// Starts loading the candidates for (p, n) into the cache (batched queries).
-    void prefetch(Vec3 p, Vec3 n) const {
-        __builtin_prefetch(&m_lists[cellOf(p) * 6 + normalBin(n)]);
-    }
-
     /// Up to `k` (<= kGridCandidates) candidates with the highest w at (p, n), highest first:
     /// their slots, weights and (optional) the records' normals as the grid holds them
     /// (quantised) and the serials to check candidateIsCurrent with.
@@ -77,8 +72,8 @@ public:
     };
     /// pick for `count` queries at once, their arithmetic in vector lanes (one query a lane,
     /// grid_pick_lanes.cpp): the same choices bit for bit, where pick's one query at a time
-    /// is a long chain of dependent operations. slot[i] is kInvalidId where pick returns
-    /// false.
+    /// is a long chain of dependent operations. It requests the queries' candidate lists
+    /// itself, once it has located them. slot[i] is kInvalidId where pick returns false.
     void pickBatch(const PickQuery* queries, size_t count, uint32_t* slot,
                    uint32_t* serial) const;
 

@@ -185,8 +185,8 @@ float CacheBackend::lightVisibility(const ShadowQuery& q) const {
 void CacheBackend::lightVisibilities(const ShadowQuery* queries, size_t count,
                                      float* visibility) const {
     // Exact ones at once; the cached ones in passes over groups, as snapping does (see
-    // PathExtender::snapBatch): request the grid cells, then pick the tests' records from
-    // their cells (in lanes) and request them, then locate the records' texels, then
+    // PathExtender::snapBatch): pick the tests' records from their grid cells (in lanes,
+    // pickBatch requests the cells) and request them, then locate the records' texels, then
     // request those, then answer. Prefetches run in loops of their own so that their page
     // walks overlap. The results equal lightVisibility's one by one.
     static thread_local std::vector<uint32_t> cachedQueries;
@@ -207,10 +207,6 @@ void CacheBackend::lightVisibilities(const ShadowQuery* queries, size_t count,
     for (size_t begin = 0; begin < cachedQueries.size(); begin += kBatch) {
         const size_t n = std::min(kBatch, cachedQueries.size() - begin);
         const uint32_t* index = cachedQueries.data() + begin;
-        for (size_t i = 0; i < n; ++i) {
-            const ShadowQuery& q = queries[index[i]];
-            m_grid.prefetch(q.p, q.ng);
-        }
         for (size_t i = 0; i < n; ++i) {
             const ShadowQuery& q = queries[index[i]];
             picks[i] = {q.p, q.ng, q.wi, q.u};
