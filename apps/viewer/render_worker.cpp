@@ -228,6 +228,7 @@ bool RenderWorker::applyRequests() {
     bool restart = false;
     if (camera) {
         *m_setup.camera = PerspectiveCamera(*camera, m_width, m_height);
+        if (m_integrator) m_integrator->viewChanged();
         restart = true;
     }
     if (settings) {

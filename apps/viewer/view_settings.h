@@ -24,8 +24,8 @@ struct RenderChoices {
     // The cache
     float alpha = 0.5f;  ///< importance weight (SPEC 5)
     int records = 4000;  ///< capacity; a change rebuilds the cache
-    int refineSteps =
-        -1;  ///< refinement steps per pass (negative: cache-path ~10% of the time, ir 1)
+    /// refinement steps per pass (negative: cache-path's RefinementBudget, ir 1)
+    int refineSteps = -1;
 
     bool operator==(const RenderChoices&) const = default;
 };

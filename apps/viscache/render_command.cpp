@@ -99,6 +99,7 @@ int renderFrames(const RenderOptions& o, const MpiJob& job, SceneSetup& setup,
     for (size_t k = size_t(job.rank()); k < path.size() && !interrupted; k += size_t(job.size())) {
         const int end = k + 1 < path.size() ? path[k + 1].pass : spp;
         *setup.camera = PerspectiveCamera(path[k].camera(), width, height);
+        integrator.viewChanged();
         progressive.firstPass = path[k].pass;
         progressive.maxPasses = end - path[k].pass;
         Film film(width, height, filter, o.filterSampling);
@@ -164,16 +165,17 @@ PreparedCache prepareCache(const RenderOptions& o, const MpiJob& job, const Scen
 }
 
 /// --camera-path without --frames-out: the camera moves between passes, and each move
-/// restarts the accumulation.
-void followCameraPath(const std::string& file, PerspectiveCamera* camera,
+/// restarts the accumulation and tells the integrator.
+void followCameraPath(const std::string& file, PerspectiveCamera* camera, Integrator* integrator,
                       ProgressiveSettings& progressive) {
     std::vector<CameraKeyframe> path = loadCameraPath(file);
     const int width = camera->width(), height = camera->height();
-    progressive.beforePass = [path, camera, width, height, current = -1](int pass,
-                                                                         Film& f) mutable {
+    progressive.beforePass = [path, camera, integrator, width, height, current = -1](
+                                 int pass, Film& f) mutable {
         int k = keyframeAt(path, pass);
         if (k < 0 || k == current) return;
         *camera = PerspectiveCamera(path[size_t(k)].camera(), width, height);
+        integrator->viewChanged();
         f.clear();
         current = k;
     };
@@ -362,7 +364,7 @@ int renderOnRank(const RenderOptions& o, const MpiJob& job) {
         return renderFrames(o, job, *setup, *integrator, progressive,
                             pixelFilterFor(scene, o.filter), spp, maxDepth, stop);
     }
-    if (!o.cameraPath.empty()) followCameraPath(o.cameraPath, setup->camera.get(), progressive);
+    if (!o.cameraPath.empty()) followCameraPath(o.cameraPath, setup->camera.get(), integrator.get(), progressive);
     Film film(width, height, pixelFilterFor(scene, o.filter), o.filterSampling);
     const JobRenderStats r = renderAcrossRanks(job, *integrator, film, progressive, spp, stop);
     const RenderStats& stats = r.stats;
@@ -430,8 +432,9 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
         ->check(CLI::IsMember({"on", "off"}))
         ->capture_default_str();
     cmd->add_option("--refine-steps", o->refineSteps,
-                    "cache-path: refinement steps between passes (default: about 10% of the "
-                    "time); ir with cache visibility: per frame (default 1)")
+                    "cache-path: refinement steps between passes (default: a tenth of the time for "
+                    "the first 16 passes after the camera moves, then less as it stays); ir with "
+                    "cache visibility: per frame (default 1)")
         ->check(CLI::Range(0, 1000000));
     cmd->add_option("--camera-path", o->cameraPath,
                     "Keyframes (pass eye look-at up fov per line, see docs/camera_path.md) that "

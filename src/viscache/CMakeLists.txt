@@ -86,6 +86,7 @@ add_library(viscache_lib
     render/cache_path_tracer.cpp
     render/integrator_factory.cpp
     render/frame_refinement.cpp
+    render/refinement_budget.cpp
     render/vpl.cpp
     render/instant_radiosity.cpp
     render/ir_shading.cpp

@@ -151,7 +151,8 @@ struct RenderOptions {
     /// meanwhile. Null: a cache is built with CacheOptions' defaults.
     Cache* cache = nullptr;
     int cacheFromBounce = 2;  ///< cache-path: cached extensions from this bounce on
-    /// cache-path: refinement steps between passes; negative: about 10% of the time.
+    /// cache-path: refinement steps between passes; negative: a tenth of the time for the
+    /// first 16 passes, then less as the view stays (kShare * 16 / k at the k-th pass).
     /// ir with cache visibility: per frame (negative: 1).
     int refineSteps = -1;
     std::string irVisibility = "exact";  ///< ir: "exact", "shadowmap" or "cache"

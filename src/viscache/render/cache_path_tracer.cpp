@@ -1,6 +1,5 @@
 #include "viscache/render/cache_path_tracer.h"
 
-#include <algorithm>
 #include <chrono>
 
 namespace viscache {
@@ -15,11 +14,12 @@ CachePathTracer::CachePathTracer(const EmbreeScene& accel, const PerspectiveCame
 void CachePathTracer::beginPass(int pass) {
     m_backend.flushUtility();  // refinement reads it (endPass normally did this already)
     if (pass > 0 && m_settings.refineSteps != 0) {
-        int steps = m_settings.refineSteps;
-        if (steps < 0)
-            steps = std::clamp(int(kRefineShare * m_lastPassSeconds / m_refinement.stepSeconds()),
-                               1, 256);
-        m_refinement.refine(pass, steps);
+        const bool automatic = m_settings.refineSteps < 0;
+        const int steps =
+            automatic ? m_budget.stepsBeforePass(m_lastPassSeconds, m_refinement.stepSeconds())
+                      : m_settings.refineSteps;
+        const double seconds = m_refinement.refine(steps);
+        if (automatic) m_budget.spend(seconds);
     }
     m_passStart = std::chrono::steady_clock::now();
 }

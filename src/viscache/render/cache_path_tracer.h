@@ -8,6 +8,7 @@
 #include "viscache/render/cache_backend.h"
 #include "viscache/render/frame_refinement.h"
 #include "viscache/render/path_tracer.h"
+#include "viscache/render/refinement_budget.h"
 
 namespace viscache {
 
@@ -15,8 +16,8 @@ namespace viscache {
 struct CachePathSettings {
     PathTracerSettings path;
     CacheBackendSettings backend;
-    /// Refinement steps between passes; negative: as many as keep refinement at about
-    /// kRefineShare of the render time (measured from the previous pass and steps).
+    /// Refinement steps between passes; negative: as many as RefinementBudget grants (a
+    /// tenth of the render time while the cache adapts to the view, less as it stays).
     int refineSteps = -1;
     float utilityDecay = 0.5f;   ///< utility is multiplied by this after each pass's steps
 };
@@ -24,9 +25,6 @@ struct CachePathSettings {
 /// Path tracing whose extensions from bounce b on come from the visibility cache.
 class CachePathTracer : public Integrator {
 public:
-    /// Share of the render time that automatic refinement aims at.
-    static constexpr double kRefineShare = 0.1;
-
     /// `cache` is used and refined in place; it, `accel` and `camera` must outlive this.
     CachePathTracer(const EmbreeScene& accel, const PerspectiveCamera& camera,
                     VisibilityCache& cache, const CachePathSettings& settings, uint64_t seed);
@@ -35,6 +33,8 @@ public:
     void beginPass(int pass) override;
     /// Hands the pass's utility to the cache.
     void endPass(int pass) override;
+    /// Automatic refinement adapts the cache to the new view at its full share again.
+    void viewChanged() override { m_budget.viewChanged(); }
     Color samplePixel(float px, float py, Rng& rng) const override {
         return m_tracer.samplePixel(px, py, rng);
     }
@@ -52,6 +52,7 @@ public:
 private:
     CachePathSettings m_settings;
     FrameRefinement m_refinement;
+    RefinementBudget m_budget;
     CacheBackend m_backend;
     PathTracer m_tracer;
     std::chrono::steady_clock::time_point m_passStart;

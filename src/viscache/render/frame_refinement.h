@@ -15,7 +15,8 @@ namespace viscache {
 /// Refinement between frames of one cache, with the candidate grid its queries use.
 class FrameRefinement {
 public:
-    /// Passes between full rebuilds of the candidate grid (updated around moves otherwise).
+    /// Frames that refined between full rebuilds of the candidate grid (updated around moves
+    /// otherwise).
     static constexpr int kGridRebuildInterval = 64;
 
     /// `accel` and `cache` must outlive this; `utilityDecay` multiplies utility after each
@@ -23,10 +24,10 @@ public:
     FrameRefinement(const EmbreeScene& accel, VisibilityCache& cache, uint64_t seed,
                     float utilityDecay = 0.5f);
 
-    /// Runs `steps` refinement steps before frame `pass`, refreshes the grid around the
-    /// records removed and added, decays utility and now and then rebuilds the grid (the
-    /// scale s drifts as records move). Returns the seconds it took.
-    double refine(int pass, int steps);
+    /// Runs `steps` (>= 0) refinement steps before a frame, refreshes the grid around
+    /// the records removed and added, now and then rebuilds it (the scale s drifts as
+    /// records move), and decays utility. Returns the seconds it took.
+    double refine(int steps);
 
     const RecordGrid& grid() const { return m_grid; }
     CacheRefiner& refiner() { return m_refiner; }
@@ -48,6 +49,7 @@ private:
     float m_utilityDecay;
     double m_stepSeconds = 2e-3;
     double m_seconds = 0;
+    int m_refinedFrames = 0;
     uint64_t m_recordsMoved = 0;
     ImportanceSummary m_lastImportance;
 };

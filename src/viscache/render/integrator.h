@@ -24,6 +24,9 @@ public:
     /// Called after each pass on one thread, before anyone reads what the pass left behind
     /// (cache-path hands its lookups' utility to the cache here).
     virtual void endPass(int pass) { (void)pass; }
+    /// The camera moved between passes (a viewer): what the integrator adapted to the old
+    /// view (cache-path's refinement schedule) starts over.
+    virtual void viewChanged() {}
     /// Integrators that shade whole frames at once (instant radiosity: many pixels against
     /// many VPLs, blocked) add one sample to every pixel of `film` for pass `pass` (pixel RNGs
     /// seeded from `seed`, the pixel and the pass) and return true; samples that are not

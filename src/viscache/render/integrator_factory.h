@@ -27,8 +27,8 @@ struct IntegratorSettings {
     IntegratorKind kind = IntegratorKind::kPath;
     PathTracerSettings path;       ///< path and cache-path: max depth, sample spacing
     CacheBackendSettings backend;  ///< cache-path: the bounces the cache answers, and how
-    /// cache-path: refinement steps between passes (negative: about
-    /// CachePathTracer::kRefineShare of the time).
+    /// cache-path: refinement steps between passes (negative: as many as RefinementBudget
+    /// grants).
     int refineSteps = -1;
     InstantRadiositySettings ir;  ///< ir, all of it (its max depth and sampler included)
 
