@@ -25,15 +25,18 @@ bool ExactVisibility::nextVertex(Vec3 p, Vec3 ng, Vec3 dir, int, bool, float,
 void ExactVisibility::nextVertices(const ExtensionQuery* queries, size_t count, SurfaceHit* hits,
                                    bool* found) const {
     // As a stream: EmbreeScene completes the hits of a chunk together (see intersectStream).
+    // A chunk of camera rays (a tile's pixels in rows, from one eye) is traced as packets.
     constexpr size_t kChunk = 256;
     Ray rays[kChunk];
     for (size_t begin = 0; begin < count; begin += kChunk) {
         const size_t n = std::min(kChunk, count - begin);
+        bool cameraRays = true;
         for (size_t i = 0; i < n; ++i) {
             const ExtensionQuery& q = queries[begin + i];
             rays[i] = Ray{m_accel.offsetOrigin(q.p, q.ng, q.dir), q.dir};
+            cameraRays &= q.bounce == 0;
         }
-        m_accel.intersectStream(rays, n, hits + begin, found + begin, /*coherent=*/false);
+        m_accel.intersectStream(rays, n, hits + begin, found + begin, cameraRays);
     }
 }
 
