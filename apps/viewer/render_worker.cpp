@@ -36,7 +36,7 @@ IntegratorSettings integratorSettings(const ViewSettings& v, const Scene& scene,
     is.path.sampleSpacing = sampleSpacingFor(0);  // passes without end
     is.backend.fromBounce = v.cacheFromBounce;
     is.backend.lookup = *parseLookupMode(v.lookup);
-    is.backend.shadowRays = v.cacheShadowRays;
+    is.backend.shadows = parseCachedShadows(v.cacheShadowRays).value_or(CachedShadows::kUnchecked);
     is.refineSteps = v.refineSteps;
     VplChoices vpls;
     vpls.paths = v.vpls;

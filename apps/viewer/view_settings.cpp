@@ -48,7 +48,7 @@ const std::map<std::string, Setter>& setters() {
          }},
         {"cache-shadow-rays",
          [](ViewSettings& s, auto& k, auto& v) {
-             s.cacheShadowRays = oneOf(k, v, {"on", "off"}) == "on";
+             s.cacheShadowRays = oneOf(k, v, {"unchecked", "on", "off"});
          }},
         {"ir-visibility",
          [](ViewSettings& s, auto& k, auto& v) {

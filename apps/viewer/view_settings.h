@@ -17,7 +17,7 @@ struct RenderChoices {
     std::string integrator = "path";     ///< path, cache-path or ir
     int cacheFromBounce = 2;             ///< cache-path: 1 or 2
     std::string lookup = "snap";         ///< cache-path: snap, snap-paper, march or oracle
-    bool cacheShadowRays = true;         ///< cache-path: light samples of cached vertices cached
+    std::string cacheShadowRays = "unchecked";  ///< cache-path: unchecked, on or off (render's)
     std::string irVisibility = "cache";  ///< ir: exact, shadowmap or cache
     int vpls = 100;                      ///< ir: light paths per frame
     int maxDepth = -1;                   ///< bounces (negative: the scene's)

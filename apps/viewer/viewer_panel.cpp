@@ -55,7 +55,7 @@ void ViewerApp::drawPanel() {
             ImGui::SameLine();
             ImGui::RadioButton("bounce 2", &m_settings.cacheFromBounce, 2);
             combo("lookup", m_settings.lookup, {"snap", "snap-paper", "march", "oracle"});
-            ImGui::Checkbox("cached shadow rays", &m_settings.cacheShadowRays);
+            combo("cached shadow rays", m_settings.cacheShadowRays, {"unchecked", "on", "off"});
         }
         if (m_settings.integrator == "ir") {
             combo("visibility", m_settings.irVisibility, {"exact", "shadowmap", "cache"});

@@ -96,6 +96,7 @@ LightSampleRun runLightSamples(const EmbreeScene& accel, VisibilityCache& cache,
     });
     CacheBackendSettings settings;
     settings.fromBounce = 1;
+    settings.shadows = CachedShadows::kAll;  // every vertex's test from the cache, measured
     const CacheBackend backend(accel, cache, grid, settings);
     // In batches of a tile's size, as cache-path asks them.
     run.cacheSeconds = medianSeconds(repetitions, [&] {

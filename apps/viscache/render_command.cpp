@@ -49,7 +49,7 @@ struct RenderOptions {
     // cache-path
     int cacheFromBounce = 2;
     std::string lookup = "snap";
-    std::string cacheShadowRays = "on";
+    std::string cacheShadowRays = "unchecked";
     int checkedBounces = 1;
     int refineSteps = -1;
     std::string cacheFile, saveCache;
@@ -131,7 +131,7 @@ IntegratorSettings integratorSettings(const RenderOptions& o, IntegratorKind kin
     is.path = path;
     is.backend.fromBounce = o.cacheFromBounce;
     is.backend.lookup = parseLookup(o.lookup);
-    is.backend.shadowRays = o.cacheShadowRays == "on";
+    is.backend.shadows = *parseCachedShadows(o.cacheShadowRays);  // checked by CLI11
     is.backend.checkedBounces = o.checkedBounces;
     is.refineSteps = o.refineSteps;
     is.ir = irSettings(o.ir, path, sampler, o.cache.mapResolution, o.refineSteps);
@@ -428,8 +428,10 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
         ->check(CLI::Range(0, 100000))
         ->capture_default_str();
     cmd->add_option("--cache-shadow-rays", o->cacheShadowRays,
-                    "cache-path: light samples of cached vertices use the cache")
-        ->check(CLI::IsMember({"on", "off"}))
+                    "cache-path: light samples of cached vertices use the cache: those of the "
+                    "paper's unchecked snaps (checked snaps' vertices lie on the true surface and "
+                    "trace exact shadow rays), all of them (on), or none (off)")
+        ->check(CLI::IsMember({"unchecked", "on", "off"}))
         ->capture_default_str();
     cmd->add_option("--refine-steps", o->refineSteps,
                     "cache-path: refinement steps between passes (default: a tenth of the time for "

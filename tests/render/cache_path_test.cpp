@@ -13,6 +13,7 @@
 #include "viscache/render/cache_path_tracer.h"
 #include "viscache/render/path_tracer.h"
 #include "viscache/scene/default_scenes.h"
+#include "viscache/util/rng.h"
 
 namespace viscache {
 namespace {
@@ -221,6 +222,59 @@ TEST(CachePath, BatchedPathsGiveTheSameSamplesAsSinglePaths) {
         }
         EXPECT_GT(nonBlack, int(kCount) / 2);  // the comparison saw real light
     }
+}
+
+// SPEC 7 and CachedShadows: by default the light samples of a checked snap's vertices (the
+// first cached bounce) are exact shadow rays, the deeper, unchecked vertices' ask the cache;
+// `on` sends both to the cache, and with the paper's snap everywhere nothing is checked.
+TEST(CachePath, UncheckedCachedShadowsLeaveCheckedVerticesToExactRays) {
+    CornellWithCache c;
+    // Light samples from the camera's hits towards the box's light, as bounce 1 and 2 vertices.
+    std::vector<ShadowQuery> queries;
+    Rng rng(7);
+    for (int y = 0; y < c.camera.height(); y += 2)
+        for (int x = 0; x < c.camera.width(); x += 2) {
+            SurfaceHit hit;
+            if (!c.accel.intersect(c.camera.generateRay(x + 0.5f, y + 0.5f), &hit)) continue;
+            auto ls = c.scene.lights[0]->sampleLi(hit.p, rng.next2D());
+            if (!ls || !(dot(ls->wi, hit.ng) > 0)) continue;
+            for (int bounce : {1, 2})
+                queries.push_back({hit.p, hit.ng, ls->wi, bounce, ls->distance,
+                                   rng.independentFloat(), 0});
+        }
+    ASSERT_GT(queries.size(), 200u);
+    const ExactVisibility exact(c.accel);
+    std::vector<float> truth(queries.size());
+    exact.lightVisibilities(queries.data(), queries.size(), truth.data());
+    // The light samples each setting asks of the cache, and whether bounce 1's answers are
+    // the exact rays'.
+    auto run = [&](CachedShadows shadows, LookupMode lookup, uint64_t* asked, bool* firstExact) {
+        CacheBackendSettings settings;
+        settings.fromBounce = 1;
+        settings.lookup = lookup;
+        settings.shadows = shadows;
+        CacheBackend backend(c.accel, c.cache, *c.grid, settings);
+        std::vector<float> v(queries.size());
+        backend.lightVisibilities(queries.data(), queries.size(), v.data());
+        *asked = backend.lookupStats().lightSamples;
+        *firstExact = true;
+        for (size_t i = 0; i < queries.size(); ++i)
+            if (queries[i].bounce == 1 && v[i] != truth[i]) *firstExact = false;
+    };
+    const uint64_t perBounce = queries.size() / 2;
+    uint64_t asked;
+    bool firstExact;
+    run(CachedShadows::kUnchecked, LookupMode::kSnap, &asked, &firstExact);
+    EXPECT_EQ(asked, perBounce);  // bounce 2 only
+    EXPECT_TRUE(firstExact);
+    run(CachedShadows::kAll, LookupMode::kSnap, &asked, &firstExact);
+    EXPECT_EQ(asked, 2 * perBounce);
+    EXPECT_FALSE(firstExact) << "the cache's answers should differ somewhere from exact rays";
+    run(CachedShadows::kUnchecked, LookupMode::kSnapPaper, &asked, &firstExact);
+    EXPECT_EQ(asked, 2 * perBounce);
+    run(CachedShadows::kNone, LookupMode::kSnap, &asked, &firstExact);
+    EXPECT_EQ(asked, 0u);
+    EXPECT_TRUE(firstExact);
 }
 
 }  // namespace

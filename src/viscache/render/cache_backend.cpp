@@ -139,9 +139,25 @@ void CacheBackend::nextVertices(const ExtensionQuery* queries, size_t count, Sur
     }
 }
 
+std::optional<CachedShadows> parseCachedShadows(const std::string& name) {
+    if (name == "unchecked") return CachedShadows::kUnchecked;
+    if (name == "on") return CachedShadows::kAll;
+    if (name == "off") return CachedShadows::kNone;
+    return std::nullopt;
+}
+
 bool CacheBackend::cachedShadow(int bounce) const {
-    return m_settings.shadowRays && bounce >= m_settings.fromBounce &&
-           m_settings.lookup != LookupMode::kOracle;
+    if (m_settings.lookup == LookupMode::kOracle || bounce < m_settings.fromBounce) return false;
+    switch (m_settings.shadows) {
+        case CachedShadows::kNone: return false;
+        case CachedShadows::kAll: return true;
+        case CachedShadows::kUnchecked:
+            // As nextVertices: with kSnap, the first checkedBounces cached bounces' vertices
+            // come from checked snaps.
+            return m_settings.lookup != LookupMode::kSnap ||
+                   bounce >= m_settings.fromBounce + m_settings.checkedBounces;
+    }
+    return false;
 }
 
 CacheBackend::ShadowLookup CacheBackend::prepareShadow(const ShadowQuery& q, uint32_t slot,

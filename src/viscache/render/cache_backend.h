@@ -4,6 +4,8 @@
 
 #include <tbb/enumerable_thread_specific.h>
 
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "viscache/cache/path_extension.h"
@@ -12,6 +14,22 @@
 #include "viscache/render/visibility.h"
 
 namespace viscache {
+
+/// Which cached vertices test their light samples through the cache (SPEC 7); the others
+/// trace exact shadow rays.
+enum class CachedShadows : uint8_t {
+    kNone,       ///< none: every light sample is an exact shadow ray
+    /// The vertices of the paper's unchecked snaps. A checked snap's vertex lies on the
+    /// surface an exact ray finds, where an exact shadow ray is right and the record's answer
+    /// is not always (parallax against window frames near the vertex): a random choice among
+    /// three records that adds noise, and light where the vertex is shadowed. The paper's
+    /// vertices lie off their surface, often behind it, where exact rays would be blocked.
+    kUnchecked,
+    kAll,  ///< every cached vertex (the paper)
+};
+
+/// "unchecked", "on" (every cached vertex) or "off"; nullopt for any other name.
+std::optional<CachedShadows> parseCachedShadows(const std::string& name);
 
 /// Settings of the cached backend.
 struct CacheBackendSettings {
@@ -23,7 +41,7 @@ struct CacheBackendSettings {
     /// checking the first only met the bias targets of issue 14 at 1.0-1.1x `path`'s speed,
     /// where checking all ran at 0.7-0.9x.
     int checkedBounces = 1;
-    bool shadowRays = true;               ///< light samples of cached vertices use the cache too
+    CachedShadows shadows = CachedShadows::kUnchecked;  ///< light samples through the cache
 };
 
 /// What a render's cached lookups cost, measured inside it (`render --stats`: lookup_ns):
