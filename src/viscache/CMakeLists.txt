@@ -59,6 +59,7 @@ add_library(viscache_lib
     cache/visibility_cache.cpp
     cache/record_index.cpp
     cache/map_renderer.cpp
+    cache/texel_encoding_lanes.cpp
     cache/neighbours.cpp
     cache/correlation.cpp
     cache/correlation_lanes.cpp
@@ -138,4 +139,7 @@ set_source_files_properties(cache/correlation.cpp cache/correlation_lanes.cpp
 # The same for the ray points' checks: snapBatch's lanes and extend's scalar pointChecks
 # must pick the same texels.
 set_source_files_properties(cache/path_extension.cpp cache/point_check_lanes.cpp
+    PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# And for the texels' encodings: the map renderer's lanes must give encodeOctahedral's bits.
+set_source_files_properties(cache/texel_encoding_lanes.cpp
     PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

@@ -80,7 +80,9 @@ TEST(RecordGrid, PickBatchChoosesWhatPickChooses) {
             grid.pickBatch(queries.data(), count, slot.data(), serial.data());
             for (size_t i = 0; i < count; ++i) {
                 ASSERT_EQ(slot[i], expectedSlot[i]) << "query " << i << " of " << count;
-                if (slot[i] != kInvalidId) ASSERT_EQ(serial[i], expectedSerial[i]) << i;
+                if (slot[i] != kInvalidId) {
+                    ASSERT_EQ(serial[i], expectedSerial[i]) << i;
+                }
             }
         }
     });

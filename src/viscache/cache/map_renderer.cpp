@@ -47,39 +47,42 @@ void MapRenderer::renderRange(Vec3 p, const Frame& frame, Texel* texels,
     Ray rays[kRayChunk];
     float t[kRayChunk];
     uint32_t mesh[kRayChunk], prim[kRayChunk];
-    Vec2 bary[kRayChunk];
+    Vec2 bary[kRayChunk], uv[kRayChunk];
+    float distance[kRayChunk], nx[kRayChunk], ny[kRayChunk], nz[kRayChunk];
+    uint16_t halfBits[kRayChunk], normal0[kRayChunk], normal1[kRayChunk];
     for (size_t b = begin; b < end; b += kRayChunk) {
         const size_t n = std::min(kRayChunk, end - b);
         for (size_t i = 0; i < n; ++i) rays[i] = Ray{origin, frame.toWorld(m_localDirections[b + i])};
         m_accel.intersectDistances(rays, n, t, mesh, prim, bary, /*coherent=*/true);
+        // Distances are measured from the record's point, not the offset origin.
+        for (size_t i = 0; i < n; ++i)
+            distance[i] =
+                mesh[i] == kInvalidId ? kInfinity : t[i] + m_offset * m_localDirections[b + i].z;
+        if (!texels) {
+            encodeTexels(distance, nullptr, nullptr, nullptr, n, halfBits, nullptr, nullptr);
+            for (size_t i = 0; i < n; ++i)
+                distances[m_paddedOrder[b + i]].setBits(halfBits[i]);
+            continue;
+        }
         for (size_t i = 0; i < n; ++i) {
-            const uint32_t texel = m_order[b + i];
-            TexelDistance& distance = distances[m_paddedOrder[b + i]];
-            if (!texels) {
-                distance = TexelDistance(mesh[i] == kInvalidId
-                                             ? kInfinity
-                                             : t[i] + m_offset * m_localDirections[b + i].z);
-                continue;
-            }
-            Texel& out = texels[texel];
-            if (mesh[i] == kInvalidId) {
-                out.distance = Imath::half(kInfinity);
-                distance = out.distance;
-                out.normal[0] = out.normal[1] = 0;
-                out.mesh = kNoTexelId;
-                out.u = out.v = 0.0f;
-                continue;
-            }
-            Vec3 ns;
-            Vec2 uv;
-            m_accel.shadingAt(mesh[i], prim[i], bary[i], &ns, &uv);
-            // Distances are measured from the record's point, not the offset origin.
-            out.distance = Imath::half(t[i] + m_offset * m_localDirections[b + i].z);
-            distance = out.distance;
-            encodeOctahedral(ns, out.normal);
-            out.mesh = uint16_t(mesh[i]);
-            out.u = uv.x;
-            out.v = uv.y;
+            Vec3 ns(0.0f, 0.0f, 1.0f);  // escaped rays: a unit vector, not stored
+            uv[i] = Vec2(0.0f, 0.0f);
+            if (mesh[i] != kInvalidId) m_accel.shadingAt(mesh[i], prim[i], bary[i], &ns, &uv[i]);
+            nx[i] = ns.x;
+            ny[i] = ns.y;
+            nz[i] = ns.z;
+        }
+        encodeTexels(distance, nx, ny, nz, n, halfBits, normal0, normal1);
+        for (size_t i = 0; i < n; ++i) {
+            Texel& out = texels[m_order[b + i]];
+            out.distance.setBits(halfBits[i]);
+            distances[m_paddedOrder[b + i]] = out.distance;
+            const bool escaped = mesh[i] == kInvalidId;
+            out.mesh = escaped ? kNoTexelId : uint16_t(mesh[i]);
+            out.normal[0] = escaped ? 0 : normal0[i];
+            out.normal[1] = escaped ? 0 : normal1[i];
+            out.u = uv[i].x;
+            out.v = uv[i].y;
         }
     }
 }

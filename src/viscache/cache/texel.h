@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <type_traits>
@@ -62,6 +63,13 @@ inline void encodeOctahedral(Vec3 n, uint16_t out[2]) {
     out[0] = uint16_t(clamp(x * 0.5f + 0.5f, 0.0f, 1.0f) * 65535.0f + 0.5f);
     out[1] = uint16_t(clamp(y * 0.5f + 0.5f, 0.0f, 1.0f) * 65535.0f + 0.5f);
 }
+
+/// A chunk of texels at once, in Highway lanes with runtime dispatch (the map renderer): the
+/// bits of Imath::half(distance[i]) for non-negative distances, +inf included, and where nx
+/// is not null the octahedral codes of the unit normals (nx, ny, nz)[i]
+/// (encodeOctahedral) into normal0[i], normal1[i]. The same bits as those conversions.
+void encodeTexels(const float* distance, const float* nx, const float* ny, const float* nz,
+                  size_t count, uint16_t* halfBits, uint16_t* normal0, uint16_t* normal1);
 
 /// The value of a stored distance, by bit manipulation: Imath's conversion reads a 256 KB
 /// table, which path extension's random texel reads keep evicting from the cache.
