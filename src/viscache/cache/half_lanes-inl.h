@@ -1,5 +1,6 @@
 // The half-float distances of cache maps in Highway lanes: the scalar conversions of
-// cache/texel.h (halfBitsAtMost, distanceValue) for int32 lanes that hold 16-bit halves.
+// cache/texel.h (halfBitsAtMost, Imath::half's rounding, distanceValue) for int32 lanes that
+// hold 16-bit halves.
 // Per-target code: include it after hwy/foreach_target.h and hwy/highway.h, as Highway's
 // -inl.h headers are (the guard toggles once per target).
 #if defined(VISCACHE_CACHE_HALF_LANES_INL_H_) == defined(HWY_TARGET_TOGGLE)
@@ -25,6 +26,30 @@ HWY_INLINE hn::Vec<DI> HalfBitsAtMost(D d, DI di, hn::Vec<D> t) {
     h = hn::IfThenElse(hn::Gt(e, hn::Set(di, 30)), hn::Set(di, 0x7c00), h);
     const auto keep = hn::And(hn::RebindMask(di, hn::Gt(t, hn::Zero(d))), hn::Gt(e, hn::Zero(di)));
     return hn::IfThenElseZero(keep, h);
+}
+
+/// The half nearest a non-negative float (ties to even; +inf past the largest half), as
+/// int32 lanes holding the 16 bits.
+template <class D, class DI>
+HWY_INLINE hn::Vec<DI> HalfBitsNearest(D d, DI di, hn::Vec<D> f) {
+    const auto bits = hn::BitCast(di, f);
+    const auto exponent = hn::ShiftRight<23>(bits);  // sign clear: non-negative
+    // Normal halves (f >= 2^-14): the rebiased exponent and the top 10 mantissa bits, plus
+    // one where the 13 bits dropped are more than half, or exactly half and the kept value is
+    // odd. A carry out of the mantissa moves the exponent on, up to infinity's bits.
+    const auto kept = hn::ShiftRight<13>(hn::Sub(bits, hn::Set(di, 112 << 23)));
+    const auto dropped = hn::And(bits, hn::Set(di, 0x1fff));
+    const auto half = hn::Set(di, 0x1000);
+    const auto up = hn::Or(hn::Gt(dropped, half),
+                           hn::And(hn::Eq(dropped, half),
+                                   hn::Eq(hn::And(kept, hn::Set(di, 1)), hn::Set(di, 1))));
+    const auto normal = hn::Add(kept, hn::IfThenElseZero(up, hn::Set(di, 1)));
+    // Subnormal halves: f in units of 2^-24, rounded to the nearest integer, ties to even
+    // (exact: scaling by a power of two).
+    const auto subnormal = hn::ConvertTo(di, hn::Round(hn::Mul(f, hn::Set(d, 0x1p24f))));
+    auto h = hn::IfThenElse(hn::Lt(exponent, hn::Set(di, 113)), subnormal, normal);
+    // 65520 and above, infinity included, round to infinity.
+    return hn::IfThenElse(hn::Gt(h, hn::Set(di, 0x7c00)), hn::Set(di, 0x7c00), h);
 }
 
 /// distanceValue in lanes, from int32 lanes holding a half's bits (sign clear: distances).

@@ -9,36 +9,13 @@
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 #include <hwy/highway.h>
 
+#include "viscache/cache/half_lanes-inl.h"
 #include "viscache/cache/texel.h"
 
 HWY_BEFORE_NAMESPACE();
 namespace viscache {
 namespace HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
-
-/// The half nearest a non-negative float (ties to even; +inf past the largest half), as
-/// int32 lanes holding the 16 bits.
-template <class D, class DI>
-HWY_INLINE hn::Vec<DI> HalfBitsNearest(D d, DI di, hn::Vec<D> f) {
-    const auto bits = hn::BitCast(di, f);
-    const auto exponent = hn::ShiftRight<23>(bits);  // sign clear: non-negative
-    // Normal halves (f >= 2^-14): the rebiased exponent and the top 10 mantissa bits, plus
-    // one where the 13 bits dropped are more than half, or exactly half and the kept value is
-    // odd. A carry out of the mantissa moves the exponent on, up to infinity's bits.
-    const auto kept = hn::ShiftRight<13>(hn::Sub(bits, hn::Set(di, 112 << 23)));
-    const auto dropped = hn::And(bits, hn::Set(di, 0x1fff));
-    const auto half = hn::Set(di, 0x1000);
-    const auto up = hn::Or(hn::Gt(dropped, half),
-                           hn::And(hn::Eq(dropped, half),
-                                   hn::Eq(hn::And(kept, hn::Set(di, 1)), hn::Set(di, 1))));
-    const auto normal = hn::Add(kept, hn::IfThenElseZero(up, hn::Set(di, 1)));
-    // Subnormal halves: f in units of 2^-24, rounded to the nearest integer, ties to even
-    // (exact: scaling by a power of two).
-    const auto subnormal = hn::ConvertTo(di, hn::Round(hn::Mul(f, hn::Set(d, 0x1p24f))));
-    auto h = hn::IfThenElse(hn::Lt(exponent, hn::Set(di, 113)), subnormal, normal);
-    // 65520 and above, infinity included, round to infinity.
-    return hn::IfThenElse(hn::Gt(h, hn::Set(di, 0x7c00)), hn::Set(di, 0x7c00), h);
-}
 
 void EncodeTexels(const float* distance, const float* nx, const float* ny, const float* nz,
                   size_t count, uint16_t* halfBits, uint16_t* normal0, uint16_t* normal1) {
