@@ -428,9 +428,9 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
         ->check(CLI::Range(0, 100000))
         ->capture_default_str();
     cmd->add_option("--cache-shadow-rays", o->cacheShadowRays,
-                    "cache-path: light samples of cached vertices use the cache: those of the "
-                    "paper's unchecked snaps (checked snaps' vertices lie on the true surface and "
-                    "trace exact shadow rays), all of them (on), or none (off)")
+                    "cache-path: light samples of cached bounces use the cache: those past the "
+                    "checked bounces (checked snaps' vertices lie on the true surface and trace "
+                    "exact shadow rays), every cached bounce's (on), or none (off)")
         ->check(CLI::IsMember({"unchecked", "on", "off"}))
         ->capture_default_str();
     cmd->add_option("--refine-steps", o->refineSteps,

@@ -51,6 +51,15 @@ TEST(RefinementBudget, AMovedCameraRestoresTheFullShare) {
     EXPECT_EQ(b.stepsBeforePass(kPass, kStep), 10);
 }
 
+TEST(RefinementBudget, AMovedCameraForgivesWhatTheOldViewOwed) {
+    RefinementBudget b;
+    ASSERT_EQ(b.stepsBeforePass(kPass, kStep), 10);
+    b.spend(1.0);  // a second of steps: a hundred passes' share
+    EXPECT_EQ(b.stepsBeforePass(kPass, kStep), 0);
+    b.viewChanged();
+    EXPECT_EQ(b.stepsBeforePass(kPass, kStep), 10);
+}
+
 TEST(RefinementBudget, StepsThatTookLongerArePaidBackByLaterPasses) {
     RefinementBudget b;
     ASSERT_EQ(b.stepsBeforePass(kPass, kStep), 10);

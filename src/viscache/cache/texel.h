@@ -65,7 +65,8 @@ inline void encodeOctahedral(Vec3 n, uint16_t out[2]) {
 }
 
 /// A chunk of texels at once, in Highway lanes with runtime dispatch (the map renderer): the
-/// bits of Imath::half(distance[i]) for non-negative distances, +inf included, and where nx
+/// bits of Imath::half(distance[i]) for distances that are positive or +0, +inf included
+/// (no sign bit: -0 would come out as +0), and where nx
 /// is not null the octahedral codes of the unit normals (nx, ny, nz)[i]
 /// (encodeOctahedral) into normal0[i], normal1[i]. The same bits as those conversions.
 void encodeTexels(const float* distance, const float* nx, const float* ny, const float* nz,

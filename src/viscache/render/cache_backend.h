@@ -19,11 +19,15 @@ namespace viscache {
 /// trace exact shadow rays.
 enum class CachedShadows : uint8_t {
     kNone,       ///< none: every light sample is an exact shadow ray
-    /// The vertices of the paper's unchecked snaps. A checked snap's vertex lies on the
+    /// The bounces past the checked ones (kSnap's first checkedBounces cached bounces; with
+    /// other lookups every cached bounce asks the cache). A checked snap's vertex lies on the
     /// surface an exact ray finds, where an exact shadow ray is right and the record's answer
     /// is not always (parallax against window frames near the vertex): a random choice among
     /// three records that adds noise, and light where the vertex is shadowed. The paper's
     /// vertices lie off their surface, often behind it, where exact rays would be blocked.
+    /// The choice goes by bounce: at the deeper bounces a vertex that an exact ray found
+    /// (after a specular bounce, or where no record could answer) asks the cache too, as
+    /// with kAll.
     kUnchecked,
     kAll,  ///< every cached vertex (the paper)
 };

@@ -19,7 +19,8 @@ void CachePathTracer::beginPass(int pass) {
             automatic ? m_budget.stepsBeforePass(m_lastPassSeconds, m_refinement.stepSeconds())
                       : m_settings.refineSteps;
         const double seconds = m_refinement.refine(steps);
-        if (automatic) m_budget.spend(seconds);
+        // A pass without steps still decays utility; that is not refinement's time.
+        if (automatic && steps > 0) m_budget.spend(seconds);
     }
     m_passStart = std::chrono::steady_clock::now();
 }

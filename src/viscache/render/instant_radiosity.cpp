@@ -96,7 +96,8 @@ InstantRadiosity::~InstantRadiosity() = default;
 void InstantRadiosity::beginPass(int pass) {
     IrTimings t;
     auto t0 = Clock::now();
-    if (m_refinement && pass > 0) t.refine = m_refinement->refine(m_settings.refineSteps);
+    if (m_refinement && pass > 0 && m_settings.refineSteps > 0)
+        t.refine = m_refinement->refine(m_settings.refineSteps);
 
     t0 = Clock::now();
     VplSettings vs;

@@ -27,10 +27,14 @@ public:
     /// Steps to run before the next pass, from the last pass's seconds and the estimated
     /// seconds of one step; counts the pass towards the view's passes.
     int stepsBeforePass(double lastPassSeconds, double stepSeconds);
-    /// Charges the budget with the seconds that the steps (and what came with them) took.
+    /// Charges the budget with the seconds that steps (and what came with them) took.
     void spend(double seconds) { m_seconds -= seconds; }
-    /// The camera moved: the cache adapts at the full share again.
-    void viewChanged() { m_passes = 0; }
+    /// The camera moved: the cache adapts at the full share again, whatever the old view
+    /// still owed.
+    void viewChanged() {
+        m_passes = 0;
+        m_seconds = m_seconds > 0.0 ? m_seconds : 0.0;
+    }
 
     /// Passes counted since the view was set.
     int passesSinceView() const { return m_passes; }
