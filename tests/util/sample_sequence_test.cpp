@@ -7,9 +7,11 @@
 #include <cmath>
 #include <set>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include "viscache/scene/sampler.h"
+#include "viscache/util/hash.h"
 #include "viscache/util/rng.h"
 
 namespace viscache {
@@ -43,6 +45,49 @@ TEST(SampleSequence, SobolPairsAreZeroTwoNets) {
                     << "seed " << seed << " dim " << dim << " " << nx << "x" << ny;
             }
         }
+}
+
+// The scrambled Sobol values are the construction in sample_sequence.h written out plainly,
+// a bit at a time (Burley 2020's nested uniform scramble of the index, then a digital shift
+// of each dimension), so that faster code can only ever change how they are computed, and
+// images stay the same from one version to the next.
+TEST(SampleSequence, SobolIsItsConstructionWrittenOutBitByBit) {
+    auto reverse = [](uint32_t v) {
+        uint32_t r = 0;
+        for (int b = 0; b < 32; ++b) r |= ((v >> b) & 1u) << (31 - b);
+        return r;
+    };
+    auto laineKarras = [](uint32_t x, uint32_t seed) {
+        x ^= x * 0x3d20adeau;
+        x += seed;
+        x *= (seed >> 16) | 1u;
+        x ^= x * 0x05526c56u;
+        x ^= x * 0x53a22864u;
+        return x;
+    };
+    auto shuffle = [&](uint32_t i, uint32_t seed) { return reverse(laineKarras(reverse(i), seed)); };
+    auto sobol1 = [](uint32_t i) {  // direction numbers of the polynomial x + 1
+        uint32_t v = 1u << 31, x = 0;
+        for (int j = 0; j < 32; ++j, v ^= v >> 1)
+            if (i & (1u << j)) x ^= v;
+        return x;
+    };
+    auto seeds = [](uint64_t seed, uint32_t dim) {
+        const uint64_t z = mix64(seed + uint64_t(dim) * 0x9e3779b97f4a7c15ull);
+        return std::pair<uint32_t, uint32_t>(uint32_t(z >> 32), uint32_t(z));
+    };
+    Rng rng(23);
+    for (int n = 0; n < 20000; ++n) {
+        SequenceState s = state(SequenceKind::kSobol, rng.nextUint() | uint64_t(n) << 32,
+                                uint32_t(n % 24));
+        s.index = n % 3 ? rng.nextUint() : uint32_t(n);
+        const auto [shuffleSeed, scramble] = seeds(s.seed, s.dim);
+        const uint32_t index = shuffle(s.index, shuffleSeed);
+        ASSERT_EQ(sequence1D(s), unitFloat(reverse(index) ^ scramble)) << n;
+        const Vec2 v = sequence2D(s);
+        ASSERT_EQ(v.x, unitFloat(reverse(index) ^ scramble)) << n;
+        ASSERT_EQ(v.y, unitFloat(sobol1(index) ^ seeds(s.seed, s.dim + 1).second)) << n;
+    }
 }
 
 TEST(SampleSequence, StratifiedVisitsEveryStratumOncePerRound) {
