@@ -129,7 +129,9 @@ TEST(Distribution1D, SmallAndLargeDistributionsPickTheSamePieces) {
         const size_t pa = a.sampleDiscrete(u, nullptr);
         const size_t pb = b.sampleDiscrete(u, nullptr);
         EXPECT_EQ(pa, std::min(pb, small.size() - 1)) << "u = " << u;
-        if (u >= 0.0f && u < 1.0f) EXPECT_GT(small[pa], 0.0f) << "u = " << u;
+        if (u >= 0.0f && u < 1.0f) {
+            EXPECT_GT(small[pa], 0.0f) << "u = " << u;
+        }
     }
 }
 

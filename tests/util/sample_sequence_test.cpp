@@ -57,15 +57,10 @@ TEST(SampleSequence, SobolIsItsConstructionWrittenOutBitByBit) {
         for (int b = 0; b < 32; ++b) r |= ((v >> b) & 1u) << (31 - b);
         return r;
     };
-    auto laineKarras = [](uint32_t x, uint32_t seed) {
-        x ^= x * 0x3d20adeau;
-        x += seed;
-        x *= (seed >> 16) | 1u;
-        x ^= x * 0x05526c56u;
-        x ^= x * 0x53a22864u;
-        return x;
+    // The hash itself is the library's: what faster code changes is around it.
+    auto shuffle = [&](uint32_t i, uint32_t seed) {
+        return reverse(detail::laineKarras(reverse(i), seed));
     };
-    auto shuffle = [&](uint32_t i, uint32_t seed) { return reverse(laineKarras(reverse(i), seed)); };
     auto sobol1 = [](uint32_t i) {  // direction numbers of the polynomial x + 1
         uint32_t v = 1u << 31, x = 0;
         for (int j = 0; j < 32; ++j, v ^= v >> 1)

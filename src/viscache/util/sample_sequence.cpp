@@ -7,19 +7,8 @@
 
 namespace viscache {
 
-namespace {
+namespace detail {
 
-uint32_t reverseBits(uint32_t v) {
-    // The bits within each byte, then the bytes (one instruction).
-    v = ((v >> 1) & 0x55555555u) | ((v & 0x55555555u) << 1);
-    v = ((v >> 2) & 0x33333333u) | ((v & 0x33333333u) << 2);
-    v = ((v >> 4) & 0x0f0f0f0fu) | ((v & 0x0f0f0f0fu) << 4);
-    return __builtin_bswap32(v);
-}
-
-/// Burley's Laine-Karras style hash: flips each bit depending only on the bits below it, so on
-/// bit-reversed values it is a nested uniform (Owen) scramble: an index i shuffles to
-/// reverseBits(laineKarras(reverseBits(i), seed)).
 uint32_t laineKarras(uint32_t x, uint32_t seed) {
     x ^= x * 0x3d20adeau;
     x += seed;
@@ -27,6 +16,20 @@ uint32_t laineKarras(uint32_t x, uint32_t seed) {
     x ^= x * 0x05526c56u;
     x ^= x * 0x53a22864u;
     return x;
+}
+
+}  // namespace detail
+
+namespace {
+
+using detail::laineKarras;
+
+uint32_t reverseBits(uint32_t v) {
+    // The bits within each byte, then the bytes (one instruction).
+    v = ((v >> 1) & 0x55555555u) | ((v & 0x55555555u) << 1);
+    v = ((v >> 2) & 0x33333333u) | ((v & 0x33333333u) << 2);
+    v = ((v >> 4) & 0x0f0f0f0fu) | ((v & 0x0f0f0f0fu) << 4);
+    return __builtin_bswap32(v);
 }
 
 /// The first two Sobol dimensions as 32-bit fractions: the van der Corput sequence (the

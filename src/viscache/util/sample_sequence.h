@@ -42,6 +42,13 @@ float sequence1D(const SequenceState& s);
 /// Dimensions s.dim and s.dim + 1 of sample s.index, in [0, 1)^2.
 Vec2 sequence2D(const SequenceState& s);
 
+namespace detail {
+/// Burley's Laine-Karras style hash: flips each bit depending only on the bits below it, so
+/// on bit-reversed values it is a nested uniform (Owen) scramble: kSobol shuffles an index i
+/// to reverseBits(laineKarras(reverseBits(i), seed)).
+uint32_t laineKarras(uint32_t x, uint32_t seed);
+}  // namespace detail
+
 /// Kensler's hashed permutation: element i of a random permutation of [0, n) chosen by `seed`.
 uint32_t permutationElement(uint32_t i, uint32_t n, uint32_t seed);
 
