@@ -106,9 +106,7 @@ void CacheBackend::nextVertices(const ExtensionQuery* queries, size_t count, Sur
         for (size_t i = 0; i < count; ++i) {
             const ExtensionQuery& q = queries[i];
             if (!cached(q.bounce, q.specular, q.ng)) continue;
-            const bool wantsPaper =
-                paperOnly || q.bounce >= m_settings.fromBounce + m_settings.checkedBounces;
-            if (wantsPaper != paper) continue;
+            if (checkedBounce(q.bounce) == paper) continue;
             batch.push_back({q.p, q.ng, q.dir, q.u});
             where.push_back(uint32_t(i));
         }
@@ -146,16 +144,17 @@ std::optional<CachedShadows> parseCachedShadows(const std::string& name) {
     return std::nullopt;
 }
 
+bool CacheBackend::checkedBounce(int bounce) const {
+    return m_settings.lookup == LookupMode::kSnap && bounce >= m_settings.fromBounce &&
+           bounce < m_settings.fromBounce + m_settings.checkedBounces;
+}
+
 bool CacheBackend::cachedShadow(int bounce) const {
     if (m_settings.lookup == LookupMode::kOracle || bounce < m_settings.fromBounce) return false;
     switch (m_settings.shadows) {
         case CachedShadows::kNone: return false;
         case CachedShadows::kAll: return true;
-        case CachedShadows::kUnchecked:
-            // As nextVertices: with kSnap, the first checkedBounces cached bounces' vertices
-            // come from checked snaps.
-            return m_settings.lookup != LookupMode::kSnap ||
-                   bounce >= m_settings.fromBounce + m_settings.checkedBounces;
+        case CachedShadows::kUnchecked: return !checkedBounce(bounce);
     }
     return false;
 }

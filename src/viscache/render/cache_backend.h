@@ -98,6 +98,8 @@ public:
 private:
     bool cached(int bounce, bool specular, Vec3 ng) const;  // extension through the cache?
     bool cachedShadow(int bounce) const;                    // light sample through the cache?
+    /// A cached bounce whose extensions are checked snaps (kSnap's first checkedBounces).
+    bool checkedBounce(int bounce) const;
     /// The batch's extensions that the cache does not answer, by exact rays as one stream.
     void exactExtensions(const ExtensionQuery* queries, size_t count, SurfaceHit* hits,
                          bool* found) const;
