@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
+#include <vector>
+
 #include "support/cache_config.h"
 #include "support/scene_factories.h"
 #include "viscache/cache/map_renderer.h"
@@ -141,6 +144,46 @@ TEST(PathExtension, CheckedSnapFallsBackToExactRaysWhereTheRecordSeesOtherwise) 
     // Rays that clip the box's edge between two checked points stay wrong (5% here).
     EXPECT_LT(double(wrong) / n, 0.08);
     EXPECT_LT(wrong * 10, paperWrong);
+}
+
+// snapBatch answers a group's queries together and traces the ones the cache cannot answer
+// as one stream at the end: each answer must still be extend()'s for that query alone, in
+// its place, exact fallbacks and escapes included, across groups of kSnapGroup.
+TEST(PathExtension, ABatchOfSnapsAnswersAsEachQueryAlone) {
+    RoomWithRecord room;
+    PathExtender extender(room.accel, room.cache, *room.grid);
+    std::vector<PathExtender::Query> queries;
+    Rng rng(8);
+    for (int i = 0; i < 3 * int(PathExtender::kSnapGroup) + 17; ++i) {
+        // Points on the floor around the record and the box, looking up into the room;
+        // every fifth from the ceiling, down (the record cannot answer: its lower side).
+        const bool fromCeiling = i % 5 == 2;
+        const Vec3 n = fromCeiling ? Vec3(0, -1, 0) : Vec3(0, 1, 0);
+        const Vec3 x(4.0f * rng.nextFloat() - 2.0f, fromCeiling ? 2.5f : 0.0f,
+                     4.0f * rng.nextFloat() - 2.0f);
+        const Vec3 dir = Frame::fromNormal(n).toWorld(sampleCosineHemisphere(rng.next2D()));
+        queries.push_back({x, n, dir, rng.nextFloat()});
+    }
+    for (const bool paper : {false, true}) {
+        const LookupMode mode = paper ? LookupMode::kSnapPaper : LookupMode::kSnap;
+        std::vector<CachedHit> hits(queries.size());
+        std::unique_ptr<bool[]> found(new bool[queries.size()]);
+        extender.snapBatch(queries.data(), queries.size(), hits.data(), found.get(), paper);
+        int exactAnswers = 0, cachedAnswers = 0;
+        for (size_t i = 0; i < queries.size(); ++i) {
+            const PathExtender::Query& q = queries[i];
+            CachedHit alone;
+            const bool aloneFound = extender.extend(q.x, q.n, q.dir, q.u, mode, &alone);
+            ASSERT_EQ(found[i], aloneFound) << "query " << i << (paper ? " paper" : " checked");
+            if (!aloneFound) continue;
+            EXPECT_EQ(hits[i].record, alone.record) << "query " << i;
+            EXPECT_EQ(hits[i].surface.p, alone.surface.p) << "query " << i;
+            EXPECT_EQ(hits[i].surface.meshId, alone.surface.meshId) << "query " << i;
+            (alone.record == kInvalidId ? exactAnswers : cachedAnswers)++;
+        }
+        EXPECT_GT(exactAnswers, 20) << (paper ? "paper" : "checked");
+        EXPECT_GT(cachedAnswers, 50) << (paper ? "paper" : "checked");
+    }
 }
 
 }  // namespace

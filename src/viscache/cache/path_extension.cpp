@@ -2,6 +2,7 @@
 
 #include <cassert>
 #include <cmath>
+#include <vector>
 
 #include "viscache/cache/map_renderer.h"
 #include "viscache/cache/paraboloid.h"
@@ -157,12 +158,44 @@ bool PathExtender::confirm(const Pick& pick, const Snap& snap, Vec3 x, Vec3 dir,
     return true;
 }
 
+PathExtender::Resolution PathExtender::resolveCached(const Pick& pick, const Snap& s, Vec3 x,
+                                                     Vec3 dir, CachedHit* hit) const {
+    if (s.state == Snap::kEscaped && pointsFree(m_cache, pick.record, s.pointChecks, s.points))
+        return Resolution::kEscaped;
+    if (s.state == Snap::kCheck && confirm(pick, s, x, dir, hit)) return Resolution::kHit;
+    return Resolution::kNeedsExact;
+}
+
 bool PathExtender::resolve(const Pick& pick, const Snap& s, Vec3 x, Vec3 n, Vec3 dir,
                            CachedHit* hit) const {
-    if (s.state == Snap::kEscaped && pointsFree(m_cache, pick.record, s.pointChecks, s.points))
-        return false;
-    if (s.state == Snap::kCheck && confirm(pick, s, x, dir, hit)) return true;
+    switch (resolveCached(pick, s, x, dir, hit)) {
+        case Resolution::kEscaped: return false;
+        case Resolution::kHit: return true;
+        case Resolution::kNeedsExact: break;
+    }
     return exact(x, n, dir, hit);
+}
+
+void PathExtender::exactBatch(const Query* queries, const uint32_t* which, size_t count,
+                              CachedHit* hits, bool* found) const {
+    Ray rays[kSnapGroup];
+    SurfaceHit surfaces[kSnapGroup];
+    bool hit[kSnapGroup];
+    for (size_t begin = 0; begin < count; begin += kSnapGroup) {
+        const size_t n = std::min(kSnapGroup, count - begin);
+        for (size_t j = 0; j < n; ++j) {
+            const Query& q = queries[which[begin + j]];
+            rays[j] = Ray{m_accel.offsetOrigin(q.x, q.n, q.dir), q.dir};
+        }
+        m_accel.intersectStream(rays, n, surfaces, hit, false);
+        for (size_t j = 0; j < n; ++j) {
+            const uint32_t i = which[begin + j];
+            found[i] = hit[j];
+            if (!hit[j]) continue;
+            hits[i].surface = surfaces[j];
+            hits[i].record = kInvalidId;
+        }
+    }
 }
 
 bool PathExtender::snap(const Pick& pick, Vec3 x, Vec3 n, Vec3 dir, CachedHit* hit) const {
@@ -285,9 +318,12 @@ void PathExtender::snapBatch(const Query* queries, size_t count, CachedHit* hits
     // then their texels. Each prefetch sits in a loop of its own: a prefetch that misses the
     // TLB holds its place in the reorder buffer until the page walk ends, and with a pick's
     // arithmetic between two of them only one or two walks would overlap.
+    // The queries that the cache cannot answer are traced together at the end, as a stream.
     Candidate candidates[kSnapGroup];
     Pick picks[kSnapGroup];
     Snap snaps[kSnapGroup];
+    static thread_local std::vector<uint32_t> needExact;
+    needExact.clear();
     for (size_t begin = 0; begin < count; begin += kSnapGroup) {
         const size_t n = std::min(kSnapGroup, count - begin);
         chooseBatch(queries + begin, n, candidates);
@@ -299,10 +335,10 @@ void PathExtender::snapBatch(const Query* queries, size_t count, CachedHit* hits
                 __builtin_prefetch(&m_cache.texels(picks[i].record)[picks[i].texel]);
         if (paper) {
             for (size_t i = 0; i < n; ++i) {
-                const Query& q = queries[begin + i];
-                found[begin + i] = picks[i].record == kInvalidId || picks[i].texel < 0
-                                       ? exact(q.x, q.n, q.dir, &hits[begin + i])
-                                       : snapPaper(picks[i], q.dir, &hits[begin + i]);
+                if (picks[i].record == kInvalidId || picks[i].texel < 0)
+                    needExact.push_back(uint32_t(begin + i));
+                else
+                    found[begin + i] = snapPaper(picks[i], queries[begin + i].dir, &hits[begin + i]);
             }
             continue;
         }
@@ -323,9 +359,14 @@ void PathExtender::snapBatch(const Query* queries, size_t count, CachedHit* hits
         }
         for (size_t i = 0; i < n; ++i) {
             const Query& q = queries[begin + i];
-            found[begin + i] = resolve(picks[i], snaps[i], q.x, q.n, q.dir, &hits[begin + i]);
+            switch (resolveCached(picks[i], snaps[i], q.x, q.dir, &hits[begin + i])) {
+                case Resolution::kEscaped: found[begin + i] = false; break;
+                case Resolution::kHit: found[begin + i] = true; break;
+                case Resolution::kNeedsExact: needExact.push_back(uint32_t(begin + i)); break;
+            }
         }
     }
+    exactBatch(queries, needExact.data(), needExact.size(), hits, found);
 }
 
 }  // namespace viscache

@@ -141,10 +141,18 @@ private:
     /// The surface point that the picked record's texel with centre direction texelDir saw
     /// at stored distance t.
     Vec3 texelPoint(const Pick& pick, Vec3 texelDir, float t) const;
-    /// kSnap's answer from a plane snap: an escape the map confirms, a confirmed vertex, or
-    /// else an exact ray (snap and snapBatch alike).
+    /// What the cache alone makes of a plane snap (kSnap): an escape the map confirms, a
+    /// confirmed vertex, or neither, which leaves the query to an exact ray.
+    enum class Resolution { kEscaped, kHit, kNeedsExact };
+    Resolution resolveCached(const Pick& pick, const Snap& snap, Vec3 x, Vec3 dir,
+                             CachedHit* hit) const;
+    /// kSnap's answer from a plane snap: resolveCached, else the exact ray.
     bool resolve(const Pick& pick, const Snap& snap, Vec3 x, Vec3 n, Vec3 dir,
                  CachedHit* hit) const;
+    /// The exact rays of the queries `which` (indices into queries, hits and found) of a
+    /// snap batch, traced as one stream.
+    void exactBatch(const Query* queries, const uint32_t* which, size_t count, CachedHit* hits,
+                    bool* found) const;
     /// kSnap for one query.
     bool snap(const Pick& pick, Vec3 x, Vec3 n, Vec3 dir, CachedHit* hit) const;
     bool march(uint32_t record, Vec3 x, Vec3 dir, CachedHit* hit) const;
