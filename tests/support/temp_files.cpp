@@ -7,6 +7,8 @@
 
 #include <fstream>
 #include <stdexcept>
+#include <system_error>
+#include <vector>
 
 #include "viscache/render/film.h"
 
@@ -14,11 +16,39 @@ namespace viscache::test {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+/// Removes the directories that freshTempDir made once the process's tests have run, unless
+/// one failed (then they stay for a look). Every run of the suite otherwise left 25 MB
+/// behind in the temp folder, one set per CTest process.
+class TempDirCleanup : public testing::Environment {
+public:
+    void add(const fs::path& dir) { m_dirs.push_back(dir); }
+    void TearDown() override {
+        if (!testing::UnitTest::GetInstance()->Passed()) return;
+        std::error_code ignored;
+        for (const fs::path& dir : m_dirs) fs::remove_all(dir, ignored);
+    }
+
+private:
+    std::vector<fs::path> m_dirs;
+};
+
+TempDirCleanup& tempDirCleanup() {
+    // GoogleTest owns and deletes the environment.
+    static TempDirCleanup* cleanup = static_cast<TempDirCleanup*>(
+        testing::AddGlobalTestEnvironment(new TempDirCleanup));
+    return *cleanup;
+}
+
+}  // namespace
+
 fs::path freshTempDir(const std::string& name) {
     fs::path dir = fs::path(testing::TempDir()) /
                    ("viscache_" + name + "_" + std::to_string(::getpid()));
     fs::remove_all(dir);
     fs::create_directories(dir);
+    tempDirCleanup().add(dir);
     return dir;
 }
 

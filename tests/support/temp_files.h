@@ -13,8 +13,8 @@
 namespace viscache::test {
 
 /// A new, empty directory `viscache_<name>_<pid>` under GoogleTest's temp folder (emptied if
-/// an earlier run left it behind). The pid keeps parallel CTest processes apart; `name`
-/// keeps tests of one process apart.
+/// an earlier run left it behind), removed when the process's tests have all passed. The pid
+/// keeps parallel CTest processes apart; `name` keeps tests of one process apart.
 std::filesystem::path freshTempDir(const std::string& name);
 
 /// freshTempDir named after the running test (`<suite>_<test>`), for fixtures.
