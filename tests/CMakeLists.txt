@@ -51,6 +51,7 @@ add_executable(viscache_tests
     cache/path_extension_test.cpp
     # render
     render/path_tracer_test.cpp
+    render/visibility_test.cpp
     render/progressive_test.cpp
     render/film_test.cpp
     render/uv_footprint_test.cpp

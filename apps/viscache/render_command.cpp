@@ -51,6 +51,7 @@ struct RenderOptions {
     std::string lookup = "snap";
     std::string cacheShadowRays = "unchecked";
     int checkedBounces = 1;
+    float gapScale = CacheBackendSettings{}.gapScale;
     int refineSteps = -1;
     std::string cacheFile, saveCache;
     std::string cameraPath;
@@ -133,6 +134,7 @@ IntegratorSettings integratorSettings(const RenderOptions& o, IntegratorKind kin
     is.backend.lookup = parseLookup(o.lookup);
     is.backend.shadows = *parseCachedShadows(o.cacheShadowRays);  // checked by CLI11
     is.backend.checkedBounces = o.checkedBounces;
+    is.backend.gapScale = o.gapScale;
     is.refineSteps = o.refineSteps;
     is.ir = irSettings(o.ir, path, sampler, o.cache.mapResolution, o.refineSteps);
     return is;
@@ -432,6 +434,12 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
                     "checked bounces (checked snaps' vertices lie on the true surface and trace "
                     "exact shadow rays), every cached bounce's (on), or none (off)")
         ->check(CLI::IsMember({"unchecked", "on", "off"}))
+        ->capture_default_str();
+    cmd->add_option("--gap-scale", o->gapScale,
+                    "cache-path: a vertex reached by a segment shorter than this times the "
+                    "cache's record spacing lies in a gap too narrow for the cache: its "
+                    "extension and light samples are exact rays (0: never)")
+        ->check(CLI::Range(0.0f, 1000.0f))
         ->capture_default_str();
     cmd->add_option("--refine-steps", o->refineSteps,
                     "cache-path: refinement steps between passes (default: a tenth of the time for "

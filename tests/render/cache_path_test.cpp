@@ -13,7 +13,9 @@
 #include "viscache/render/cache_path_tracer.h"
 #include "viscache/render/path_tracer.h"
 #include "viscache/scene/default_scenes.h"
+#include "viscache/util/frame.h"
 #include "viscache/util/rng.h"
+#include "viscache/util/sampling.h"
 
 namespace viscache {
 namespace {
@@ -275,6 +277,87 @@ TEST(CachePath, UncheckedCachedShadowsLeaveCheckedVerticesToExactRays) {
     run(CachedShadows::kNone, LookupMode::kSnap, &asked, &firstExact);
     EXPECT_EQ(asked, 0u);
     EXPECT_TRUE(firstExact);
+}
+
+// CacheBackendSettings::gapScale: a vertex on its true surface that a segment shorter than
+// the records' spacing reached (between a mattress and its sheet, say) extends and tests its
+// light samples with exact rays; the same vertex reached from afar asks the cache. Vertices
+// that a paper snap placed are marked approximate (their arrival says nothing of a gap);
+// a checked snap's are not.
+TEST(CachePath, VerticesInNarrowGapsAreLeftToExactRays) {
+    CornellWithCache c;
+    const float spacing = c.cache.scale();
+    ASSERT_GT(spacing, 0.0f);
+    std::vector<ExtensionQuery> extensions;
+    std::vector<ShadowQuery> shadows;
+    Rng rng(12);
+    for (int y = 0; y < c.camera.height(); ++y)
+        for (int x = 0; x < c.camera.width(); ++x) {
+            SurfaceHit hit;
+            if (!c.accel.intersect(c.camera.generateRay(x + 0.5f, y + 0.5f), &hit)) continue;
+            const Vec3 ng = faceForward(hit.ng, -c.camera.generateRay(x + 0.5f, y + 0.5f).dir);
+            const Vec3 dir = Frame::fromNormal(ng).toWorld(sampleCosineHemisphere(rng.next2D()));
+            extensions.push_back({hit.p, ng, dir, 1, false, rng.independentFloat()});
+            auto ls = c.scene.lights[0]->sampleLi(hit.p, rng.next2D());
+            if (ls && dot(ls->wi, ng) > 0)
+                shadows.push_back({hit.p, ng, ls->wi, 1, ls->distance, rng.independentFloat(), 0});
+        }
+    ASSERT_GT(extensions.size(), 500u);
+    ASSERT_GT(shadows.size(), 200u);
+    const ExactVisibility exact(c.accel);
+    std::vector<SurfaceHit> truth(extensions.size());
+    std::unique_ptr<bool[]> truthFound(new bool[extensions.size()]);
+    exact.nextVertices(extensions.data(), extensions.size(), truth.data(), truthFound.get());
+    std::vector<float> truthVisible(shadows.size());
+    exact.lightVisibilities(shadows.data(), shadows.size(), truthVisible.data());
+
+    for (const float arrival : {0.5f * spacing, 2.0f * spacing}) {
+        const bool inGap = arrival < spacing;
+        for (ExtensionQuery& q : extensions) q.arrival = arrival;
+        for (ShadowQuery& q : shadows) q.arrival = arrival;
+        CacheBackendSettings settings;
+        settings.fromBounce = 1;
+        settings.shadows = CachedShadows::kAll;
+        CacheBackend backend(c.accel, c.cache, *c.grid, settings);
+        std::vector<SurfaceHit> hits(extensions.size());
+        std::unique_ptr<bool[]> found(new bool[extensions.size()]);
+        backend.nextVertices(extensions.data(), extensions.size(), hits.data(), found.get());
+        std::vector<float> visible(shadows.size());
+        backend.lightVisibilities(shadows.data(), shadows.size(), visible.data());
+        const LookupStats stats = backend.lookupStats();
+        EXPECT_EQ(stats.extensions, inGap ? 0u : extensions.size()) << "arrival " << arrival;
+        EXPECT_EQ(stats.lightSamples, inGap ? 0u : shadows.size()) << "arrival " << arrival;
+        if (!inGap) continue;
+        for (size_t i = 0; i < extensions.size(); ++i) {
+            ASSERT_EQ(found[i], truthFound[i]) << i;
+            if (found[i]) {
+                EXPECT_EQ(hits[i].p, truth[i].p) << i;
+            }
+        }
+        for (size_t i = 0; i < shadows.size(); ++i) EXPECT_EQ(visible[i], truthVisible[i]) << i;
+    }
+
+    // Bounce 1 checked, bounce 2 the paper's snap: only the second kind is approximate.
+    for (ExtensionQuery& q : extensions) q.arrival = kInfinity;
+    CacheBackendSettings settings;
+    settings.fromBounce = 1;
+    CacheBackend backend(c.accel, c.cache, *c.grid, settings);
+    for (const int bounce : {1, 2}) {
+        for (ExtensionQuery& q : extensions) q.bounce = bounce;
+        std::vector<SurfaceHit> hits(extensions.size());
+        std::unique_ptr<bool[]> found(new bool[extensions.size()]);
+        backend.nextVertices(extensions.data(), extensions.size(), hits.data(), found.get());
+        size_t approximate = 0, answered = 0;
+        for (size_t i = 0; i < extensions.size(); ++i) {
+            answered += found[i];
+            approximate += found[i] && hits[i].approximate;
+        }
+        if (bounce == 1) {
+            EXPECT_EQ(approximate, 0u);
+        } else {
+            EXPECT_GT(approximate, answered / 2);
+        }
+    }
 }
 
 }  // namespace

@@ -135,6 +135,8 @@ void EmbreeScene::fillHit(uint32_t meshId, uint32_t primId, Vec2 bary, float t,
     hit->primId = primId;
     hit->materialId = mesh.materialId;
     hit->lightId = mesh.lightId;
+    // Every field: integrators reuse their hit arrays, which may hold a cache's vertex.
+    hit->approximate = false;
 }
 
 void EmbreeScene::prefetchAttributes(uint32_t meshId, uint32_t primId) const {

@@ -23,6 +23,9 @@ struct SurfaceHit {
     uint32_t primId = kInvalidId;      ///< triangle index within the mesh
     uint32_t materialId = kInvalidId;  ///< Scene::materials index (kInvalidId: none)
     uint32_t lightId = kInvalidId;     ///< Scene::lights index if the mesh emits
+    /// Placed by a cache from what a record saw, not where an exact ray finds it: off the
+    /// true surface by up to the cache's parallax.
+    bool approximate = false;
 };
 
 /// One Embree 3 scene holding every mesh of a Scene as native triangles (the fast kernels).

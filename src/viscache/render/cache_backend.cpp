@@ -24,9 +24,15 @@ CacheBackend::CacheBackend(const EmbreeScene& accel, VisibilityCache& cache, con
         if (scene.meshes[m].lightId < m_lightMesh.size()) m_lightMesh[scene.meshes[m].lightId] = m;
 }
 
-bool CacheBackend::cached(int bounce, bool specular, Vec3 ng) const {
-    // The camera ray, the first bounces and specular directions keep the exact geometry.
-    return bounce >= m_settings.fromBounce && !specular && lengthSquared(ng) > 0.0f;
+bool CacheBackend::cached(const ExtensionQuery& q) const {
+    // The camera ray, the first bounces, specular directions and vertices in narrow gaps keep
+    // the exact geometry.
+    return q.bounce >= m_settings.fromBounce && !q.specular && lengthSquared(q.ng) > 0.0f &&
+           !inGap(q.arrival);
+}
+
+bool CacheBackend::inGap(float arrival) const {
+    return arrival < m_settings.gapScale * m_cache.scale();
 }
 
 CacheBackend::~CacheBackend() { flushUtility(); }
@@ -46,95 +52,97 @@ void CacheBackend::flushUtility() {
             }
 }
 
-void CacheBackend::toSurfaceHit(Vec3 from, int bounce, const CachedHit& c, float* tally,
-                                SurfaceHit* hit) const {
+void CacheBackend::toSurfaceHit(Vec3 from, int bounce, const CachedHit& c, bool checked,
+                                float* tally, SurfaceHit* hit) const {
     if (c.record != kInvalidId) tally[c.record] += 1.0f / float(bounce);  // SPEC 5
     *hit = c.surface;
     hit->t = distance(from, c.surface.p);
+    // A checked snap's vertex is where the exact ray finds it, as is an exact fallback's.
+    hit->approximate = c.record != kInvalidId && !checked;
 }
 
-bool CacheBackend::nextVertex(Vec3 p, Vec3 ng, Vec3 dir, int bounce, bool specular, float u,
-                              SurfaceHit* hit) const {
-    if (!cached(bounce, specular, ng))
-        return m_exact.nextVertex(p, ng, dir, bounce, specular, u, hit);
+bool CacheBackend::nextVertex(const ExtensionQuery& q, SurfaceHit* hit) const {
+    if (!cached(q)) return m_exact.nextVertex(q, hit);
     CachedHit c;
-    if (!m_extender.extend(p, ng, dir, u, m_settings.lookup, &c)) return false;
-    toSurfaceHit(p, bounce, c, tally(), hit);
+    if (!m_extender.extend(q.p, q.ng, q.dir, q.u, m_settings.lookup, &c)) return false;
+    toSurfaceHit(q.p, q.bounce, c, m_settings.lookup == LookupMode::kSnap, tally(), hit);
     return true;
 }
 
-void CacheBackend::exactExtensions(const ExtensionQuery* queries, size_t count, SurfaceHit* hits,
+void CacheBackend::exactExtensions(const ExtensionQuery* queries, size_t count,
+                                   const std::vector<uint32_t>& exact, SurfaceHit* hits,
                                    bool* found) const {
+    if (exact.empty()) return;
+    // A round of camera rays is all exact: it goes as it is, a coherent stream.
+    if (exact.size() == count) return m_exact.nextVertices(queries, count, hits, found);
     static thread_local std::vector<ExtensionQuery> exactQueries;
     static thread_local std::vector<SurfaceHit> exactHits;
-    static thread_local std::vector<uint32_t> where;
     static thread_local FlagArray exactFound;
     exactQueries.clear();
-    where.clear();
-    for (size_t i = 0; i < count; ++i)
-        if (!cached(queries[i].bounce, queries[i].specular, queries[i].ng)) {
-            exactQueries.push_back(queries[i]);
-            where.push_back(uint32_t(i));
-        }
-    if (exactQueries.empty()) return;
+    for (const uint32_t i : exact) exactQueries.push_back(queries[i]);
     exactHits.resize(exactQueries.size());
     bool* hit = exactFound.atLeast(exactQueries.size());
     m_exact.nextVertices(exactQueries.data(), exactQueries.size(), exactHits.data(), hit);
-    for (size_t j = 0; j < where.size(); ++j) {
-        found[where[j]] = hit[j];
-        if (hit[j]) hits[where[j]] = exactHits[j];
+    for (size_t j = 0; j < exact.size(); ++j) {
+        found[exact[j]] = hit[j];
+        if (hit[j]) hits[exact[j]] = exactHits[j];
+    }
+}
+
+void CacheBackend::snapExtensions(const ExtensionQuery* queries, const std::vector<uint32_t>& which,
+                                  bool paper, SurfaceHit* hits, bool* found) const {
+    if (which.empty()) return;
+    static thread_local std::vector<PathExtender::Query> batch;
+    static thread_local std::vector<CachedHit> cachedHits;
+    static thread_local FlagArray cachedFlags;
+    batch.clear();
+    for (const uint32_t i : which) {
+        const ExtensionQuery& q = queries[i];
+        batch.push_back({q.p, q.ng, q.dir, q.u});
+    }
+    cachedHits.resize(batch.size());
+    bool* cachedFound = cachedFlags.atLeast(batch.size());
+    const auto start = std::chrono::steady_clock::now();
+    m_extender.snapBatch(batch.data(), batch.size(), cachedHits.data(), cachedFound, paper);
+    float* credit = tally();
+    uint64_t exactAnswers = 0;
+    for (size_t j = 0; j < batch.size(); ++j) {
+        const uint32_t i = which[j];
+        found[i] = cachedFound[j];
+        exactAnswers += found[i] && cachedHits[j].record == kInvalidId;
+        if (found[i])
+            toSurfaceHit(queries[i].p, queries[i].bounce, cachedHits[j], !paper, credit, &hits[i]);
+    }
+    LookupStats& stats = m_stats.local();
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    stats.extensions += batch.size();
+    stats.extensionsExact += exactAnswers;
+    stats.extensionSeconds += seconds;
+    if (!paper) {
+        stats.checkedExtensions += batch.size();
+        stats.checkedSeconds += seconds;
     }
 }
 
 void CacheBackend::nextVertices(const ExtensionQuery* queries, size_t count, SurfaceHit* hits,
                                 bool* found) const {
-    const bool paperOnly = m_settings.lookup == LookupMode::kSnapPaper;
-    if (m_settings.lookup != LookupMode::kSnap && !paperOnly)
+    if (m_settings.lookup != LookupMode::kSnap && m_settings.lookup != LookupMode::kSnapPaper)
         return VisibilityBackend::nextVertices(queries, count, hits, found);
-    // Exact ones as one stream; the cached ones gathered into snap batches, checked snaps and the
-    // paper's apart. The scratch arrays live on the thread: this runs once per bounce of
-    // every tile.
-    exactExtensions(queries, count, hits, found);
-    static thread_local std::vector<PathExtender::Query> batch;
-    static thread_local std::vector<uint32_t> where;
-    static thread_local std::vector<CachedHit> cachedHits;
-    static thread_local FlagArray cachedFlags;
-    for (int kind = 0; kind < 2; ++kind) {
-        const bool paper = kind == 1;
-        batch.clear();
-        where.clear();
-        for (size_t i = 0; i < count; ++i) {
-            const ExtensionQuery& q = queries[i];
-            if (!cached(q.bounce, q.specular, q.ng)) continue;
-            if (checkedBounce(q.bounce) == paper) continue;
-            batch.push_back({q.p, q.ng, q.dir, q.u});
-            where.push_back(uint32_t(i));
-        }
-        if (batch.empty()) continue;
-        cachedHits.resize(batch.size());
-        bool* cachedFound = cachedFlags.atLeast(batch.size());
-        const auto start = std::chrono::steady_clock::now();
-        m_extender.snapBatch(batch.data(), batch.size(), cachedHits.data(), cachedFound, paper);
-        float* credit = tally();
-        uint64_t exactAnswers = 0;
-        for (size_t j = 0; j < batch.size(); ++j) {
-            const uint32_t i = where[j];
-            found[i] = cachedFound[j];
-            exactAnswers += found[i] && cachedHits[j].record == kInvalidId;
-            if (found[i])
-                toSurfaceHit(queries[i].p, queries[i].bounce, cachedHits[j], credit, &hits[i]);
-        }
-        LookupStats& stats = m_stats.local();
-        const double seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        stats.extensions += batch.size();
-        stats.extensionsExact += exactAnswers;
-        stats.extensionSeconds += seconds;
-        if (!paper) {
-            stats.checkedExtensions += batch.size();
-            stats.checkedSeconds += seconds;
-        }
+    // Each query goes one way, decided once: exact ones as one stream, the cached ones into
+    // snap batches, checked snaps and the paper's apart. The scratch arrays live on the
+    // thread: this runs once per bounce of every tile.
+    static thread_local std::vector<uint32_t> exact, checked, paper;
+    exact.clear();
+    checked.clear();
+    paper.clear();
+    for (size_t i = 0; i < count; ++i) {
+        const ExtensionQuery& q = queries[i];
+        (!cached(q) ? exact : checkedBounce(q.bounce) ? checked : paper).push_back(uint32_t(i));
     }
+    exactExtensions(queries, count, exact, hits, found);
+    snapExtensions(queries, checked, false, hits, found);
+    snapExtensions(queries, paper, true, hits, found);
 }
 
 std::optional<CachedShadows> parseCachedShadows(const std::string& name) {
@@ -149,12 +157,14 @@ bool CacheBackend::checkedBounce(int bounce) const {
            bounce < m_settings.fromBounce + m_settings.checkedBounces;
 }
 
-bool CacheBackend::cachedShadow(int bounce) const {
-    if (m_settings.lookup == LookupMode::kOracle || bounce < m_settings.fromBounce) return false;
+bool CacheBackend::cachedShadow(const ShadowQuery& q) const {
+    if (m_settings.lookup == LookupMode::kOracle || q.bounce < m_settings.fromBounce ||
+        inGap(q.arrival))
+        return false;
     switch (m_settings.shadows) {
         case CachedShadows::kNone: return false;
         case CachedShadows::kAll: return true;
-        case CachedShadows::kUnchecked: return !checkedBounce(bounce);
+        case CachedShadows::kUnchecked: return !checkedBounce(q.bounce);
     }
     return false;
 }
@@ -190,28 +200,50 @@ float CacheBackend::answerShadow(const ShadowQuery& q, const ShadowLookup& l, bo
 }
 
 float CacheBackend::lightVisibility(const ShadowQuery& q) const {
-    if (!cachedShadow(q.bounce)) return m_exact.lightVisibility(q);
+    if (!cachedShadow(q)) return m_exact.lightVisibility(q);
     uint32_t slot = kInvalidId, serial = 0;
     if (!m_grid.pick(q.p, q.ng, q.wi, q.u, &slot, &serial)) slot = kInvalidId;
     bool exact;
     return answerShadow(q, prepareShadow(q, slot, serial), &exact);
 }
 
+void CacheBackend::exactLightVisibilities(const ShadowQuery* queries, size_t count,
+                                          const std::vector<uint32_t>& cachedQueries,
+                                          float* visibility) const {
+    // Most batches are all exact (bounce 0, the checked bounce): those go as they are.
+    if (cachedQueries.empty()) return m_exact.lightVisibilities(queries, count, visibility);
+    if (cachedQueries.size() == count) return;
+    static thread_local std::vector<ShadowQuery> exactQueries;
+    static thread_local std::vector<uint32_t> where;
+    static thread_local std::vector<float> exactVisibility;
+    exactQueries.clear();
+    where.clear();
+    // The queries not in cachedQueries (ascending), in order.
+    for (size_t i = 0, c = 0; i < count; ++i) {
+        if (c < cachedQueries.size() && cachedQueries[c] == i) {
+            ++c;
+            continue;
+        }
+        exactQueries.push_back(queries[i]);
+        where.push_back(uint32_t(i));
+    }
+    exactVisibility.resize(exactQueries.size());
+    m_exact.lightVisibilities(exactQueries.data(), exactQueries.size(), exactVisibility.data());
+    for (size_t j = 0; j < where.size(); ++j) visibility[where[j]] = exactVisibility[j];
+}
+
 void CacheBackend::lightVisibilities(const ShadowQuery* queries, size_t count,
                                      float* visibility) const {
-    // Exact ones at once; the cached ones in passes over groups, as snapping does (see
+    // Exact ones as one stream; the cached ones in passes over groups, as snapping does (see
     // PathExtender::snapBatch): pick the tests' records from their grid cells (in lanes,
     // pickBatch requests the cells) and request them, then locate the records' texels, then
     // request those, then answer. Prefetches run in loops of their own so that their page
     // walks overlap. The results equal lightVisibility's one by one.
     static thread_local std::vector<uint32_t> cachedQueries;
     cachedQueries.clear();
-    for (size_t i = 0; i < count; ++i) {
-        if (cachedShadow(queries[i].bounce))
-            cachedQueries.push_back(uint32_t(i));
-        else
-            visibility[i] = m_exact.lightVisibility(queries[i]);
-    }
+    for (size_t i = 0; i < count; ++i)
+        if (cachedShadow(queries[i])) cachedQueries.push_back(uint32_t(i));
+    exactLightVisibilities(queries, count, cachedQueries, visibility);
     if (cachedQueries.empty()) return;
     const auto start = std::chrono::steady_clock::now();
     constexpr size_t kBatch = 64;

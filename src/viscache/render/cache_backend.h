@@ -46,6 +46,11 @@ struct CacheBackendSettings {
     /// where checking all ran at 0.7-0.9x.
     int checkedBounces = 1;
     CachedShadows shadows = CachedShadows::kUnchecked;  ///< light samples through the cache
+    /// A vertex that a segment shorter than gapScale x the cache's scale s reached (SPEC 4:
+    /// the records' typical spacing) lies in a gap narrower than the records resolve, such
+    /// as between a mattress and the sheet over it: its extension and light samples are
+    /// exact rays. 0: every vertex of a cached bounce asks the cache.
+    float gapScale = 1.0f;
 };
 
 /// What a render's cached lookups cost, measured inside it (`render --stats`: lookup_ns):
@@ -79,8 +84,7 @@ public:
     /// rendering and before the cache changes or its utility is read.
     void flushUtility();
 
-    bool nextVertex(Vec3 p, Vec3 ng, Vec3 dir, int bounce, bool specular, float u,
-                    SurfaceHit* hit) const override;
+    bool nextVertex(const ExtensionQuery& q, SurfaceHit* hit) const override;
     /// From cached vertices: one of the 3 records with the highest w, picked with
     /// probability proportional to w among those whose map captures the light's direction,
     /// answers (an unbiased estimate of their w-weighted mean, at a third of the lookups).
@@ -96,13 +100,24 @@ public:
     LookupStats lookupStats() const;
 
 private:
-    bool cached(int bounce, bool specular, Vec3 ng) const;  // extension through the cache?
-    bool cachedShadow(int bounce) const;                    // light sample through the cache?
+    bool cached(const ExtensionQuery& q) const;      // extension through the cache?
+    bool cachedShadow(const ShadowQuery& q) const;   // light sample through the cache?
+    bool inGap(float arrival) const;                 // see CacheBackendSettings::gapScale
     /// A cached bounce whose extensions are checked snaps (kSnap's first checkedBounces).
     bool checkedBounce(int bounce) const;
-    /// The batch's extensions that the cache does not answer, by exact rays as one stream.
-    void exactExtensions(const ExtensionQuery* queries, size_t count, SurfaceHit* hits,
+    /// The batch's light samples that are not in `cachedQueries` (ascending indices), by
+    /// exact shadow rays as one stream.
+    void exactLightVisibilities(const ShadowQuery* queries, size_t count,
+                                const std::vector<uint32_t>& cachedQueries,
+                                float* visibility) const;
+    /// The batch's extensions `exact` (indices, ascending), by exact rays as one stream.
+    void exactExtensions(const ExtensionQuery* queries, size_t count,
+                         const std::vector<uint32_t>& exact, SurfaceHit* hits,
                          bool* found) const;
+    /// The batch's extensions `which` as one snap batch (the paper's snaps or checked ones),
+    /// with their utility credits and lookup statistics.
+    void snapExtensions(const ExtensionQuery* queries, const std::vector<uint32_t>& which,
+                        bool paper, SurfaceHit* hits, bool* found) const;
     /// A cached light sample's lookup before its answer: the record it asks (the grid's
     /// pick, kInvalidId for none or a slot reused since the grid copied it), the point it
     /// tests (distant lights stand far away), and what of the record's map it will read.
@@ -130,9 +145,9 @@ private:
     }
     /// This thread's utility tally, one entry per cache slot.
     float* tally() const;
-    /// The integrator's view of a cached vertex reached from `from`; credits the record in
-    /// `tally`.
-    void toSurfaceHit(Vec3 from, int bounce, const CachedHit& c, float* tally,
+    /// The integrator's view of a cached vertex reached from `from` (by a checked snap or
+    /// not); credits the record in `tally`.
+    void toSurfaceHit(Vec3 from, int bounce, const CachedHit& c, bool checked, float* tally,
                       SurfaceHit* hit) const;
 
     const EmbreeScene& m_accel;

@@ -34,6 +34,7 @@ struct PathState {
     bool specularBounce = true;  // the camera ray counts as "specular": emission taken fully
     float bsdfPdf = 0.0f;        // solid-angle pdf of the direction that produced `dir`
     float etaScale = 1.0f;
+    float arrival = kInfinity;  // ExtensionQuery::arrival of prevP
     int depth = 0;
     int surfacePasses = 0;
     // The camera sample's raster position: the first hit's ray differentials come from its
@@ -70,6 +71,10 @@ BatchScratch& batchScratch() {
     static thread_local BatchScratch scratch;
     return scratch;
 }
+
+/// ExtensionQuery::arrival of the vertex `hit`: a vertex that a cache placed off its surface
+/// says nothing about the gap it is in.
+float arrivalAt(const SurfaceHit& hit) { return hit.approximate ? kInfinity : hit.t; }
 
 }  // namespace
 
@@ -131,7 +136,8 @@ void PathTracer::radianceBatch(const Ray* startRays, const Vec2* raster, size_t 
                              s.dir,
                              s.depth,
                              s.specularBounce && s.depth > 0,
-                             rngs[active[k]].independentFloat()};
+                             rngs[active[k]].independentFloat(),
+                             s.arrival};
         }
         m_backend->nextVertices(extensions.data(), active.size(), hits.data(), found);
 
@@ -173,6 +179,7 @@ void PathTracer::radianceBatch(const Ray* startRays, const Vec2* raster, size_t 
                 if (++s.surfacePasses > 64) continue;
                 s.prevP = hit.p;
                 s.prevNg = faceForward(hit.ng, s.dir);
+                s.arrival = arrivalAt(hit);
                 keep();
                 continue;
             }
@@ -221,7 +228,8 @@ void PathTracer::radianceBatch(const Ray* startRays, const Vec2* raster, size_t 
                                                     s.depth,
                                                     ls->distance,
                                                     rng.independentFloat(),
-                                                    uint32_t(lightIndex)};
+                                                    uint32_t(lightIndex),
+                                                    arrivalAt(hit)};
                             shadowContribution[shadowCount] =
                                 s.beta * f * ls->Li * (w / (ls->pdf * lightPmf));
                             shadowOwner[shadowCount++] = index;
@@ -243,6 +251,7 @@ void PathTracer::radianceBatch(const Ray* startRays, const Vec2* raster, size_t 
             if (bs->eta != 1.0f) s.etaScale *= sqr(bs->eta);
             s.prevP = hit.p;
             s.prevNg = ng;
+            s.arrival = arrivalAt(hit);
             s.dir = wi;
             ++s.depth;
 

@@ -6,10 +6,7 @@ namespace viscache {
 
 void VisibilityBackend::nextVertices(const ExtensionQuery* queries, size_t count, SurfaceHit* hits,
                                      bool* found) const {
-    for (size_t i = 0; i < count; ++i) {
-        const ExtensionQuery& q = queries[i];
-        found[i] = nextVertex(q.p, q.ng, q.dir, q.bounce, q.specular, q.u, &hits[i]);
-    }
+    for (size_t i = 0; i < count; ++i) found[i] = nextVertex(queries[i], &hits[i]);
 }
 
 void VisibilityBackend::lightVisibilities(const ShadowQuery* queries, size_t count,
@@ -17,9 +14,8 @@ void VisibilityBackend::lightVisibilities(const ShadowQuery* queries, size_t cou
     for (size_t i = 0; i < count; ++i) visibility[i] = lightVisibility(queries[i]);
 }
 
-bool ExactVisibility::nextVertex(Vec3 p, Vec3 ng, Vec3 dir, int, bool, float,
-                                 SurfaceHit* hit) const {
-    return m_accel.intersect(Ray{m_accel.offsetOrigin(p, ng, dir), dir}, hit);
+bool ExactVisibility::nextVertex(const ExtensionQuery& q, SurfaceHit* hit) const {
+    return m_accel.intersect(Ray{m_accel.offsetOrigin(q.p, q.ng, q.dir), q.dir}, hit);
 }
 
 void ExactVisibility::nextVertices(const ExtensionQuery* queries, size_t count, SurfaceHit* hits,
@@ -37,6 +33,22 @@ void ExactVisibility::nextVertices(const ExtensionQuery* queries, size_t count, 
             cameraRays &= q.bounce == 0;
         }
         m_accel.intersectStream(rays, n, hits + begin, found + begin, cameraRays);
+    }
+}
+
+void ExactVisibility::lightVisibilities(const ShadowQuery* queries, size_t count,
+                                        float* visibility) const {
+    constexpr size_t kChunk = 256;
+    Ray rays[kChunk];
+    bool blocked[kChunk];
+    for (size_t begin = 0; begin < count; begin += kChunk) {
+        const size_t n = std::min(kChunk, count - begin);
+        for (size_t i = 0; i < n; ++i) {
+            const ShadowQuery& q = queries[begin + i];
+            rays[i] = m_accel.shadowRay(q.p, q.ng, q.wi, q.distance);
+        }
+        m_accel.occludedStream(rays, n, blocked, false);
+        for (size_t i = 0; i < n; ++i) visibility[begin + i] = blocked[i] ? 0.0f : 1.0f;
     }
 }
 

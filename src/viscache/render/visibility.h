@@ -8,12 +8,19 @@
 
 namespace viscache {
 
-/// One path extension of a batch: the arguments of VisibilityBackend::nextVertex.
+/// One path extension: from point p (geometric normal ng facing the side the path leaves
+/// on; zero for the camera) along unit `dir`, after `bounce` bounces (0: the camera ray).
+/// `specular`: the direction was sampled from a delta lobe. `u` in [0,1) drives any random
+/// choice of the backend.
 struct ExtensionQuery {
     Vec3 p, ng, dir;
     int bounce;
     bool specular;
     float u;
+    /// Length of the segment that reached p where p lies on its true surface (kInfinity for
+    /// the camera and for a vertex that a cache placed, SurfaceHit::approximate): a short
+    /// one says that p lies in a gap narrower than a cache can resolve.
+    float arrival = kInfinity;
 };
 
 /// One light sample's visibility test: from p (geometric normal ng on the side the light
@@ -24,18 +31,15 @@ struct ShadowQuery {
     float distance;  ///< to the light sample (kInfinity for distant and infinite lights)
     float u;         ///< in [0,1): drives any random choice of the backend
     uint32_t light = kInvalidId;  ///< Scene::lights index of the sampled light
+    float arrival = kInfinity;    ///< ExtensionQuery::arrival of the vertex p
 };
 
 /// Answers the two geometric queries of a path tracer.
 class VisibilityBackend {
 public:
     virtual ~VisibilityBackend() = default;
-    /// The vertex seen from point p (geometric normal ng facing the side the path leaves on;
-    /// zero for the camera) along unit `dir`, after `bounce` bounces (0: the camera ray).
-    /// `specular`: the direction was sampled from a delta lobe. `u` in [0,1) drives any
-    /// random choice. False when the path escapes.
-    virtual bool nextVertex(Vec3 p, Vec3 ng, Vec3 dir, int bounce, bool specular, float u,
-                            SurfaceHit* hit) const = 0;
+    /// The vertex that the extension q reaches; false when the path escapes.
+    virtual bool nextVertex(const ExtensionQuery& q, SurfaceHit* hit) const = 0;
     /// Visibility in [0, 1] of the light sample of `q` (the answer may be a random
     /// estimate, driven by q.u, whose mean is the visibility).
     virtual float lightVisibility(const ShadowQuery& q) const = 0;
@@ -53,12 +57,14 @@ public:
 class ExactVisibility : public VisibilityBackend {
 public:
     explicit ExactVisibility(const EmbreeScene& accel) : m_accel(accel) {}
-    bool nextVertex(Vec3 p, Vec3 ng, Vec3 dir, int bounce, bool specular, float u,
-                    SurfaceHit* hit) const override;
+    bool nextVertex(const ExtensionQuery& q, SurfaceHit* hit) const override;
     float lightVisibility(const ShadowQuery& q) const override;
     /// The batch's rays as one stream, their hits completed together.
     void nextVertices(const ExtensionQuery* queries, size_t count, SurfaceHit* hits,
                       bool* found) const override;
+    /// The batch's shadow rays as one (incoherent) stream.
+    void lightVisibilities(const ShadowQuery* queries, size_t count,
+                           float* visibility) const override;
 
 private:
     const EmbreeScene& m_accel;
