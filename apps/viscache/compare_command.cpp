@@ -38,6 +38,7 @@ struct CompareOptions {
     std::string outDir = "compare";
     std::string json;
     int maxDepth = -1;
+    int split = 0;  ///< --split N (0: each method's default)
     uint64_t seed = 0;
     std::string integrators = "path,cache-path-b1,cache-path-b2";
     CacheOptions cache;
@@ -146,6 +147,7 @@ int runCompare(const CompareOptions& o) {
     PathTracerSettings pathSettings;
     pathSettings.maxDepth = o.maxDepth >= 0 ? o.maxDepth : setup->scene.maxDepth;
     pathSettings.sampleSpacing = sampleSpacingFor(0);  // equal time: the spp is not known
+    if (o.split > 0) pathSettings.splitCount = o.split;
     const SamplerDesc sampler = samplerFor(setup->scene, o.sampler);
 
     // The methods' caches are all held at once: together they must fit, checked before
@@ -174,6 +176,7 @@ int runCompare(const CompareOptions& o) {
         }
         IntegratorSettings settings = run.method;
         settings.path = pathSettings;
+        if (o.split > 0) settings.cacheSplitCount = o.split;
         settings.ir = irSettings(o.ir, pathSettings, sampler, o.cache.mapResolution, 1);
         settings.ir.visibility = run.method.ir.visibility;
         m.integrator = makeIntegrator(settings, *setup->accel, camera, m.cache.get(), o.seed);
@@ -285,6 +288,11 @@ void addCompareCommand(CLI::App& app, int& exitCode) {
     cmd->add_option("--json", o->json, "Write the report here (default: standard output)");
     cmd->add_option("--max-depth", o->maxDepth, "Maximum bounces (default: the scene's)")
         ->check(CLI::Range(0, 100000));
+    cmd->add_option("--split", o->split,
+                    "Continuations per path for every method (path: from bounce 2, cache-path: "
+                    "from its first unchecked cached bounce; default: 2 for cache-path, 1 for "
+                    "path)")
+        ->check(CLI::Range(1, 64));
     cmd->add_option("--seed", o->seed, "Random seed");
     cmd->add_option("--integrators", o->integrators,
                     "Comma-separated methods: path, cache-path-b1, cache-path-b2 (-paper: the "

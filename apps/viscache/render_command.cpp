@@ -52,6 +52,7 @@ struct RenderOptions {
     std::string cacheShadowRays = "unchecked";
     int checkedBounces = 1;
     float gapScale = CacheBackendSettings{}.gapScale;
+    int split = 0;  ///< --split N (0: each integrator's default)
     int refineSteps = -1;
     std::string cacheFile, saveCache;
     std::string cameraPath;
@@ -127,6 +128,7 @@ IntegratorSettings integratorSettings(const RenderOptions& o, IntegratorKind kin
     PathTracerSettings path;
     path.maxDepth = o.maxDepth >= 0 ? o.maxDepth : scene.maxDepth;
     path.sampleSpacing = sampleSpacingFor(spp);
+    if (o.split > 0) path.splitCount = o.split;
     IntegratorSettings is;
     is.kind = kind;
     is.path = path;
@@ -135,6 +137,7 @@ IntegratorSettings integratorSettings(const RenderOptions& o, IntegratorKind kin
     is.backend.shadows = *parseCachedShadows(o.cacheShadowRays);  // checked by CLI11
     is.backend.checkedBounces = o.checkedBounces;
     is.backend.gapScale = o.gapScale;
+    if (o.split > 0) is.cacheSplitCount = o.split;
     is.refineSteps = o.refineSteps;
     is.ir = irSettings(o.ir, path, sampler, o.cache.mapResolution, o.refineSteps);
     return is;
@@ -222,6 +225,15 @@ double megasamplesPerSecond(const RenderStats& stats, const Film& film) {
 }
 
 /// What --stats writes: the render, its setup and, by integrator, its lookups or phases.
+/// Continuations per path (PathTracerSettings::splitCount); 0 for integrators that trace
+/// no paths of their own (ir).
+int splitCountOf(const Integrator& integrator) {
+    if (const auto* cachePath = dynamic_cast<const CachePathTracer*>(&integrator))
+        return cachePath->splitCount();
+    if (const auto* path = dynamic_cast<const PathTracer*>(&integrator)) return path->splitCount();
+    return 0;
+}
+
 nlohmann::json renderStatsJson(const RenderOptions& o, const MpiJob& job, const SceneSetup& setup,
                                const Integrator& integrator, const Film& film,
                                const JobRenderStats& r, const PreparedCache& cache, int maxDepth,
@@ -246,6 +258,7 @@ nlohmann::json renderStatsJson(const RenderOptions& o, const MpiJob& job, const 
         {"sampler", sampler.name},
         {"lights", scene.lights.size()},
         {"max_depth", maxDepth},
+        {"split", splitCountOf(integrator)},
         {"seed", o.seed},
         {"non_finite_samples", stats.nonFinite},
         {"interrupted", stats.interrupted},
@@ -441,6 +454,11 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
                     "extension and light samples are exact rays (0: never)")
         ->check(CLI::Range(0.0f, 1000.0f))
         ->capture_default_str();
+    cmd->add_option("--split", o->split,
+                    "path and cache-path: each path goes on as N independent continuations from "
+                    "the first bounce cache-path answers unchecked (path: bounce 2) (default: 2 "
+                    "for cache-path, 1 for path)")
+        ->check(CLI::Range(1, 64));
     cmd->add_option("--refine-steps", o->refineSteps,
                     "cache-path: refinement steps between passes (default: a tenth of the time for "
                     "the first 16 passes after the camera moves, then less as it stays); ir with "

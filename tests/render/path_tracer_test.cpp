@@ -55,6 +55,26 @@ TEST_P(FurnaceTest, MatchesTheGeometricSeries) {
     }
 }
 
+// Splitting shares a path's throughput among its continuations: the furnace's series holds
+// wherever the path splits, the camera vertex included, and Russian roulette after it.
+TEST(PathTracer, SplitPathsMatchTheFurnaceSeries) {
+    const float albedo = 0.5f, Le = 1.0f;
+    Scene scene = test::makeFurnaceBox(albedo, Le);
+    EmbreeScene accel(scene);
+    PerspectiveCamera cam(scene.camera, 16, 16);
+    for (int bounce : {1, 2, 4}) {
+        PathTracerSettings s;
+        s.maxDepth = 6;
+        s.splitCount = 3;
+        s.splitBounce = bounce;
+        PathTracer pt(accel, cam, s);
+        double expected = 0;
+        for (int k = 0; k <= s.maxDepth; ++k) expected += Le * std::pow(albedo, k);
+        Estimate e = estimate(pt, cam, 20000, 23);
+        EXPECT_NEAR(e.mean, expected, 5 * e.standardError + 1e-4) << "split at bounce " << bounce;
+    }
+}
+
 INSTANTIATE_TEST_SUITE_P(AllStrategies, FurnaceTest,
                          ::testing::Values(DirectLighting::kMis, DirectLighting::kLightOnly,
                                            DirectLighting::kBsdfOnly));
@@ -94,6 +114,31 @@ TEST(PathTracer, DirectLightingStrategiesConvergeToTheSameImage) {
         // Pure noise would give d256 = d16 / 4; a bias would keep d256 near d16.
         EXPECT_LT(d256, 0.4 * d16) << "strategy " << int(other);
     }
+}
+
+Film renderSplit(const Scene& scene, const EmbreeScene& accel, int splitCount, int spp,
+                 uint64_t seed, int size) {
+    PerspectiveCamera cam(scene.camera, size, size);
+    PathTracerSettings s;
+    s.maxDepth = 5;
+    s.splitCount = splitCount;
+    s.splitBounce = 2;
+    PathTracer pt(accel, cam, s);
+    return test::renderPasses(pt, size, size, spp, seed);
+}
+
+// Split and unsplit paths estimate the same image: their difference is noise, which
+// shrinks like 1/sqrt(spp). (What splitting buys, less noise per second where the later
+// bounces are cheap, is measured by `compare`, not here.)
+TEST(PathTracer, SplitPathsConvergeToTheUnsplitImage) {
+    Scene scene = makeCornellBox();
+    EmbreeScene accel(scene);
+    double d16 = rmseBetween(renderSplit(scene, accel, 1, 16, 1, 32),
+                             renderSplit(scene, accel, 4, 16, 2, 32));
+    double d256 = rmseBetween(renderSplit(scene, accel, 1, 256, 3, 32),
+                              renderSplit(scene, accel, 4, 256, 4, 32));
+    // Pure noise would give d256 = d16 / 4; a bias would keep d256 near d16.
+    EXPECT_LT(d256, 0.4 * d16);
 }
 
 TEST(PathTracer, BuiltInCornellBoxHasTheRedWallOnTheLeft) {

@@ -51,6 +51,12 @@ struct CacheBackendSettings {
     /// as between a mattress and the sheet over it: its extension and light samples are
     /// exact rays. 0: every vertex of a cached bounce asks the cache.
     float gapScale = 1.0f;
+
+    /// The first bounce whose extensions the cache answers without a check (the paper's
+    /// snap): from there on a bounce costs a fraction of an exact ray.
+    int firstUncheckedBounce() const {
+        return fromBounce + (lookup == LookupMode::kSnap ? checkedBounces : 0);
+    }
 };
 
 /// What a render's cached lookups cost, measured inside it (`render --stats`: lookup_ns):

@@ -9,7 +9,14 @@ CachePathTracer::CachePathTracer(const EmbreeScene& accel, const PerspectiveCame
                                  uint64_t seed)
     : m_settings(settings), m_refinement(accel, cache, seed, settings.utilityDecay),
       m_backend(accel, cache, m_refinement.grid(), settings.backend),
-      m_tracer(accel, camera, settings.path, &m_backend) {}
+      m_tracer(accel, camera, tracerSettings(settings), &m_backend) {}
+
+PathTracerSettings CachePathTracer::tracerSettings(const CachePathSettings& settings) {
+    PathTracerSettings path = settings.path;
+    path.splitCount = settings.splitCount;
+    path.splitBounce = settings.backend.firstUncheckedBounce();
+    return path;
+}
 
 void CachePathTracer::beginPass(int pass) {
     m_backend.flushUtility();  // refinement reads it (endPass normally did this already)

@@ -20,6 +20,12 @@ struct CachePathSettings {
     /// tenth of the render time while the cache adapts to the view, less as it stays).
     int refineSteps = -1;
     float utilityDecay = 0.5f;   ///< utility is multiplied by this after each pass's steps
+    /// Continuations per path from the first bounce the cache answers unchecked
+    /// (CacheBackendSettings::firstUncheckedBounce; PathTracerSettings::splitCount): the
+    /// cache makes those bounces cheap, so each camera ray and its exact or checked first
+    /// bounces serve several of them. Replaces path.splitCount and path.splitBounce.
+    int splitCount = kDefaultCacheSplit;
+    static constexpr int kDefaultCacheSplit = 2;
 };
 
 /// Path tracing whose extensions from bounce b on come from the visibility cache.
@@ -42,6 +48,8 @@ public:
         m_tracer.sampleBatch(raster, count, rngs, out);
     }
     std::string name() const override { return "cache-path"; }
+    /// Continuations per path from the first unchecked cached bounce.
+    int splitCount() const { return m_tracer.splitCount(); }
     const FrameRefinement* refinement() const override { return &m_refinement; }
 
     /// Seconds spent refining so far (to keep it a small share of the render).
@@ -50,6 +58,9 @@ public:
     LookupStats lookupStats() const { return m_backend.lookupStats(); }
 
 private:
+    /// The path tracer's settings, with cache-path's splitting.
+    static PathTracerSettings tracerSettings(const CachePathSettings& settings);
+
     CachePathSettings m_settings;
     FrameRefinement m_refinement;
     RefinementBudget m_budget;

@@ -35,6 +35,10 @@ struct PathState {
     float bsdfPdf = 0.0f;        // solid-angle pdf of the direction that produced `dir`
     float etaScale = 1.0f;
     float arrival = kInfinity;  // ExtensionQuery::arrival of prevP
+    // The share of its camera sample's throughput that splitting left this path: Russian
+    // roulette weighs beta * rrScale, so that a split path survives as the unsplit one would.
+    float rrScale = 1.0f;
+    uint32_t sample = 0;  // the camera sample (batch index) whose radiance this path adds to
     int depth = 0;
     int surfacePasses = 0;
     // The camera sample's raster position: the first hit's ray differentials come from its
@@ -45,8 +49,9 @@ struct PathState {
 /// The arrays a batch of paths advances in, kept per thread from batch to batch: the batch
 /// loop runs once per tile, and allocating them there cost a dozen allocations per tile.
 struct BatchScratch {
-    std::vector<PathState> paths;
+    std::vector<PathState> paths;  // the camera samples' paths, then the split-off ones
     std::vector<uint32_t> active;
+    std::vector<PathState> spawned;  // continuations split off in this round
     std::vector<ExtensionQuery> extensions;
     std::vector<SurfaceHit> hits;
     FlagArray found;
@@ -58,6 +63,11 @@ struct BatchScratch {
     void resize(size_t count) {
         paths.assign(count, PathState{});
         active.resize(count);
+    }
+
+    /// Room for a round of `count` paths: splitting makes a round larger than the batch.
+    void reserveRound(size_t count) {
+        if (extensions.size() >= count) return;
         extensions.resize(count);
         hits.resize(count);
         shadows.resize(count);
@@ -108,11 +118,11 @@ void PathTracer::radianceBatch(const Ray* startRays, const Vec2* raster, size_t 
         paths[i].prevP = startRays[i].origin;
         paths[i].dir = startRays[i].dir;
         paths[i].raster = raster[i];
+        paths[i].sample = uint32_t(i);
         active[i] = uint32_t(i);
     }
     std::vector<ExtensionQuery>& extensions = scratch.extensions;
     std::vector<SurfaceHit>& hits = scratch.hits;
-    bool* found = scratch.found.atLeast(count);
     std::vector<ShadowQuery>& shadows = scratch.shadows;
     std::vector<Color>& shadowContribution = scratch.shadowContribution;
     std::vector<uint32_t>& shadowOwner = scratch.shadowOwner;
@@ -129,6 +139,8 @@ void PathTracer::radianceBatch(const Ray* startRays, const Vec2* raster, size_t 
     // Every path's next vertex, then every path's shading and light sample, then every light
     // sample's visibility: each step is one batch for the backend, whose lookups overlap.
     while (!active.empty()) {
+        scratch.reserveRound(active.size());
+        bool* found = scratch.found.atLeast(active.size());
         for (size_t k = 0; k < active.size(); ++k) {
             PathState& s = paths[active[k]];
             extensions[k] = {s.prevP,
@@ -136,7 +148,7 @@ void PathTracer::radianceBatch(const Ray* startRays, const Vec2* raster, size_t 
                              s.dir,
                              s.depth,
                              s.specularBounce && s.depth > 0,
-                             rngs[active[k]].independentFloat(),
+                             rngs[s.sample].independentFloat(),
                              s.arrival};
         }
         m_backend->nextVertices(extensions.data(), active.size(), hits.data(), found);
@@ -145,7 +157,7 @@ void PathTracer::radianceBatch(const Ray* startRays, const Vec2* raster, size_t 
         for (size_t k = 0; k < active.size(); ++k) {
             const uint32_t index = active[k];
             PathState& s = paths[index];
-            Rng& rng = rngs[index];
+            Rng& rng = rngs[s.sample];
             const SurfaceHit& hit = hits[k];
             // Continues the path (keeps it for the next round) or ends it.
             auto keep = [&] { active[stillActive++] = index; };
@@ -238,41 +250,74 @@ void PathTracer::radianceBatch(const Ray* startRays, const Vec2* raster, size_t 
                 }
             }
 
-            float uLobe = rng.nextFloat();
-            Vec2 u = rng.next2D();
-            auto bs =
-                built ? mix.sample(woLocal, uLobe, u) : material->sample(uv, woLocal, uLobe, u);
-            if (!bs || bs->pdf <= 0 || bs->f.isBlack()) continue;
-            Vec3 wi = frame.toWorld(bs->wi);
-            if (!material->isTransmissive() && dot(wi, ng) <= 0) continue;  // shading-normal leak
-            s.beta *= bs->f * (std::abs(bs->wi.z) / bs->pdf);
-            s.specularBounce = bs->specular;
-            s.bsdfPdf = bs->pdf;
-            if (bs->eta != 1.0f) s.etaScale *= sqr(bs->eta);
-            s.prevP = hit.p;
-            s.prevNg = ng;
-            s.arrival = arrivalAt(hit);
-            s.dir = wi;
-            ++s.depth;
-
-            // Russian roulette on the throughput without the radiance scaling of refraction
-            // (pbrt-v3), so paths inside glass are not killed for being "dim".
-            if (s.depth > m_settings.rrDepth) {
-                float q = std::max(0.05f, 1.0f - (s.beta * s.etaScale).maxComponent());
-                if (rng.nextFloat() < q) continue;
-                s.beta *= 1.0f / (1.0f - q);
+            // The next direction from the BSDF, with Russian roulette: false ends path p.
+            auto continueAlong = [&](PathState& p) {
+                float uLobe = rng.nextFloat();
+                Vec2 u = rng.next2D();
+                auto bs = built ? mix.sample(woLocal, uLobe, u)
+                                : material->sample(uv, woLocal, uLobe, u);
+                if (!bs || bs->pdf <= 0 || bs->f.isBlack()) return false;
+                Vec3 wi = frame.toWorld(bs->wi);
+                if (!material->isTransmissive() && dot(wi, ng) <= 0)
+                    return false;  // shading-normal leak
+                p.beta *= bs->f * (std::abs(bs->wi.z) / bs->pdf);
+                p.specularBounce = bs->specular;
+                p.bsdfPdf = bs->pdf;
+                if (bs->eta != 1.0f) p.etaScale *= sqr(bs->eta);
+                p.prevP = hit.p;
+                p.prevNg = ng;
+                p.arrival = arrivalAt(hit);
+                p.dir = wi;
+                ++p.depth;
+                // Russian roulette on the throughput without the radiance scaling of
+                // refraction (pbrt-v3), so paths inside glass are not killed for being "dim".
+                if (p.depth > m_settings.rrDepth) {
+                    float q = std::max(0.05f,
+                                       1.0f - (p.beta * p.etaScale * p.rrScale).maxComponent());
+                    if (rng.nextFloat() < q) return false;
+                    p.beta *= 1.0f / (1.0f - q);
+                }
+                return !p.beta.isBlack();
+            };
+            if (s.depth + 1 != m_settings.splitBounce || m_settings.splitCount <= 1) {
+                if (continueAlong(s)) keep();
+                continue;
             }
-            if (s.beta.isBlack()) continue;
-            keep();
+            // Split: the path goes on as splitCount independent continuations, each with
+            // its share of the throughput. The first to survive keeps the radiance gathered
+            // so far in the path's own slot; the others start from none.
+            const PathState parent = s;
+            const float share = 1.0f / float(m_settings.splitCount);
+            bool kept = false;
+            for (int c = 0; c < m_settings.splitCount; ++c) {
+                PathState next = parent;
+                next.beta *= share;
+                next.rrScale *= float(m_settings.splitCount);
+                if (!continueAlong(next)) continue;
+                if (kept) {
+                    next.L = Color();
+                    scratch.spawned.push_back(next);
+                } else {
+                    s = next;
+                    keep();
+                    kept = true;
+                }
+            }
         }
         active.resize(stillActive);
+        for (const PathState& next : scratch.spawned) {
+            active.push_back(uint32_t(paths.size()));
+            paths.push_back(next);
+        }
+        scratch.spawned.clear();
 
         m_backend->lightVisibilities(shadows.data(), shadowCount, visibility.data());
         for (size_t i = 0; i < shadowCount; ++i)
             if (visibility[i] > 0.0f)
                 paths[shadowOwner[i]].L += shadowContribution[i] * visibility[i];
     }
-    for (size_t i = 0; i < count; ++i) out[i] = paths[i].L;
+    for (size_t i = 0; i < count; ++i) out[i] = Color();
+    for (const PathState& p : paths) out[p.sample] += p.L;
 }
 
 }  // namespace viscache

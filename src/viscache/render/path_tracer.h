@@ -29,6 +29,14 @@ struct PathTracerSettings {
     /// textures at the camera's hits (pbrt-v3 uses 1 / sqrt(spp)); 0: no differentials, every
     /// lookup at the finest level.
     float sampleSpacing = 0.0f;
+    /// Path splitting: where a path's next ray would be bounce `splitBounce`, it goes on as
+    /// `splitCount` independent continuations that share its throughput, so that the
+    /// camera ray and the first bounces, traced once, serve several estimates of the light
+    /// beyond. The mean is the same; what it buys depends on what the later bounces cost
+    /// (cache-path answers them from the cache, see CachePathSettings). 1: no splitting,
+    /// pbrt-v3's estimator.
+    int splitCount = 1;
+    int splitBounce = 2;
 };
 
 /// The spacing of camera samples for ray differentials at `spp` samples per pixel: pbrt-v3's
@@ -48,6 +56,8 @@ public:
     /// Traces the batch's paths together (radianceBatch): same samples as samplePixel.
     void sampleBatch(const Vec2* raster, size_t count, Rng* rngs, Color* out) const override;
     std::string name() const override { return "path"; }
+    /// Continuations per path where it splits (PathTracerSettings::splitCount).
+    int splitCount() const { return m_settings.splitCount; }
 
 private:
     /// Camera ray i goes through raster[i]: its hit's ray differentials come from the samples
