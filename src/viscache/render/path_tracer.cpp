@@ -39,6 +39,7 @@ struct PathState {
     // roulette weighs beta * rrScale, so that a split path survives as the unsplit one would.
     float rrScale = 1.0f;
     uint32_t sample = 0;  // the camera sample (batch index) whose radiance this path adds to
+    uint32_t rng = 0;     // its random stream: rngs[rng] below the batch size, else a split's
     int depth = 0;
     int surfacePasses = 0;
     // The camera sample's raster position: the first hit's ray differentials come from its
@@ -52,6 +53,8 @@ struct BatchScratch {
     std::vector<PathState> paths;  // the camera samples' paths, then the split-off ones
     std::vector<uint32_t> active;
     std::vector<PathState> spawned;  // continuations split off in this round
+    std::vector<Rng> spawnedRngs;    // and their streams (Rng::continuation)
+    std::vector<Rng> splitRngs;      // the streams of the split-off paths so far
     std::vector<ExtensionQuery> extensions;
     std::vector<SurfaceHit> hits;
     FlagArray found;
@@ -63,6 +66,7 @@ struct BatchScratch {
     void resize(size_t count) {
         paths.assign(count, PathState{});
         active.resize(count);
+        splitRngs.clear();
     }
 
     /// Room for a round of `count` paths: splitting makes a round larger than the batch.
@@ -119,6 +123,7 @@ void PathTracer::radianceBatch(const Ray* startRays, const Vec2* raster, size_t 
         paths[i].dir = startRays[i].dir;
         paths[i].raster = raster[i];
         paths[i].sample = uint32_t(i);
+        paths[i].rng = uint32_t(i);
         active[i] = uint32_t(i);
     }
     std::vector<ExtensionQuery>& extensions = scratch.extensions;
@@ -138,6 +143,9 @@ void PathTracer::radianceBatch(const Ray* startRays, const Vec2* raster, size_t 
 
     // Every path's next vertex, then every path's shading and light sample, then every light
     // sample's visibility: each step is one batch for the backend, whose lookups overlap.
+    auto rngOf = [&](const PathState& s) -> Rng& {
+        return s.rng < count ? rngs[s.rng] : scratch.splitRngs[s.rng - count];
+    };
     while (!active.empty()) {
         scratch.reserveRound(active.size());
         bool* found = scratch.found.atLeast(active.size());
@@ -148,7 +156,7 @@ void PathTracer::radianceBatch(const Ray* startRays, const Vec2* raster, size_t 
                              s.dir,
                              s.depth,
                              s.specularBounce && s.depth > 0,
-                             rngs[s.sample].independentFloat(),
+                             rngOf(s).independentFloat(),
                              s.arrival};
         }
         m_backend->nextVertices(extensions.data(), active.size(), hits.data(), found);
@@ -157,7 +165,7 @@ void PathTracer::radianceBatch(const Ray* startRays, const Vec2* raster, size_t 
         for (size_t k = 0; k < active.size(); ++k) {
             const uint32_t index = active[k];
             PathState& s = paths[index];
-            Rng& rng = rngs[s.sample];
+            Rng& rng = rngOf(s);
             const SurfaceHit& hit = hits[k];
             // Continues the path (keeps it for the next round) or ends it.
             auto keep = [&] { active[stillActive++] = index; };
@@ -251,7 +259,7 @@ void PathTracer::radianceBatch(const Ray* startRays, const Vec2* raster, size_t 
             }
 
             // The next direction from the BSDF, with Russian roulette: false ends path p.
-            auto continueAlong = [&](PathState& p) {
+            auto continueAlong = [&](PathState& p, Rng& rng) {
                 float uLobe = rng.nextFloat();
                 Vec2 u = rng.next2D();
                 auto bs = built ? mix.sample(woLocal, uLobe, u)
@@ -280,12 +288,13 @@ void PathTracer::radianceBatch(const Ray* startRays, const Vec2* raster, size_t 
                 return !p.beta.isBlack();
             };
             if (s.depth + 1 != m_settings.splitBounce || m_settings.splitCount <= 1) {
-                if (continueAlong(s)) keep();
+                if (continueAlong(s, rng)) keep();
                 continue;
             }
             // Split: the path goes on as splitCount independent continuations, each with
-            // its share of the throughput. The first to survive keeps the radiance gathered
-            // so far in the path's own slot; the others start from none.
+            // its share of the throughput and, past the first, a stream of its own. The first
+            // to survive keeps the radiance gathered so far in the path's own slot; the
+            // others start from none.
             const PathState parent = s;
             const float share = 1.0f / float(m_settings.splitCount);
             bool kept = false;
@@ -293,10 +302,14 @@ void PathTracer::radianceBatch(const Ray* startRays, const Vec2* raster, size_t 
                 PathState next = parent;
                 next.beta *= share;
                 next.rrScale *= float(m_settings.splitCount);
-                if (!continueAlong(next)) continue;
+                // (Where the first continuation ends at once, the next that survives takes
+                // the slot and goes on with the path's own stream.)
+                Rng own = c == 0 ? rng : rng.continuation(uint32_t(c));
+                if (!continueAlong(next, c == 0 ? rng : own)) continue;
                 if (kept) {
                     next.L = Color();
                     scratch.spawned.push_back(next);
+                    scratch.spawnedRngs.push_back(own);
                 } else {
                     s = next;
                     keep();
@@ -305,11 +318,15 @@ void PathTracer::radianceBatch(const Ray* startRays, const Vec2* raster, size_t 
             }
         }
         active.resize(stillActive);
-        for (const PathState& next : scratch.spawned) {
+        for (size_t i = 0; i < scratch.spawned.size(); ++i) {
+            PathState& next = scratch.spawned[i];
+            next.rng = uint32_t(count + scratch.splitRngs.size());
+            scratch.splitRngs.push_back(scratch.spawnedRngs[i]);
             active.push_back(uint32_t(paths.size()));
             paths.push_back(next);
         }
         scratch.spawned.clear();
+        scratch.spawnedRngs.clear();
 
         m_backend->lightVisibilities(shadows.data(), shadowCount, visibility.data());
         for (size_t i = 0; i < shadowCount; ++i)

@@ -56,6 +56,18 @@ public:
     /// for independent streams.
     float independentFloat() { return unitFloat(nextUint()); }
 
+    /// Continuation `c` (>= 1) of a split path: a stream of its own that goes on from the
+    /// same dimension, its sequence values from another randomisation of the sequence (the
+    /// seed that scrambles it, mixed with c), so that each continuation keeps the
+    /// stratification across a pixel's samples and the continuations are independent;
+    /// PCG32 reseeded alike.
+    Rng continuation(uint32_t c) const {
+        Rng r(hashSeed(m_state, m_inc, c));
+        r.m_sequence = m_sequence;
+        r.m_sequence.seed = hashSeed(m_sequence.seed, c, 0x5b117);
+        return r;
+    }
+
     /// Dimensions a sequence stream draws from its sequence (sample_sequence.h).
     static constexpr uint32_t kSequenceDimensions = viscache::kSequenceDimensions;
 
