@@ -1,6 +1,7 @@
 #include "viscache/render/path_tracer.h"
 
 #include <memory>
+#include <optional>
 
 #include "viscache/render/shading_side.h"
 #include "viscache/render/uv_footprint.h"
@@ -90,6 +91,104 @@ BatchScratch& batchScratch() {
 /// says nothing about the gap it is in.
 float arrivalAt(const SurfaceHit& hit) { return hit.approximate ? kInfinity : hit.t; }
 
+/// A vertex's material as the path tracer shades it: the side it is seen from and its BSDF,
+/// built once. A material made of lobes evaluates its textures (a filtered lookup each at
+/// the camera's hits) here, not in every eval, pdf and sample. The same numbers:
+/// LobeMaterial builds this mix for each.
+class VertexShading {
+public:
+    VertexShading(const Material& material, const TexCoord& uv, const SurfaceHit& hit, Vec3 wo)
+        : m_material(material),
+          m_uv(uv),
+          m_side(shadingSide(material, hit.ng, hit.ns, wo)),
+          m_wo(m_side.frame.toLocal(wo)),
+          m_mix(!material.isTransmissive()),
+          m_built(material.lobes(uv, m_wo, &m_mix)) {}
+
+    const Frame& frame() const { return m_side.frame; }
+    Vec3 ng() const { return m_side.ng; }  ///< on the side the path arrived from (opaque)
+    bool transmissive() const { return m_material.isTransmissive(); }
+    Color eval(Vec3 wiLocal) const {
+        return m_built ? m_mix.eval(m_wo, wiLocal) : m_material.eval(m_uv, m_wo, wiLocal);
+    }
+    float pdf(Vec3 wiLocal) const {
+        return m_built ? m_mix.pdf(m_wo, wiLocal) : m_material.pdf(m_uv, m_wo, wiLocal);
+    }
+    std::optional<BsdfSample> sample(float uLobe, Vec2 u) const {
+        return m_built ? m_mix.sample(m_wo, uLobe, u) : m_material.sample(m_uv, m_wo, uLobe, u);
+    }
+
+private:
+    const Material& m_material;
+    const TexCoord& m_uv;
+    ShadingSide m_side;
+    Vec3 m_wo;
+    LobeMix m_mix;
+    bool m_built;
+};
+
+/// A light sample waiting for its visibility test: what it adds where the light is visible.
+struct PendingLight {
+    ShadowQuery query;
+    Color contribution;
+};
+
+/// Next-event estimation at the vertex `hit` of path s: a light chosen by `lights`, a point
+/// on it, weighted against BSDF sampling by the power heuristic where `useMis`. Nullopt where
+/// it adds nothing whatever the visibility.
+std::optional<PendingLight> sampleLight(const Scene& scene, const LightSampler& lights,
+                                        const PathState& s, const SurfaceHit& hit,
+                                        const VertexShading& shading, bool useMis, Rng& rng) {
+    float lightPmf = 0.0f;
+    const size_t lightIndex = lights.sampleIndex(rng.nextFloat(), &lightPmf);
+    const Light* light = lightPmf > 0 ? scene.lights[lightIndex].get() : nullptr;
+    Vec2 u = rng.next2D();
+    if (!light || !(lightPmf > 0)) return std::nullopt;
+    auto ls = light->sampleLi(hit.p, u);
+    if (!ls || !(ls->pdf > 0) || ls->Li.isBlack()) return std::nullopt;
+    Vec3 wiLocal = shading.frame().toLocal(ls->wi);
+    // A direction on the other side of the geometric surface than the shading normal
+    // suggests would leak light through it.
+    bool consistent = shading.transmissive() || (dot(ls->wi, shading.ng()) > 0) == (wiLocal.z > 0);
+    Color f = consistent ? shading.eval(wiLocal) * std::abs(wiLocal.z) : Color();
+    if (f.isBlack()) return std::nullopt;
+    float w = 1.0f;
+    if (!ls->delta && useMis) w = powerHeuristic(1, ls->pdf * lightPmf, 1, shading.pdf(wiLocal));
+    return PendingLight{{hit.p, shading.ng(), ls->wi, s.depth, ls->distance, rng.independentFloat(),
+                         uint32_t(lightIndex), arrivalAt(hit)},
+                        s.beta * f * ls->Li * (w / (ls->pdf * lightPmf))};
+}
+
+/// Samples path p's next direction from the BSDF of the vertex `hit`, and plays Russian
+/// roulette past rrDepth bounces: false ends the path.
+bool continuePath(PathState& p, const VertexShading& shading, const SurfaceHit& hit, int rrDepth,
+                  Rng& rng) {
+    float uLobe = rng.nextFloat();
+    Vec2 u = rng.next2D();
+    auto bs = shading.sample(uLobe, u);
+    if (!bs || bs->pdf <= 0 || bs->f.isBlack()) return false;
+    Vec3 wi = shading.frame().toWorld(bs->wi);
+    if (!shading.transmissive() && dot(wi, shading.ng()) <= 0) return false;  // shading-normal leak
+    p.beta *= bs->f * (std::abs(bs->wi.z) / bs->pdf);
+    p.specularBounce = bs->specular;
+    p.bsdfPdf = bs->pdf;
+    if (bs->eta != 1.0f) p.etaScale *= sqr(bs->eta);
+    p.prevP = hit.p;
+    p.prevNg = shading.ng();
+    p.arrival = arrivalAt(hit);
+    p.dir = wi;
+    ++p.depth;
+    // Russian roulette on the throughput without the radiance scaling of refraction
+    // (pbrt-v3), so paths inside glass are not killed for being "dim"; a split path's share
+    // counts as its whole (rrScale).
+    if (p.depth > rrDepth) {
+        float q = std::max(0.05f, 1.0f - (p.beta * p.etaScale * p.rrScale).maxComponent());
+        if (rng.nextFloat() < q) return false;
+        p.beta *= 1.0f / (1.0f - q);
+    }
+    return !p.beta.isBlack();
+}
+
 }  // namespace
 
 float sampleSpacingFor(int spp) { return spp > 0 ? 1.0f / std::sqrt(float(spp)) : 0.125f; }
@@ -110,8 +209,8 @@ void PathTracer::sampleBatch(const Vec2* raster, size_t count, Rng* rngs, Color*
     radianceBatch(rays.data(), raster, count, rngs, out);
 }
 
-void PathTracer::radianceBatch(const Ray* startRays, const Vec2* raster, size_t count,
-                               Rng* rngs, Color* out) const {
+void PathTracer::radianceBatch(const Ray* startRays, const Vec2* raster, size_t count, Rng* rngs,
+                               Color* out) const {
     const bool useLightSampling = m_settings.direct != DirectLighting::kBsdfOnly;
     const bool useMis = m_settings.direct == DirectLighting::kMis;
     BatchScratch& scratch = batchScratch();
@@ -204,91 +303,21 @@ void PathTracer::radianceBatch(const Ray* startRays, const Vec2* raster, size_t 
                 continue;
             }
 
-            const TexCoord uv =
-                textureLookupPoint(m_scene, m_camera, m_settings.sampleSpacing, hit, *material,
-                                   s.depth == 0 ? &s.raster : nullptr);
-            const ShadingSide side = shadingSide(*material, hit.ng, hit.ns, wo);
-            const Vec3 ng = side.ng;
-            const Frame& frame = side.frame;
-            Vec3 woLocal = frame.toLocal(wo);
-            // The BSDF built once at the vertex: a material made of lobes evaluates its
-            // textures (a filtered lookup each at the camera's hits) here, not in every eval,
-            // pdf and sample below. The same numbers: LobeMaterial builds this mix for each.
-            LobeMix mix(!material->isTransmissive());
-            const bool built = material->lobes(uv, woLocal, &mix);
-            auto evalBsdf = [&](Vec3 wiLocal) {
-                return built ? mix.eval(woLocal, wiLocal) : material->eval(uv, woLocal, wiLocal);
-            };
-            auto pdfOfBsdf = [&](Vec3 wiLocal) {
-                return built ? mix.pdf(woLocal, wiLocal) : material->pdf(uv, woLocal, wiLocal);
-            };
+            const TexCoord uv = textureLookupPoint(m_scene, m_camera, m_settings.sampleSpacing, hit,
+                                                   *material, s.depth == 0 ? &s.raster : nullptr);
+            const VertexShading shading(*material, uv, hit, wo);
 
             if (useLightSampling && material->hasSmoothLobes() && m_lightSampler.size() > 0) {
-                float lightPmf = 0.0f;
-                const size_t lightIndex = m_lightSampler.sampleIndex(rng.nextFloat(), &lightPmf);
-                const Light* light = lightPmf > 0 ? m_scene.lights[lightIndex].get() : nullptr;
-                Vec2 u = rng.next2D();
-                if (light && lightPmf > 0) {
-                    if (auto ls = light->sampleLi(hit.p, u);
-                        ls && ls->pdf > 0 && !ls->Li.isBlack()) {
-                        Vec3 wiLocal = frame.toLocal(ls->wi);
-                        // A direction on the other side of the geometric surface than the
-                        // shading normal suggests would leak light through it.
-                        bool consistent =
-                            material->isTransmissive() || (dot(ls->wi, ng) > 0) == (wiLocal.z > 0);
-                        Color f = consistent ? evalBsdf(wiLocal) * std::abs(wiLocal.z) : Color();
-                        if (!f.isBlack()) {
-                            float w = 1.0f;
-                            if (!ls->delta && useMis)
-                                w = powerHeuristic(1, ls->pdf * lightPmf, 1, pdfOfBsdf(wiLocal));
-                            // Counted once the batch's visibility tests are answered.
-                            shadows[shadowCount] = {hit.p,
-                                                    ng,
-                                                    ls->wi,
-                                                    s.depth,
-                                                    ls->distance,
-                                                    rng.independentFloat(),
-                                                    uint32_t(lightIndex),
-                                                    arrivalAt(hit)};
-                            shadowContribution[shadowCount] =
-                                s.beta * f * ls->Li * (w / (ls->pdf * lightPmf));
-                            shadowOwner[shadowCount++] = index;
-                        }
-                    }
+                if (auto pending =
+                        sampleLight(m_scene, m_lightSampler, s, hit, shading, useMis, rng)) {
+                    shadows[shadowCount] = pending->query;
+                    shadowContribution[shadowCount] = pending->contribution;
+                    shadowOwner[shadowCount++] = index;
                 }
             }
 
-            // The next direction from the BSDF, with Russian roulette: false ends path p.
-            auto continueAlong = [&](PathState& p, Rng& rng) {
-                float uLobe = rng.nextFloat();
-                Vec2 u = rng.next2D();
-                auto bs = built ? mix.sample(woLocal, uLobe, u)
-                                : material->sample(uv, woLocal, uLobe, u);
-                if (!bs || bs->pdf <= 0 || bs->f.isBlack()) return false;
-                Vec3 wi = frame.toWorld(bs->wi);
-                if (!material->isTransmissive() && dot(wi, ng) <= 0)
-                    return false;  // shading-normal leak
-                p.beta *= bs->f * (std::abs(bs->wi.z) / bs->pdf);
-                p.specularBounce = bs->specular;
-                p.bsdfPdf = bs->pdf;
-                if (bs->eta != 1.0f) p.etaScale *= sqr(bs->eta);
-                p.prevP = hit.p;
-                p.prevNg = ng;
-                p.arrival = arrivalAt(hit);
-                p.dir = wi;
-                ++p.depth;
-                // Russian roulette on the throughput without the radiance scaling of
-                // refraction (pbrt-v3), so paths inside glass are not killed for being "dim".
-                if (p.depth > m_settings.rrDepth) {
-                    float q = std::max(0.05f,
-                                       1.0f - (p.beta * p.etaScale * p.rrScale).maxComponent());
-                    if (rng.nextFloat() < q) return false;
-                    p.beta *= 1.0f / (1.0f - q);
-                }
-                return !p.beta.isBlack();
-            };
             if (s.depth + 1 != m_settings.splitBounce || m_settings.splitCount <= 1) {
-                if (continueAlong(s, rng)) keep();
+                if (continuePath(s, shading, hit, m_settings.rrDepth, rng)) keep();
                 continue;
             }
             // Split: the path goes on as splitCount independent continuations, each with
@@ -305,7 +334,8 @@ void PathTracer::radianceBatch(const Ray* startRays, const Vec2* raster, size_t 
                 // (Where the first continuation ends at once, the next that survives takes
                 // the slot and goes on with the path's own stream.)
                 Rng own = c == 0 ? rng : rng.continuation(uint32_t(c));
-                if (!continueAlong(next, c == 0 ? rng : own)) continue;
+                if (!continuePath(next, shading, hit, m_settings.rrDepth, c == 0 ? rng : own))
+                    continue;
                 if (kept) {
                     next.L = Color();
                     scratch.spawned.push_back(next);
