@@ -233,7 +233,7 @@ PYBIND11_MODULE(_viscache, m) {
         [](std::optional<Scene> scene, const std::string& integrator, int spp, double time,
            std::optional<std::pair<int, int>> resolution, uint64_t seed, int maxDepth, int threads,
            Cache* cache, int cacheFromBounce, int refineSteps, const std::string& irVisibility,
-           int vpls, std::function<void(int, int, double)> progress) {
+           int vpls, int split, std::function<void(int, int, double)> progress) {
             if (!scene) scene = Scene::cornellBox();
             RenderOptions o;
             o.integrator = integrator;
@@ -248,6 +248,7 @@ PYBIND11_MODULE(_viscache, m) {
             o.refineSteps = refineSteps;
             o.irVisibility = irVisibility;
             o.vpls = vpls;
+            o.split = split;
             if (progress) {
                 o.progress = [progress](const RenderProgress& p) {
                     py::gil_scoped_acquire acquire;
@@ -261,9 +262,10 @@ PYBIND11_MODULE(_viscache, m) {
         py::arg("time") = 0.0, py::arg("resolution") = py::none(), py::arg("seed") = 0,
         py::arg("max_depth") = -1, py::arg("threads") = 0, py::arg("cache") = py::none(),
         py::arg("cache_from_bounce") = 2, py::arg("refine_steps") = -1,
-        py::arg("ir_visibility") = "exact", py::arg("vpls") = 500, py::arg("progress") = py::none(),
+        py::arg("ir_visibility") = "exact", py::arg("vpls") = 500, py::arg("split") = 0,
+        py::arg("progress") = py::none(),
         "Render an image as a (height, width, 3) float32 array of linear RGB. scene=None: the "
         "built-in Cornell box. resolution=(width, height): None for the scene's. spp=0: the "
-        "scene's; time: seconds instead. progress(passes, total, seconds) is called after "
-        "each pass.");
+        "scene's; time: seconds instead. split: continuations per path (0: cache-path 2, path "
+        "1). progress(passes, total, seconds) is called after each pass.");
 }

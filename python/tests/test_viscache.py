@@ -44,6 +44,18 @@ def test_image_is_the_command_lines_bit_for_bit(tmp_path):
     assert diff.splitlines()[0].split() == ["relMSE", "0"], diff
 
 
+def test_split_is_the_command_lines_split(tmp_path):
+    # The default path does not split; split=3 must reach the renderer as --split 3 does.
+    img = viscache.render(spp=4, resolution=(64, 48), seed=2, split=3)
+    assert not np.array_equal(img, viscache.render(spp=4, resolution=(64, 48), seed=2))
+    viscache.write_image(str(tmp_path / "python.exr"), img)
+    subprocess.run([CLI, "render", "--res", "64x48", "--spp", "4", "--seed", "2", "--split", "3",
+                    "--quiet", "--out", str(tmp_path / "cli.exr")], check=True)
+    diff = subprocess.run([CLI, "diff", str(tmp_path / "python.exr"), str(tmp_path / "cli.exr")],
+                          check=True, capture_output=True, text=True).stdout
+    assert diff.splitlines()[0].split() == ["relMSE", "0"], diff
+
+
 def test_progress_is_reported_after_every_pass():
     seen = []
     viscache.render(spp=5, resolution=SMALL, progress=lambda done, total, s: seen.append(done))
@@ -111,6 +123,8 @@ def test_bad_input_raises_with_the_file_and_line(tmp_path):
         viscache.render(integrator="bidir", spp=1, resolution=SMALL)
     with pytest.raises(RuntimeError, match="image size"):
         viscache.render(spp=1, resolution=(20000, 10))
+    with pytest.raises(RuntimeError, match="split"):
+        viscache.render(spp=1, resolution=SMALL, split=100)
     with pytest.raises(RuntimeError, match="threads"):
         viscache.render(spp=1, resolution=SMALL, threads=100000)
     scene = viscache.cornell_box(resolution=SMALL)

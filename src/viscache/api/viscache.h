@@ -151,6 +151,10 @@ struct RenderOptions {
     /// meanwhile. Null: a cache is built with CacheOptions' defaults.
     Cache* cache = nullptr;
     int cacheFromBounce = 2;  ///< cache-path: cached extensions from this bounce on
+    /// path and cache-path: each path goes on as this many independent continuations from
+    /// the first bounce cache-path answers unchecked (`path`: bounce 2), 1 to 64; 0: each
+    /// integrator's default (cache-path 2, path 1). docs/design.md has what it buys.
+    int split = 0;
     /// cache-path: refinement steps between passes; negative: a tenth of the time for the
     /// first 16 passes, then less as the view stays (kShare * 16 / k at the k-th pass).
     /// ir with cache visibility: per frame (negative: 1).
