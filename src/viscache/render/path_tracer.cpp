@@ -189,6 +189,36 @@ bool continuePath(PathState& p, const VertexShading& shading, const SurfaceHit& 
     return !p.beta.isBlack();
 }
 
+/// Path s goes on from the vertex `hit` as `count` independent continuations, each with its
+/// share of the throughput and, past the first, a stream of its own (Rng::continuation).
+/// The first to survive takes s's place and keeps the radiance gathered so far (true: s goes
+/// on); the others start from none, appended to `spawned` and their streams to
+/// `spawnedRngs`. (Where the first ends at once, the next that survives takes s's place and
+/// goes on with s's own stream.)
+bool splitPath(PathState& s, const VertexShading& shading, const SurfaceHit& hit, int count,
+               int rrDepth, Rng& rng, std::vector<PathState>& spawned,
+               std::vector<Rng>& spawnedRngs) {
+    const PathState parent = s;
+    const float share = 1.0f / float(count);
+    bool kept = false;
+    for (int c = 0; c < count; ++c) {
+        PathState next = parent;
+        next.beta *= share;
+        next.rrScale *= float(count);
+        Rng own = c == 0 ? rng : rng.continuation(uint32_t(c));
+        if (!continuePath(next, shading, hit, rrDepth, c == 0 ? rng : own)) continue;
+        if (kept) {
+            next.L = Color();
+            spawned.push_back(next);
+            spawnedRngs.push_back(own);
+        } else {
+            s = next;
+            kept = true;
+        }
+    }
+    return kept;
+}
+
 }  // namespace
 
 float sampleSpacingFor(int spp) { return spp > 0 ? 1.0f / std::sqrt(float(spp)) : 0.125f; }
@@ -316,36 +346,11 @@ void PathTracer::radianceBatch(const Ray* startRays, const Vec2* raster, size_t 
                 }
             }
 
-            if (s.depth + 1 != m_settings.splitBounce || m_settings.splitCount <= 1) {
-                if (continuePath(s, shading, hit, m_settings.rrDepth, rng)) keep();
-                continue;
-            }
-            // Split: the path goes on as splitCount independent continuations, each with
-            // its share of the throughput and, past the first, a stream of its own. The first
-            // to survive keeps the radiance gathered so far in the path's own slot; the
-            // others start from none.
-            const PathState parent = s;
-            const float share = 1.0f / float(m_settings.splitCount);
-            bool kept = false;
-            for (int c = 0; c < m_settings.splitCount; ++c) {
-                PathState next = parent;
-                next.beta *= share;
-                next.rrScale *= float(m_settings.splitCount);
-                // (Where the first continuation ends at once, the next that survives takes
-                // the slot and goes on with the path's own stream.)
-                Rng own = c == 0 ? rng : rng.continuation(uint32_t(c));
-                if (!continuePath(next, shading, hit, m_settings.rrDepth, c == 0 ? rng : own))
-                    continue;
-                if (kept) {
-                    next.L = Color();
-                    scratch.spawned.push_back(next);
-                    scratch.spawnedRngs.push_back(own);
-                } else {
-                    s = next;
-                    keep();
-                    kept = true;
-                }
-            }
+            const bool splits = s.depth + 1 == m_settings.splitBounce && m_settings.splitCount > 1;
+            if (splits ? splitPath(s, shading, hit, m_settings.splitCount, m_settings.rrDepth, rng,
+                                   scratch.spawned, scratch.spawnedRngs)
+                       : continuePath(s, shading, hit, m_settings.rrDepth, rng))
+                keep();
         }
         active.resize(stillActive);
         for (size_t i = 0; i < scratch.spawned.size(); ++i) {
