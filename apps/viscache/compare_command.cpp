@@ -241,6 +241,7 @@ int runCompare(const CompareOptions& o) {
         nlohmann::json r = {{"spp", m.passes},
                             {"render_s", m.renderSeconds},
                             {"setup_s", m.setupSeconds},
+                            {"split", splitCountOf(*m.integrator)},
                             {"total_s", m.setupSeconds + m.renderSeconds}};
         if (reference) {
             ImageErrors e = compareImages(image, *reference);

@@ -225,15 +225,6 @@ double megasamplesPerSecond(const RenderStats& stats, const Film& film) {
 }
 
 /// What --stats writes: the render, its setup and, by integrator, its lookups or phases.
-/// Continuations per path (PathTracerSettings::splitCount); 0 for integrators that trace
-/// no paths of their own (ir).
-int splitCountOf(const Integrator& integrator) {
-    if (const auto* cachePath = dynamic_cast<const CachePathTracer*>(&integrator))
-        return cachePath->splitCount();
-    if (const auto* path = dynamic_cast<const PathTracer*>(&integrator)) return path->splitCount();
-    return 0;
-}
-
 nlohmann::json renderStatsJson(const RenderOptions& o, const MpiJob& job, const SceneSetup& setup,
                                const Integrator& integrator, const Film& film,
                                const JobRenderStats& r, const PreparedCache& cache, int maxDepth,

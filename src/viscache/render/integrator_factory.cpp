@@ -27,6 +27,13 @@ InstantRadiositySettings irSettingsFor(const VplChoices& choices, const PathTrac
     return s;
 }
 
+int splitCountOf(const Integrator& integrator) {
+    if (const auto* cachePath = dynamic_cast<const CachePathTracer*>(&integrator))
+        return cachePath->splitCount();
+    if (const auto* path = dynamic_cast<const PathTracer*>(&integrator)) return path->splitCount();
+    return 0;
+}
+
 std::unique_ptr<Integrator> makeIntegrator(const IntegratorSettings& settings,
                                            const EmbreeScene& accel,
                                            const PerspectiveCamera& camera, VisibilityCache* cache,

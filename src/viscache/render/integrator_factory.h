@@ -59,6 +59,10 @@ InstantRadiositySettings irSettingsFor(const VplChoices& choices, const PathTrac
                                        const SamplerDesc& sampler, int mapResolution,
                                        int refineSteps);
 
+/// Continuations per path of `integrator` where its paths split
+/// (PathTracerSettings::splitCount); 0 for one that traces no such paths (ir).
+int splitCountOf(const Integrator& integrator);
+
 /// The integrator `settings` describe, over `accel` and `camera` (both must outlive it).
 /// `cache` must be given (and outlive it) where settings.needsCache(); the integrator refines
 /// it. Elsewhere it is not used.
