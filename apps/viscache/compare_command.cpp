@@ -147,7 +147,7 @@ int runCompare(const CompareOptions& o) {
     PathTracerSettings pathSettings;
     pathSettings.maxDepth = o.maxDepth >= 0 ? o.maxDepth : setup->scene.maxDepth;
     pathSettings.sampleSpacing = sampleSpacingFor(0);  // equal time: the spp is not known
-    if (o.split > 0) pathSettings.splitCount = o.split;
+    pathSettings.splitCount = o.split;  // 0: each method's default
     const SamplerDesc sampler = samplerFor(setup->scene, o.sampler);
 
     // The methods' caches are all held at once: together they must fit, checked before
@@ -176,7 +176,6 @@ int runCompare(const CompareOptions& o) {
         }
         IntegratorSettings settings = run.method;
         settings.path = pathSettings;
-        if (o.split > 0) settings.cacheSplitCount = o.split;
         settings.ir = irSettings(o.ir, pathSettings, sampler, o.cache.mapResolution, 1);
         settings.ir.visibility = run.method.ir.visibility;
         m.integrator = makeIntegrator(settings, *setup->accel, camera, m.cache.get(), o.seed);

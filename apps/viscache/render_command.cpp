@@ -128,7 +128,7 @@ IntegratorSettings integratorSettings(const RenderOptions& o, IntegratorKind kin
     PathTracerSettings path;
     path.maxDepth = o.maxDepth >= 0 ? o.maxDepth : scene.maxDepth;
     path.sampleSpacing = sampleSpacingFor(spp);
-    if (o.split > 0) path.splitCount = o.split;
+    path.splitCount = o.split;  // 0: each integrator's default
     IntegratorSettings is;
     is.kind = kind;
     is.path = path;
@@ -137,7 +137,6 @@ IntegratorSettings integratorSettings(const RenderOptions& o, IntegratorKind kin
     is.backend.shadows = *parseCachedShadows(o.cacheShadowRays);  // checked by CLI11
     is.backend.checkedBounces = o.checkedBounces;
     is.backend.gapScale = o.gapScale;
-    if (o.split > 0) is.cacheSplitCount = o.split;
     is.refineSteps = o.refineSteps;
     is.ir = irSettings(o.ir, path, sampler, o.cache.mapResolution, o.refineSteps);
     return is;

@@ -27,10 +27,7 @@ IntegratorSettings integratorSettings(const RenderOptions& o, const PathTracerSe
     IntegratorSettings s;
     s.kind = *parseIntegratorKind(o.integrator);
     s.path = path;
-    if (o.split > 0) {
-        s.path.splitCount = o.split;
-        s.cacheSplitCount = o.split;
-    }
+    s.path.splitCount = o.split;  // 0: each integrator's default
     s.backend.fromBounce = o.cacheFromBounce;
     s.refineSteps = o.refineSteps;
     VplChoices vpls;

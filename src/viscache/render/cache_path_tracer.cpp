@@ -13,7 +13,7 @@ CachePathTracer::CachePathTracer(const EmbreeScene& accel, const PerspectiveCame
 
 PathTracerSettings CachePathTracer::tracerSettings(const CachePathSettings& settings) {
     PathTracerSettings path = settings.path;
-    path.splitCount = settings.splitCount;
+    if (path.splitCount <= 0) path.splitCount = kDefaultSplitCount;
     path.splitBounce = settings.backend.firstUncheckedBounce();
     return path;
 }

@@ -20,17 +20,18 @@ struct CachePathSettings {
     /// tenth of the render time while the cache adapts to the view, less as it stays).
     int refineSteps = -1;
     float utilityDecay = 0.5f;   ///< utility is multiplied by this after each pass's steps
-    /// Continuations per path from the first bounce the cache answers unchecked
-    /// (CacheBackendSettings::firstUncheckedBounce; PathTracerSettings::splitCount): the
-    /// cache makes those bounces cheap, so each camera ray and its exact or checked first
-    /// bounces serve several of them. Replaces path.splitCount and path.splitBounce.
-    int splitCount = kDefaultCacheSplit;
-    static constexpr int kDefaultCacheSplit = 2;
 };
 
-/// Path tracing whose extensions from bounce b on come from the visibility cache.
+/// Path tracing whose extensions from bounce b on come from the visibility cache. Its paths
+/// split (PathTracerSettings::splitCount) at the first bounce the cache answers unchecked
+/// (CacheBackendSettings::firstUncheckedBounce, whatever path.splitBounce says): the cache
+/// makes those bounces cheap, so each camera ray and its exact or checked first bounces
+/// serve several of them.
 class CachePathTracer : public Integrator {
 public:
+    /// Continuations per path where path.splitCount leaves it to the integrator (0).
+    static constexpr int kDefaultSplitCount = 2;
+
     /// `cache` is used and refined in place; it, `accel` and `camera` must outlive this.
     CachePathTracer(const EmbreeScene& accel, const PerspectiveCamera& camera,
                     VisibilityCache& cache, const CachePathSettings& settings, uint64_t seed);

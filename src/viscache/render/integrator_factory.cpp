@@ -48,7 +48,6 @@ std::unique_ptr<Integrator> makeIntegrator(const IntegratorSettings& settings,
             cs.path = settings.path;
             cs.backend = settings.backend;
             cs.refineSteps = settings.refineSteps;
-            cs.splitCount = settings.cacheSplitCount;
             return std::make_unique<CachePathTracer>(accel, camera, *cache, cs, seed);
         }
         case IntegratorKind::kInstantRadiosity:

@@ -10,7 +10,6 @@
 #include "viscache/accel/embree_scene.h"
 #include "viscache/cache/visibility_cache.h"
 #include "viscache/render/cache_backend.h"
-#include "viscache/render/cache_path_tracer.h"
 #include "viscache/render/instant_radiosity.h"
 #include "viscache/render/integrator.h"
 #include "viscache/render/path_tracer.h"
@@ -26,11 +25,8 @@ std::optional<IntegratorKind> parseIntegratorKind(const std::string& name);
 /// Which integrator, and the settings of each.
 struct IntegratorSettings {
     IntegratorKind kind = IntegratorKind::kPath;
-    PathTracerSettings path;       ///< path and cache-path: max depth, sample spacing
+    PathTracerSettings path;  ///< path and cache-path: max depth, sample spacing, split
     CacheBackendSettings backend;  ///< cache-path: the bounces the cache answers, and how
-    /// cache-path: continuations per path where the cache's bounces get cheap
-    /// (CachePathSettings::splitCount); `path` splits by path.splitCount.
-    int cacheSplitCount = CachePathSettings::kDefaultCacheSplit;
     /// cache-path: refinement steps between passes (negative: as many as RefinementBudget
     /// grants).
     int refineSteps = -1;

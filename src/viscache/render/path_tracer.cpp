@@ -12,11 +12,19 @@
 
 namespace viscache {
 
+namespace {
+/// `settings` with the default split count (none) where they leave it to the integrator.
+PathTracerSettings withSplit(PathTracerSettings settings) {
+    if (settings.splitCount <= 0) settings.splitCount = 1;
+    return settings;
+}
+}  // namespace
+
 PathTracer::PathTracer(const EmbreeScene& accel, const PerspectiveCamera& camera,
                        const PathTracerSettings& settings, const VisibilityBackend* backend)
     : m_scene(accel.scene()),
       m_camera(camera),
-      m_settings(settings),
+      m_settings(withSplit(settings)),
       m_lightSampler(accel.scene().lights),
       m_exact(accel),
       m_backend(backend ? backend : &m_exact) {
@@ -120,7 +128,7 @@ public:
 
 private:
     const Material& m_material;
-    const TexCoord& m_uv;
+    TexCoord m_uv;
     ShadingSide m_side;
     Vec3 m_wo;
     LobeMix m_mix;

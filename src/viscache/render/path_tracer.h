@@ -33,9 +33,10 @@ struct PathTracerSettings {
     /// `splitCount` independent continuations that share its throughput, so that the
     /// camera ray and the first bounces, traced once, serve several estimates of the light
     /// beyond. The mean is the same; what it buys depends on what the later bounces cost
-    /// (cache-path answers them from the cache, see CachePathSettings). 1: no splitting,
-    /// pbrt-v3's estimator.
-    int splitCount = 1;
+    /// (cache-path answers them from the cache, and splits where its bounces get cheap:
+    /// CachePathTracer). 1: no splitting, pbrt-v3's estimator; 0: the integrator's default
+    /// (`path` 1, cache-path CachePathTracer::kDefaultSplitCount).
+    int splitCount = 0;
     int splitBounce = 2;
 };
 
