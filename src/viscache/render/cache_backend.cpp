@@ -63,9 +63,14 @@ void CacheBackend::toSurfaceHit(Vec3 from, int bounce, const CachedHit& c, bool 
 
 bool CacheBackend::nextVertex(const ExtensionQuery& q, SurfaceHit* hit) const {
     if (!cached(q)) return m_exact.nextVertex(q, hit);
+    // As nextVertices: past the checked bounces kSnap snaps as the paper does.
+    const bool checked = checkedBounce(q.bounce);
+    const LookupMode lookup =
+        m_settings.lookup == LookupMode::kSnap && !checked ? LookupMode::kSnapPaper
+                                                           : m_settings.lookup;
     CachedHit c;
-    if (!m_extender.extend(q.p, q.ng, q.dir, q.u, m_settings.lookup, &c)) return false;
-    toSurfaceHit(q.p, q.bounce, c, m_settings.lookup == LookupMode::kSnap, tally(), hit);
+    if (!m_extender.extend(q.p, q.ng, q.dir, q.u, lookup, &c)) return false;
+    toSurfaceHit(q.p, q.bounce, c, checked, tally(), hit);
     return true;
 }
 
@@ -208,28 +213,18 @@ float CacheBackend::lightVisibility(const ShadowQuery& q) const {
 }
 
 void CacheBackend::exactLightVisibilities(const ShadowQuery* queries, size_t count,
-                                          const std::vector<uint32_t>& cachedQueries,
+                                          const std::vector<uint32_t>& exact,
                                           float* visibility) const {
+    if (exact.empty()) return;
     // Most batches are all exact (bounce 0, the checked bounce): those go as they are.
-    if (cachedQueries.empty()) return m_exact.lightVisibilities(queries, count, visibility);
-    if (cachedQueries.size() == count) return;
+    if (exact.size() == count) return m_exact.lightVisibilities(queries, count, visibility);
     static thread_local std::vector<ShadowQuery> exactQueries;
-    static thread_local std::vector<uint32_t> where;
     static thread_local std::vector<float> exactVisibility;
     exactQueries.clear();
-    where.clear();
-    // The queries not in cachedQueries (ascending), in order.
-    for (size_t i = 0, c = 0; i < count; ++i) {
-        if (c < cachedQueries.size() && cachedQueries[c] == i) {
-            ++c;
-            continue;
-        }
-        exactQueries.push_back(queries[i]);
-        where.push_back(uint32_t(i));
-    }
+    for (const uint32_t i : exact) exactQueries.push_back(queries[i]);
     exactVisibility.resize(exactQueries.size());
     m_exact.lightVisibilities(exactQueries.data(), exactQueries.size(), exactVisibility.data());
-    for (size_t j = 0; j < where.size(); ++j) visibility[where[j]] = exactVisibility[j];
+    for (size_t j = 0; j < exact.size(); ++j) visibility[exact[j]] = exactVisibility[j];
 }
 
 void CacheBackend::lightVisibilities(const ShadowQuery* queries, size_t count,
@@ -239,11 +234,13 @@ void CacheBackend::lightVisibilities(const ShadowQuery* queries, size_t count,
     // pickBatch requests the cells) and request them, then locate the records' texels, then
     // request those, then answer. Prefetches run in loops of their own so that their page
     // walks overlap. The results equal lightVisibility's one by one.
-    static thread_local std::vector<uint32_t> cachedQueries;
+    // Each query goes one way, decided once (as nextVertices does).
+    static thread_local std::vector<uint32_t> exact, cachedQueries;
+    exact.clear();
     cachedQueries.clear();
     for (size_t i = 0; i < count; ++i)
-        if (cachedShadow(queries[i])) cachedQueries.push_back(uint32_t(i));
-    exactLightVisibilities(queries, count, cachedQueries, visibility);
+        (cachedShadow(queries[i]) ? cachedQueries : exact).push_back(uint32_t(i));
+    exactLightVisibilities(queries, count, exact, visibility);
     if (cachedQueries.empty()) return;
     const auto start = std::chrono::steady_clock::now();
     constexpr size_t kBatch = 64;

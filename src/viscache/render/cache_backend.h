@@ -111,11 +111,10 @@ private:
     bool inGap(float arrival) const;                 // see CacheBackendSettings::gapScale
     /// A cached bounce whose extensions are checked snaps (kSnap's first checkedBounces).
     bool checkedBounce(int bounce) const;
-    /// The batch's light samples that are not in `cachedQueries` (ascending indices), by
-    /// exact shadow rays as one stream.
+    /// The batch's light samples `exact` (indices, ascending), by exact shadow rays as one
+    /// stream.
     void exactLightVisibilities(const ShadowQuery* queries, size_t count,
-                                const std::vector<uint32_t>& cachedQueries,
-                                float* visibility) const;
+                                const std::vector<uint32_t>& exact, float* visibility) const;
     /// The batch's extensions `exact` (indices, ascending), by exact rays as one stream.
     void exactExtensions(const ExtensionQuery* queries, size_t count,
                          const std::vector<uint32_t>& exact, SurfaceHit* hits,
