@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "support/film_helpers.h"
 #include "support/scene_factories.h"
@@ -37,41 +38,37 @@ class FurnaceTest : public ::testing::TestWithParam<DirectLighting> {};
 // Inside a closed box whose walls all emit Le and reflect with albedo a, radiance along any
 // ray is Le * (1 + a + ... + a^D) for D bounces: each bounce adds one more reflection of the
 // uniform emission. Exercises NEE, BSDF sampling, their MIS weights and Russian roulette.
-TEST_P(FurnaceTest, MatchesTheGeometricSeries) {
+void expectFurnaceSeries(const PathTracerSettings& s, uint64_t seed, const std::string& what) {
     const float albedo = 0.5f, Le = 1.0f;
     Scene scene = test::makeFurnaceBox(albedo, Le);
     EmbreeScene accel(scene);
     PerspectiveCamera cam(scene.camera, 16, 16);
+    PathTracer pt(accel, cam, s);
+    double expected = 0;
+    for (int k = 0; k <= s.maxDepth; ++k) expected += Le * std::pow(albedo, k);
+    Estimate e = estimate(pt, cam, 20000, seed);
+    // 5 standard errors, plus float round-off.
+    EXPECT_NEAR(e.mean, expected, 5 * e.standardError + 1e-4) << what;
+}
+
+TEST_P(FurnaceTest, MatchesTheGeometricSeries) {
     for (int depth : {0, 1, 5}) {
         PathTracerSettings s;
         s.maxDepth = depth;
         s.direct = GetParam();
-        PathTracer pt(accel, cam, s);
-        double expected = 0;
-        for (int k = 0; k <= depth; ++k) expected += Le * std::pow(albedo, k);
-        Estimate e = estimate(pt, cam, 20000, 17);
-        // 5 standard errors, plus float round-off.
-        EXPECT_NEAR(e.mean, expected, 5 * e.standardError + 1e-4) << "max depth " << depth;
+        expectFurnaceSeries(s, 17, "max depth " + std::to_string(depth));
     }
 }
 
 // Splitting shares a path's throughput among its continuations: the furnace's series holds
 // wherever the path splits, the camera vertex included, and Russian roulette after it.
 TEST(PathTracer, SplitPathsMatchTheFurnaceSeries) {
-    const float albedo = 0.5f, Le = 1.0f;
-    Scene scene = test::makeFurnaceBox(albedo, Le);
-    EmbreeScene accel(scene);
-    PerspectiveCamera cam(scene.camera, 16, 16);
     for (int bounce : {1, 2, 4}) {
         PathTracerSettings s;
         s.maxDepth = 6;
         s.splitCount = 3;
         s.splitBounce = bounce;
-        PathTracer pt(accel, cam, s);
-        double expected = 0;
-        for (int k = 0; k <= s.maxDepth; ++k) expected += Le * std::pow(albedo, k);
-        Estimate e = estimate(pt, cam, 20000, 23);
-        EXPECT_NEAR(e.mean, expected, 5 * e.standardError + 1e-4) << "split at bounce " << bounce;
+        expectFurnaceSeries(s, 23, "split at bounce " + std::to_string(bounce));
     }
 }
 
