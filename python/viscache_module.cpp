@@ -10,6 +10,7 @@
 #include <exception>
 #include <future>
 #include <optional>
+#include <variant>
 
 #include "viscache/api/viscache.h"
 
@@ -233,7 +234,8 @@ PYBIND11_MODULE(_viscache, m) {
         [](std::optional<Scene> scene, const std::string& integrator, int spp, double time,
            std::optional<std::pair<int, int>> resolution, uint64_t seed, int maxDepth, int threads,
            Cache* cache, int cacheFromBounce, int refineSteps, const std::string& irVisibility,
-           int vpls, int split, std::function<void(int, int, double)> progress) {
+           int vpls, std::variant<int, std::string> split,
+           std::function<void(int, int, double)> progress) {
             if (!scene) scene = Scene::cornellBox();
             RenderOptions o;
             o.integrator = integrator;
@@ -248,7 +250,14 @@ PYBIND11_MODULE(_viscache, m) {
             o.refineSteps = refineSteps;
             o.irVisibility = irVisibility;
             o.vpls = vpls;
-            o.split = split;
+            if (const auto* name = std::get_if<std::string>(&split)) {
+                if (*name != "auto")
+                    throw py::value_error("split: expected a count from 1 to 64 or \"auto\", "
+                                          "got \"" + *name + "\"");
+                o.split = RenderOptions::kAutoSplit;
+            } else {
+                o.split = std::get<int>(split);
+            }
             if (progress) {
                 o.progress = [progress](const RenderProgress& p) {
                     py::gil_scoped_acquire acquire;
@@ -266,6 +275,6 @@ PYBIND11_MODULE(_viscache, m) {
         py::arg("progress") = py::none(),
         "Render an image as a (height, width, 3) float32 array of linear RGB. scene=None: the "
         "built-in Cornell box. resolution=(width, height): None for the scene's. spp=0: the "
-        "scene's; time: seconds instead. split: continuations per path (0: cache-path 2, path "
-        "1). progress(passes, total, seconds) is called after each pass.");
+        "scene's; time: seconds instead. split: continuations per path, or \"auto\" (chosen as "
+        "it renders; 0: cache-path \"auto\", path 1). progress(passes, total, seconds) is called after each pass.");
 }

@@ -59,6 +59,7 @@ add_executable(viscache_tests
     render/cornell_box_test.cpp
     render/cache_path_test.cpp
     render/refinement_budget_test.cpp
+    render/split_tuner_test.cpp
     render/instant_radiosity_test.cpp
     render/ir_lanes_test.cpp
     # analysis

@@ -41,6 +41,10 @@ struct CommonOptions {
 /// Adds --quiet, --ignore-missing, --threads and (`withSubdivide`) --subdivide to `cmd`; a
 /// command with a list of levels of its own leaves --subdivide out.
 void addCommonOptions(CLI::App& cmd, CommonOptions& options, bool withSubdivide = true);
+/// Adds --split to `cmd`: a count of continuations (1 to 64) or "auto"
+/// (PathTracerSettings::kAutoSplit) into `split`, which stays 0 (the integrator's default)
+/// where the option is not given.
+void addSplitOption(CLI::App& cmd, int& split, const std::string& description);
 /// Applies --quiet and --threads (the returned object limits oneTBB while it lives: keep it
 /// for the command's whole run).
 [[nodiscard]] std::shared_ptr<void> applyCommonOptions(const CommonOptions& options);

@@ -1,6 +1,7 @@
 #include <tbb/global_control.h>
 
 #include "commands.h"
+#include "viscache/render/path_tracer.h"
 #include "viscache/util/log.h"
 
 namespace viscache::cli {
@@ -17,6 +18,27 @@ void addCommonOptions(CLI::App& cmd, CommonOptions& options, bool withSubdivide)
                    "Split every triangle into 4^K by its edge midpoints (the same surfaces, "
                    "more triangles)")
         ->check(CLI::Range(0, 15));
+}
+
+void addSplitOption(CLI::App& cmd, int& split, const std::string& description) {
+    const auto parse = [](std::string& value) -> std::string {
+        if (value == "auto") {
+            value = std::to_string(PathTracerSettings::kAutoSplit);
+            return {};
+        }
+        size_t used = 0;
+        int count = 0;
+        try {
+            count = std::stoi(value, &used);
+        } catch (const std::exception&) {
+            used = 0;
+        }
+        if (used == 0 || used != value.size() || count < 1 || count > 64)
+            return "expected auto or a count from 1 to 64, got " + value;
+        return {};
+    };
+    cmd.add_option("--split", split, description)
+        ->transform(CLI::Validator(parse, "auto|1..64", "split"));
 }
 
 std::shared_ptr<void> applyCommonOptions(const CommonOptions& options) {

@@ -38,7 +38,7 @@ struct CompareOptions {
     std::string outDir = "compare";
     std::string json;
     int maxDepth = -1;
-    int split = 0;  ///< --split N (0: each method's default)
+    int split = 0;  ///< --split N or auto (kAutoSplit); 0: each method's default
     uint64_t seed = 0;
     std::string integrators = "path,cache-path-b1,cache-path-b2";
     CacheOptions cache;
@@ -240,8 +240,8 @@ int runCompare(const CompareOptions& o) {
         nlohmann::json r = {{"spp", m.passes},
                             {"render_s", m.renderSeconds},
                             {"setup_s", m.setupSeconds},
-                            {"split", splitCountOf(*m.integrator)},
                             {"total_s", m.setupSeconds + m.renderSeconds}};
+        r.update(splitReport(*m.integrator));
         if (reference) {
             ImageErrors e = compareImages(image, *reference);
             r["relmse"] = e.relMse;
@@ -288,11 +288,10 @@ void addCompareCommand(CLI::App& app, int& exitCode) {
     cmd->add_option("--json", o->json, "Write the report here (default: standard output)");
     cmd->add_option("--max-depth", o->maxDepth, "Maximum bounces (default: the scene's)")
         ->check(CLI::Range(0, 100000));
-    cmd->add_option("--split", o->split,
-                    "Continuations per path for every method (path: from bounce 2, cache-path: "
-                    "from its first unchecked cached bounce; default: 2 for cache-path, 1 for "
-                    "path)")
-        ->check(CLI::Range(1, 64));
+    addSplitOption(*cmd, o->split,
+                   "Continuations per path for every method (path: from bounce 2, cache-path: "
+                   "from its first unchecked cached bounce), or auto: chosen as each renders "
+                   "from its own variances and times (default: auto for cache-path, 1 for path)");
     cmd->add_option("--seed", o->seed, "Random seed");
     cmd->add_option("--integrators", o->integrators,
                     "Comma-separated methods: path, cache-path-b1, cache-path-b2 (-paper: the "

@@ -5,11 +5,28 @@
 #include <algorithm>
 #include <fstream>
 
+#include "viscache/render/integrator_factory.h"
+#include "viscache/render/path_tracer.h"
 #include "viscache/util/error.h"
 #include "viscache/util/log.h"
 #include "viscache/util/simd.h"
 
 namespace viscache::cli {
+
+nlohmann::json splitReport(const Integrator& integrator) {
+    const int count = splitCountOf(integrator);
+    nlohmann::json j = {{"split", count == PathTracerSettings::kAutoSplit ? nlohmann::json("auto")
+                                                                          : nlohmann::json(count)},
+                        {"split_mean", splitMeanOf(integrator)}};
+    if (const SplitTuner* tuner = splitTunerOf(integrator)) {
+        const SplitTuner::Estimates e = tuner->estimates();
+        j["split_estimates"] = {{"prefix_variance", e.prefixVariance},
+                                {"tail_variance", e.tailVariance},
+                                {"prefix_ns_per_sample", 1e9 * e.prefixCost},
+                                {"tail_ns_per_continuation", 1e9 * e.tailCost}};
+    }
+    return j;
+}
 
 void writeJsonReport(const nlohmann::json& reportIn, const std::string& path) {
     nlohmann::json report = reportIn;

@@ -2,11 +2,18 @@
 // Writing measurement reports and the statistics they need.
 
 #include <nlohmann/json.hpp>
-
 #include <string>
 #include <vector>
 
+namespace viscache {
+class Integrator;
+}
+
 namespace viscache::cli {
+
+/// How `integrator` splits its paths, as reports give it: `split` (the count, or "auto") and
+/// `split_mean` (the mean count it takes now).
+nlohmann::json splitReport(const Integrator& integrator);
 
 /// Writes `report` to `path` (standard output for "" or "-"); Error if it cannot. Adds
 /// `isa`, the SIMD target the kernels ran on (simdTarget), to every report.

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "json_report.h"
 #include "cache_options.h"
 #include "frame_files.h"
 #include "interrupt.h"
@@ -52,7 +53,7 @@ struct RenderOptions {
     std::string cacheShadowRays = "unchecked";
     int checkedBounces = 1;
     float gapScale = CacheBackendSettings{}.gapScale;
-    int split = 0;  ///< --split N (0: each integrator's default)
+    int split = 0;  ///< --split N or auto (kAutoSplit); 0: each integrator's default
     int refineSteps = -1;
     std::string cacheFile, saveCache;
     std::string cameraPath;
@@ -248,7 +249,6 @@ nlohmann::json renderStatsJson(const RenderOptions& o, const MpiJob& job, const 
         {"sampler", sampler.name},
         {"lights", scene.lights.size()},
         {"max_depth", maxDepth},
-        {"split", splitCountOf(integrator)},
         {"seed", o.seed},
         {"non_finite_samples", stats.nonFinite},
         {"interrupted", stats.interrupted},
@@ -264,6 +264,7 @@ nlohmann::json renderStatsJson(const RenderOptions& o, const MpiJob& job, const 
         {"rank0_render_s", r.ownSeconds},
         {"reduce_s", r.reduceSeconds},
     };
+    j.update(splitReport(integrator));
     if (cachePath) {
         // Thread time per cached lookup inside this render, against bench throughput's
         // lookup_ns (the same lookups on their own).
@@ -444,11 +445,11 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
                     "extension and light samples are exact rays (0: never)")
         ->check(CLI::Range(0.0f, 1000.0f))
         ->capture_default_str();
-    cmd->add_option("--split", o->split,
-                    "path and cache-path: each path goes on as N independent continuations from "
-                    "the first bounce cache-path answers unchecked (path: bounce 2) (default: 2 "
-                    "for cache-path, 1 for path)")
-        ->check(CLI::Range(1, 64));
+    addSplitOption(*cmd, o->split,
+                   "path and cache-path: each path goes on as N independent continuations from "
+                   "the first bounce cache-path answers unchecked (path: bounce 2), or auto: N "
+                   "chosen as it renders from its own variances and times (default: auto "
+                   "for cache-path, 1 for path)");
     cmd->add_option("--refine-steps", o->refineSteps,
                     "cache-path: refinement steps between passes (default: a tenth of the time for "
                     "the first 16 passes after the camera moves, then less as it stays); ir with "

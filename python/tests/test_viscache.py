@@ -44,6 +44,15 @@ def test_image_is_the_command_lines_bit_for_bit(tmp_path):
     assert diff.splitlines()[0].split() == ["relMSE", "0"], diff
 
 
+def test_automatic_split_renders_the_same_image_within_noise():
+    # split="auto" picks its count as it renders: the image is the unsplit one's, up to noise
+    # (the mean of two 64-spp Cornell boxes agrees within a few percent).
+    fixed = viscache.render(spp=64, resolution=(32, 32), seed=5, split=1)
+    auto = viscache.render(spp=64, resolution=(32, 32), seed=6, split="auto")
+    assert auto.shape == fixed.shape
+    assert abs(auto.mean() / fixed.mean() - 1) < 0.05
+
+
 def test_split_is_the_command_lines_split(tmp_path):
     # The default path does not split; split=3 must reach the renderer as --split 3 does.
     img = viscache.render(spp=4, resolution=(64, 48), seed=2, split=3)
@@ -125,6 +134,8 @@ def test_bad_input_raises_with_the_file_and_line(tmp_path):
         viscache.render(spp=1, resolution=(20000, 10))
     with pytest.raises(RuntimeError, match="split"):
         viscache.render(spp=1, resolution=SMALL, split=100)
+    with pytest.raises(ValueError, match="split"):
+        viscache.render(spp=1, resolution=SMALL, split="many")
     with pytest.raises(RuntimeError, match="threads"):
         viscache.render(spp=1, resolution=SMALL, threads=100000)
     scene = viscache.cornell_box(resolution=SMALL)

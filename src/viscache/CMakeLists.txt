@@ -81,6 +81,7 @@ add_library(viscache_lib
     render/progressive.cpp
     render/render_metadata.cpp
     render/path_tracer.cpp
+    render/split_tuner.cpp
     render/uv_footprint.cpp
     render/visibility.cpp
     render/cache_backend.cpp

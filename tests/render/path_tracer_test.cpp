@@ -138,6 +138,19 @@ TEST(PathTracer, SplitPathsConvergeToTheUnsplitImage) {
     EXPECT_LT(d256, 0.4 * d16);
 }
 
+// So do paths whose count is chosen as the render goes (from the passes before; between
+// whole counts at random): any count has the same expectation.
+TEST(PathTracer, AutomaticallySplitPathsConvergeToTheUnsplitImage) {
+    Scene scene = makeCornellBox();
+    EmbreeScene accel(scene);
+    const int automatic = PathTracerSettings::kAutoSplit;
+    double d16 = rmseBetween(renderSplit(scene, accel, 1, 16, 1, 32),
+                             renderSplit(scene, accel, automatic, 16, 2, 32));
+    double d256 = rmseBetween(renderSplit(scene, accel, 1, 256, 3, 32),
+                              renderSplit(scene, accel, automatic, 256, 4, 32));
+    EXPECT_LT(d256, 0.4 * d16);
+}
+
 TEST(PathTracer, BuiltInCornellBoxHasTheRedWallOnTheLeft) {
     Scene scene = makeCornellBox();
     EmbreeScene accel(scene);

@@ -27,6 +27,7 @@ IntegratorSettings integratorSettings(const RenderOptions& o, const PathTracerSe
     IntegratorSettings s;
     s.kind = *parseIntegratorKind(o.integrator);
     s.path = path;
+    static_assert(RenderOptions::kAutoSplit == PathTracerSettings::kAutoSplit);
     s.path.splitCount = o.split;  // 0: each integrator's default
     s.backend.fromBounce = o.cacheFromBounce;
     s.refineSteps = o.refineSteps;
@@ -46,9 +47,10 @@ void checkOptions(const RenderOptions& o) {
         throw Error("irVisibility " + o.irVisibility + ": expected exact, shadowmap or cache");
     if (o.cacheFromBounce < 1 || o.cacheFromBounce > 2)
         throw Error(fmt::format("cacheFromBounce {}: expected 1 or 2", o.cacheFromBounce));
-    if (o.split < 0 || o.split > 64)
-        throw Error(fmt::format("split {}: expected 1 to 64 (0: the integrator's default)",
-                                o.split));
+    if ((o.split < 0 && o.split != RenderOptions::kAutoSplit) || o.split > 64)
+        throw Error(fmt::format(
+            "split {}: expected 1 to 64 (0: the integrator's default, {}: automatic)", o.split,
+            RenderOptions::kAutoSplit));
     if (o.spp < 0 || o.spp > (1 << 24))
         throw Error(fmt::format("spp {}: expected 0 to {}", o.spp, 1 << 24));
     if (!(o.timeLimit >= 0)) throw Error(fmt::format("timeLimit {}: expected >= 0", o.timeLimit));

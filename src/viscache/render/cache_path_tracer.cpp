@@ -13,7 +13,7 @@ CachePathTracer::CachePathTracer(const EmbreeScene& accel, const PerspectiveCame
 
 PathTracerSettings CachePathTracer::tracerSettings(const CachePathSettings& settings) {
     PathTracerSettings path = settings.path;
-    if (path.splitCount <= 0) path.splitCount = kDefaultSplitCount;
+    if (path.splitCount == 0) path.splitCount = kDefaultSplitCount;
     path.splitBounce = settings.backend.firstUncheckedBounce();
     return path;
 }
@@ -29,11 +29,12 @@ void CachePathTracer::beginPass(int pass) {
         // A pass without steps still decays utility; that is not refinement's time.
         if (automatic && steps > 0) m_budget.spend(seconds);
     }
+    m_tracer.beginPass(pass);
     m_passStart = std::chrono::steady_clock::now();
 }
 
 void CachePathTracer::endPass(int pass) {
-    (void)pass;
+    m_tracer.endPass(pass);
     m_backend.flushUtility();
     m_lastPassSeconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - m_passStart).count();

@@ -19,7 +19,7 @@ struct CachePathSettings {
     /// Refinement steps between passes; negative: as many as RefinementBudget grants (a
     /// tenth of the render time while the cache adapts to the view, less as it stays).
     int refineSteps = -1;
-    float utilityDecay = 0.5f;   ///< utility is multiplied by this after each pass's steps
+    float utilityDecay = 0.5f;  ///< utility is multiplied by this after each pass's steps
 };
 
 /// Path tracing whose extensions from bounce b on come from the visibility cache. Its paths
@@ -29,8 +29,9 @@ struct CachePathSettings {
 /// serve several of them.
 class CachePathTracer : public Integrator {
 public:
-    /// Continuations per path where path.splitCount leaves it to the integrator (0).
-    static constexpr int kDefaultSplitCount = 2;
+    /// Continuations per path where path.splitCount leaves it to the integrator (0): chosen
+    /// as it renders (SplitTuner).
+    static constexpr int kDefaultSplitCount = PathTracerSettings::kAutoSplit;
 
     /// `cache` is used and refined in place; it, `accel` and `camera` must outlive this.
     CachePathTracer(const EmbreeScene& accel, const PerspectiveCamera& camera,
@@ -41,7 +42,10 @@ public:
     /// Hands the pass's utility to the cache.
     void endPass(int pass) override;
     /// Automatic refinement adapts the cache to the new view at its full share again.
-    void viewChanged() override { m_budget.viewChanged(); }
+    void viewChanged() override {
+        m_budget.viewChanged();
+        m_tracer.viewChanged();
+    }
     Color samplePixel(float px, float py, Rng& rng) const override {
         return m_tracer.samplePixel(px, py, rng);
     }
@@ -49,8 +53,13 @@ public:
         m_tracer.sampleBatch(raster, count, rngs, out);
     }
     std::string name() const override { return "cache-path"; }
-    /// Continuations per path from the first unchecked cached bounce.
+    /// Continuations per path from the first unchecked cached bounce
+    /// (PathTracerSettings::kAutoSplit: chosen as it renders).
     int splitCount() const { return m_tracer.splitCount(); }
+    /// The mean continuations per split path of the next pass.
+    float splitMean() const { return m_tracer.splitMean(); }
+    /// The automatic split count's statistics (null for a fixed count).
+    const SplitTuner* splitTuner() const { return m_tracer.splitTuner(); }
     const FrameRefinement* refinement() const override { return &m_refinement; }
 
     /// Seconds spent refining so far (to keep it a small share of the render).

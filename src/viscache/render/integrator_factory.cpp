@@ -34,6 +34,20 @@ int splitCountOf(const Integrator& integrator) {
     return 0;
 }
 
+const SplitTuner* splitTunerOf(const Integrator& integrator) {
+    if (const auto* cachePath = dynamic_cast<const CachePathTracer*>(&integrator))
+        return cachePath->splitTuner();
+    if (const auto* path = dynamic_cast<const PathTracer*>(&integrator)) return path->splitTuner();
+    return nullptr;
+}
+
+float splitMeanOf(const Integrator& integrator) {
+    if (const auto* cachePath = dynamic_cast<const CachePathTracer*>(&integrator))
+        return cachePath->splitMean();
+    if (const auto* path = dynamic_cast<const PathTracer*>(&integrator)) return path->splitMean();
+    return 0.0f;
+}
+
 std::unique_ptr<Integrator> makeIntegrator(const IntegratorSettings& settings,
                                            const EmbreeScene& accel,
                                            const PerspectiveCamera& camera, VisibilityCache* cache,

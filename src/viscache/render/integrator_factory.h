@@ -56,8 +56,14 @@ InstantRadiositySettings irSettingsFor(const VplChoices& choices, const PathTrac
                                        int refineSteps);
 
 /// Continuations per path of `integrator` where its paths split
-/// (PathTracerSettings::splitCount); 0 for one that traces no such paths (ir).
+/// (PathTracerSettings::splitCount, kAutoSplit where it chooses); 0 for one that traces no
+/// such paths (ir).
 int splitCountOf(const Integrator& integrator);
+/// The mean continuations per split path that `integrator` takes now (its fixed count, or
+/// what the automatic count chose last); 0 for one that traces no such paths.
+float splitMeanOf(const Integrator& integrator);
+/// The statistics behind `integrator`'s automatic split count; null where it has none.
+const SplitTuner* splitTunerOf(const Integrator& integrator);
 
 /// The integrator `settings` describe, over `accel` and `camera` (both must outlive it).
 /// `cache` must be given (and outlive it) where settings.needsCache(); the integrator refines

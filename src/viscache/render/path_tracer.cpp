@@ -1,5 +1,7 @@
 #include "viscache/render/path_tracer.h"
 
+#include <algorithm>
+#include <chrono>
 #include <memory>
 #include <optional>
 
@@ -15,7 +17,7 @@ namespace viscache {
 namespace {
 /// `settings` with the default split count (none) where they leave it to the integrator.
 PathTracerSettings withSplit(PathTracerSettings settings) {
-    if (settings.splitCount <= 0) settings.splitCount = 1;
+    if (settings.splitCount == 0) settings.splitCount = 1;
     return settings;
 }
 }  // namespace
@@ -30,6 +32,32 @@ PathTracer::PathTracer(const EmbreeScene& accel, const PerspectiveCamera& camera
       m_backend(backend ? backend : &m_exact) {
     for (const auto& light : m_scene.lights)
         if (light->isInfinite()) m_infiniteLights.push_back(light.get());
+    if (m_settings.splitCount == PathTracerSettings::kAutoSplit)
+        m_tuner = std::make_unique<SplitTuner>(camera.width(), camera.height());
+}
+
+void PathTracer::beginPass(int pass) {
+    (void)pass;
+    m_collecting = m_tuner != nullptr;
+}
+
+void PathTracer::endPass(int pass) {
+    (void)pass;
+    if (m_collecting) m_tuner->update();
+    m_collecting = false;
+}
+
+void PathTracer::viewChanged() {
+    if (m_tuner) m_tuner->reset();
+}
+
+float PathTracer::splitMean() const {
+    return m_tuner ? m_tuner->mean() : float(m_settings.splitCount);
+}
+
+int PathTracer::splitCountFor(Rng& rng) const {
+    if (!m_tuner) return m_settings.splitCount;
+    return m_tuner->countFor(m_tuner->drawsCount() ? rng.independentFloat() : 0.0f);
 }
 
 namespace {
@@ -49,6 +77,7 @@ struct PathState {
     float rrScale = 1.0f;
     uint32_t sample = 0;  // the camera sample (batch index) whose radiance this path adds to
     uint32_t rng = 0;     // its random stream: rngs[rng] below the batch size, else a split's
+    bool tail = false;    // a continuation: L holds only what it gathered past the split
     int depth = 0;
     int surfacePasses = 0;
     // The camera sample's raster position: the first hit's ray differentials come from its
@@ -64,6 +93,11 @@ struct BatchScratch {
     std::vector<PathState> spawned;  // continuations split off in this round
     std::vector<Rng> spawnedRngs;    // and their streams (Rng::continuation)
     std::vector<Rng> splitRngs;      // the streams of the split-off paths so far
+    // Per camera sample: what its path gathered before it split, and into how many
+    // continuations (0: it did not reach the split).
+    std::vector<Color> prefixL;
+    std::vector<uint8_t> splitCounts;
+    std::vector<float> tailSum, tailSumSq;  // its continuations' full-weight estimates (SplitTuner)
     std::vector<ExtensionQuery> extensions;
     std::vector<SurfaceHit> hits;
     FlagArray found;
@@ -76,6 +110,8 @@ struct BatchScratch {
         paths.assign(count, PathState{});
         active.resize(count);
         splitRngs.clear();
+        prefixL.assign(count, Color());
+        splitCounts.assign(count, 0);
     }
 
     /// Room for a round of `count` paths: splitting makes a round larger than the batch.
@@ -199,10 +235,10 @@ bool continuePath(PathState& p, const VertexShading& shading, const SurfaceHit& 
 
 /// Path s goes on from the vertex `hit` as `count` independent continuations, each with its
 /// share of the throughput and, past the first, a stream of its own (Rng::continuation).
-/// The first to survive takes s's place and keeps the radiance gathered so far (true: s goes
-/// on); the others start from none, appended to `spawned` and their streams to
-/// `spawnedRngs`. (Where the first ends at once, the next that survives takes s's place and
-/// goes on with s's own stream.)
+/// Each gathers from none (s's radiance so far is its camera sample's prefix). The first to
+/// survive takes s's place (true: s goes on); the others are appended to `spawned` and their
+/// streams to `spawnedRngs`. (Where the first ends at once, the next that survives takes s's place
+/// and goes on with s's own stream.)
 bool splitPath(PathState& s, const VertexShading& shading, const SurfaceHit& hit, int count,
                int rrDepth, Rng& rng, std::vector<PathState>& spawned,
                std::vector<Rng>& spawnedRngs) {
@@ -213,10 +249,10 @@ bool splitPath(PathState& s, const VertexShading& shading, const SurfaceHit& hit
         PathState next = parent;
         next.beta *= share;
         next.rrScale *= float(count);
+        next.tail = true;
         Rng own = c == 0 ? rng : rng.continuation(uint32_t(c));
         if (!continuePath(next, shading, hit, rrDepth, c == 0 ? rng : own)) continue;
         if (kept) {
-            next.L = Color();
             spawned.push_back(next);
             spawnedRngs.push_back(own);
         } else {
@@ -225,6 +261,62 @@ bool splitPath(PathState& s, const VertexShading& shading, const SurfaceHit& hit
         }
     }
     return kept;
+}
+
+/// A light sample's owner with this bit set is the camera sample (the rest of the bits) whose
+/// prefix it adds to: the vertex where its path split.
+constexpr uint32_t kPrefixOwner = 0x80000000u;
+
+/// Wall time of a batch, and the part of it that its continuations took: each round's time
+/// shared by the number of continuations among its paths (SplitTuner's c0 and c1).
+class SplitTimer {
+public:
+    void beginRound() { m_roundStart = Clock::now(); }
+    void endRound(size_t tails, size_t paths) {
+        if (tails > 0)
+            m_tail += seconds(Clock::now() - m_roundStart) * double(tails) / double(paths);
+    }
+    double tailSeconds() const { return m_tail; }
+    double prefixSeconds() const { return seconds(Clock::now() - m_start) - m_tail; }
+
+private:
+    using Clock = std::chrono::steady_clock;
+    static double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+    Clock::time_point m_start = Clock::now(), m_roundStart = m_start;
+    double m_tail = 0.0;
+};
+
+float channelMean(const Color& c) { return (c.r + c.g + c.b) * (1.0f / 3.0f); }
+
+/// Each camera sample of a batch to `tuner`: its estimate `out[i]`, and how much its
+/// continuations differ (the unbiased variance of their full-weight estimates N * L_c; the
+/// continuations that ended at once count as zero).
+void recordSplitStatistics(SplitTuner& tuner, int width, int height, BatchScratch& scratch,
+                           const Vec2* raster, size_t count, const Color* out) {
+    std::vector<float>& sum = scratch.tailSum;
+    std::vector<float>& sumSq = scratch.tailSumSq;
+    sum.assign(count, 0.0f);
+    sumSq.assign(count, 0.0f);
+    for (const PathState& p : scratch.paths) {
+        if (!p.tail) continue;
+        const float t = float(scratch.splitCounts[p.sample]) * channelMean(p.L);
+        sum[p.sample] += t;
+        sumSq[p.sample] += t * t;
+    }
+    const float unsplitWeight = tuner.measuredShare();
+    for (size_t i = 0; i < count; ++i) {
+        const int x = std::clamp(int(raster[i].x), 0, width - 1);
+        const int y = std::clamp(int(raster[i].y), 0, height - 1);
+        const int n = scratch.splitCounts[i];
+        float weight = 0.0f, variance = 0.0f;
+        if (n == 0) {
+            weight = unsplitWeight;  // no tail: what it says of Vb is a zero
+        } else if (n >= 2) {
+            weight = 1.0f;
+            variance = std::max(0.0f, (sumSq[i] - sum[i] * sum[i] / float(n)) / float(n - 1));
+        }
+        tuner.addSample(y * width + x, channelMean(out[i]), weight, variance);
+    }
 }
 
 }  // namespace
@@ -283,11 +375,16 @@ void PathTracer::radianceBatch(const Ray* startRays, const Vec2* raster, size_t 
     auto rngOf = [&](const PathState& s) -> Rng& {
         return s.rng < count ? rngs[s.rng] : scratch.splitRngs[s.rng - count];
     };
+    SplitTimer timer;
     while (!active.empty()) {
         scratch.reserveRound(active.size());
         bool* found = scratch.found.atLeast(active.size());
+        const size_t roundPaths = active.size();
+        size_t tailsInRound = 0;
+        if (m_tuner) timer.beginRound();
         for (size_t k = 0; k < active.size(); ++k) {
             PathState& s = paths[active[k]];
+            tailsInRound += s.tail;
             extensions[k] = {s.prevP,
                              s.prevNg,
                              s.dir,
@@ -354,11 +451,21 @@ void PathTracer::radianceBatch(const Ray* startRays, const Vec2* raster, size_t 
                 }
             }
 
-            const bool splits = s.depth + 1 == m_settings.splitBounce && m_settings.splitCount > 1;
-            if (splits ? splitPath(s, shading, hit, m_settings.splitCount, m_settings.rrDepth, rng,
-                                   scratch.spawned, scratch.spawnedRngs)
-                       : continuePath(s, shading, hit, m_settings.rrDepth, rng))
+            if (s.depth + 1 == m_settings.splitBounce && splitting()) {
+                const int n = splitCountFor(rng);
+                // What the path gathered so far, the light sample just drawn here included,
+                // is its camera sample's prefix; the continuations gather the rest.
+                scratch.prefixL[s.sample] += s.L;
+                s.L = Color();
+                if (shadowCount > 0 && shadowOwner[shadowCount - 1] == index)
+                    shadowOwner[shadowCount - 1] = kPrefixOwner | s.sample;
+                scratch.splitCounts[s.sample] = uint8_t(n);
+                if (splitPath(s, shading, hit, n, m_settings.rrDepth, rng, scratch.spawned,
+                              scratch.spawnedRngs))
+                    keep();
+            } else if (continuePath(s, shading, hit, m_settings.rrDepth, rng)) {
                 keep();
+            }
         }
         active.resize(stillActive);
         for (size_t i = 0; i < scratch.spawned.size(); ++i) {
@@ -372,12 +479,25 @@ void PathTracer::radianceBatch(const Ray* startRays, const Vec2* raster, size_t 
         scratch.spawnedRngs.clear();
 
         m_backend->lightVisibilities(shadows.data(), shadowCount, visibility.data());
-        for (size_t i = 0; i < shadowCount; ++i)
-            if (visibility[i] > 0.0f)
-                paths[shadowOwner[i]].L += shadowContribution[i] * visibility[i];
+        for (size_t i = 0; i < shadowCount; ++i) {
+            if (!(visibility[i] > 0.0f)) continue;
+            const Color c = shadowContribution[i] * visibility[i];
+            const uint32_t owner = shadowOwner[i];
+            if (owner & kPrefixOwner)
+                scratch.prefixL[owner & ~kPrefixOwner] += c;
+            else
+                paths[owner].L += c;
+        }
+        if (m_tuner) timer.endRound(tailsInRound, roundPaths);
     }
-    for (size_t i = 0; i < count; ++i) out[i] = Color();
+    for (size_t i = 0; i < count; ++i) out[i] = scratch.prefixL[i];
     for (const PathState& p : paths) out[p.sample] += p.L;
+    if (m_tuner) {
+        m_tuner->addTime(timer.prefixSeconds(), timer.tailSeconds(), count);
+        if (m_collecting)
+            recordSplitStatistics(*m_tuner, m_camera.width(), m_camera.height(), scratch, raster,
+                                  count, out);
+    }
 }
 
 }  // namespace viscache

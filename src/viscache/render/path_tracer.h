@@ -7,6 +7,7 @@
 
 #include "viscache/accel/embree_scene.h"
 #include "viscache/render/integrator.h"
+#include "viscache/render/split_tuner.h"
 #include "viscache/render/visibility.h"
 #include "viscache/scene/camera.h"
 #include "viscache/scene/light_sampler.h"
@@ -15,9 +16,9 @@ namespace viscache {
 
 /// How direct light is gathered; all three converge to the same image (tests check it).
 enum class DirectLighting {
-    kMis,       ///< light sampling and BSDF sampling combined by the power heuristic (default)
-    kLightOnly, ///< light sampling; emission is counted only on camera and specular bounces
-    kBsdfOnly,  ///< BSDF sampling only (delta lights are then invisible)
+    kMis,        ///< light sampling and BSDF sampling combined by the power heuristic (default)
+    kLightOnly,  ///< light sampling; emission is counted only on camera and specular bounces
+    kBsdfOnly,   ///< BSDF sampling only (delta lights are then invisible)
 };
 
 /// Settings of the path tracer.
@@ -34,10 +35,12 @@ struct PathTracerSettings {
     /// camera ray and the first bounces, traced once, serve several estimates of the light
     /// beyond. The mean is the same; what it buys depends on what the later bounces cost
     /// (cache-path answers them from the cache, and splits where its bounces get cheap:
-    /// CachePathTracer). 1: no splitting, pbrt-v3's estimator; 0: the integrator's default
-    /// (`path` 1, cache-path CachePathTracer::kDefaultSplitCount).
+    /// CachePathTracer). 1: no splitting, pbrt-v3's estimator; kAutoSplit: chosen between
+    /// passes from the render's own variances and times (SplitTuner); 0: the integrator's
+    /// default (`path` 1, cache-path CachePathTracer::kDefaultSplitCount).
     int splitCount = 0;
     int splitBounce = 2;
+    static constexpr int kAutoSplit = -1;
 };
 
 /// The spacing of camera samples for ray differentials at `spp` samples per pixel: pbrt-v3's
@@ -57,10 +60,25 @@ public:
     /// Traces the batch's paths together (radianceBatch): same samples as samplePixel.
     void sampleBatch(const Vec2* raster, size_t count, Rng* rngs, Color* out) const override;
     std::string name() const override { return "path"; }
-    /// Continuations per path where it splits (PathTracerSettings::splitCount).
+    /// Starts collecting the pass's statistics for an automatic split count.
+    void beginPass(int pass) override;
+    /// Chooses the next pass's split count (automatic splitting).
+    void endPass(int pass) override;
+    /// The automatic split count's statistics start over.
+    void viewChanged() override;
+    /// Continuations per path where it splits (PathTracerSettings::splitCount; kAutoSplit).
     int splitCount() const { return m_settings.splitCount; }
+    /// The mean continuations per split path of the next pass (the fixed count, or the
+    /// automatic choice so far).
+    float splitMean() const;
+    /// The automatic split count's statistics (null for a fixed count).
+    const SplitTuner* splitTuner() const { return m_tuner.get(); }
 
 private:
+    bool splitting() const { return m_tuner || m_settings.splitCount > 1; }
+    /// Continuations of a path that reaches the split (draws from `rng` where the automatic
+    /// count is not whole).
+    int splitCountFor(Rng& rng) const;
     /// Camera ray i goes through raster[i]: its hit's ray differentials come from the samples
     /// one sample spacing away in x and y (uv_footprint.h's textureLookupPoint).
     void radianceBatch(const Ray* rays, const Vec2* raster, size_t count, Rng* rngs,
@@ -73,6 +91,10 @@ private:
     ExactVisibility m_exact;
     const VisibilityBackend* m_backend;
     std::vector<const Light*> m_infiniteLights;
+    // Automatic splitting only: the statistics (fed by concurrent tiles of disjoint pixels)
+    // and whether a pass is running (a preview between passes is not counted).
+    std::unique_ptr<SplitTuner> m_tuner;
+    bool m_collecting = false;
 };
 
 }  // namespace viscache
