@@ -4,6 +4,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include <optional>
+#include <string>
+
 #include "viscache/util/error.h"
 
 namespace viscache::cli {
@@ -41,6 +44,9 @@ struct CommonOptions {
 /// Adds --quiet, --ignore-missing, --threads and (`withSubdivide`) --subdivide to `cmd`; a
 /// command with a list of levels of its own leaves --subdivide out.
 void addCommonOptions(CLI::App& cmd, CommonOptions& options, bool withSubdivide = true);
+/// A split count as the command line gives it: "auto" (PathTracerSettings::kAutoSplit) or
+/// 1 to 64; nullopt for anything else.
+std::optional<int> parseSplitCount(const std::string& value);
 /// Adds --split to `cmd`: a count of continuations (1 to 64) or "auto"
 /// (PathTracerSettings::kAutoSplit) into `split`, which stays 0 (the integrator's default)
 /// where the option is not given.

@@ -1,5 +1,8 @@
 #include <tbb/global_control.h>
 
+#include <optional>
+#include <string>
+
 #include "commands.h"
 #include "viscache/render/path_tracer.h"
 #include "viscache/util/log.h"
@@ -20,21 +23,24 @@ void addCommonOptions(CLI::App& cmd, CommonOptions& options, bool withSubdivide)
         ->check(CLI::Range(0, 15));
 }
 
+std::optional<int> parseSplitCount(const std::string& value) {
+    if (value == "auto") return PathTracerSettings::kAutoSplit;
+    size_t used = 0;
+    int count = 0;
+    try {
+        count = std::stoi(value, &used);
+    } catch (const std::exception&) {
+        return std::nullopt;
+    }
+    if (used != value.size() || count < 1 || count > 64) return std::nullopt;
+    return count;
+}
+
 void addSplitOption(CLI::App& cmd, int& split, const std::string& description) {
     const auto parse = [](std::string& value) -> std::string {
-        if (value == "auto") {
-            value = std::to_string(PathTracerSettings::kAutoSplit);
-            return {};
-        }
-        size_t used = 0;
-        int count = 0;
-        try {
-            count = std::stoi(value, &used);
-        } catch (const std::exception&) {
-            used = 0;
-        }
-        if (used == 0 || used != value.size() || count < 1 || count > 64)
-            return "expected auto or a count from 1 to 64, got " + value;
+        const std::optional<int> count = parseSplitCount(value);
+        if (!count) return "expected auto or a count from 1 to 64, got " + value;
+        value = std::to_string(*count);
         return {};
     };
     cmd.add_option("--split", split, description)

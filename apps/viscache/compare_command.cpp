@@ -51,18 +51,31 @@ struct CompareOptions {
 struct Run {
     std::string name;  // output file stem and JSON key
     IntegratorSettings method;
+    int split = 0;  // "@N" / "@auto" after the method: its own split count (0: --split's)
 };
 
 /// Parses "path,cache-path-b1,cache-path-b2,ir:exact,ir:shadowmap,ir:cache"; a cache-path
-/// method with "-paper" snaps as the paper does (LookupMode::kSnapPaper).
+/// method with "-paper" snaps as the paper does (LookupMode::kSnapPaper); path and
+/// cache-path methods may end in "@N" or "@auto", their own split count, so that counts
+/// compare in one process ("cache-path-b2@2,cache-path-b2@auto").
 std::vector<Run> parseIntegrators(const std::string& list) {
     std::vector<Run> runs;
     std::stringstream in(list);
-    std::string item;
-    while (std::getline(in, item, ',')) {
-        if (item.empty()) continue;
+    std::string entry;
+    while (std::getline(in, entry, ',')) {
+        if (entry.empty()) continue;
         Run r;
-        r.name = item;
+        r.name = entry;
+        const size_t at = entry.find('@');
+        const std::string item = entry.substr(0, at);
+        if (at != std::string::npos) {
+            const std::optional<int> split = parseSplitCount(entry.substr(at + 1));
+            if (!split || item.rfind("ir:", 0) == 0)
+                throw UsageError("--integrators: " + entry +
+                                 ": a path or cache-path method's split count is @auto or "
+                                 "@1 to @64");
+            r.split = *split;
+        }
         if (item == "path") {
         } else if (item == "cache-path-b1" || item == "cache-path-b2") {
             r.method.kind = IntegratorKind::kCachePath;
@@ -176,6 +189,7 @@ int runCompare(const CompareOptions& o) {
         }
         IntegratorSettings settings = run.method;
         settings.path = pathSettings;
+        if (run.split != 0) settings.path.splitCount = run.split;
         settings.ir = irSettings(o.ir, pathSettings, sampler, o.cache.mapResolution, 1);
         settings.ir.visibility = run.method.ir.visibility;
         m.integrator = makeIntegrator(settings, *setup->accel, camera, m.cache.get(), o.seed);
@@ -291,11 +305,11 @@ void addCompareCommand(CLI::App& app, int& exitCode) {
     addSplitOption(*cmd, o->split,
                    "Continuations per path for every method (path: from bounce 2, cache-path: "
                    "from its first unchecked cached bounce), or auto: chosen as each renders "
-                   "from its own variances and times (default: auto for cache-path, 1 for path)");
+                   "from its own variances and times (default: 2 for cache-path, 1 for path)");
     cmd->add_option("--seed", o->seed, "Random seed");
     cmd->add_option("--integrators", o->integrators,
                     "Comma-separated methods: path, cache-path-b1, cache-path-b2 (-paper: the "
-                    "paper's unchecked snap), ir:exact, "
+                    "paper's unchecked snap; @N or @auto: its own split count), ir:exact, "
                     "ir:shadowmap, ir:cache (images DIR/NAME.exr, ir as ir-exact.exr ...)")
         ->capture_default_str();
     addCacheOptions(*cmd, o->cache);

@@ -575,6 +575,18 @@ std::vector<Case> cases() {
                   "--quiet", "--out-dir", "{dir}/cmp", "--json", "{dir}/cmp.json"},
                  2,
                  {"--integrators: unknown method bdpt"}});
+    t.push_back({"CompareSplitOfAnIrMethod",
+                 {{"bad.pbrt", kGoodScene}},
+                 {"compare", "{dir}/bad.pbrt", "--time", "1", "--integrators",
+                  "path,cache-path-b1@2,ir:exact@auto", "--quiet", "--out-dir", "{dir}/cmp",
+                  "--json", "{dir}/cmp.json"},
+                 2,
+                 {"ir:exact@auto", "@auto or @1 to @64"}});
+    t.push_back({"SplitNotACount",
+                 {{"bad.pbrt", kGoodScene}},
+                 render({"--split", "0"}),
+                 2,
+                 {"--split", "expected auto or a count from 1 to 64, got 0"}});
     t.push_back({"CacheMemoryMalformed",
                  {},
                  {"cache", "build", "--cache-memory", "12Q", "--quiet", "--out", "{dir}/x.vcache"},

@@ -29,9 +29,9 @@ struct CachePathSettings {
 /// serve several of them.
 class CachePathTracer : public Integrator {
 public:
-    /// Continuations per path where path.splitCount leaves it to the integrator (0): chosen
-    /// as it renders (SplitTuner).
-    static constexpr int kDefaultSplitCount = PathTracerSettings::kAutoSplit;
+    /// Continuations per path where path.splitCount leaves it to the integrator (0). Not the
+    /// automatic count (kAutoSplit): at equal time it did not beat 2 (docs/design.md).
+    static constexpr int kDefaultSplitCount = 2;
 
     /// `cache` is used and refined in place; it, `accel` and `camera` must outlive this.
     CachePathTracer(const EmbreeScene& accel, const PerspectiveCamera& camera,
