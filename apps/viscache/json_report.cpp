@@ -17,13 +17,14 @@ nlohmann::json splitReport(const Integrator& integrator) {
     const int count = splitCountOf(integrator);
     nlohmann::json j = {{"split", count == PathTracerSettings::kAutoSplit ? nlohmann::json("auto")
                                                                           : nlohmann::json(count)},
-                        {"split_mean", splitMeanOf(integrator)}};
+                        {"split_count", splitCountNowOf(integrator)}};
     if (const SplitTuner* tuner = splitTunerOf(integrator)) {
         const SplitTuner::Estimates e = tuner->estimates();
         j["split_estimates"] = {{"prefix_variance", e.prefixVariance},
                                 {"tail_variance", e.tailVariance},
                                 {"prefix_ns_per_sample", 1e9 * e.prefixCost},
-                                {"tail_ns_per_continuation", 1e9 * e.tailCost}};
+                                {"tail_ns_per_continuation", 1e9 * e.tailCost},
+                                {"best_count", e.bestCount}};
     }
     return j;
 }

@@ -11,8 +11,8 @@ class Integrator;
 
 namespace viscache::cli {
 
-/// How `integrator` splits its paths, as reports give it: `split` (the count, or "auto") and
-/// `split_mean` (the mean count it takes now).
+/// How `integrator` splits its paths, as reports give it: `split` (the count, or "auto"),
+/// `split_count` (the count it takes now) and, for auto, `split_estimates`.
 nlohmann::json splitReport(const Integrator& integrator);
 
 /// Writes `report` to `path` (standard output for "" or "-"); Error if it cannot. Adds

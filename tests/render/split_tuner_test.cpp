@@ -27,15 +27,14 @@ TEST(SplitTuner, RecoversBothVariancesAndChoosesTheBestCount) {
         expectedVb += weight * reach * (kb * mu) * (kb * mu);
     }
     for (int pass = 0; pass < passes; ++pass) {
-        const float mean = tuner.mean();
+        const int n = tuner.count();
         for (int p = 0; p < width * height; ++p) {
             const double mu = meanOf(p);
             double x = mu + ka * mu * normal(gen);
             if (uniform(gen) >= reach) {
-                tuner.addSample(p, float(x), tuner.measuredShare(), 0.0f);
+                tuner.addSample(p, float(x), 0.0f);
                 continue;
             }
-            const int n = tuner.countFor(float(uniform(gen)));
             double sum = 0, sumSq = 0;
             for (int c = 0; c < n; ++c) {
                 const double t = kb * mu * normal(gen);  // N * T_c about its mean
@@ -44,10 +43,10 @@ TEST(SplitTuner, RecoversBothVariancesAndChoosesTheBestCount) {
             }
             x += sum / n;
             const double variance = n >= 2 ? (sumSq - sum * sum / n) / (n - 1) : 0.0;
-            tuner.addSample(p, float(x), n >= 2 ? 1.0f : 0.0f, float(variance));
+            tuner.addSample(p, float(x), float(variance));
         }
         const size_t samples = size_t(width * height);
-        tuner.addTime(c0 * double(samples), c1 * double(samples) * mean, samples);
+        tuner.addTime(c0 * double(samples), c1 * double(samples) * n, samples);
         tuner.update();
     }
     const SplitTuner::Estimates e = tuner.estimates();
@@ -56,14 +55,8 @@ TEST(SplitTuner, RecoversBothVariancesAndChoosesTheBestCount) {
     EXPECT_NEAR(e.prefixCost, c0, 0.01 * c0);
     EXPECT_NEAR(e.tailCost, c1, 0.01 * c1);
     const double best = std::sqrt(expectedVb * c0 / (expectedVa * c1));  // 3.2
-    EXPECT_NEAR(tuner.mean(), best, 0.1 * best);
-
-    // The counts drawn for a mean between two whole counts average that mean.
-    double total = 0;
-    const int draws = 10000;
-    for (int i = 0; i < draws; ++i) total += tuner.countFor((float(i) + 0.5f) / draws);
-    EXPECT_NEAR(total / draws, tuner.mean(), 1e-3);
-    EXPECT_TRUE(tuner.drawsCount());
+    EXPECT_NEAR(e.bestCount, best, 0.1 * best);
+    EXPECT_EQ(tuner.count(), 3);  // the whole count nearest N*
 }
 
 TEST(SplitTuner, KeepsTheCountWithinItsBounds) {
@@ -72,10 +65,10 @@ TEST(SplitTuner, KeepsTheCountWithinItsBounds) {
     e.tailCost = 1.0;
     e.tailVariance = 1.0;
     e.prefixVariance = 0.0;  // all noise beyond the split (or Va estimated below zero)
-    EXPECT_EQ(SplitTuner::bestCount(e), SplitTuner::kMaxCount);
+    EXPECT_EQ(SplitTuner::bestCount(e), float(SplitTuner::kMaxCount));
     e.prefixVariance = 1.0;
     e.tailVariance = 0.0;  // nothing beyond the split varies
-    EXPECT_EQ(SplitTuner::bestCount(e), SplitTuner::kMinCount);
+    EXPECT_EQ(SplitTuner::bestCount(e), float(SplitTuner::kMinCount));
     e.tailVariance = 4.0;
     EXPECT_FLOAT_EQ(SplitTuner::bestCount(e), 2.0f);
 }
@@ -83,12 +76,10 @@ TEST(SplitTuner, KeepsTheCountWithinItsBounds) {
 TEST(SplitTuner, StartsAtItsFirstCountUntilItHasSeenEnough) {
     SplitTuner tuner(2, 2);
     for (int pass = 0; pass + 1 < SplitTuner::kWarmupPasses; ++pass) {
-        for (int p = 0; p < 4; ++p) tuner.addSample(p, 1.0f + float(p + pass), 1.0f, 100.0f);
+        for (int p = 0; p < 4; ++p) tuner.addSample(p, 1.0f + float(p + pass), 100.0f);
         tuner.addTime(1e-6, 1e-6, 4);
         tuner.update();
-        EXPECT_EQ(tuner.mean(), SplitTuner::kStartCount);
-        EXPECT_EQ(tuner.countFor(0.99f), 2);
-        EXPECT_FALSE(tuner.drawsCount());
+        EXPECT_EQ(tuner.count(), SplitTuner::kStartCount);
     }
 }
 

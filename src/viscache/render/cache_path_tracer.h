@@ -56,8 +56,8 @@ public:
     /// Continuations per path from the first unchecked cached bounce
     /// (PathTracerSettings::kAutoSplit: chosen as it renders).
     int splitCount() const { return m_tracer.splitCount(); }
-    /// The mean continuations per split path of the next pass.
-    float splitMean() const { return m_tracer.splitMean(); }
+    /// Continuations per split path in the next pass.
+    int splitCountNow() const { return m_tracer.splitCountNow(); }
     /// The automatic split count's statistics (null for a fixed count).
     const SplitTuner* splitTuner() const { return m_tracer.splitTuner(); }
     const FrameRefinement* refinement() const override { return &m_refinement; }

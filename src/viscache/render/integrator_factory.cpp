@@ -41,11 +41,12 @@ const SplitTuner* splitTunerOf(const Integrator& integrator) {
     return nullptr;
 }
 
-float splitMeanOf(const Integrator& integrator) {
+int splitCountNowOf(const Integrator& integrator) {
     if (const auto* cachePath = dynamic_cast<const CachePathTracer*>(&integrator))
-        return cachePath->splitMean();
-    if (const auto* path = dynamic_cast<const PathTracer*>(&integrator)) return path->splitMean();
-    return 0.0f;
+        return cachePath->splitCountNow();
+    if (const auto* path = dynamic_cast<const PathTracer*>(&integrator))
+        return path->splitCountNow();
+    return 0;
 }
 
 std::unique_ptr<Integrator> makeIntegrator(const IntegratorSettings& settings,

@@ -59,9 +59,9 @@ InstantRadiositySettings irSettingsFor(const VplChoices& choices, const PathTrac
 /// (PathTracerSettings::splitCount, kAutoSplit where it chooses); 0 for one that traces no
 /// such paths (ir).
 int splitCountOf(const Integrator& integrator);
-/// The mean continuations per split path that `integrator` takes now (its fixed count, or
-/// what the automatic count chose last); 0 for one that traces no such paths.
-float splitMeanOf(const Integrator& integrator);
+/// The continuations per split path that `integrator` takes now (its fixed count, or what
+/// the automatic count chose last); 0 for one that traces no such paths.
+int splitCountNowOf(const Integrator& integrator);
 /// The statistics behind `integrator`'s automatic split count; null where it has none.
 const SplitTuner* splitTunerOf(const Integrator& integrator);
 

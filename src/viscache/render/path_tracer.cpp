@@ -51,14 +51,7 @@ void PathTracer::viewChanged() {
     if (m_tuner) m_tuner->reset();
 }
 
-float PathTracer::splitMean() const {
-    return m_tuner ? m_tuner->mean() : float(m_settings.splitCount);
-}
-
-int PathTracer::splitCountFor(Rng& rng) const {
-    if (!m_tuner) return m_settings.splitCount;
-    return m_tuner->countFor(m_tuner->drawsCount() ? rng.independentFloat() : 0.0f);
-}
+int PathTracer::splitCountNow() const { return m_tuner ? m_tuner->count() : m_settings.splitCount; }
 
 namespace {
 
@@ -303,19 +296,13 @@ void recordSplitStatistics(SplitTuner& tuner, int width, int height, BatchScratc
         sum[p.sample] += t;
         sumSq[p.sample] += t * t;
     }
-    const float unsplitWeight = tuner.measuredShare();
     for (size_t i = 0; i < count; ++i) {
         const int x = std::clamp(int(raster[i].x), 0, width - 1);
         const int y = std::clamp(int(raster[i].y), 0, height - 1);
-        const int n = scratch.splitCounts[i];
-        float weight = 0.0f, variance = 0.0f;
-        if (n == 0) {
-            weight = unsplitWeight;  // no tail: what it says of Vb is a zero
-        } else if (n >= 2) {
-            weight = 1.0f;
-            variance = std::max(0.0f, (sumSq[i] - sum[i] * sum[i] / float(n)) / float(n - 1));
-        }
-        tuner.addSample(y * width + x, channelMean(out[i]), weight, variance);
+        const int n = scratch.splitCounts[i];  // 0: no tail, whose variance is a zero
+        const float variance =
+            n >= 2 ? std::max(0.0f, (sumSq[i] - sum[i] * sum[i] / float(n)) / float(n - 1)) : 0.0f;
+        tuner.addSample(y * width + x, channelMean(out[i]), variance);
     }
 }
 
@@ -452,7 +439,7 @@ void PathTracer::radianceBatch(const Ray* startRays, const Vec2* raster, size_t 
             }
 
             if (s.depth + 1 == m_settings.splitBounce && splitting()) {
-                const int n = splitCountFor(rng);
+                const int n = splitCountNow();
                 // What the path gathered so far, the light sample just drawn here included,
                 // is its camera sample's prefix; the continuations gather the rest.
                 scratch.prefixL[s.sample] += s.L;

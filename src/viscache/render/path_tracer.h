@@ -68,17 +68,14 @@ public:
     void viewChanged() override;
     /// Continuations per path where it splits (PathTracerSettings::splitCount; kAutoSplit).
     int splitCount() const { return m_settings.splitCount; }
-    /// The mean continuations per split path of the next pass (the fixed count, or the
-    /// automatic choice so far).
-    float splitMean() const;
+    /// Continuations per split path in the next pass (the fixed count, or the automatic
+    /// choice so far).
+    int splitCountNow() const;
     /// The automatic split count's statistics (null for a fixed count).
     const SplitTuner* splitTuner() const { return m_tuner.get(); }
 
 private:
     bool splitting() const { return m_tuner || m_settings.splitCount > 1; }
-    /// Continuations of a path that reaches the split (draws from `rng` where the automatic
-    /// count is not whole).
-    int splitCountFor(Rng& rng) const;
     /// Camera ray i goes through raster[i]: its hit's ray differentials come from the samples
     /// one sample spacing away in x and y (uv_footprint.h's textureLookupPoint).
     void radianceBatch(const Ray* rays, const Vec2* raster, size_t count, Rng* rngs,

@@ -8,27 +8,17 @@ namespace viscache {
 SplitTuner::SplitTuner(int width, int height)
     : m_pixels(size_t(std::max(0, width)) * size_t(std::max(0, height))) {}
 
-int SplitTuner::countFor(float u) const {
-    const int whole = int(m_mean);
-    return whole + (u < m_mean - float(whole) ? 1 : 0);
-}
-
-float SplitTuner::measuredShare() const {
-    if (m_mean >= 2.0f) return 1.0f;
-    return m_mean - 1.0f;  // between 1 and 2: the share that takes 2
-}
-
-void SplitTuner::addSample(int pixel, float x, float measuredWeight, float tailVariance) {
+void SplitTuner::addSample(int pixel, float x, float tailVariance) {
     if (pixel < 0 || size_t(pixel) >= m_pixels.size() || !std::isfinite(x)) return;
-    const int whole = int(m_mean);
-    const float f = m_mean - float(whole);
     PixelMoments& p = m_pixels[size_t(pixel)];
     p.n += 1.0f;
     p.sum += x;
     p.sumSq += x * x;
-    p.measured += measuredWeight;
-    p.tailVariance += measuredWeight > 0.0f ? tailVariance : 0.0f;
-    p.inverseCount += (1.0f - f) / float(whole) + f / float(whole + 1);
+    if (m_count >= 2) {
+        p.measured += 1.0f;
+        p.tailVariance += tailVariance;
+    }
+    p.inverseCount += 1.0f / float(m_count);
 }
 
 void SplitTuner::addTime(double prefixSeconds, double tailSeconds, size_t samples) {
@@ -38,15 +28,15 @@ void SplitTuner::addTime(double prefixSeconds, double tailSeconds, size_t sample
 }
 
 float SplitTuner::bestCount(const Estimates& e) {
-    if (!(e.tailVariance > 0.0) || !(e.tailCost > 0.0)) return kMinCount;
-    if (!(e.prefixVariance > 0.0) || !(e.prefixCost > 0.0)) return kMaxCount;
+    if (!(e.tailVariance > 0.0) || !(e.tailCost > 0.0)) return float(kMinCount);
+    if (!(e.prefixVariance > 0.0) || !(e.prefixCost > 0.0)) return float(kMaxCount);
     const double n = std::sqrt(e.tailVariance * e.prefixCost / (e.prefixVariance * e.tailCost));
     return float(std::clamp(n, double(kMinCount), double(kMaxCount)));
 }
 
 void SplitTuner::update() {
     const int64_t samples = m_samples.load();
-    m_continuations += double(samples - m_samplesAtUpdate) * m_mean;
+    m_continuations += double(samples - m_samplesAtUpdate) * double(m_count);
     m_samplesAtUpdate = samples;
     if (++m_passes < kWarmupPasses || samples == 0 || m_continuations <= 0.0) return;
 
@@ -63,8 +53,9 @@ void SplitTuner::update() {
     }
     e.prefixCost = double(m_prefixNs.load()) * 1e-9 / double(samples);
     e.tailCost = double(m_tailNs.load()) * 1e-9 / m_continuations;
+    e.bestCount = bestCount(e);
     m_estimates = e;
-    m_mean = bestCount(e);
+    m_count = int(std::lround(e.bestCount));
 }
 
 void SplitTuner::reset() {
