@@ -260,6 +260,33 @@ bool splitPath(PathState& s, const VertexShading& shading, const SurfaceHit& hit
 /// prefix it adds to: the vertex where its path split.
 constexpr uint32_t kPrefixOwner = 0x80000000u;
 
+/// Path s (paths[index]) splits at the vertex `hit` into `count` continuations (splitPath):
+/// what it gathered so far, the light sample just drawn here included (the last of the
+/// round's `shadowCount`), becomes its camera sample's prefix. True: s goes on.
+bool splitAtVertex(PathState& s, uint32_t index, const VertexShading& shading,
+                   const SurfaceHit& hit, int count, int rrDepth, Rng& rng, size_t shadowCount,
+                   BatchScratch& scratch) {
+    scratch.prefixL[s.sample] += s.L;
+    s.L = Color();
+    if (shadowCount > 0 && scratch.shadowOwner[shadowCount - 1] == index)
+        scratch.shadowOwner[shadowCount - 1] = kPrefixOwner | s.sample;
+    scratch.splitCounts[s.sample] = uint8_t(count);
+    return splitPath(s, shading, hit, count, rrDepth, rng, scratch.spawned, scratch.spawnedRngs);
+}
+
+/// Adds the round's light samples that their visibility lets through to their owners.
+void addVisibleLight(BatchScratch& scratch, size_t shadowCount) {
+    for (size_t i = 0; i < shadowCount; ++i) {
+        if (!(scratch.visibility[i] > 0.0f)) continue;
+        const Color c = scratch.shadowContribution[i] * scratch.visibility[i];
+        const uint32_t owner = scratch.shadowOwner[i];
+        if (owner & kPrefixOwner)
+            scratch.prefixL[owner & ~kPrefixOwner] += c;
+        else
+            scratch.paths[owner].L += c;
+    }
+}
+
 /// Wall time of a batch, and the part of it that its continuations took: each round's time
 /// shared by the number of continuations among its paths (SplitTuner's c0 and c1).
 class SplitTimer {
@@ -438,21 +465,11 @@ void PathTracer::radianceBatch(const Ray* startRays, const Vec2* raster, size_t 
                 }
             }
 
-            if (s.depth + 1 == m_settings.splitBounce && splitting()) {
-                const int n = splitCountNow();
-                // What the path gathered so far, the light sample just drawn here included,
-                // is its camera sample's prefix; the continuations gather the rest.
-                scratch.prefixL[s.sample] += s.L;
-                s.L = Color();
-                if (shadowCount > 0 && shadowOwner[shadowCount - 1] == index)
-                    shadowOwner[shadowCount - 1] = kPrefixOwner | s.sample;
-                scratch.splitCounts[s.sample] = uint8_t(n);
-                if (splitPath(s, shading, hit, n, m_settings.rrDepth, rng, scratch.spawned,
-                              scratch.spawnedRngs))
-                    keep();
-            } else if (continuePath(s, shading, hit, m_settings.rrDepth, rng)) {
+            const bool splits = s.depth + 1 == m_settings.splitBounce && splitting();
+            if (splits ? splitAtVertex(s, index, shading, hit, splitCountNow(), m_settings.rrDepth,
+                                       rng, shadowCount, scratch)
+                       : continuePath(s, shading, hit, m_settings.rrDepth, rng))
                 keep();
-            }
         }
         active.resize(stillActive);
         for (size_t i = 0; i < scratch.spawned.size(); ++i) {
@@ -466,15 +483,7 @@ void PathTracer::radianceBatch(const Ray* startRays, const Vec2* raster, size_t 
         scratch.spawnedRngs.clear();
 
         m_backend->lightVisibilities(shadows.data(), shadowCount, visibility.data());
-        for (size_t i = 0; i < shadowCount; ++i) {
-            if (!(visibility[i] > 0.0f)) continue;
-            const Color c = shadowContribution[i] * visibility[i];
-            const uint32_t owner = shadowOwner[i];
-            if (owner & kPrefixOwner)
-                scratch.prefixL[owner & ~kPrefixOwner] += c;
-            else
-                paths[owner].L += c;
-        }
+        addVisibleLight(scratch, shadowCount);
         if (m_tuner) timer.endRound(tailsInRound, roundPaths);
     }
     for (size_t i = 0; i < count; ++i) out[i] = scratch.prefixL[i];
