@@ -21,12 +21,13 @@
 // same seed, as cache-path's automatic refinement is not.
 
 #include <atomic>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
 namespace viscache {
 
-/// The split count's distribution for a pass, and the statistics that choose the next one.
+/// The split count of a pass, and the statistics that choose the next one.
 class SplitTuner {
 public:
     /// Counts are kept within [kMinCount, kMaxCount].
