@@ -70,7 +70,6 @@ struct PathState {
     float rrScale = 1.0f;
     uint32_t sample = 0;  // the camera sample (batch index) whose radiance this path adds to
     uint32_t rng = 0;     // its random stream: rngs[rng] below the batch size, else a split's
-    bool tail = false;    // a continuation: L holds only what it gathered past the split
     int depth = 0;
     int surfacePasses = 0;
     // The camera sample's raster position: the first hit's ray differentials come from its
@@ -87,7 +86,8 @@ struct BatchScratch {
     std::vector<Rng> spawnedRngs;    // and their streams (Rng::continuation)
     std::vector<Rng> splitRngs;      // the streams of the split-off paths so far
     // Per camera sample: what its path gathered before it split, and into how many
-    // continuations (0: it did not reach the split).
+    // continuations (0: it did not reach the split; otherwise every path of the sample is one
+    // of them, holding only what it gathered past the split).
     std::vector<Color> prefixL;
     std::vector<uint8_t> splitCounts;
     std::vector<float> tailSum, tailSumSq;  // its continuations' full-weight estimates (SplitTuner)
@@ -242,7 +242,6 @@ bool splitPath(PathState& s, const VertexShading& shading, const SurfaceHit& hit
         PathState next = parent;
         next.beta *= share;
         next.rrScale *= float(count);
-        next.tail = true;
         Rng own = c == 0 ? rng : rng.continuation(uint32_t(c));
         if (!continuePath(next, shading, hit, rrDepth, c == 0 ? rng : own)) continue;
         if (kept) {
@@ -260,16 +259,13 @@ bool splitPath(PathState& s, const VertexShading& shading, const SurfaceHit& hit
 /// prefix it adds to: the vertex where its path split.
 constexpr uint32_t kPrefixOwner = 0x80000000u;
 
-/// Path s (paths[index]) splits at the vertex `hit` into `count` continuations (splitPath):
-/// what it gathered so far, the light sample just drawn here included (the last of the
-/// round's `shadowCount`), becomes its camera sample's prefix. True: s goes on.
-bool splitAtVertex(PathState& s, uint32_t index, const VertexShading& shading,
-                   const SurfaceHit& hit, int count, int rrDepth, Rng& rng, size_t shadowCount,
-                   BatchScratch& scratch) {
+/// Path s splits at the vertex `hit` into `count` continuations (splitPath): what it
+/// gathered so far becomes its camera sample's prefix (as does the light sample drawn here,
+/// whose owner says so). True: s goes on.
+bool splitAtVertex(PathState& s, const VertexShading& shading, const SurfaceHit& hit, int count,
+                   int rrDepth, Rng& rng, BatchScratch& scratch) {
     scratch.prefixL[s.sample] += s.L;
     s.L = Color();
-    if (shadowCount > 0 && scratch.shadowOwner[shadowCount - 1] == index)
-        scratch.shadowOwner[shadowCount - 1] = kPrefixOwner | s.sample;
     scratch.splitCounts[s.sample] = uint8_t(count);
     return splitPath(s, shading, hit, count, rrDepth, rng, scratch.spawned, scratch.spawnedRngs);
 }
@@ -318,8 +314,9 @@ void recordSplitStatistics(SplitTuner& tuner, int width, int height, BatchScratc
     sum.assign(count, 0.0f);
     sumSq.assign(count, 0.0f);
     for (const PathState& p : scratch.paths) {
-        if (!p.tail) continue;
-        const float t = float(scratch.splitCounts[p.sample]) * channelMean(p.L);
+        const int n = scratch.splitCounts[p.sample];
+        if (n == 0) continue;  // not split: all of it is prefix
+        const float t = float(n) * channelMean(p.L);
         sum[p.sample] += t;
         sumSq[p.sample] += t * t;
     }
@@ -395,10 +392,10 @@ void PathTracer::radianceBatch(const Ray* startRays, const Vec2* raster, size_t 
         bool* found = scratch.found.atLeast(active.size());
         const size_t roundPaths = active.size();
         size_t tailsInRound = 0;
-        if (m_tuner) timer.beginRound();
+        if (m_collecting) timer.beginRound();
         for (size_t k = 0; k < active.size(); ++k) {
             PathState& s = paths[active[k]];
-            tailsInRound += s.tail;
+            tailsInRound += scratch.splitCounts[s.sample] > 0;  // split in an earlier round
             extensions[k] = {s.prevP,
                              s.prevNg,
                              s.dir,
@@ -456,18 +453,20 @@ void PathTracer::radianceBatch(const Ray* startRays, const Vec2* raster, size_t 
                                                    *material, s.depth == 0 ? &s.raster : nullptr);
             const VertexShading shading(*material, uv, hit, wo);
 
+            // Where the path splits, this vertex's light sample adds to its camera sample's
+            // prefix, not to a continuation.
+            const bool splits = s.depth + 1 == m_settings.splitBounce && splitting();
             if (useLightSampling && material->hasSmoothLobes() && m_lightSampler.size() > 0) {
                 if (auto pending =
                         sampleLight(m_scene, m_lightSampler, s, hit, shading, useMis, rng)) {
                     shadows[shadowCount] = pending->query;
                     shadowContribution[shadowCount] = pending->contribution;
-                    shadowOwner[shadowCount++] = index;
+                    shadowOwner[shadowCount++] = splits ? kPrefixOwner | s.sample : index;
                 }
             }
 
-            const bool splits = s.depth + 1 == m_settings.splitBounce && splitting();
-            if (splits ? splitAtVertex(s, index, shading, hit, splitCountNow(), m_settings.rrDepth,
-                                       rng, shadowCount, scratch)
+            if (splits ? splitAtVertex(s, shading, hit, splitCountNow(), m_settings.rrDepth, rng,
+                                       scratch)
                        : continuePath(s, shading, hit, m_settings.rrDepth, rng))
                 keep();
         }
@@ -484,15 +483,14 @@ void PathTracer::radianceBatch(const Ray* startRays, const Vec2* raster, size_t 
 
         m_backend->lightVisibilities(shadows.data(), shadowCount, visibility.data());
         addVisibleLight(scratch, shadowCount);
-        if (m_tuner) timer.endRound(tailsInRound, roundPaths);
+        if (m_collecting) timer.endRound(tailsInRound, roundPaths);
     }
     for (size_t i = 0; i < count; ++i) out[i] = scratch.prefixL[i];
     for (const PathState& p : paths) out[p.sample] += p.L;
-    if (m_tuner) {
+    if (m_collecting) {
         m_tuner->addTime(timer.prefixSeconds(), timer.tailSeconds(), count);
-        if (m_collecting)
-            recordSplitStatistics(*m_tuner, m_camera.width(), m_camera.height(), scratch, raster,
-                                  count, out);
+        recordSplitStatistics(*m_tuner, m_camera.width(), m_camera.height(), scratch, raster, count,
+                              out);
     }
 }
 
