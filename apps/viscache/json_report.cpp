@@ -14,11 +14,12 @@
 namespace viscache::cli {
 
 nlohmann::json splitReport(const Integrator& integrator) {
-    const int count = splitCountOf(integrator);
+    const PathTracer* tracer = pathTracerOf(integrator);
+    const int count = tracer ? tracer->splitCount() : 0;
     nlohmann::json j = {{"split", count == PathTracerSettings::kAutoSplit ? nlohmann::json("auto")
                                                                           : nlohmann::json(count)},
-                        {"split_count", splitCountNowOf(integrator)}};
-    if (const SplitTuner* tuner = splitTunerOf(integrator)) {
+                        {"split_count", tracer ? tracer->splitCountNow() : 0}};
+    if (const SplitTuner* tuner = tracer ? tracer->splitTuner() : nullptr) {
         const SplitTuner::Estimates e = tuner->estimates();
         j["split_estimates"] = {{"prefix_variance", e.prefixVariance},
                                 {"tail_variance", e.tailVariance},

@@ -53,13 +53,8 @@ public:
         m_tracer.sampleBatch(raster, count, rngs, out);
     }
     std::string name() const override { return "cache-path"; }
-    /// Continuations per path from the first unchecked cached bounce
-    /// (PathTracerSettings::kAutoSplit: chosen as it renders).
-    int splitCount() const { return m_tracer.splitCount(); }
-    /// Continuations per split path in the next pass.
-    int splitCountNow() const { return m_tracer.splitCountNow(); }
-    /// The automatic split count's statistics (null for a fixed count).
-    const SplitTuner* splitTuner() const { return m_tracer.splitTuner(); }
+    /// The path tracer over the cache (its split count: PathTracer::splitCount).
+    const PathTracer& tracer() const { return m_tracer; }
     const FrameRefinement* refinement() const override { return &m_refinement; }
 
     /// Seconds spent refining so far (to keep it a small share of the render).

@@ -27,26 +27,10 @@ InstantRadiositySettings irSettingsFor(const VplChoices& choices, const PathTrac
     return s;
 }
 
-int splitCountOf(const Integrator& integrator) {
+const PathTracer* pathTracerOf(const Integrator& integrator) {
     if (const auto* cachePath = dynamic_cast<const CachePathTracer*>(&integrator))
-        return cachePath->splitCount();
-    if (const auto* path = dynamic_cast<const PathTracer*>(&integrator)) return path->splitCount();
-    return 0;
-}
-
-const SplitTuner* splitTunerOf(const Integrator& integrator) {
-    if (const auto* cachePath = dynamic_cast<const CachePathTracer*>(&integrator))
-        return cachePath->splitTuner();
-    if (const auto* path = dynamic_cast<const PathTracer*>(&integrator)) return path->splitTuner();
-    return nullptr;
-}
-
-int splitCountNowOf(const Integrator& integrator) {
-    if (const auto* cachePath = dynamic_cast<const CachePathTracer*>(&integrator))
-        return cachePath->splitCountNow();
-    if (const auto* path = dynamic_cast<const PathTracer*>(&integrator))
-        return path->splitCountNow();
-    return 0;
+        return &cachePath->tracer();
+    return dynamic_cast<const PathTracer*>(&integrator);
 }
 
 std::unique_ptr<Integrator> makeIntegrator(const IntegratorSettings& settings,

@@ -25,7 +25,7 @@ std::optional<IntegratorKind> parseIntegratorKind(const std::string& name);
 /// Which integrator, and the settings of each.
 struct IntegratorSettings {
     IntegratorKind kind = IntegratorKind::kPath;
-    PathTracerSettings path;  ///< path and cache-path: max depth, sample spacing, split
+    PathTracerSettings path;       ///< path and cache-path: max depth, sample spacing, split
     CacheBackendSettings backend;  ///< cache-path: the bounces the cache answers, and how
     /// cache-path: refinement steps between passes (negative: as many as RefinementBudget
     /// grants).
@@ -55,15 +55,9 @@ InstantRadiositySettings irSettingsFor(const VplChoices& choices, const PathTrac
                                        const SamplerDesc& sampler, int mapResolution,
                                        int refineSteps);
 
-/// Continuations per path of `integrator` where its paths split
-/// (PathTracerSettings::splitCount, kAutoSplit where it chooses); 0 for one that traces no
-/// such paths (ir).
-int splitCountOf(const Integrator& integrator);
-/// The continuations per split path that `integrator` takes now (its fixed count, or what
-/// the automatic count chose last); 0 for one that traces no such paths.
-int splitCountNowOf(const Integrator& integrator);
-/// The statistics behind `integrator`'s automatic split count; null where it has none.
-const SplitTuner* splitTunerOf(const Integrator& integrator);
+/// The path tracer that `integrator` traces its paths with (`path` itself, cache-path's
+/// over the cache), or null (ir): what reports read its split count from.
+const PathTracer* pathTracerOf(const Integrator& integrator);
 
 /// The integrator `settings` describe, over `accel` and `camera` (both must outlive it).
 /// `cache` must be given (and outlive it) where settings.needsCache(); the integrator refines
