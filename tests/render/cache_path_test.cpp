@@ -280,8 +280,9 @@ TEST(CachePath, UncheckedCachedShadowsLeaveCheckedVerticesToExactRays) {
 }
 
 // CacheBackendSettings::gapScale: a vertex on its true surface that a segment shorter than
-// the records' spacing reached (between a mattress and its sheet, say) extends and tests its
-// light samples with exact rays; the same vertex reached from afar asks the cache. Vertices
+// the gap (gapScale times the records' spacing) reached (between a mattress and its sheet,
+// say) extends and tests its light samples with exact rays; the same vertex reached from
+// afar asks the cache. Vertices
 // that a paper snap placed are marked approximate (their arrival says nothing of a gap);
 // a checked snap's are not.
 TEST(CachePath, VerticesInNarrowGapsAreLeftToExactRays) {
@@ -311,8 +312,9 @@ TEST(CachePath, VerticesInNarrowGapsAreLeftToExactRays) {
     std::vector<float> truthVisible(shadows.size());
     exact.lightVisibilities(shadows.data(), shadows.size(), truthVisible.data());
 
-    for (const float arrival : {0.5f * spacing, 2.0f * spacing}) {
-        const bool inGap = arrival < spacing;
+    const float gap = CacheBackendSettings{}.gapScale * spacing;
+    for (const float arrival : {0.5f * gap, 2.0f * gap}) {
+        const bool inGap = arrival < gap;
         for (ExtensionQuery& q : extensions) q.arrival = arrival;
         for (ShadowQuery& q : shadows) q.arrival = arrival;
         CacheBackendSettings settings;

@@ -49,8 +49,9 @@ struct CacheBackendSettings {
     /// A vertex that a segment shorter than gapScale x the cache's scale s reached (SPEC 4:
     /// the records' typical spacing) lies in a gap narrower than the records resolve, such
     /// as between a mattress and the sheet over it: its extension and light samples are
-    /// exact rays. 0: every vertex of a cached bounce asks the cache.
-    float gapScale = 1.0f;
+    /// exact rays. 0: every vertex of a cached bounce asks the cache. At 1 the window
+    /// reveals and the bed's edges kept a bright bias; 2 removed most of it (design.md).
+    float gapScale = 2.0f;
 
     /// The first bounce whose extensions the cache answers without a check (the paper's
     /// snap): from there on a bounce costs a fraction of an exact ray.
