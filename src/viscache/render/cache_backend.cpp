@@ -9,6 +9,20 @@
 
 namespace viscache {
 
+namespace {
+
+/// queries[which[0]], queries[which[1]], ...: the ones an exact stream answers, together. The
+/// array lives on the thread (a batch runs once per bounce of every tile) until the next call.
+template <typename Query>
+const std::vector<Query>& gathered(const Query* queries, const std::vector<uint32_t>& which) {
+    static thread_local std::vector<Query> subset;
+    subset.clear();
+    for (const uint32_t i : which) subset.push_back(queries[i]);
+    return subset;
+}
+
+}  // namespace
+
 CacheBackend::CacheBackend(const EmbreeScene& accel, VisibilityCache& cache, const RecordGrid& grid,
                            const CacheBackendSettings& settings)
     : m_accel(accel),
@@ -80,11 +94,9 @@ void CacheBackend::exactExtensions(const ExtensionQuery* queries, size_t count,
     if (exact.empty()) return;
     // A round of camera rays is all exact: it goes as it is, a coherent stream.
     if (exact.size() == count) return m_exact.nextVertices(queries, count, hits, found);
-    static thread_local std::vector<ExtensionQuery> exactQueries;
     static thread_local std::vector<SurfaceHit> exactHits;
     static thread_local FlagArray exactFound;
-    exactQueries.clear();
-    for (const uint32_t i : exact) exactQueries.push_back(queries[i]);
+    const std::vector<ExtensionQuery>& exactQueries = gathered(queries, exact);
     exactHits.resize(exactQueries.size());
     bool* hit = exactFound.atLeast(exactQueries.size());
     m_exact.nextVertices(exactQueries.data(), exactQueries.size(), exactHits.data(), hit);
@@ -218,10 +230,8 @@ void CacheBackend::exactLightVisibilities(const ShadowQuery* queries, size_t cou
     if (exact.empty()) return;
     // Most batches are all exact (bounce 0, the checked bounce): those go as they are.
     if (exact.size() == count) return m_exact.lightVisibilities(queries, count, visibility);
-    static thread_local std::vector<ShadowQuery> exactQueries;
     static thread_local std::vector<float> exactVisibility;
-    exactQueries.clear();
-    for (const uint32_t i : exact) exactQueries.push_back(queries[i]);
+    const std::vector<ShadowQuery>& exactQueries = gathered(queries, exact);
     exactVisibility.resize(exactQueries.size());
     m_exact.lightVisibilities(exactQueries.data(), exactQueries.size(), exactVisibility.data());
     for (size_t j = 0; j < exact.size(); ++j) visibility[exact[j]] = exactVisibility[j];
