@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 
@@ -54,10 +55,61 @@ struct Run {
     int split = 0;  // "@N" / "@auto" after the method: its own split count (0: --split's)
 };
 
+/// A number of the whole text `value`, or nothing.
+std::optional<float> parseNumber(const std::string& value) {
+    size_t used = 0;
+    float number = 0.0f;
+    try {
+        number = std::stof(value, &used);
+    } catch (const std::exception&) {
+        return std::nullopt;
+    }
+    if (used != value.size() || !std::isfinite(number)) return std::nullopt;
+    return number;
+}
+
+/// One "@..." of method entry `entry` (whose method is `item`) applied to `r`: "@N" or
+/// "@auto", its own split count, or "@key=value" for a cache-path method's cache settings,
+/// as `render` takes them: gap (--gap-scale), checked (--checked-bounces) and shadows
+/// (--cache-shadow-rays). So that settings meet at equal time in one process.
+void applyMethodSetting(const std::string& entry, const std::string& item,
+                        const std::string& setting, Run* r) {
+    const bool ir = item.rfind("ir:", 0) == 0;
+    const size_t equals = setting.find('=');
+    if (equals == std::string::npos) {
+        const std::optional<int> split = parseSplitCount(setting);
+        if (!split || ir)
+            throw UsageError("--integrators: " + entry +
+                             ": a path or cache-path method's split count is @auto or "
+                             "@1 to @64");
+        r->split = *split;
+        return;
+    }
+    const std::string key = setting.substr(0, equals), value = setting.substr(equals + 1);
+    if (r->method.kind != IntegratorKind::kCachePath)
+        throw UsageError("--integrators: " + entry + ": @" + key +
+                         "= is a cache-path method's setting");
+    CacheBackendSettings& backend = r->method.backend;
+    const std::optional<float> number = parseNumber(value);
+    if (key == "gap" && number && *number >= 0.0f && *number <= 1000.0f) {
+        backend.gapScale = *number;
+    } else if (key == "checked" && number && *number >= 0.0f && *number <= 100000.0f &&
+               *number == std::floor(*number)) {
+        backend.checkedBounces = int(*number);
+    } else if (key == "shadows" && parseCachedShadows(value)) {
+        backend.shadows = *parseCachedShadows(value);
+    } else {
+        throw UsageError("--integrators: " + entry + ": @" + setting +
+                         ": expected @gap=F (0 to 1000), @checked=N (0 to 100000) or "
+                         "@shadows=unchecked|on|off");
+    }
+}
+
 /// Parses "path,cache-path-b1,cache-path-b2,ir:exact,ir:shadowmap,ir:cache"; a cache-path
-/// method with "-paper" snaps as the paper does (LookupMode::kSnapPaper); path and
-/// cache-path methods may end in "@N" or "@auto", their own split count, so that counts
-/// compare in one process ("cache-path-b2@2,cache-path-b2@auto").
+/// method with "-paper" snaps as the paper does (LookupMode::kSnapPaper). A method may end in
+/// settings of its own, each after an "@" (applyMethodSetting): "cache-path-b2@2,
+/// cache-path-b2@auto" compares two split counts, "cache-path-b1@gap=1,cache-path-b1" two
+/// gap factors.
 std::vector<Run> parseIntegrators(const std::string& list) {
     std::vector<Run> runs;
     std::stringstream in(list);
@@ -68,14 +120,6 @@ std::vector<Run> parseIntegrators(const std::string& list) {
         r.name = entry;
         const size_t at = entry.find('@');
         const std::string item = entry.substr(0, at);
-        if (at != std::string::npos) {
-            const std::optional<int> split = parseSplitCount(entry.substr(at + 1));
-            if (!split || item.rfind("ir:", 0) == 0)
-                throw UsageError("--integrators: " + entry +
-                                 ": a path or cache-path method's split count is @auto or "
-                                 "@1 to @64");
-            r.split = *split;
-        }
         if (item == "path") {
         } else if (item == "cache-path-b1" || item == "cache-path-b2") {
             r.method.kind = IntegratorKind::kCachePath;
@@ -93,6 +137,11 @@ std::vector<Run> parseIntegrators(const std::string& list) {
                              " (available: path, cache-path-b1, cache-path-b2, "
                              "cache-path-b1-paper, cache-path-b2-paper, ir:exact, "
                              "ir:shadowmap, ir:cache)");
+        }
+        for (size_t from = at; from != std::string::npos;) {
+            const size_t next = entry.find('@', from + 1);
+            applyMethodSetting(entry, item, entry.substr(from + 1, next - from - 1), &r);
+            from = next;
         }
         runs.push_back(r);
     }
@@ -256,6 +305,12 @@ int runCompare(const CompareOptions& o) {
                             {"setup_s", m.setupSeconds},
                             {"total_s", m.setupSeconds + m.renderSeconds}};
         r.update(splitReport(*m.integrator));
+        if (run.method.kind == IntegratorKind::kCachePath) {
+            const CacheBackendSettings& backend = run.method.backend;
+            r["gap_scale"] = backend.gapScale;
+            r["checked_bounces"] = backend.checkedBounces;
+            r["cache_shadow_rays"] = cachedShadowsName(backend.shadows);
+        }
         if (reference) {
             ImageErrors e = compareImages(image, *reference);
             r["relmse"] = e.relMse;

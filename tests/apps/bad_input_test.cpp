@@ -582,6 +582,19 @@ std::vector<Case> cases() {
                   "--json", "{dir}/cmp.json"},
                  2,
                  {"ir:exact@auto", "@auto or @1 to @64"}});
+    t.push_back({"CompareMethodSettingMalformed",
+                 {{"bad.pbrt", kGoodScene}},
+                 {"compare", "{dir}/bad.pbrt", "--time", "1", "--integrators",
+                  "path,cache-path-b1@gap=wide", "--quiet", "--out-dir", "{dir}/cmp", "--json",
+                  "{dir}/cmp.json"},
+                 2,
+                 {"cache-path-b1@gap=wide", "expected @gap=F"}});
+    t.push_back({"CompareCacheSettingOfPath",
+                 {{"bad.pbrt", kGoodScene}},
+                 {"compare", "{dir}/bad.pbrt", "--time", "1", "--integrators", "path@checked=2",
+                  "--quiet", "--out-dir", "{dir}/cmp", "--json", "{dir}/cmp.json"},
+                 2,
+                 {"path@checked=2", "a cache-path method's setting"}});
     t.push_back({"SplitNotACount",
                  {{"bad.pbrt", kGoodScene}},
                  render({"--split", "0"}),

@@ -169,6 +169,15 @@ std::optional<CachedShadows> parseCachedShadows(const std::string& name) {
     return std::nullopt;
 }
 
+const char* cachedShadowsName(CachedShadows shadows) {
+    switch (shadows) {
+        case CachedShadows::kUnchecked: return "unchecked";
+        case CachedShadows::kAll: return "on";
+        case CachedShadows::kNone: return "off";
+    }
+    return "unchecked";
+}
+
 bool CacheBackend::checkedBounce(int bounce) const {
     return m_settings.lookup == LookupMode::kSnap && bounce >= m_settings.fromBounce &&
            bounce < m_settings.fromBounce + m_settings.checkedBounces;

@@ -34,6 +34,8 @@ enum class CachedShadows : uint8_t {
 
 /// "unchecked", "on" (every cached vertex) or "off"; nullopt for any other name.
 std::optional<CachedShadows> parseCachedShadows(const std::string& name);
+/// The name parseCachedShadows takes for `shadows`.
+const char* cachedShadowsName(CachedShadows shadows);
 
 /// Settings of the cached backend.
 struct CacheBackendSettings {
