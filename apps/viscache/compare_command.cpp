@@ -68,17 +68,15 @@ std::optional<float> parseNumber(const std::string& value) {
     return number;
 }
 
-/// One "@..." of method entry `entry` (whose method is `item`) applied to `r`: "@N" or
-/// "@auto", its own split count, or "@key=value" for a cache-path method's cache settings,
-/// as `render` takes them: gap (--gap-scale), checked (--checked-bounces) and shadows
-/// (--cache-shadow-rays). So that settings meet at equal time in one process.
-void applyMethodSetting(const std::string& entry, const std::string& item,
-                        const std::string& setting, Run* r) {
-    const bool ir = item.rfind("ir:", 0) == 0;
+/// One "@..." of method entry `entry` applied to its run `r`: "@N" or "@auto", its own
+/// split count, or "@key=value" for a cache-path method's cache settings, as `render` takes
+/// them: gap (--gap-scale), checked (--checked-bounces) and shadows (--cache-shadow-rays).
+/// So that settings meet at equal time in one process.
+void applyMethodSetting(const std::string& entry, const std::string& setting, Run* r) {
     const size_t equals = setting.find('=');
     if (equals == std::string::npos) {
         const std::optional<int> split = parseSplitCount(setting);
-        if (!split || ir)
+        if (!split || r->method.kind == IntegratorKind::kInstantRadiosity)
             throw UsageError("--integrators: " + entry +
                              ": a path or cache-path method's split count is @auto or "
                              "@1 to @64");
@@ -140,7 +138,7 @@ std::vector<Run> parseIntegrators(const std::string& list) {
         }
         for (size_t from = at; from != std::string::npos;) {
             const size_t next = entry.find('@', from + 1);
-            applyMethodSetting(entry, item, entry.substr(from + 1, next - from - 1), &r);
+            applyMethodSetting(entry, entry.substr(from + 1, next - from - 1), &r);
             from = next;
         }
         runs.push_back(r);
