@@ -47,6 +47,21 @@ void addCommonOptions(CLI::App& cmd, CommonOptions& options, bool withSubdivide 
 /// A split count as the command line gives it: "auto" (PathTracerSettings::kAutoSplit) or
 /// 1 to 64; nullopt for anything else.
 std::optional<int> parseSplitCount(const std::string& value);
+
+/// `convert(text, &used)` (std::stoi, std::stof, ...) where it reads the whole of `text`;
+/// nothing where it throws or stops short.
+template <typename T, typename Convert>
+std::optional<T> parseWhole(const std::string& text, Convert convert) {
+    size_t used = 0;
+    T value{};
+    try {
+        value = convert(text, &used);
+    } catch (const std::exception&) {
+        return std::nullopt;
+    }
+    if (used != text.size()) return std::nullopt;
+    return value;
+}
 /// Adds --split to `cmd`: a count of continuations (1 to 64) or "auto"
 /// (PathTracerSettings::kAutoSplit) into `split`, which stays 0 (the integrator's default)
 /// where the option is not given.

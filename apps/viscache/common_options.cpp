@@ -25,14 +25,9 @@ void addCommonOptions(CLI::App& cmd, CommonOptions& options, bool withSubdivide)
 
 std::optional<int> parseSplitCount(const std::string& value) {
     if (value == "auto") return PathTracerSettings::kAutoSplit;
-    size_t used = 0;
-    int count = 0;
-    try {
-        count = std::stoi(value, &used);
-    } catch (const std::exception&) {
-        return std::nullopt;
-    }
-    if (used != value.size() || count < 1 || count > 64) return std::nullopt;
+    const std::optional<int> count =
+        parseWhole<int>(value, [](const std::string& s, size_t* used) { return std::stoi(s, used); });
+    if (!count || *count < 1 || *count > 64) return std::nullopt;
     return count;
 }
 

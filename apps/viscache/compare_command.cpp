@@ -55,19 +55,6 @@ struct Run {
     int split = 0;  // "@N" / "@auto" after the method: its own split count (0: --split's)
 };
 
-/// A number of the whole text `value`, or nothing.
-std::optional<float> parseNumber(const std::string& value) {
-    size_t used = 0;
-    float number = 0.0f;
-    try {
-        number = std::stof(value, &used);
-    } catch (const std::exception&) {
-        return std::nullopt;
-    }
-    if (used != value.size() || !std::isfinite(number)) return std::nullopt;
-    return number;
-}
-
 /// One "@..." of method entry `entry` applied to its run `r`: "@N" or "@auto", its own
 /// split count, or "@key=value" for a cache-path method's cache settings, as `render` takes
 /// them: gap (--gap-scale), checked (--checked-bounces) and shadows (--cache-shadow-rays).
@@ -88,14 +75,17 @@ void applyMethodSetting(const std::string& entry, const std::string& setting, Ru
         throw UsageError("--integrators: " + entry + ": @" + key +
                          "= is a cache-path method's setting");
     CacheBackendSettings& backend = r->method.backend;
-    const std::optional<float> number = parseNumber(value);
-    if (key == "gap" && number && *number >= 0.0f && *number <= 1000.0f) {
-        backend.gapScale = *number;
-    } else if (key == "checked" && number && *number >= 0.0f && *number <= 100000.0f &&
-               *number == std::floor(*number)) {
-        backend.checkedBounces = int(*number);
-    } else if (key == "shadows" && parseCachedShadows(value)) {
-        backend.shadows = *parseCachedShadows(value);
+    const std::optional<float> parsed = parseWhole<float>(
+        value, [](const std::string& s, size_t* used) { return std::stof(s, used); });
+    const float number = parsed ? *parsed : std::nanf("");  // NaN fails every range below
+    const std::optional<CachedShadows> shadows = parseCachedShadows(value);
+    if (key == "gap" && number >= 0.0f && number <= 1000.0f) {
+        backend.gapScale = number;
+    } else if (key == "checked" && number >= 0.0f && number <= 100000.0f &&
+               number == std::floor(number)) {
+        backend.checkedBounces = int(number);
+    } else if (key == "shadows" && shadows) {
+        backend.shadows = *shadows;
     } else {
         throw UsageError("--integrators: " + entry + ": @" + setting +
                          ": expected @gap=F (0 to 1000), @checked=N (0 to 100000) or "
