@@ -146,6 +146,56 @@ TEST(PathExtension, CheckedSnapFallsBackToExactRaysWhereTheRecordSeesOtherwise) 
     EXPECT_LT(wrong * 10, paperWrong);
 }
 
+// A sheet 0.1 above the floor, its record on top. From the floor under the sheet the
+// record's view (the room above) is not x's, and its ray points lie below the record's
+// horizon, where they tell nothing: a checked snap must leave such an x to exact rays (it
+// lies behind the record's plane), while the paper's snap answers from the record anyway.
+// On the sheet, beside the record, the checked snaps answer.
+TEST(PathExtension, CheckedSnapsLeavePointsBehindTheRecordsPlaneToExactRays) {
+    Scene scene = test::makeBoxScene({{Vec3(-3, -0.1f, -3), Vec3(3, 0, 3)},
+                                      {Vec3(-3, 2.5f, -3), Vec3(3, 2.6f, 3)},
+                                      {Vec3(-3.1f, 0, -3), Vec3(-3, 2.5f, 3)},
+                                      {Vec3(3, 0, -3), Vec3(3.1f, 2.5f, 3)},
+                                      {Vec3(-3, 0, -3.1f), Vec3(3, 2.5f, -3)},
+                                      {Vec3(-3, 0, 3), Vec3(3, 2.5f, 3.1f)},
+                                      {Vec3(-1, 0.1f, -1), Vec3(1, 0.12f, 1)}},
+                                     Vec3(0, 1, 2.5f), Vec3(0, 0, 0));
+    EmbreeScene accel(scene);
+    VisibilityCache cache(test::cacheConfig(1, 128));
+    const uint32_t record = cache.addRecord(Vec3(0, 0.12f, 0), Vec3(0, 1, 0));
+    MapRenderer(accel, cache).render(record);
+    cache.setScale(1.0f);
+    const RecordGrid grid(cache);
+    PathExtender extender(accel, cache, grid);
+    Rng rng(9);
+    for (const bool underSheet : {true, false}) {
+        const Vec3 x = underSheet ? Vec3(0.3f, 0.0f, 0.2f) : Vec3(0.3f, 0.12f, 0.2f);
+        int cached = 0, wrong = 0, paperWrong = 0, n = 0;
+        for (int i = 0; i < 500; ++i) {
+            const Vec3 dir =
+                Frame::fromNormal(Vec3(0, 1, 0)).toWorld(sampleCosineHemisphere(rng.next2D()));
+            CachedHit checked, paper, exact;
+            ASSERT_TRUE(extender.extend(x, Vec3(0, 1, 0), dir, 0.5f, LookupMode::kOracle, &exact));
+            ASSERT_TRUE(extender.extend(x, Vec3(0, 1, 0), dir, 0.5f, LookupMode::kSnap, &checked));
+            const bool paperHit =
+                extender.extend(x, Vec3(0, 1, 0), dir, 0.5f, LookupMode::kSnapPaper, &paper);
+            const float d = distance(x, exact.surface.p);
+            cached += checked.record != kInvalidId;
+            wrong += distance(checked.surface.p, exact.surface.p) > 0.05f * d;
+            paperWrong += !paperHit || distance(paper.surface.p, exact.surface.p) > 0.05f * d;
+            ++n;
+        }
+        if (underSheet) {
+            EXPECT_EQ(cached, 0);
+            EXPECT_EQ(wrong, 0);
+            EXPECT_GT(paperWrong, n / 2);  // what the record would have answered
+        } else {
+            EXPECT_GT(cached, n * 9 / 10);
+            EXPECT_LT(double(wrong) / n, 0.05);
+        }
+    }
+}
+
 // snapBatch answers a group's queries together and traces the ones the cache cannot answer
 // as one stream at the end: each answer must still be extend()'s for that query alone, in
 // its place, exact fallbacks and escapes included, across groups of kSnapGroup.

@@ -48,44 +48,57 @@ std::vector<RecordGrid::PickQuery> randomQueries(const VisibilityCache& cache, s
 }
 
 /// pick's choice for `q` (kInvalidId for none).
-uint32_t scalarPick(const RecordGrid& grid, const RecordGrid::PickQuery& q) {
+uint32_t scalarPick(const RecordGrid& grid, const RecordGrid::PickQuery& q,
+                    float behindSlope = RecordGrid::kEitherSide) {
     uint32_t slot = kInvalidId, serial = 0;
-    return grid.pick(q.p, q.n, q.dir, q.u, &slot, &serial) ? slot : kInvalidId;
+    return grid.pick(q.p, q.n, q.dir, q.u, &slot, &serial, behindSlope) ? slot : kInvalidId;
 }
 
 TEST(RecordGrid, PickBatchChoosesWhatPickChooses) {
     // pickBatch works pick's arithmetic out in lanes, a query per lane; it must choose the
     // same record for every query (the same operations in the same order, no fused
-    // multiply-adds), on every vector width, for any count (whole batches and a tail).
+    // multiply-adds), on every vector width, for any count (whole batches and a tail), with
+    // and without the test of the candidates' planes.
     test::CornellBoxCache c(32, 200, 16, 3);
     const RecordGrid grid(c.cache);
     const std::vector<RecordGrid::PickQuery> queries = randomQueries(c.cache, 3001);
-    std::vector<uint32_t> expectedSlot(queries.size()), expectedSerial(queries.size(), 0);
-    size_t found = 0;
-    for (size_t i = 0; i < queries.size(); ++i) {
-        const RecordGrid::PickQuery& q = queries[i];
-        if (grid.pick(q.p, q.n, q.dir, q.u, &expectedSlot[i], &expectedSerial[i])) {
-            ++found;
-        } else {
-            expectedSlot[i] = kInvalidId;
-            expectedSerial[i] = 0;
+    std::vector<uint32_t> eitherSide(queries.size());
+    for (size_t i = 0; i < queries.size(); ++i) eitherSide[i] = scalarPick(grid, queries[i]);
+    for (const float behindSlope : {RecordGrid::kEitherSide, 1.0f / 32.0f}) {
+        std::vector<uint32_t> expectedSlot(queries.size()), expectedSerial(queries.size(), 0);
+        size_t found = 0, changed = 0;
+        for (size_t i = 0; i < queries.size(); ++i) {
+            const RecordGrid::PickQuery& q = queries[i];
+            if (grid.pick(q.p, q.n, q.dir, q.u, &expectedSlot[i], &expectedSerial[i],
+                          behindSlope)) {
+                ++found;
+            } else {
+                expectedSlot[i] = kInvalidId;
+                expectedSerial[i] = 0;
+            }
+            changed += expectedSlot[i] != eitherSide[i];
         }
-    }
-    // Both outcomes occur: picks, and queries no candidate can answer.
-    ASSERT_GT(found, queries.size() / 4);
-    ASSERT_LT(found, queries.size());
-    onEveryTarget([&] {
-        for (size_t count : {size_t(1), size_t(17), size_t(64), queries.size()}) {
-            std::vector<uint32_t> slot(count, 12345), serial(count, 12345);
-            grid.pickBatch(queries.data(), count, slot.data(), serial.data());
-            for (size_t i = 0; i < count; ++i) {
-                ASSERT_EQ(slot[i], expectedSlot[i]) << "query " << i << " of " << count;
-                if (slot[i] != kInvalidId) {
-                    ASSERT_EQ(serial[i], expectedSerial[i]) << i;
+        // Both outcomes occur: picks, and queries no candidate can answer; and the plane
+        // test leaves out candidates that the queries would otherwise have picked.
+        ASSERT_GT(found, queries.size() / 5);
+        ASSERT_LT(found, queries.size());
+        if (behindSlope != RecordGrid::kEitherSide) {
+            ASSERT_GT(changed, queries.size() / 50);
+        }
+        onEveryTarget([&] {
+            for (size_t count : {size_t(1), size_t(17), size_t(64), queries.size()}) {
+                std::vector<uint32_t> slot(count, 12345), serial(count, 12345);
+                grid.pickBatch(queries.data(), count, slot.data(), serial.data(), behindSlope);
+                for (size_t i = 0; i < count; ++i) {
+                    ASSERT_EQ(slot[i], expectedSlot[i])
+                        << "query " << i << " of " << count << ", slope " << behindSlope;
+                    if (slot[i] != kInvalidId) {
+                        ASSERT_EQ(serial[i], expectedSerial[i]) << i;
+                    }
                 }
             }
-        }
-    });
+        });
+    }
 }
 
 TEST(RecordGrid, PickBatchFlipsWherePickFlips) {
@@ -146,8 +159,42 @@ TEST(RecordGrid, PickLanesKeepTheFirstOfTiedCandidates) {
     }
     onEveryTarget([&] {
         int32_t chosen[GridPickBatch::kMax];
-        pickLanes(&list, batch, 1.0f, 1.0f, chosen);
+        pickLanes(&list, batch, 1.0f, 1.0f, RecordGrid::kEitherSide, chosen);
         for (int i = 0; i < 6; ++i) EXPECT_EQ(chosen[i], expected[i]) << "u " << us[i];
+    });
+}
+
+TEST(RecordGrid, PickLeavesOutCandidatesWhosePlaneThePointIsBehind) {
+    // Three candidates facing +y one unit away along x: 0.5 above the query point (whose
+    // plane it lies behind), level with it, and 0.5 below. With a slope of 1/32 the first
+    // is never chosen, for any u; without it, it is for the lowest u. Worked out by hand.
+    CandidateList list{};
+    for (int k = 0; k < 3; ++k) {
+        list.slot[k] = uint32_t(10 + k);
+        list.normal[1][k] = 127;        // +y
+        list.offset[1][k] = int16_t(1 - k);  // y = 0.5, 0, -0.5 at a step of 0.5
+    }
+    list.slot[3] = 13;  // no normal: w = 0, never chosen
+    GridPickBatch batch;
+    batch.count = GridPickBatch::kLanePadding;
+    for (int i = 0; i < batch.count; ++i) {
+        batch.list[i] = 0;
+        batch.ox[i] = 1.0f, batch.oy[i] = 0.0f, batch.oz[i] = 0.0f;
+        batch.nx[i] = 0.0f, batch.ny[i] = 1.0f, batch.nz[i] = 0.0f;
+        batch.dx[i] = 0.0f, batch.dy[i] = 1.0f, batch.dz[i] = 0.0f;
+        batch.u[i] = i == 0 ? 0.0f : float(i) / float(batch.count);
+    }
+    onEveryTarget([&] {
+        int32_t either[GridPickBatch::kMax], inFront[GridPickBatch::kMax];
+        pickLanes(&list, batch, 0.5f, 1.0f, RecordGrid::kEitherSide, either);
+        pickLanes(&list, batch, 0.5f, 1.0f, 1.0f / 32.0f, inFront);
+        EXPECT_EQ(either[0], 0);
+        for (int i = 0; i < batch.count; ++i) {
+            EXPECT_NE(either[i], 3) << "u " << batch.u[i];
+            EXPECT_TRUE(inFront[i] == 1 || inFront[i] == 2) << "u " << batch.u[i];
+        }
+        EXPECT_EQ(inFront[0], 1);
+        EXPECT_EQ(inFront[batch.count - 1], 2);
     });
 }
 

@@ -1,7 +1,8 @@
 // pickLanes in Highway vectors, compiled once per target (foreach_target.h re-includes this
 // file). Each lane is one query: its candidates' offsets and normals are gathered from its
-// list as 32-bit words and unpacked, then w, the ranks, the hemisphere test and the choice
-// by the running sum of w follow RecordGrid::laneWeights and pick operation by operation.
+// list as 32-bit words and unpacked, then w, the ranks, the hemisphere and plane tests and
+// the choice by the running sum of w follow RecordGrid::laneWeights and pick operation by
+// operation.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "viscache/cache/grid_pick_lanes.cpp"
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
@@ -46,10 +47,12 @@ struct PickQueryLanes {
     hn::Vec<D> ox, oy, oz, nx, ny, nz, dx, dy, dz;
 };
 
-/// A candidate's w and hemisphere test, for each lane's query.
+/// A candidate's w, hemisphere test and whether the query point is in front of its plane
+/// (by pick's slope), for each lane's query.
 template <class D>
 struct WeightAndSide {
     hn::Vec<D> w, faces;
+    hn::Mask<D> inFront;
 };
 
 /// Candidate k of each lane's list: offset[a][k] is the low (k even) or high half of the
@@ -58,7 +61,7 @@ struct WeightAndSide {
 /// hemisphere test, in their order.
 template <int k, class D>
 HWY_INLINE WeightAndSide<D> Candidate(D d, const PickQueryLanes<D>& q, hn::Vec<D> step,
-                                      hn::Vec<D> invScale) {
+                                      hn::Vec<D> invScale, hn::Vec<D> behindSlope) {
     const auto zero = hn::Zero(d), one = hn::Set(d, 1.0f), unit = hn::Set(d, 1.0f / 127.0f);
     auto offset = [&](int a) {
         const auto w = q.offsets[2 * a + k / 2];
@@ -86,11 +89,14 @@ HWY_INLINE WeightAndSide<D> Candidate(D d, const PickQueryLanes<D>& q, hn::Vec<D
     const auto num = hn::Sub(dist, hn::IfThenElse(hn::Lt(along, dist), along, dist));
     const auto den = hn::Mul(dist, hn::Add(one, hn::Mul(dist, invScale)));
     const auto factors = hn::IfThenElse(apart, hn::Div(num, hn::IfThenElse(apart, den, one)), one);
-    return {hn::Mul(hn::Mul(c2, c2), factors), dot(mx, my, mz, q.dx, q.dy, q.dz)};
+    const auto behind = dot(cx, cy, cz, mx, my, mz);
+    return {hn::Mul(hn::Mul(c2, c2), factors), dot(mx, my, mz, q.dx, q.dy, q.dz),
+            hn::Le(behind, hn::Mul(dist, behindSlope))};
 }
 
 /// e_k: w_k where candidate k is among the kPicked highest (ties in list order, as
-/// laneRanks ranks them), faces the direction and has w > 0; zero elsewhere.
+/// laneRanks ranks them), faces the direction, has the query point in front of its plane
+/// and has w > 0; zero elsewhere.
 template <class D>
 HWY_INLINE void KeptWeights(D d, const WeightAndSide<D>* c, hn::Vec<D>* e) {
     const hn::RebindToSigned<D> di;
@@ -103,7 +109,8 @@ HWY_INLINE void KeptWeights(D d, const WeightAndSide<D>* c, hn::Vec<D>* e) {
         }
         const auto ranked = hn::RebindMask(d, hn::Lt(above, hn::Set(di, RecordGrid::kPicked)));
         const auto keep =
-            hn::And(ranked, hn::And(hn::Ge(c[k].faces, hn::Zero(d)), hn::Gt(c[k].w, hn::Zero(d))));
+            hn::And(hn::And(ranked, c[k].inFront),
+                    hn::And(hn::Ge(c[k].faces, hn::Zero(d)), hn::Gt(c[k].w, hn::Zero(d))));
         e[k] = hn::IfThenElseZero(keep, c[k].w);
     }
 }
@@ -129,12 +136,13 @@ HWY_INLINE hn::Vec<hn::RebindToSigned<D>> Choice(D d, const hn::Vec<D>* e, hn::V
 }
 
 void PickLanes(const CandidateList* lists, const GridPickBatch& b, float stepValue,
-               float invScaleValue, int32_t* chosen) {
+               float invScaleValue, float behindSlopeValue, int32_t* chosen) {
     const hn::ScalableTag<float> d;
     const hn::RebindToSigned<decltype(d)> di;
     const size_t N = hn::Lanes(d);
     const int32_t* words = reinterpret_cast<const int32_t*>(lists);
     const auto step = hn::Set(d, stepValue), invScale = hn::Set(d, invScaleValue);
+    const auto behindSlope = hn::Set(d, behindSlopeValue);
     // Whole vectors only: the caller pads the batch (GridPickBatch::kLanePadding).
     for (size_t i = 0; i + N <= size_t(b.count); i += N) {
         using D = hn::ScalableTag<float>;
@@ -157,8 +165,10 @@ void PickLanes(const CandidateList* lists, const GridPickBatch& b, float stepVal
         q.dy = hn::Load(d, b.dy + i);
         q.dz = hn::Load(d, b.dz + i);
         const WeightAndSide<D> c[kGridCandidates] = {
-            Candidate<0>(d, q, step, invScale), Candidate<1>(d, q, step, invScale),
-            Candidate<2>(d, q, step, invScale), Candidate<3>(d, q, step, invScale)};
+            Candidate<0>(d, q, step, invScale, behindSlope),
+            Candidate<1>(d, q, step, invScale, behindSlope),
+            Candidate<2>(d, q, step, invScale, behindSlope),
+            Candidate<3>(d, q, step, invScale, behindSlope)};
         hn::Vec<D> e[kGridCandidates];
         KeptWeights(d, c, e);
         hn::StoreU(Choice(d, e, hn::Load(d, b.u + i)), di, chosen + i);
@@ -175,8 +185,8 @@ namespace viscache {
 HWY_EXPORT(PickLanes);
 
 void pickLanes(const CandidateList* lists, const GridPickBatch& batch, float step, float invScale,
-               int32_t* chosen) {
-    HWY_DYNAMIC_DISPATCH(PickLanes)(lists, batch, step, invScale, chosen);
+               float behindSlope, int32_t* chosen) {
+    HWY_DYNAMIC_DISPATCH(PickLanes)(lists, batch, step, invScale, behindSlope, chosen);
 }
 
 }  // namespace viscache

@@ -26,9 +26,9 @@ struct GridPickBatch {
 /// For each query of `batch` (count a multiple of kLanePadding) the candidate
 /// (0..kGridCandidates-1) of its list that
 /// RecordGrid::pick chooses, or -1 where pick returns false; `step` is the list offsets'
-/// unit and `invScale` 1 / the cache's scale. The same operations in the same order as
-/// pick, so the same choices bit for bit.
+/// unit, `invScale` 1 / the cache's scale and `behindSlope` pick's. The same operations in
+/// the same order as pick, so the same choices bit for bit.
 void pickLanes(const CandidateList* lists, const GridPickBatch& batch, float step,
-               float invScale, int32_t* chosen);
+               float invScale, float behindSlope, int32_t* chosen);
 
 }  // namespace viscache

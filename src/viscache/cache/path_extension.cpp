@@ -254,20 +254,26 @@ bool PathExtender::exact(Vec3 x, Vec3 n, Vec3 dir, CachedHit* hit) const {
     return true;
 }
 
-PathExtender::Candidate PathExtender::choose(Vec3 x, Vec3 n, Vec3 dir, float u) const {
+PathExtender::Candidate PathExtender::choose(Vec3 x, Vec3 n, Vec3 dir, float u,
+                                             LookupMode mode) const {
     // Only records whose hemisphere holds dir can answer; the grid picks among them by w.
+    const float behindSlope =
+        mode == LookupMode::kSnap ? checkedBehindSlope() : RecordGrid::kEitherSide;
     Candidate result;
-    if (!m_grid.pick(x, n, dir, u, &result.slot, &result.serial)) return Candidate{};
+    if (!m_grid.pick(x, n, dir, u, &result.slot, &result.serial, behindSlope))
+        return Candidate{};
     return result;
 }
 
-void PathExtender::chooseBatch(const Query* queries, size_t count, Candidate* out) const {
+void PathExtender::chooseBatch(const Query* queries, size_t count, bool paper,
+                               Candidate* out) const {
     assert(count <= kSnapGroup);
     RecordGrid::PickQuery picks[kSnapGroup];
     uint32_t slot[kSnapGroup], serial[kSnapGroup];
     for (size_t i = 0; i < count; ++i)
         picks[i] = {queries[i].x, queries[i].n, queries[i].dir, queries[i].u};
-    m_grid.pickBatch(picks, count, slot, serial);
+    m_grid.pickBatch(picks, count, slot, serial,
+                     paper ? RecordGrid::kEitherSide : checkedBehindSlope());
     for (size_t i = 0; i < count; ++i)
         out[i] = slot[i] == kInvalidId ? Candidate{} : Candidate{slot[i], serial[i]};
 }
@@ -302,7 +308,7 @@ PathExtender::Pick PathExtender::locate(Candidate candidate, Vec3 dir) const {
 bool PathExtender::extend(Vec3 x, Vec3 n, Vec3 dir, float u, LookupMode mode,
                           CachedHit* hit) const {
     if (mode == LookupMode::kOracle) return exact(x, n, dir, hit);
-    Pick p = locate(choose(x, n, dir, u), dir);
+    Pick p = locate(choose(x, n, dir, u, mode), dir);
     if (p.record == kInvalidId || p.texel < 0) return exact(x, n, dir, hit);
     switch (mode) {
         case LookupMode::kSnap: return snap(p, x, n, dir, hit);
@@ -326,7 +332,7 @@ void PathExtender::snapBatch(const Query* queries, size_t count, CachedHit* hits
     needExact.clear();
     for (size_t begin = 0; begin < count; begin += kSnapGroup) {
         const size_t n = std::min(kSnapGroup, count - begin);
-        chooseBatch(queries + begin, n, candidates);
+        chooseBatch(queries + begin, n, paper, candidates);
         for (size_t i = 0; i < n; ++i)
             if (candidates[i].slot != kInvalidId) m_cache.prefetchRecord(candidates[i].slot);
         for (size_t i = 0; i < n; ++i) picks[i] = locate(candidates[i], queries[begin + i].dir);

@@ -124,6 +124,7 @@ Lanes toLanes(const int8_t* values) {
 /// w of the four candidates of a list and their (quantised) normals, lane by lane.
 struct RecordGrid::CandidateLanes {
     Lanes w, nx, ny, nz;
+    Lanes distance, behind;  // from p, and p's depth behind the candidate's plane
 };
 
 RecordGrid::CandidateLanes RecordGrid::laneWeights(const CandidateList& list, Vec3 centre, Vec3 p,
@@ -155,6 +156,8 @@ RecordGrid::CandidateLanes RecordGrid::laneWeights(const CandidateList& list, Ve
     const Lanes den = d * (1.0f + d * m_invScale);
     const Lanes factors = select(apart, num / select(apart, den, splat(1.0f)), splat(1.0f));
     out.w = c2 * c2 * factors;
+    out.distance = d;
+    out.behind = ox * out.nx + oy * out.ny + oz * out.nz;
     return out;
 }
 
@@ -197,15 +200,18 @@ size_t RecordGrid::weightedNearest(const VisibilityCache& cache, Vec3 p, Vec3 n,
     return count;
 }
 
-bool RecordGrid::pick(Vec3 p, Vec3 n, Vec3 dir, float u, uint32_t* slot, uint32_t* serial) const {
+bool RecordGrid::pick(Vec3 p, Vec3 n, Vec3 dir, float u, uint32_t* slot, uint32_t* serial,
+                      float behindSlope) const {
     Vec3 centre;
     const CandidateList& list = m_lists[cellOf(p, &centre) * 6 + normalBin(n)];
     const CandidateLanes lanes = laneWeights(list, centre, p, n);
-    // The kPicked highest, and only those whose hemisphere holds dir, as masks over the lanes.
+    // The kPicked highest, and only those whose hemisphere holds dir and whose plane p is
+    // not behind, as masks over the lanes.
     const Lanes weights = lanes.w;
     const LaneMasks rank = laneRanks(weights);
     const Lanes faces = lanes.nx * dir.x + lanes.ny * dir.y + lanes.nz * dir.z;
-    const LaneMasks keep = (rank < kPicked) & (faces >= 0.0f) & (weights > 0.0f);
+    const LaneMasks keep = (rank < kPicked) & (faces >= 0.0f) & (weights > 0.0f) &
+                           (lanes.behind <= lanes.distance * behindSlope);
     const Lanes e = (Lanes)((LaneMasks)weights & keep);
     // Running sums before each lane: {0, e0, e0 + e1, e0 + e1 + e2} up to rounding.
     const Lanes zero = splat(0.0f);
@@ -228,7 +234,7 @@ bool RecordGrid::pick(Vec3 p, Vec3 n, Vec3 dir, float u, uint32_t* slot, uint32_
 }
 
 void RecordGrid::pickBatch(const PickQuery* queries, size_t count, uint32_t* slot,
-                           uint32_t* serial) const {
+                           uint32_t* serial, float behindSlope) const {
     GridPickBatch batch;
     alignas(64) int32_t chosen[GridPickBatch::kMax];
     constexpr int kPad = GridPickBatch::kLanePadding;
@@ -256,7 +262,7 @@ void RecordGrid::pickBatch(const PickQuery* queries, size_t count, uint32_t* slo
             batch.dx[i] = q.dir.x, batch.dy[i] = q.dir.y, batch.dz[i] = q.dir.z;
             batch.u[i] = q.u;
         }
-        pickLanes(m_lists.data(), batch, m_cell / kOffsetSteps, m_invScale, chosen);
+        pickLanes(m_lists.data(), batch, m_cell / kOffsetSteps, m_invScale, behindSlope, chosen);
         for (int i = 0; i < n; ++i) {
             const CandidateList& list = m_lists[size_t(batch.list[i])];
             const int c = chosen[i];

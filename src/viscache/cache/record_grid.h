@@ -61,10 +61,17 @@ public:
 
     /// Candidates the pick below chooses among: as many as a query's records (SPEC 7).
     static constexpr int kPicked = 3;
+    /// A `behindSlope` for pick that leaves no candidate out: no point lies farther behind
+    /// a record's plane than its distance from the record.
+    static constexpr float kEitherSide = 2.0f;
     /// Picks one of the kPicked candidates with the highest w at (p, n) whose hemisphere holds
     /// `dir`, with probability proportional to w, by `u` in [0, 1): weightedNearest and the
     /// choice in one pass over the list. False if no such candidate has w > 0.
-    bool pick(Vec3 p, Vec3 n, Vec3 dir, float u, uint32_t* slot, uint32_t* serial) const;
+    /// A candidate whose tangent plane p lies behind by more than `behindSlope` times its
+    /// distance is left out as well: from under a sheet, say, the record above it shows a
+    /// view that p does not have (PathExtender's checked snaps).
+    bool pick(Vec3 p, Vec3 n, Vec3 dir, float u, uint32_t* slot, uint32_t* serial,
+              float behindSlope = kEitherSide) const;
     /// pick's arguments, for pickBatch.
     struct PickQuery {
         Vec3 p, n, dir;
@@ -74,8 +81,8 @@ public:
     /// grid_pick_lanes.cpp): the same choices bit for bit, where pick's one query at a time
     /// is a long chain of dependent operations. It requests the queries' candidate lists
     /// itself, once it has located them. slot[i] is kInvalidId where pick returns false.
-    void pickBatch(const PickQuery* queries, size_t count, uint32_t* slot,
-                   uint32_t* serial) const;
+    void pickBatch(const PickQuery* queries, size_t count, uint32_t* slot, uint32_t* serial,
+                   float behindSlope = kEitherSide) const;
 
     size_t cellCount() const { return m_lists.size() / 6; }
 
