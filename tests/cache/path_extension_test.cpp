@@ -141,8 +141,10 @@ TEST(PathExtension, CheckedSnapFallsBackToExactRaysWhereTheRecordSeesOtherwise) 
         ++n;
     }
     EXPECT_GT(exactAnswers, n / 10);
-    // Rays that clip the box's edge between two checked points stay wrong (5% here).
-    EXPECT_LT(double(wrong) / n, 0.08);
+    // Rays that clip the box's edge between two checked points stay wrong: 3% here, 5.4%
+    // with ray points only down to the record's distance from the ray (the box's side is
+    // nearer to x than that).
+    EXPECT_LT(double(wrong) / n, 0.04) << wrong << " of " << n;
     EXPECT_LT(wrong * 10, paperWrong);
 }
 

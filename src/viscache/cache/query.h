@@ -209,24 +209,26 @@ inline float recordReachesMesh(const VisibilityCache& cache, uint32_t slot, Vec3
 }
 
 /// Most points of a ray that a record checks besides its end (rayCheckPoints).
-inline constexpr int kRayCheckPoints = 4;
+inline constexpr int kRayCheckPoints = 8;
 
 /// Where a record at `origin` checks the ray from `from` along unit `dir` (of `length`)
 /// before its end, as distances along the ray; returns how many (up to kRayCheckPoints).
 /// A record off the ray by delta sees an occluder at distance a from `from` at an angle
 /// about delta / a away from where the ray meets it, so the record's view of the ray's end
 /// alone misses occluders near `from`: points at a = delta / texelAngle (beyond which the
-/// parallax stays within a texel), half that, and so on down to delta (nearer, the record
-/// sees the occluder from the side) catch them. (Checked path extensions use them; for
-/// shadow rays they measured worse: points just above a surface seen at a grazing angle
-/// count as blocked, and light samples came out darker.)
+/// parallax stays within a texel), half that, and so on down to a tenth of delta catch them.
+/// Below delta the record sees the ray from the side, yet an occluder near `from` (a
+/// concave edge, a fold) still stands in front of such points: stopping at delta left
+/// bedroom's b1 with 1.7x the per-pixel bias (design.md). (Checked path extensions use
+/// them; for shadow rays they measured worse: points just above a surface seen at a
+/// grazing angle count as blocked, and light samples came out darker.)
 inline int rayCheckPoints(Vec3 origin, Vec3 from, Vec3 dir, float length, float texelAngle,
                           float* along) {
     const Vec3 offset = origin - from;
     const float delta = safeSqrt(lengthSquared(offset) - sqr(dot(offset, dir)));
     float a = std::min(0.5f * length, delta / texelAngle);
     int count = 0;
-    for (; count < kRayCheckPoints && a > delta; a *= 0.5f) along[count++] = a;
+    for (; count < kRayCheckPoints && a > 0.1f * delta; a *= 0.5f) along[count++] = a;
     return count;
 }
 
@@ -269,7 +271,7 @@ inline int pointChecks(const VisibilityCache& cache, uint32_t slot, Vec3 from, V
 /// Points for pointChecksBatch, as structure of arrays: each point, and the position and
 /// frame of the record that checks it (copied: the records differ from point to point).
 struct PointCheckBatch {
-    static constexpr int kMax = 256;
+    static constexpr int kMax = 512;
     alignas(64) float x[kMax], y[kMax], z[kMax];     ///< the points
     alignas(64) float px[kMax], py[kMax], pz[kMax];  ///< the checking records' positions
     alignas(64) float tx[kMax], ty[kMax], tz[kMax];  ///< their frames: t,
