@@ -68,9 +68,10 @@ add_executable(viscache_tests
     # apps/viewer: what `view` does without a window
     viewer/fly_camera_test.cpp
     viewer/view_script_test.cpp
-    # apps: the real program on bad input, compare's methods and signals
+    # apps: the real program on bad input, compare's methods, render's stats and signals
     apps/bad_input_test.cpp
     apps/compare_test.cpp
+    apps/render_stats_test.cpp
     apps/interrupt_test.cpp
 )
 target_link_libraries(viscache_tests PRIVATE viscache_lib viscache_viewer_core GTest::gtest_main GTest::gmock)

@@ -293,12 +293,8 @@ int runCompare(const CompareOptions& o) {
                             {"setup_s", m.setupSeconds},
                             {"total_s", m.setupSeconds + m.renderSeconds}};
         r.update(splitReport(*m.integrator));
-        if (run.method.kind == IntegratorKind::kCachePath) {
-            const CacheBackendSettings& backend = run.method.backend;
-            r["gap_scale"] = backend.gapScale;
-            r["checked_bounces"] = backend.checkedBounces;
-            r["cache_shadow_rays"] = cachedShadowsName(backend.shadows);
-        }
+        if (run.method.kind == IntegratorKind::kCachePath)
+            r.update(cacheBackendReport(run.method.backend));
         if (reference) {
             ImageErrors e = compareImages(image, *reference);
             r["relmse"] = e.relMse;

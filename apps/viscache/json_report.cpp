@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <fstream>
 
+#include "viscache/render/cache_backend.h"
 #include "viscache/render/integrator_factory.h"
 #include "viscache/render/path_tracer.h"
 #include "viscache/util/error.h"
@@ -28,6 +29,14 @@ nlohmann::json splitReport(const Integrator& integrator) {
                                 {"best_count", e.bestCount}};
     }
     return j;
+}
+
+nlohmann::json cacheBackendReport(const CacheBackendSettings& backend) {
+    return {{"cache_from_bounce", backend.fromBounce},
+            {"lookup", lookupModeName(backend.lookup)},
+            {"checked_bounces", backend.checkedBounces},
+            {"gap_scale", backend.gapScale},
+            {"cache_shadow_rays", cachedShadowsName(backend.shadows)}};
 }
 
 void writeJsonReport(const nlohmann::json& reportIn, const std::string& path) {

@@ -7,6 +7,7 @@
 
 namespace viscache {
 class Integrator;
+struct CacheBackendSettings;
 }
 
 namespace viscache::cli {
@@ -14,6 +15,11 @@ namespace viscache::cli {
 /// How `integrator` splits its paths, as reports give it: `split` (the count, or "auto"),
 /// `split_count` (the count it takes now) and, for auto, `split_estimates`.
 nlohmann::json splitReport(const Integrator& integrator);
+
+/// What a cache-path render's cached backend was set to, as reports give it, under the
+/// names of `render`'s options: `cache_from_bounce`, `lookup`, `checked_bounces`,
+/// `gap_scale` and `cache_shadow_rays`.
+nlohmann::json cacheBackendReport(const CacheBackendSettings& backend);
 
 /// Writes `report` to `path` (standard output for "" or "-"); Error if it cannot. Adds
 /// `isa`, the SIMD target the kernels ran on (simdTarget), to every report.

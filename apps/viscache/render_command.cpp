@@ -266,6 +266,7 @@ nlohmann::json renderStatsJson(const RenderOptions& o, const MpiJob& job, const 
     };
     j.update(splitReport(integrator));
     if (cachePath) {
+        j.update(cacheBackendReport(cachePath->settings().backend));
         // Thread time per cached lookup inside this render, against bench throughput's
         // lookup_ns (the same lookups on their own).
         const LookupStats l = cachePath->lookupStats();

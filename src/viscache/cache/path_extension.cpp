@@ -18,6 +18,16 @@ std::optional<LookupMode> parseLookupMode(const std::string& name) {
     return std::nullopt;
 }
 
+const char* lookupModeName(LookupMode mode) {
+    switch (mode) {
+        case LookupMode::kSnap: return "snap";
+        case LookupMode::kSnapPaper: return "snap-paper";
+        case LookupMode::kMarch: return "march";
+        case LookupMode::kOracle: return "oracle";
+    }
+    return "snap";
+}
+
 PathExtender::PathExtender(const EmbreeScene& accel, const VisibilityCache& cache,
                            const RecordGrid& grid)
     : m_accel(accel), m_cache(cache), m_grid(grid) {

@@ -25,6 +25,8 @@ enum class LookupMode {
 
 /// "snap", "snap-paper", "march" or "oracle"; nullopt for any other name.
 std::optional<LookupMode> parseLookupMode(const std::string& name);
+/// The name parseLookupMode takes for `mode`.
+const char* lookupModeName(LookupMode mode);
 
 /// The next path vertex as the cache reports it: the surface, and the record that found it.
 /// A vertex read from a texel knows its mesh but not its triangle (primId kInvalidId), and

@@ -61,6 +61,8 @@ public:
     double refineSeconds() const { return m_refinement.seconds(); }
     /// What the cached lookups cost so far (CacheBackend::lookupStats).
     LookupStats lookupStats() const { return m_backend.lookupStats(); }
+    /// The settings it renders with, as given to the constructor.
+    const CachePathSettings& settings() const { return m_settings; }
 
 private:
     /// The path tracer's settings, with cache-path's splitting.
