@@ -267,10 +267,8 @@ bool PathExtender::exact(Vec3 x, Vec3 n, Vec3 dir, CachedHit* hit) const {
 PathExtender::Candidate PathExtender::choose(Vec3 x, Vec3 n, Vec3 dir, float u,
                                              LookupMode mode) const {
     // Only records whose hemisphere holds dir can answer; the grid picks among them by w.
-    const float behindSlope =
-        mode == LookupMode::kSnap ? checkedBehindSlope() : RecordGrid::kEitherSide;
     Candidate result;
-    if (!m_grid.pick(x, n, dir, u, &result.slot, &result.serial, behindSlope))
+    if (!m_grid.pick(x, n, dir, u, &result.slot, &result.serial, behindSlope(mode)))
         return Candidate{};
     return result;
 }
@@ -283,7 +281,7 @@ void PathExtender::chooseBatch(const Query* queries, size_t count, bool paper,
     for (size_t i = 0; i < count; ++i)
         picks[i] = {queries[i].x, queries[i].n, queries[i].dir, queries[i].u};
     m_grid.pickBatch(picks, count, slot, serial,
-                     paper ? RecordGrid::kEitherSide : checkedBehindSlope());
+                     behindSlope(paper ? LookupMode::kSnapPaper : LookupMode::kSnap));
     for (size_t i = 0; i < count; ++i)
         out[i] = slot[i] == kInvalidId ? Candidate{} : Candidate{slot[i], serial[i]};
 }

@@ -102,22 +102,24 @@ private:
         uint32_t slot = kInvalidId;  // kInvalidId: no candidate with w > 0 holds dir
         uint32_t serial = 0;
     };
-    /// The candidate for a query in `mode`: for a checked snap (kSnap) not a record whose
-    /// plane x lies behind by more than a texel's angle (checkedBehindSlope).
+    /// The candidate for a query in `mode`, by RecordGrid::pick with behindSlope(mode).
     Candidate choose(Vec3 x, Vec3 n, Vec3 dir, float u, LookupMode mode) const;
     /// choose for up to kSnapGroup queries at once (RecordGrid::pickBatch), of checked
     /// snaps or of the paper's.
     void chooseBatch(const Query* queries, size_t count, bool paper, Candidate* out) const;
-    /// RecordGrid::pick's behindSlope for checked snaps. A checked snap trusts the record's
-    /// view of the space near x; from a point under a sheet or a fold, a record on top of it
-    /// sees the room, and the ray points (rayCheckPoints) lie below its horizon, where they
-    /// tell nothing. Up to a texel's angle behind the plane is within what the map resolves
-    /// (the neighbours on a gently curved surface, the grid's rounding of the normals). The
+    /// RecordGrid::pick's behindSlope for `mode`: a texel's angle for checked snaps (kSnap),
+    /// kEitherSide for the others. A checked snap trusts the record's view of the space
+    /// near x; from a point under a sheet or a fold, a record on top of it sees the room,
+    /// and the ray points (rayCheckPoints) lie below its horizon, where they tell nothing.
+    /// Up to a texel's angle behind the plane is within what the map resolves (the
+    /// neighbours on a gently curved surface, the grid's rounding of the normals). The
     /// paper's snaps keep every candidate: their vertices lie off their surfaces, often
-    /// behind them, and the next query from such a vertex would find no record (tried:
-    /// a quarter of b1's extensions and light samples went to exact rays, from points
-    /// behind their surfaces, and bedroom came out 5% dark).
-    float checkedBehindSlope() const { return m_texelAngle; }
+    /// behind them, and the next query from such a vertex would find no record (tried: a
+    /// quarter of b1's extensions and light samples went to exact rays, from points behind
+    /// their surfaces, and bedroom came out 5% dark).
+    float behindSlope(LookupMode mode) const {
+        return mode == LookupMode::kSnap ? m_texelAngle : RecordGrid::kEitherSide;
+    }
     /// The texel of record r's map holding world direction dir (-1: none), and the world
     /// direction of its centre.
     int32_t texelTowards(const Record& r, Vec3 dir, Vec3* centre) const;
