@@ -34,6 +34,8 @@ TEST(CompareMethods, EachCachePathMethodTakesItsOwnSettings) {
     EXPECT_EQ(own.at("gap_scale").get<float>(), 0.0f);
     EXPECT_EQ(own.at("checked_bounces").get<int>(), 0);
     EXPECT_EQ(own.at("cache_shadow_rays").get<std::string>(), "on");
+    EXPECT_EQ(own.at("cache_from_bounce").get<int>(), 1);
+    EXPECT_EQ(own.at("lookup").get<std::string>(), "snap");
     // Only the settings it names change: its split count is cache-path's default.
     EXPECT_EQ(own.at("split").get<int>(), CachePathTracer::kDefaultSplitCount);
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "support/cache_config.h"
@@ -195,6 +196,16 @@ TEST(PathExtension, CheckedSnapsLeavePointsBehindTheRecordsPlaneToExactRays) {
             EXPECT_GT(cached, n * 9 / 10);
             EXPECT_LT(double(wrong) / n, 0.05);
         }
+    }
+}
+
+// Reports name a lookup mode as the command line does: each name parses back to its mode.
+TEST(PathExtension, LookupModeNamesParseBack) {
+    for (const LookupMode mode :
+         {LookupMode::kSnap, LookupMode::kSnapPaper, LookupMode::kMarch, LookupMode::kOracle}) {
+        const std::optional<LookupMode> parsed = parseLookupMode(lookupModeName(mode));
+        ASSERT_TRUE(parsed.has_value()) << lookupModeName(mode);
+        EXPECT_EQ(*parsed, mode) << lookupModeName(mode);
     }
 }
 

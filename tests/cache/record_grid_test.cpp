@@ -80,7 +80,8 @@ TEST(RecordGrid, PickBatchChoosesWhatPickChooses) {
         }
         // Both outcomes occur: picks, and queries no candidate can answer; and the plane
         // test leaves out candidates that the queries would otherwise have picked.
-        ASSERT_GT(found, queries.size() / 5);
+        // Fewer with the plane test: the random normals put many points behind.
+        ASSERT_GT(found, queries.size() / (behindSlope == RecordGrid::kEitherSide ? 4 : 5));
         ASSERT_LT(found, queries.size());
         if (behindSlope != RecordGrid::kEitherSide) {
             ASSERT_GT(changed, queries.size() / 50);
@@ -164,14 +165,14 @@ TEST(RecordGrid, PickLanesKeepTheFirstOfTiedCandidates) {
     });
 }
 
-TEST(RecordGrid, PickLeavesOutCandidatesWhosePlaneThePointIsBehind) {
+TEST(RecordGrid, PickLanesLeaveOutCandidatesWhosePlaneThePointIsBehind) {
     // Three candidates facing +y one unit away along x: 0.5 above the query point (whose
     // plane it lies behind), level with it, and 0.5 below. With a slope of 1/32 the first
     // is never chosen, for any u; without it, it is for the lowest u. Worked out by hand.
     CandidateList list{};
     for (int k = 0; k < 3; ++k) {
         list.slot[k] = uint32_t(10 + k);
-        list.normal[1][k] = 127;        // +y
+        list.normal[1][k] = 127;             // +y
         list.offset[1][k] = int16_t(1 - k);  // y = 0.5, 0, -0.5 at a step of 0.5
     }
     list.slot[3] = 13;  // no normal: w = 0, never chosen
@@ -182,7 +183,7 @@ TEST(RecordGrid, PickLeavesOutCandidatesWhosePlaneThePointIsBehind) {
         batch.ox[i] = 1.0f, batch.oy[i] = 0.0f, batch.oz[i] = 0.0f;
         batch.nx[i] = 0.0f, batch.ny[i] = 1.0f, batch.nz[i] = 0.0f;
         batch.dx[i] = 0.0f, batch.dy[i] = 1.0f, batch.dz[i] = 0.0f;
-        batch.u[i] = i == 0 ? 0.0f : float(i) / float(batch.count);
+        batch.u[i] = float(i) / float(batch.count);
     }
     onEveryTarget([&] {
         int32_t either[GridPickBatch::kMax], inFront[GridPickBatch::kMax];

@@ -58,7 +58,7 @@ struct WeightAndSide {
 /// Candidate k of each lane's list: offset[a][k] is the low (k even) or high half of the
 /// list's word kOffsetWord + 2a + k / 2, normal[a][k] byte k of word kNormalWord + a,
 /// sign-extended by shifts; then w as RecordGrid::laneWeights forms it and pick's
-/// hemisphere test, in their order.
+/// hemisphere and plane tests, in their order.
 template <int k, class D>
 HWY_INLINE WeightAndSide<D> Candidate(D d, const PickQueryLanes<D>& q, hn::Vec<D> step,
                                       hn::Vec<D> invScale, hn::Vec<D> behindSlope) {

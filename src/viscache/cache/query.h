@@ -216,10 +216,11 @@ inline constexpr int kRayCheckPoints = 8;
 /// A record off the ray by delta sees an occluder at distance a from `from` at an angle
 /// about delta / a away from where the ray meets it, so the record's view of the ray's end
 /// alone misses occluders near `from`: points at a = delta / texelAngle (beyond which the
-/// parallax stays within a texel), half that, and so on down to a tenth of delta catch them.
-/// Below delta the record sees the ray from the side, yet an occluder near `from` (a
-/// concave edge, a fold) still stands in front of such points: stopping at delta left
-/// bedroom's b1 with 1.7x the per-pixel bias (design.md). (Checked path extensions use
+/// parallax stays within a texel; or at half the length), half that, and so on, at most
+/// kRayCheckPoints of them and none nearer than a tenth of delta, catch them. Below delta
+/// the record sees the ray from the side, yet an occluder near `from` (a concave edge, a
+/// fold) still stands in front of such points: with 4 points and none below delta,
+/// bedroom's b1 kept 1.7x the per-pixel bias (design.md). (Checked path extensions use
 /// them; for shadow rays they measured worse: points just above a surface seen at a
 /// grazing angle count as blocked, and light samples came out darker.)
 inline int rayCheckPoints(Vec3 origin, Vec3 from, Vec3 dir, float length, float texelAngle,

@@ -62,7 +62,8 @@ public:
     /// Candidates the pick below chooses among: as many as a query's records (SPEC 7).
     static constexpr int kPicked = 3;
     /// A `behindSlope` for pick that leaves no candidate out: no point lies farther behind
-    /// a record's plane than its distance from the record.
+    /// a record's plane than its distance from the record (2, not 1: the grid's rounded
+    /// normals may be a little longer than unit).
     static constexpr float kEitherSide = 2.0f;
     /// Picks one of the kPicked candidates with the highest w at (p, n) whose hemisphere holds
     /// `dir`, with probability proportional to w, by `u` in [0, 1): weightedNearest and the
@@ -80,7 +81,8 @@ public:
     /// pick for `count` queries at once, their arithmetic in vector lanes (one query a lane,
     /// grid_pick_lanes.cpp): the same choices bit for bit, where pick's one query at a time
     /// is a long chain of dependent operations. It requests the queries' candidate lists
-    /// itself, once it has located them. slot[i] is kInvalidId where pick returns false.
+    /// itself, once it has located them. slot[i] is kInvalidId where pick returns false;
+    /// `behindSlope` is pick's.
     void pickBatch(const PickQuery* queries, size_t count, uint32_t* slot, uint32_t* serial,
                    float behindSlope = kEitherSide) const;
 
