@@ -4,6 +4,7 @@
 
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "support/cache_config.h"
@@ -15,23 +16,32 @@
 namespace viscache {
 namespace {
 
-// A room with a box on its floor; one record on the floor at the origin.
+// A closed room (floor, ceiling, four walls) with `inside` in it, under one camera.
+Scene roomWith(std::pair<Vec3, Vec3> inside) {
+    return test::makeBoxScene({{Vec3(-3, -0.1f, -3), Vec3(3, 0, 3)},
+                               {Vec3(-3, 2.5f, -3), Vec3(3, 2.6f, 3)},
+                               {Vec3(-3.1f, 0, -3), Vec3(-3, 2.5f, 3)},
+                               {Vec3(3, 0, -3), Vec3(3.1f, 2.5f, 3)},
+                               {Vec3(-3, 0, -3.1f), Vec3(3, 2.5f, -3)},
+                               {Vec3(-3, 0, 3), Vec3(3, 2.5f, 3.1f)},
+                               inside},
+                              Vec3(0, 1, 2.5f), Vec3(0, 0, 0));
+}
+
+// A room with a box on its floor; one record on the floor at the origin (or, given, another
+// box and the record's place facing up).
 struct RoomWithRecord {
-    Scene scene = test::makeBoxScene({{Vec3(-3, -0.1f, -3), Vec3(3, 0, 3)},
-                                      {Vec3(-3, 2.5f, -3), Vec3(3, 2.6f, 3)},
-                                      {Vec3(-3.1f, 0, -3), Vec3(-3, 2.5f, 3)},
-                                      {Vec3(3, 0, -3), Vec3(3.1f, 2.5f, 3)},
-                                      {Vec3(-3, 0, -3.1f), Vec3(3, 2.5f, -3)},
-                                      {Vec3(-3, 0, 3), Vec3(3, 2.5f, 3.1f)},
-                                      {Vec3(0.5f, 0, -0.5f), Vec3(1.5f, 0.8f, 0.5f)}},
-                                     Vec3(0, 1, 2.5f), Vec3(0, 0, 0));
+    Scene scene;
     EmbreeScene accel{scene};
     VisibilityCache cache{test::cacheConfig(1, 128)};
     uint32_t record;
     std::unique_ptr<RecordGrid> grid;
 
-    RoomWithRecord() {
-        record = cache.addRecord(Vec3(0, 0, 0), Vec3(0, 1, 0));
+    explicit RoomWithRecord(std::pair<Vec3, Vec3> inside = {Vec3(0.5f, 0, -0.5f),
+                                                            Vec3(1.5f, 0.8f, 0.5f)},
+                            Vec3 recordAt = Vec3(0, 0, 0))
+        : scene(roomWith(inside)) {
+        record = cache.addRecord(recordAt, Vec3(0, 1, 0));
         MapRenderer(accel, cache).render(record);
         cache.setScale(1.0f);
         grid = std::make_unique<RecordGrid>(cache);
@@ -155,21 +165,9 @@ TEST(PathExtension, CheckedSnapFallsBackToExactRaysWhereTheRecordSeesOtherwise) 
 // lies behind the record's plane), while the paper's snap answers from the record anyway.
 // On the sheet, beside the record, the checked snaps answer.
 TEST(PathExtension, CheckedSnapsLeavePointsBehindTheRecordsPlaneToExactRays) {
-    Scene scene = test::makeBoxScene({{Vec3(-3, -0.1f, -3), Vec3(3, 0, 3)},
-                                      {Vec3(-3, 2.5f, -3), Vec3(3, 2.6f, 3)},
-                                      {Vec3(-3.1f, 0, -3), Vec3(-3, 2.5f, 3)},
-                                      {Vec3(3, 0, -3), Vec3(3.1f, 2.5f, 3)},
-                                      {Vec3(-3, 0, -3.1f), Vec3(3, 2.5f, -3)},
-                                      {Vec3(-3, 0, 3), Vec3(3, 2.5f, 3.1f)},
-                                      {Vec3(-1, 0.1f, -1), Vec3(1, 0.12f, 1)}},
-                                     Vec3(0, 1, 2.5f), Vec3(0, 0, 0));
-    EmbreeScene accel(scene);
-    VisibilityCache cache(test::cacheConfig(1, 128));
-    const uint32_t record = cache.addRecord(Vec3(0, 0.12f, 0), Vec3(0, 1, 0));
-    MapRenderer(accel, cache).render(record);
-    cache.setScale(1.0f);
-    const RecordGrid grid(cache);
-    PathExtender extender(accel, cache, grid);
+    // The sheet 0.02 thick; its record on its top.
+    RoomWithRecord room({Vec3(-1, 0.1f, -1), Vec3(1, 0.12f, 1)}, Vec3(0, 0.12f, 0));
+    PathExtender extender(room.accel, room.cache, *room.grid);
     Rng rng(9);
     for (const bool underSheet : {true, false}) {
         const Vec3 x = underSheet ? Vec3(0.3f, 0.0f, 0.2f) : Vec3(0.3f, 0.12f, 0.2f);
