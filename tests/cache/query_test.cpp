@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <memory>
 
 #include "support/cache_config.h"
 #include "support/cornell_cache.h"
@@ -258,6 +259,48 @@ TEST(CacheQuery, AssignRecordsFromTheGridMatchesTheKdTree) {
     }
     // The grid keeps the best candidates at cell centres: the best record mostly agrees.
     EXPECT_GT(double(same) / n, 0.8);
+}
+
+TEST(CacheQuery, AssignRecordsLeavesOutRecordsWhosePlaneThePointIsBehind) {
+    // A point in the gap under a sheet: the sheet's records, 3 cm above it, weigh more than
+    // a floor record 60 cm away, but their maps see the room above the sheet.
+    CacheConfig config;
+    config.capacity = 8;
+    config.mapResolution = 32;  // slope 4 / 32: the sheet's records lie at 0.29
+    const Vec3 up(0, 1, 0), p(0, 0, 0);
+    const Vec3 sheet[] = {{0.1f, 0.03f, 0}, {-0.1f, 0.03f, 0.05f}, {0, 0.03f, -0.12f}};
+    auto cacheWith = [&](bool floorRecord) {
+        auto cache = std::make_unique<VisibilityCache>(config);
+        cache->setScale(1.0f);
+        for (Vec3 at : sheet) cache->addRecord(at, up);
+        if (floorRecord) cache->addRecord(Vec3(0.6f, 0, 0), up);
+        return cache;
+    };
+    for (bool withGrid : {false, true}) {
+        SCOPED_TRACE(withGrid ? "grid" : "k-d tree");
+        auto cache = cacheWith(true);
+        RecordGrid grid(*cache);
+        const RecordGrid* g = withGrid ? &grid : nullptr;
+        const uint32_t floorSlot = cache->liveSlots().back();
+        uint32_t slots[3];
+        float weights[3];
+        // The ranking alone would take the sheet's three records.
+        ASSERT_EQ(weightedNearest(*cache, p, up, 3, slots, weights), 3u);
+        for (uint32_t s : slots) EXPECT_NE(s, floorSlot);
+
+        AssignedRecords under = assignRecords(*cache, g, p, up);
+        ASSERT_EQ(under.count, 1);
+        EXPECT_EQ(under.slot[0], floorSlot);
+        // Above the sheet the same records serve.
+        AssignedRecords above = assignRecords(*cache, g, Vec3(0, 0.06f, 0), up);
+        EXPECT_EQ(above.count, 3);
+        for (int i = 0; i < above.count; ++i) EXPECT_NE(above.slot[i], floorSlot);
+
+        // With no record in front the records stay: the paper's answer rather than none.
+        auto sheetOnly = cacheWith(false);
+        RecordGrid sheetGrid(*sheetOnly);
+        EXPECT_EQ(assignRecords(*sheetOnly, withGrid ? &sheetGrid : nullptr, p, up).count, 3);
+    }
 }
 
 TEST(CacheQuery, GridWeightsAreTheQueryWeightsOfTheRecords) {

@@ -1,5 +1,7 @@
 #include "viscache/cache/query.h"
 
+#include <algorithm>
+
 #include "viscache/cache/neighbours.h"
 #include "viscache/cache/record_grid.h"
 
@@ -10,16 +12,33 @@ static_assert(RecordGrid::kPicked == kAssignedRecords);
 
 AssignedRecords assignRecords(const VisibilityCache& cache, const RecordGrid* grid, Vec3 p,
                               Vec3 n) {
-    AssignedRecords a;
-    uint32_t serials[kAssignedRecords];
-    size_t k = grid ? grid->weightedNearest(cache, p, n, kAssignedRecords, a.slot, a.weight,
-                                            nullptr, serials)
-                    : weightedNearest(cache, p, n, kAssignedRecords, a.slot, a.weight);
-    for (size_t i = 0; i < k; ++i) {
+    constexpr size_t kCandidates = kGridCandidates;
+    static_assert(kCandidates >= kAssignedRecords);
+    uint32_t slots[kCandidates], serials[kCandidates];
+    float weights[kCandidates];
+    const size_t found = grid ? grid->weightedNearest(cache, p, n, kCandidates, slots, weights,
+                                                      nullptr, serials)
+                              : weightedNearest(cache, p, n, kCandidates, slots, weights);
+    // Current candidates, highest w first, and whether p lies in front of each one's plane.
+    size_t current = 0;
+    bool inFront[kCandidates];
+    const float behindSlope = 4.0f / float(cache.layout().resolution());
+    for (size_t i = 0; i < found; ++i) {
         // A grid list may name a slot reused farther away since it was filled.
-        if (grid && !RecordGrid::candidateIsCurrent(cache, a.slot[i], serials[i])) continue;
-        a.slot[a.count] = a.slot[i];
-        a.weight[a.count] = a.weight[i];
+        if (grid && !RecordGrid::candidateIsCurrent(cache, slots[i], serials[i])) continue;
+        const Record& r = cache.record(slots[i]);
+        const Vec3 offset = p - r.p;
+        slots[current] = slots[i];
+        weights[current] = weights[i];
+        inFront[current] = dot(offset, r.n) >= -behindSlope * length(offset);
+        ++current;
+    }
+    const bool anyInFront = std::find(inFront, inFront + current, true) != inFront + current;
+    AssignedRecords a;
+    for (size_t i = 0; i < current && a.count < kAssignedRecords; ++i) {
+        if (anyInFront && !inFront[i]) continue;
+        a.slot[a.count] = slots[i];
+        a.weight[a.count] = weights[i];
         ++a.count;
     }
     return a;

@@ -326,7 +326,11 @@ struct AssignedRecords {
 };
 
 /// The records with the highest w for (p, n): from `grid` in constant time where given,
-/// otherwise from the cache's k-d tree.
+/// otherwise from the cache's k-d tree. Among the kGridCandidates highest, a record whose
+/// tangent plane p lies behind by more than one texel's angle (4 / R) times its distance is
+/// left out, unless that would leave none: from there its map sees the far side of the
+/// surface that hides p (a VPL in the gap under a sheet took the sheet's records, which
+/// see the room).
 AssignedRecords assignRecords(const VisibilityCache& cache, const RecordGrid* grid, Vec3 p, Vec3 n);
 
 /// Visibility of `target` (normal `targetN`, zero if unknown) from the point the records were
