@@ -1,6 +1,7 @@
 # Google Benchmark binary: rates (rays/s, lookups/s) as counters.
 find_package(benchmark REQUIRED)
 add_executable(viscache_bench
+    map_sees_bench.cpp
     rays_bench.cpp
     texture_bench.cpp
 )
