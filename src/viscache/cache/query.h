@@ -14,9 +14,10 @@ namespace viscache {
 class RecordGrid;
 
 /// Depth comparison tolerance relative to the distance, for half-float distances and
-/// surfaces seen head-on; the slope part below dominates elsewhere.
+/// curved surfaces.
 inline constexpr float kDepthBias = 0.01f;
-/// Largest slope factor tan(theta) used for the slope-scaled part of the tolerance.
+/// Largest slope factor tan(theta) of the slope-scaled tolerance, used where the target's
+/// normal is unknown.
 inline constexpr float kMaxSlope = 4.0f;
 
 namespace detail {
@@ -36,10 +37,11 @@ inline uint32_t halfBitsAtMost(float t) {
 }
 
 /// Percentage-closer filtering over the 2x2 texels from (x0, y0) (-1 <= x0, y0 < R) with
-/// bilinear weights (tx, ty): adds the weight of texels that see past the threshold to
-/// `visible` and of all stored texels to `total`.
-inline void filterTexels(DistanceMap map, int x0, int y0, float tx, float ty,
-                         uint16_t thresholdBits, float* visible, float* total) {
+/// bilinear weights (tx, ty): adds the weight of texels for which `sees(ix, iy, bits)` holds
+/// (bits: the texel's half distance) to `visible` and of all stored texels to `total`.
+template <typename Sees>
+inline void filterTexels(DistanceMap map, int x0, int y0, float tx, float ty, const Sees& sees,
+                         float* visible, float* total) {
     const float wx[2] = {1.0f - tx, tx}, wy[2] = {1.0f - ty, ty};
     for (int dy = 0; dy < 2; ++dy)
         for (int dx = 0; dx < 2; ++dx) {
@@ -47,29 +49,78 @@ inline void filterTexels(DistanceMap map, int x0, int y0, float tx, float ty,
             if (bits == kNoDistanceBits) continue;
             const float w = wx[dx] * wy[dy];
             *total += w;
-            *visible += bits >= thresholdBits ? w : 0.0f;
+            *visible += sees(x0 + dx, y0 + dy, bits) ? w : 0.0f;
         }
 }
 
 /// mapSees's answer where none of the 2x2 texels is stored (at the very rim): the nearest
 /// stored texel alone.
-inline float rimAnswer(const MapLayout& layout, DistanceMap map, Vec3 local,
-                       uint16_t thresholdBits) {
+template <typename Sees>
+inline float rimAnswer(const MapLayout& layout, DistanceMap map, Vec3 local, const Sees& sees) {
     int ix, iy;
     if (!layout.nearestTexel(local, &ix, &iy)) return -1.0f;
-    return float(map.at(ix, iy).bits() >= thresholdBits);
+    return float(sees(ix, iy, map.at(ix, iy).bits()));
+}
+
+/// The value of a stored distance's half bits (without sign) in a few integer operations,
+/// as the lanes compute it: exact for finite halves, 65536 for infinity.
+inline float storedDistance(uint16_t bits) {
+    const uint32_t shifted = uint32_t(bits & 0x7fff) << 13;
+    float f;
+    std::memcpy(&f, &shifted, sizeof f);
+    return f * 0x1p112f;
+}
+
+/// Whether a texel sees a target on a surface (receiver-plane depth bias): its distance
+/// must reach, less kDepthBias, where the texel's ray through its centre meets the target's
+/// tangent plane if that is nearer than the target, else the target's own distance. A
+/// texel of the surface itself so sees the target however grazing the angle, and an
+/// occluder just in front of the surface hides it, where a slope-scaled bias lets through
+/// what lies within tan(theta) texel widths of it (a sheet over a floor, a beam under a
+/// ceiling, seen at a grazing angle). Texels whose ray meets the plane beyond the target
+/// are held to the target's distance: the surface may end at the target (a table's edge).
+/// Without a division, as the lanes compare: t = num / along, stored >= t (1 - bias).
+struct ReceiverPlane {
+    Vec3 localNormal;  ///< the target's normal in the map's frame
+    float height;      ///< (target - origin) . normal
+    float dist;        ///< |target - origin|
+    float texelSide;   ///< 2 / R
+
+    bool operator()(int ix, int iy, uint16_t bits) const {
+        const float uc = (float(ix) + 0.5f) * texelSide - 1.0f;
+        const float vc = (float(iy) + 0.5f) * texelSide - 1.0f;
+        const float r2 = uc * uc + vc * vc;
+        // The texel's direction is (2 uc, 2 vc, 1 - r2) / (1 + r2) (paraboloid::toDirection).
+        const float along = 2.0f * uc * localNormal.x + 2.0f * vc * localNormal.y +
+                            (1.0f - r2) * localNormal.z;
+        const float num = height * (1.0f + r2);
+        const float absAlong = std::abs(along), absNum = std::abs(num);
+        const bool nearer = num * along > 0.0f && absNum < dist * absAlong;
+        const float stored = storedDistance(bits);
+        return stored * (nearer ? absAlong : 1.0f) >= (nearer ? absNum : dist) * (1.0f - kDepthBias);
+    }
+};
+
+/// Half bits a texel must reach to see a target of unknown orientation at `dist`, whose
+/// direction has local map coordinates with u^2 + v^2 = r2: a slope-scaled bias that
+/// assumes 45 degrees (the largest slope would make anything within an eighth of the
+/// distance in front of the target transparent).
+inline uint16_t unorientedThresholdBits(float dist, float r2, int R) {
+    // Angular width of one texel here: |d omega / du dv| = 4 / (1 + r^2)^2, so one texel of
+    // side 2/R spans 4 / (R (1 + r^2)) radians.
+    const float texelAngle = 4.0f / (float(R) * (1.0f + r2));
+    return uint16_t(halfBitsAtMost(dist * (1.0f - kDepthBias) - dist * texelAngle));
 }
 
 }  // namespace detail
 
-/// How visible `target` (with unit normal `targetN`, or a zero vector when unknown: then the
-/// slope is taken as 1) is from a paraboloid distance map at `origin` with frame `frame`
-/// (z = the map's normal) whose disc texels `map` are laid out by `layout`, in [0, 1]: a
-/// shadow-map test with percentage-closer filtering over the 2x2 texels around the direction
-/// and a slope-scaled depth bias (one texel's angular footprint times tan of the angle at
-/// the target, which grows towards the map's rim where texels see surfaces at grazing
-/// angles). Negative if the map does not capture the direction. Serves cache records and
-/// instant radiosity's per-VPL shadow maps alike.
+/// How visible `target` (with unit normal `targetN`, or a zero vector when unknown) is from
+/// a paraboloid distance map at `origin` with frame `frame` (z = the map's normal) whose
+/// disc texels `map` are laid out by `layout`, in [0, 1]: a shadow-map test with
+/// percentage-closer filtering over the 2x2 texels around the direction, each texel held
+/// to where its ray meets the target's tangent plane (detail::ReceiverPlane), or without
+/// a normal to a slope-scaled bias. Negative if the map does not capture the direction.
+/// Serves cache records and instant radiosity's per-VPL shadow maps alike.
 inline float mapSees(const MapLayout& layout, DistanceMap map, Vec3 origin, const Frame& frame,
                      Vec3 target, Vec3 targetN = {}) {
     Vec3 offset = target - origin;
@@ -81,30 +132,23 @@ inline float mapSees(const MapLayout& layout, DistanceMap map, Vec3 origin, cons
 
     const int R = layout.resolution();
     Vec2 uv = paraboloid::fromDirection(local);
-    float r2 = uv.x * uv.x + uv.y * uv.y;
-    // Angular width of one texel here: |d omega / du dv| = 4 / (1 + r^2)^2, so one texel of
-    // side 2/R spans 4 / (R (1 + r^2)) radians.
-    float texelAngle = 4.0f / (float(R) * (1.0f + r2));
-    // Without the target's normal (a light sample, say) assume 45 degrees: the largest slope
-    // would make anything within an eighth of the distance in front of the target transparent.
-    float slope = 1.0f;
-    if (lengthSquared(targetN) > 0.0f) {
-        float c = std::abs(dot(targetN, dir));
-        slope = c > 0.0f ? std::min(kMaxSlope, safeSqrt(1.0f - c * c) / c) : kMaxSlope;
-    }
-    float threshold = dist * (1.0f - kDepthBias) - dist * texelAngle * slope;
-    // A texel sees the target when its distance is at least the threshold (rounded down to a
-    // half: a tolerance of under 0.1% more).
-    const uint16_t thresholdBits = uint16_t(detail::halfBitsAtMost(threshold));
-
     // Bilinear weights over the 2x2 texels whose centres surround the direction.
     float fx = (uv.x + 1.0f) * 0.5f * float(R) - 0.5f, fy = (uv.y + 1.0f) * 0.5f * float(R) - 0.5f;
     int x0 = int(std::floor(fx)), y0 = int(std::floor(fy));
     float tx = fx - float(x0), ty = fy - float(y0);
-    float visible = 0.0f, total = 0.0f;
-    detail::filterTexels(map, x0, y0, tx, ty, thresholdBits, &visible, &total);
-    if (total <= 0.0f) return detail::rimAnswer(layout, map, local, thresholdBits);
-    return visible / total;
+    auto answer = [&](const auto& thresholdBits) {
+        float visible = 0.0f, total = 0.0f;
+        detail::filterTexels(map, x0, y0, tx, ty, thresholdBits, &visible, &total);
+        if (total <= 0.0f) return detail::rimAnswer(layout, map, local, thresholdBits);
+        return visible / total;
+    };
+    if (lengthSquared(targetN) > 0.0f)
+        return answer(detail::ReceiverPlane{frame.toLocal(targetN), dot(offset, targetN), dist,
+                                            2.0f / float(R)});
+    // A texel sees the target when its distance is at least the threshold (rounded down to a
+    // half: a tolerance of under 0.1% more).
+    const uint16_t threshold = detail::unorientedThresholdBits(dist, uv.x * uv.x + uv.y * uv.y, R);
+    return answer([threshold](int, int, uint16_t bits) { return bits >= threshold; });
 }
 
 /// Targets for mapSeesBatch, as structure of arrays (positions and unit normals).

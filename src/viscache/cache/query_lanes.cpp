@@ -1,5 +1,5 @@
 // mapSeesBatch in Highway vectors, compiled once per target (foreach_target.h re-includes
-// this file). Each lane projects its target into the map, computes its threshold and
+// this file). Each lane projects its target into the map, computes its 2x2 thresholds and
 // gathers its 2x2 texels from the padded distance map: two 32-bit gathers, each two
 // neighbouring halves of a row. Lanes whose texels are all outside the disc (the very rim)
 // are answered one by one afterwards, as are targets past the last whole vector.
@@ -22,7 +22,7 @@ inline constexpr float kRimLane = -2.0f;
 inline float mapSeesOne(const MapLayout& layout, DistanceMap map, Vec3 origin, const Frame& frame,
                         const TargetBatch& targets, int k) {
     const int R = layout.resolution();
-    const float halfR = 0.5f * float(R), invR4 = 4.0f / float(R);
+    const float halfR = 0.5f * float(R), texelSide = 2.0f / float(R);
     auto maxf = [](float a, float b) { return a > b ? a : b; };
     auto minf = [](float a, float b) { return a < b ? a : b; };
     const float ox = targets.x[k] - origin.x, oy = targets.y[k] - origin.y,
@@ -36,18 +36,16 @@ inline float mapSeesOne(const MapLayout& layout, DistanceMap map, Vec3 origin, c
     if (lz < 0.0f) return -1.0f;
     const float s = 1.0f / (1.0f + maxf(lz, 0.0f));
     const float u = lx * s, v = ly * s;
-    const float texelAngle = invR4 / (1.0f + (u * u + v * v));
-    const float c = std::abs(targets.nx[k] * ox + targets.ny[k] * oy + targets.nz[k] * oz) * inv;
-    const float slope = minf(kMaxSlope, std::sqrt(maxf(0.0f, 1.0f - c * c)) / maxf(c, 1e-30f));
-    const uint16_t bits =
-        uint16_t(halfBitsAtMost(dist * (1.0f - kDepthBias) - dist * texelAngle * slope));
     const float fx = minf(maxf((u + 1.0f) * halfR - 0.5f, -0.5f), 2.0f * halfR);
     const float fy = minf(maxf((v + 1.0f) * halfR - 0.5f, -0.5f), 2.0f * halfR);
     const int x0 = int(fx + 1.0f) - 1, y0 = int(fy + 1.0f) - 1;
+    const Vec3 normal(targets.nx[k], targets.ny[k], targets.nz[k]);
+    const ReceiverPlane plane{frame.toLocal(normal),
+                              normal.x * ox + normal.y * oy + normal.z * oz, dist, texelSide};
     float visible = 0.0f, total = 0.0f;
-    filterTexels(map, x0, y0, fx - float(x0), fy - float(y0), bits, &visible, &total);
+    filterTexels(map, x0, y0, fx - float(x0), fy - float(y0), plane, &visible, &total);
     if (total > 0.0f) return visible / total;
-    return rimAnswer(layout, map, Vec3(lx, ly, lz), bits);
+    return rimAnswer(layout, map, Vec3(lx, ly, lz), plane);
 }
 
 }  // namespace viscache::detail
@@ -58,20 +56,40 @@ namespace viscache {
 namespace HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-/// The 2x2 filter's sums from one gathered pair of halves (texels x0 and x0 + 1 of a row).
+/// detail::ReceiverPlane in lanes for the texels whose centres are at map coordinates
+/// (uc, vc), with their half distances in the low 16 bits of `bits`: whether each sees
+/// its target (local normal (nx, ny, nz), height h above the plane, distance dist).
 template <class D, class DI>
-HWY_INLINE void FilterPair(D d, DI di, hn::Vec<DI> pair, hn::Vec<DI> threshold,
-                           hn::Vec<D> w0, hn::Vec<D> w1, hn::Vec<D>& visible,
+HWY_INLINE hn::Mask<D> ReceiverPlaneSees(D d, DI di, hn::Vec<DI> bits, hn::Vec<D> uc,
+                                         hn::Vec<D> vc, hn::Vec<D> nx, hn::Vec<D> ny,
+                                         hn::Vec<D> nz, hn::Vec<D> h, hn::Vec<D> dist) {
+    const auto one = hn::Set(d, 1.0f), two = hn::Set(d, 2.0f), keep = hn::Set(d, 1.0f - kDepthBias);
+    const auto r2 = hn::Add(hn::Mul(uc, uc), hn::Mul(vc, vc));
+    const auto along = hn::Add(hn::Add(hn::Mul(hn::Mul(two, uc), nx), hn::Mul(hn::Mul(two, vc), ny)),
+                               hn::Mul(hn::Sub(one, r2), nz));
+    const auto num = hn::Mul(h, hn::Add(one, r2));
+    const auto absAlong = hn::Abs(along), absNum = hn::Abs(num);
+    const auto nearer = hn::And(hn::Gt(hn::Mul(num, along), hn::Zero(d)),
+                                hn::Lt(absNum, hn::Mul(dist, absAlong)));
+    // detail::storedDistance
+    const auto stored = hn::Mul(
+        hn::BitCast(d, hn::ShiftLeft<13>(hn::And(bits, hn::Set(di, 0x7fff)))), hn::Set(d, 0x1p112f));
+    return hn::Ge(hn::Mul(stored, hn::IfThenElse(nearer, absAlong, one)),
+                  hn::Mul(hn::IfThenElse(nearer, absNum, dist), keep));
+}
+
+/// The 2x2 filter's sums from one gathered pair of halves (texels x0 and x0 + 1 of a row),
+/// `sees0` and `sees1` whether each sees its target.
+template <class D, class DI>
+HWY_INLINE void FilterPair(D d, DI di, hn::Vec<DI> lo, hn::Vec<DI> hi, hn::Mask<D> sees0,
+                           hn::Mask<D> sees1, hn::Vec<D> w0, hn::Vec<D> w1, hn::Vec<D>& visible,
                            hn::Vec<D>& total) {
-    const auto lo = hn::And(pair, hn::Set(di, 0xffff));
-    const auto hi = hn::And(hn::ShiftRight<16>(pair), hn::Set(di, 0xffff));
     const auto none = hn::Set(di, kNoDistanceBits);
     const auto stored0 = hn::RebindMask(d, hn::Ne(lo, none));
     const auto stored1 = hn::RebindMask(d, hn::Ne(hi, none));
-    const auto sees0 = hn::And(stored0, hn::RebindMask(d, hn::Not(hn::Lt(lo, threshold))));
-    const auto sees1 = hn::And(stored1, hn::RebindMask(d, hn::Not(hn::Lt(hi, threshold))));
     total = hn::Add(hn::Add(total, hn::IfThenElseZero(stored0, w0)), hn::IfThenElseZero(stored1, w1));
-    visible = hn::Add(hn::Add(visible, hn::IfThenElseZero(sees0, w0)), hn::IfThenElseZero(sees1, w1));
+    visible = hn::Add(hn::Add(visible, hn::IfThenElseZero(hn::And(stored0, sees0), w0)),
+                      hn::IfThenElseZero(hn::And(stored1, sees1), w1));
 }
 
 void MapSeesBatch(const MapLayout& layout, DistanceMap map, Vec3 origin, const Frame& frame,
@@ -101,20 +119,15 @@ void MapSeesBatch(const MapLayout& layout, DistanceMap map, Vec3 origin, const F
                    lz = hn::Mul(dot3(frame.n), inv);
         const auto s = hn::Div(one, hn::Add(one, hn::Max(lz, zero)));
         const auto u = hn::Mul(lx, s), v = hn::Mul(ly, s);
-        const auto texelAngle =
-            hn::Div(hn::Set(d, 4.0f / float(R)), hn::Add(one, hn::Add(hn::Mul(u, u), hn::Mul(v, v))));
-        const auto c = hn::Mul(
-            hn::Abs(hn::Add(hn::Add(hn::Mul(hn::LoadU(d, targets.nx + k), ox),
-                                    hn::Mul(hn::LoadU(d, targets.ny + k), oy)),
-                            hn::Mul(hn::LoadU(d, targets.nz + k), oz))),
-            inv);
-        const auto slope = hn::Min(hn::Set(d, kMaxSlope),
-                                   hn::Div(hn::Sqrt(hn::Max(zero, hn::Sub(one, hn::Mul(c, c)))),
-                                           hn::Max(c, hn::Set(d, 1e-30f))));
-        const auto threshold = HalfBitsAtMost(
-            d, di,
-            hn::Sub(hn::Mul(dist, hn::Set(d, 1.0f - kDepthBias)),
-                    hn::Mul(hn::Mul(dist, texelAngle), slope)));
+        // The targets' normals in the map's frame, and their planes' heights above the origin.
+        const auto tnx = hn::LoadU(d, targets.nx + k), tny = hn::LoadU(d, targets.ny + k),
+                   tnz = hn::LoadU(d, targets.nz + k);
+        auto dotNormal = [&](Vec3 a) {
+            return hn::Add(hn::Add(hn::Mul(tnx, hn::Set(d, a.x)), hn::Mul(tny, hn::Set(d, a.y))),
+                           hn::Mul(tnz, hn::Set(d, a.z)));
+        };
+        const auto nlx = dotNormal(frame.t), nly = dotNormal(frame.b), nlz = dotNormal(frame.n);
+        const auto height = hn::Add(hn::Add(hn::Mul(ox, tnx), hn::Mul(oy, tny)), hn::Mul(oz, tnz));
         const auto fx = hn::Min(hn::Max(hn::Sub(hn::Mul(hn::Add(u, one), hn::Set(d, halfR)),
                                                 hn::Set(d, 0.5f)),
                                         hn::Set(d, -0.5f)),
@@ -136,12 +149,24 @@ void MapSeesBatch(const MapLayout& layout, DistanceMap map, Vec3 origin, const F
         const auto offset1 = hn::ShiftLeft<1>(hn::Add(entry, side));
         const auto row0 = hn::GatherOffset(di, base, offset0);
         const auto row1 = hn::GatherOffset(di, base, offset1);
+        // Map coordinates of the texel centres x0, x0 + 1 and y0, y0 + 1.
+        const auto texelSide = hn::Set(d, 2.0f / float(R)), halfTexel = hn::Set(d, 0.5f);
+        const auto uc0 = hn::Sub(hn::Mul(hn::Add(hn::ConvertTo(d, x0), halfTexel), texelSide), one);
+        const auto vc0 = hn::Sub(hn::Mul(hn::Add(hn::ConvertTo(d, y0), halfTexel), texelSide), one);
+        const auto uc1 = hn::Add(uc0, texelSide), vc1 = hn::Add(vc0, texelSide);
+        auto sees = [&](hn::Vec<decltype(di)> bits, hn::Vec<decltype(d)> uc, hn::Vec<decltype(d)> vc) {
+            return ReceiverPlaneSees(d, di, bits, uc, vc, nlx, nly, nlz, height, dist);
+        };
+        // Each row's two halves, x0 in the low 16 bits and x0 + 1 in the high.
+        const auto mask16 = hn::Set(di, 0xffff);
+        const auto lo0 = hn::And(row0, mask16), hi0 = hn::And(hn::ShiftRight<16>(row0), mask16);
+        const auto lo1 = hn::And(row1, mask16), hi1 = hn::And(hn::ShiftRight<16>(row1), mask16);
         auto visible = zero, total = zero;
         const auto wy0 = hn::Sub(one, ty);
-        FilterPair(d, di, row0, threshold, hn::Mul(hn::Sub(one, tx), wy0), hn::Mul(tx, wy0),
-                   visible, total);
-        FilterPair(d, di, row1, threshold, hn::Mul(hn::Sub(one, tx), ty), hn::Mul(tx, ty),
-                   visible, total);
+        FilterPair(d, di, lo0, hi0, sees(lo0, uc0, vc0), sees(hi0, uc1, vc0),
+                   hn::Mul(hn::Sub(one, tx), wy0), hn::Mul(tx, wy0), visible, total);
+        FilterPair(d, di, lo1, hi1, sees(lo1, uc0, vc1), sees(hi1, uc1, vc1),
+                   hn::Mul(hn::Sub(one, tx), ty), hn::Mul(tx, ty), visible, total);
         const auto stored = hn::Gt(total, zero);
         rim |= !hn::AllTrue(d, hn::Or(stored, hn::Lt(lz, zero)));
         auto answer = hn::IfThenElse(stored, hn::Div(visible, hn::IfThenElse(stored, total, one)),
