@@ -273,15 +273,14 @@ PathExtender::Candidate PathExtender::choose(Vec3 x, Vec3 n, Vec3 dir, float u,
     return result;
 }
 
-void PathExtender::chooseBatch(const Query* queries, size_t count, bool paper,
+void PathExtender::chooseBatch(const Query* queries, size_t count, LookupMode mode,
                                Candidate* out) const {
     assert(count <= kSnapGroup);
     RecordGrid::PickQuery picks[kSnapGroup];
     uint32_t slot[kSnapGroup], serial[kSnapGroup];
     for (size_t i = 0; i < count; ++i)
         picks[i] = {queries[i].x, queries[i].n, queries[i].dir, queries[i].u};
-    m_grid.pickBatch(picks, count, slot, serial,
-                     behindSlope(paper ? LookupMode::kSnapPaper : LookupMode::kSnap));
+    m_grid.pickBatch(picks, count, slot, serial, behindSlope(mode));
     for (size_t i = 0; i < count; ++i)
         out[i] = slot[i] == kInvalidId ? Candidate{} : Candidate{slot[i], serial[i]};
 }
@@ -340,7 +339,8 @@ void PathExtender::snapBatch(const Query* queries, size_t count, CachedHit* hits
     needExact.clear();
     for (size_t begin = 0; begin < count; begin += kSnapGroup) {
         const size_t n = std::min(kSnapGroup, count - begin);
-        chooseBatch(queries + begin, n, paper, candidates);
+        chooseBatch(queries + begin, n, paper ? LookupMode::kSnapPaper : LookupMode::kSnap,
+                    candidates);
         for (size_t i = 0; i < n; ++i)
             if (candidates[i].slot != kInvalidId) m_cache.prefetchRecord(candidates[i].slot);
         for (size_t i = 0; i < n; ++i) picks[i] = locate(candidates[i], queries[begin + i].dir);

@@ -104,9 +104,8 @@ private:
     };
     /// The candidate for a query in `mode`, by RecordGrid::pick with behindSlope(mode).
     Candidate choose(Vec3 x, Vec3 n, Vec3 dir, float u, LookupMode mode) const;
-    /// choose for up to kSnapGroup queries at once (RecordGrid::pickBatch), of checked
-    /// snaps or of the paper's.
-    void chooseBatch(const Query* queries, size_t count, bool paper, Candidate* out) const;
+    /// choose for up to kSnapGroup queries at once (RecordGrid::pickBatch) in `mode`.
+    void chooseBatch(const Query* queries, size_t count, LookupMode mode, Candidate* out) const;
     /// RecordGrid::pick's behindSlope for `mode`: a texel's angle for checked snaps (kSnap),
     /// kEitherSide for the others. A checked snap trusts the record's view of the space
     /// near x; from a point under a sheet or a fold, a record on top of it sees the room,
