@@ -52,16 +52,18 @@ TEST(CacheQuery, RecordSeesWhatAnExactRayFromItSees) {
 }
 
 TEST(CacheQuery, ASheetJustAboveAGrazingReceiverHidesIt) {
-    // A record 1 m above a floor looks along it; a sheet 5 cm above the floor covers
-    // 3 < z < 30 for |x| < 2. Floor points under it are seen at 6-11 degrees, where their
-    // ray meets the sheet at 95% of their distance: within a slope-scaled bias (tan(theta)
-    // texel widths, up to 13% of the distance at R = 128, which saw them 84%) but in
+    // A record 1 m above a floor looks along it; a sheet 4-5 cm above the floor covers
+    // 1.5 < z < 30 for |x| < 2. A floor point under it at horizontal distance L is seen at
+    // tan(theta) = L from the floor's normal, and its ray meets the sheet at 95% of its
+    // distance: within a slope-scaled bias (tan(theta) texel widths, 8-12% of the distance
+    // at R = 128 for L = 2.5-3.7, which saw such points 94%, and 86% for L = 5-9), but in
     // front of the floor's plane by more than kDepthBias along the texels nearer than the
-    // point. The texels beyond it are held to the point's own distance, which the sheet
-    // lies beyond (a receiver's plane may end at the point: a table's edge), so they still
-    // see it: up to half of the filter's weight at these angles.
+    // point. The texels
+    // beyond it are held to the point's own distance, which the sheet lies beyond (a
+    // receiver's plane may end at the point: a table's edge), so they still see it: up to
+    // half of the filter's weight at these angles.
     Scene scene = test::makeBoxScene({{Vec3(-20, -0.1f, -1), Vec3(20, 0, 30)},
-                                      {Vec3(-2, 0.04f, 3), Vec3(2, 0.05f, 30)}},
+                                      {Vec3(-2, 0.04f, 1.5f), Vec3(2, 0.05f, 30)}},
                                      Vec3(0, 1, -1), Vec3(0, 0, 5));
     EmbreeScene accel(scene);
     CacheConfig config;
@@ -73,33 +75,50 @@ TEST(CacheQuery, ASheetJustAboveAGrazingReceiverHidesIt) {
     MapRenderer(accel, cache).render(r);
     const Record& record = cache.record(r);
     Rng rng(5);
-    for (bool under : {true, false}) {
-        SCOPED_TRACE(under ? "under the sheet" : "beside it, in the open");
+    // The mean answer, scalar and in lanes, for floor points with zNear < z < zFar, under
+    // the sheet or beside it, farther from the sheet's edges than the 2x2 texels reach.
+    auto meanSees = [&](bool under, float zNear, float zFar, double* scalar, double* batch) {
         float x[kMaxBatch], y[kMaxBatch], z[kMaxBatch], nx[kMaxBatch], ny[kMaxBatch], nz[kMaxBatch];
-        double scalar = 0.0;
+        *scalar = 0.0;
         for (int k = 0; k < kMaxBatch; ++k) {
-            // Floor points farther from the sheet's edges than the 2x2 texels reach.
             Vec3 target(rng.nextFloat() * 1.2f - 0.6f + (under ? 0.0f : 4.0f), 0.0f,
-                        5.0f + 4.0f * rng.nextFloat());
+                        zNear + (zFar - zNear) * rng.nextFloat());
             Vec3 d = target - origin;
             const float len = length(d);
             ASSERT_EQ(accel.occluded(Ray{origin, d / len, 0.0f, len * 0.999f}), under);
-            scalar += recordSees(cache, r, target, up);
+            *scalar += recordSees(cache, r, target, up);
             x[k] = target.x, y[k] = target.y, z[k] = target.z, nx[k] = 0, ny[k] = 1, nz[k] = 0;
         }
         float out[kMaxBatch];
         mapSeesBatch(cache.layout(), cache.distanceMap(r), record.p, record.frame,
                      TargetBatch{x, y, z, nx, ny, nz, kMaxBatch}, out);
-        double batch = 0.0;
-        for (float v : out) batch += v;
-        scalar /= kMaxBatch, batch /= kMaxBatch;
-        if (under) {
-            EXPECT_LT(scalar, 0.5);
-            EXPECT_LT(batch, 0.5);
-        } else {  // and the floor, grazing as it is, does not shadow itself (that bias: 91%)
-            EXPECT_GT(scalar, 0.95);
-            EXPECT_GT(batch, 0.95);
-        }
+        *batch = 0.0;
+        for (float v : out) *batch += v;
+        *scalar /= kMaxBatch, *batch /= kMaxBatch;
+    };
+    double scalar, batch;
+    {
+        SCOPED_TRACE("under the sheet, tan(theta) 2.5-3.7");
+        meanSees(true, 2.5f, 3.7f, &scalar, &batch);
+        EXPECT_LT(scalar, 0.5);
+        EXPECT_LT(batch, 0.5);
+    }
+    {
+        // The floor, grazing as it is, does not shadow itself.
+        SCOPED_TRACE("beside it, in the open, tan(theta) 2.5-3.7");
+        meanSees(false, 2.5f, 3.7f, &scalar, &batch);
+        EXPECT_GT(scalar, 0.95);
+        EXPECT_GT(batch, 0.95);
+    }
+    {
+        // Past kMaxSlope a texel's plane distance counts no nearer than the largest
+        // slope-scaled bias allows: the sheet still hides the floor, and the open floor
+        // there shadows itself as much as with that bias (92%, where it saw itself over
+        // 95% without the limit).
+        SCOPED_TRACE("under the sheet, tan(theta) 5-9");
+        meanSees(true, 5.0f, 9.0f, &scalar, &batch);
+        EXPECT_LT(scalar, 0.5);
+        EXPECT_LT(batch, 0.5);
     }
 }
 

@@ -16,8 +16,8 @@ class RecordGrid;
 /// Depth comparison tolerance relative to the distance, for half-float distances and
 /// curved surfaces.
 inline constexpr float kDepthBias = 0.01f;
-/// Largest slope factor tan(theta) of the slope-scaled tolerance, used where the target's
-/// normal is unknown.
+/// Largest slope factor tan(theta) that a tolerance allows: how far short of a target a
+/// texel's ray may meet its plane and still count (detail::ReceiverPlane::nearest).
 inline constexpr float kMaxSlope = 4.0f;
 
 namespace detail {
@@ -62,54 +62,57 @@ inline float rimAnswer(const MapLayout& layout, DistanceMap map, Vec3 local, con
     return float(sees(ix, iy, map.at(ix, iy).bits()));
 }
 
-/// The value of a stored distance's half bits (without sign) in a few integer operations,
-/// as the lanes compute it: exact for finite halves, 65536 for infinity.
-inline float storedDistance(uint16_t bits) {
-    const uint32_t shifted = uint32_t(bits & 0x7fff) << 13;
-    float f;
-    std::memcpy(&f, &shifted, sizeof f);
-    return f * 0x1p112f;
-}
-
 /// Whether a texel sees a target on a surface (receiver-plane depth bias): its distance
-/// must reach, less kDepthBias, where the texel's ray through its centre meets the target's
-/// tangent plane if that is nearer than the target, else the target's own distance. A
-/// texel of the surface itself so sees the target however grazing the angle, and an
-/// occluder just in front of the surface hides it, where a slope-scaled bias lets through
-/// what lies within tan(theta) texel widths of it (a sheet over a floor, a beam under a
-/// ceiling, seen at a grazing angle). Texels whose ray meets the plane beyond the target
-/// are held to the target's distance: the surface may end at the target (a table's edge).
+/// must reach, less kDepthBias, the distance t at which the texel's ray through its centre
+/// meets the target's tangent plane, where 0 < t < the target's distance; else the
+/// target's distance. A texel of the surface itself so sees the target however grazing the
+/// angle, and an occluder just in front of the surface hides it, where a slope-scaled bias
+/// lets through what lies within tan(theta) texel widths of it (a sheet over a floor, a
+/// beam under a ceiling, seen at a grazing angle). Texels whose ray meets the plane beyond
+/// the target are held to the target's distance: the surface may end at the target (a
+/// table's edge). And t counts no nearer than `nearest`, the slope-scaled bias at its
+/// steepest: at a grazing angle a texel's ray can meet the plane far short of the target,
+/// where it tells nothing of what stands between there and the target.
 /// Without a division, as the lanes compare: t = num / along, stored >= t (1 - bias).
 struct ReceiverPlane {
     Vec3 localNormal;  ///< the target's normal in the map's frame
     float height;      ///< (target - origin) . normal
     float dist;        ///< |target - origin|
-    float texelSide;   ///< 2 / R
+    float nearest;     ///< dist (1 - kMaxSlope x one texel's angle towards the target)
+    int resolution;    ///< R
 
     bool operator()(int ix, int iy, uint16_t bits) const {
-        const float uc = (float(ix) + 0.5f) * texelSide - 1.0f;
-        const float vc = (float(iy) + 0.5f) * texelSide - 1.0f;
-        const float r2 = uc * uc + vc * vc;
-        // The texel's direction is (2 uc, 2 vc, 1 - r2) / (1 + r2) (paraboloid::toDirection).
-        const float along = 2.0f * uc * localNormal.x + 2.0f * vc * localNormal.y +
+        const Vec2 c = paraboloid::texelCentre(ix, iy, resolution);
+        const float r2 = c.x * c.x + c.y * c.y;
+        // The texel's direction is (2 u, 2 v, 1 - r2) / (1 + r2) (paraboloid::toDirection).
+        const float along = 2.0f * c.x * localNormal.x + 2.0f * c.y * localNormal.y +
                             (1.0f - r2) * localNormal.z;
         const float num = height * (1.0f + r2);
         const float absAlong = std::abs(along), absNum = std::abs(num);
         const bool nearer = num * along > 0.0f && absNum < dist * absAlong;
-        const float stored = storedDistance(bits);
-        return stored * (nearer ? absAlong : 1.0f) >= (nearer ? absNum : dist) * (1.0f - kDepthBias);
+        const float reachTimesAlong = std::max(absNum, nearest * absAlong);
+        return distanceValue(TexelDistance(TexelDistance::FromBits, bits)) *
+                   (nearer ? absAlong : 1.0f) >=
+               (nearer ? reachTimesAlong : dist) * (1.0f - kDepthBias);
     }
 };
+
+/// One texel's angular width towards map coordinates with u^2 + v^2 = r2:
+/// |d omega / du dv| = 4 / (1 + r^2)^2, so a texel of side 2/R spans 4 / (R (1 + r^2)).
+inline float texelAngle(float r2, int R) { return 4.0f / (float(R) * (1.0f + r2)); }
+
+/// ReceiverPlane::nearest for a target at `dist` in the direction of map coordinates with
+/// u^2 + v^2 = r2.
+inline float nearestPlaneReach(float dist, float r2, int R) {
+    return dist * (1.0f - kMaxSlope * texelAngle(r2, R));
+}
 
 /// Half bits a texel must reach to see a target of unknown orientation at `dist`, whose
 /// direction has local map coordinates with u^2 + v^2 = r2: a slope-scaled bias that
 /// assumes 45 degrees (the largest slope would make anything within an eighth of the
 /// distance in front of the target transparent).
 inline uint16_t unorientedThresholdBits(float dist, float r2, int R) {
-    // Angular width of one texel here: |d omega / du dv| = 4 / (1 + r^2)^2, so one texel of
-    // side 2/R spans 4 / (R (1 + r^2)) radians.
-    const float texelAngle = 4.0f / (float(R) * (1.0f + r2));
-    return uint16_t(halfBitsAtMost(dist * (1.0f - kDepthBias) - dist * texelAngle));
+    return uint16_t(halfBitsAtMost(dist * (1.0f - kDepthBias) - dist * texelAngle(r2, R)));
 }
 
 }  // namespace detail
@@ -142,12 +145,13 @@ inline float mapSees(const MapLayout& layout, DistanceMap map, Vec3 origin, cons
         if (total <= 0.0f) return detail::rimAnswer(layout, map, local, thresholdBits);
         return visible / total;
     };
+    const float r2 = uv.x * uv.x + uv.y * uv.y;
     if (lengthSquared(targetN) > 0.0f)
         return answer(detail::ReceiverPlane{frame.toLocal(targetN), dot(offset, targetN), dist,
-                                            2.0f / float(R)});
+                                            detail::nearestPlaneReach(dist, r2, R), R});
     // A texel sees the target when its distance is at least the threshold (rounded down to a
     // half: a tolerance of under 0.1% more).
-    const uint16_t threshold = detail::unorientedThresholdBits(dist, uv.x * uv.x + uv.y * uv.y, R);
+    const uint16_t threshold = detail::unorientedThresholdBits(dist, r2, R);
     return answer([threshold](int, int, uint16_t bits) { return bits >= threshold; });
 }
 
@@ -362,7 +366,8 @@ inline float recordSees(const VisibilityCache& cache, uint32_t slot, Vec3 target
 /// Records a VPL (or any point) takes its visibility from (SPEC 7, paper 4.1).
 inline constexpr int kAssignedRecords = 3;
 
-/// The kAssignedRecords records with the highest w to a point, assigned once per VPL.
+/// The kAssignedRecords records with the highest w to a point, assigned once per VPL, less
+/// those whose plane it lies behind (assignRecords).
 struct AssignedRecords {
     uint32_t slot[kAssignedRecords];
     float weight[kAssignedRecords];  ///< w (queryWeight), not normalised, highest first
@@ -410,8 +415,9 @@ struct CachedVisibility {
 
 /// Visibility between `covered` (a point with normal `coveredN` near which the cache has
 /// records: a VPL, or a path vertex) and `other` (normal `otherN`, zero if unknown): the
-/// w-weighted average over the 3 records with the highest w to `covered`; a record whose
-/// map does not capture the direction weighs 0.
+/// w-weighted average over the records that assignRecords gives `covered` (the 3 with the
+/// highest w, less those whose plane it lies behind); a record whose map does not capture
+/// the direction weighs 0.
 /// `grid` (optional) finds the records in constant time; without it the k-d tree is asked.
 CachedVisibility cachedVisibility(const VisibilityCache& cache, Vec3 covered, Vec3 coveredN,
                                   Vec3 other, Vec3 otherN = {}, const RecordGrid* grid = nullptr);
