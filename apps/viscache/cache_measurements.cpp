@@ -280,12 +280,12 @@ nlohmann::json measureThroughput(const EmbreeScene& accel, const PerspectiveCame
     struct SnapRun {
         double seconds, exactFraction, within5;
     };
-    auto snapRun = [&](bool paper) {
+    auto snapRun = [&](LookupMode mode) {
         SnapRun run;
         run.seconds = medianSeconds(repetitions, [&] {
             tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 4096), [&](const auto& r) {
                 extender.snapBatch(&queries[r.begin()], r.size(), &snapHits[r.begin()],
-                                   &snapFound[r.begin()], paper);
+                                   &snapFound[r.begin()], mode);
             });
         });
         size_t exact = 0, bothHit = 0, within = 0;
@@ -300,10 +300,10 @@ nlohmann::json measureThroughput(const EmbreeScene& accel, const PerspectiveCame
         run.within5 = bothHit ? double(within) / double(bothHit) : 0.0;
         return run;
     };
-    const SnapRun paper = snapRun(true);
+    const SnapRun paper = snapRun(LookupMode::kSnapPaper);
     const LightSampleRun light = runLightSamples(accel, cache, grid, vertices, repetitions);
     const double lightMr = double(light.samples) * 1e-6;
-    const SnapRun checked = snapRun(false);
+    const SnapRun checked = snapRun(LookupMode::kSnap);
     const double snap = checked.seconds;
     double march = cached(LookupMode::kMarch, marchHit, nullptr);
     const double mr = double(n) * 1e-6;

@@ -229,7 +229,7 @@ TEST(PathExtension, ABatchOfSnapsAnswersAsEachQueryAlone) {
         const LookupMode mode = paper ? LookupMode::kSnapPaper : LookupMode::kSnap;
         std::vector<CachedHit> hits(queries.size());
         std::unique_ptr<bool[]> found(new bool[queries.size()]);
-        extender.snapBatch(queries.data(), queries.size(), hits.data(), found.get(), paper);
+        extender.snapBatch(queries.data(), queries.size(), hits.data(), found.get(), mode);
         int exactAnswers = 0, cachedAnswers = 0;
         for (size_t i = 0; i < queries.size(); ++i) {
             const PathExtender::Query& q = queries[i];

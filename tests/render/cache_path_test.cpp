@@ -106,8 +106,9 @@ TEST(CachePath, FlushedUtilityIsOneOverBouncePerCachedVertex) {
         for (size_t i = 0; i < kBatch; ++i) {
             const ExtensionQuery& q = queries[i];
             const PathExtender::Query asked{q.p, q.ng, q.dir, q.u};
+            const bool checked = q.bounce < settings.fromBounce + settings.checkedBounces;
             extender.snapBatch(&asked, 1, &hits[i], &found[i],
-                               q.bounce >= settings.fromBounce + settings.checkedBounces);
+                               checked ? LookupMode::kSnap : LookupMode::kSnapPaper);
         }
         for (size_t i = 0; i < kBatch; ++i) {
             exactAnswers += found[i] && hits[i].record == kInvalidId;

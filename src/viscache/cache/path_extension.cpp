@@ -325,7 +325,9 @@ bool PathExtender::extend(Vec3 x, Vec3 n, Vec3 dir, float u, LookupMode mode,
 }
 
 void PathExtender::snapBatch(const Query* queries, size_t count, CachedHit* hits, bool* found,
-                             bool paper) const {
+                             LookupMode mode) const {
+    assert(mode == LookupMode::kSnap || mode == LookupMode::kSnapPaper);
+    const bool paper = mode == LookupMode::kSnapPaper;
     // Passes over groups of queries, each starting the memory reads the next one needs, so
     // that a group's misses are in flight together: grid cells, then the chosen records,
     // then their texels. Each prefetch sits in a loop of its own: a prefetch that misses the
@@ -339,8 +341,7 @@ void PathExtender::snapBatch(const Query* queries, size_t count, CachedHit* hits
     needExact.clear();
     for (size_t begin = 0; begin < count; begin += kSnapGroup) {
         const size_t n = std::min(kSnapGroup, count - begin);
-        chooseBatch(queries + begin, n, paper ? LookupMode::kSnapPaper : LookupMode::kSnap,
-                    candidates);
+        chooseBatch(queries + begin, n, mode, candidates);
         for (size_t i = 0; i < n; ++i)
             if (candidates[i].slot != kInvalidId) m_cache.prefetchRecord(candidates[i].slot);
         for (size_t i = 0; i < n; ++i) picks[i] = locate(candidates[i], queries[begin + i].dir);

@@ -71,8 +71,9 @@ public:
     /// (the plane ends at an edge, or x and the record see different surfaces), or the ray
     /// meets the plane nowhere near the texel's point, an exact ray answers. The vertex is
     /// lifted off the plane by the half-float distance's rounding, on x's side.
+    /// `mode` is kSnap or kSnapPaper (the paper's snaps, unchecked).
     void snapBatch(const Query* queries, size_t count, CachedHit* hits, bool* found,
-                   bool paper = false) const;
+                   LookupMode mode = LookupMode::kSnap) const;
 
     /// Queries snapBatch looks up together, each pass over them prefetching for the next.
     static constexpr size_t kSnapGroup = 64;

@@ -107,8 +107,9 @@ void CacheBackend::exactExtensions(const ExtensionQuery* queries, size_t count,
 }
 
 void CacheBackend::snapExtensions(const ExtensionQuery* queries, const std::vector<uint32_t>& which,
-                                  bool paper, SurfaceHit* hits, bool* found) const {
+                                  LookupMode mode, SurfaceHit* hits, bool* found) const {
     if (which.empty()) return;
+    const bool paper = mode == LookupMode::kSnapPaper;
     static thread_local std::vector<PathExtender::Query> batch;
     static thread_local std::vector<CachedHit> cachedHits;
     static thread_local FlagArray cachedFlags;
@@ -120,7 +121,7 @@ void CacheBackend::snapExtensions(const ExtensionQuery* queries, const std::vect
     cachedHits.resize(batch.size());
     bool* cachedFound = cachedFlags.atLeast(batch.size());
     const auto start = std::chrono::steady_clock::now();
-    m_extender.snapBatch(batch.data(), batch.size(), cachedHits.data(), cachedFound, paper);
+    m_extender.snapBatch(batch.data(), batch.size(), cachedHits.data(), cachedFound, mode);
     float* credit = tally();
     uint64_t exactAnswers = 0;
     for (size_t j = 0; j < batch.size(); ++j) {
@@ -158,8 +159,8 @@ void CacheBackend::nextVertices(const ExtensionQuery* queries, size_t count, Sur
         (!cached(q) ? exact : checkedBounce(q.bounce) ? checked : paper).push_back(uint32_t(i));
     }
     exactExtensions(queries, count, exact, hits, found);
-    snapExtensions(queries, checked, false, hits, found);
-    snapExtensions(queries, paper, true, hits, found);
+    snapExtensions(queries, checked, LookupMode::kSnap, hits, found);
+    snapExtensions(queries, paper, LookupMode::kSnapPaper, hits, found);
 }
 
 std::optional<CachedShadows> parseCachedShadows(const std::string& name) {

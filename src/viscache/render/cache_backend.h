@@ -122,10 +122,10 @@ private:
     void exactExtensions(const ExtensionQuery* queries, size_t count,
                          const std::vector<uint32_t>& exact, SurfaceHit* hits,
                          bool* found) const;
-    /// The batch's extensions `which` as one snap batch (the paper's snaps or checked ones),
-    /// with their utility credits and lookup statistics.
+    /// The batch's extensions `which` as one snap batch (`mode`: kSnap, checked, or the
+    /// paper's kSnapPaper), with their utility credits and lookup statistics.
     void snapExtensions(const ExtensionQuery* queries, const std::vector<uint32_t>& which,
-                        bool paper, SurfaceHit* hits, bool* found) const;
+                        LookupMode mode, SurfaceHit* hits, bool* found) const;
     /// A cached light sample's lookup before its answer: the record it asks (the grid's
     /// pick, kInvalidId for none or a slot reused since the grid copied it), the point it
     /// tests (distant lights stand far away), and what of the record's map it will read.
