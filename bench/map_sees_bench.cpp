@@ -50,6 +50,10 @@ void BM_MapSeesBatch_CornellBox(benchmark::State& state) {
     }();
     static const Targets targets(accel, camera, 64);
     const std::vector<uint32_t> live = cache->liveSlots();
+    if (live.empty() || targets.batches() == 0) {
+        state.SkipWithError("the Cornell box gave no records or fewer camera hits than a batch");
+        return;
+    }
     float out[kMaxBatch];
     size_t round = 0;
     for (auto _ : state) {
