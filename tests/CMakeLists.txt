@@ -61,6 +61,7 @@ add_executable(viscache_tests
     render/refinement_budget_test.cpp
     render/split_tuner_test.cpp
     render/instant_radiosity_test.cpp
+    render/pixel_end_answers_test.cpp
     render/ir_lanes_test.cpp
     # analysis
     analysis/image_metrics_test.cpp

@@ -95,6 +95,7 @@ add_library(viscache_lib
     render/ir_primary.cpp
     render/ir_lanes.cpp
     render/record_answers.cpp
+    render/pixel_end_answers.cpp
     # analysis
     analysis/cache_view.cpp
     analysis/image_metrics.cpp

@@ -8,6 +8,7 @@
 #include "support/cache_config.h"
 #include "support/cornell_cache.h"
 #include "support/scene_factories.h"
+#include "support/sheet_over_floor.h"
 #include "viscache/accel/embree_scene.h"
 #include "viscache/cache/map_renderer.h"
 #include "viscache/cache/neighbours.h"
@@ -52,27 +53,19 @@ TEST(CacheQuery, RecordSeesWhatAnExactRayFromItSees) {
 }
 
 TEST(CacheQuery, ASheetJustAboveAGrazingReceiverHidesIt) {
-    // A record 1 m above a floor looks along it; a sheet 4-5 cm above the floor covers
-    // 1.5 < z < 30 for |x| < 2. A floor point under it at horizontal distance L is seen at
-    // tan(theta) = L from the floor's normal, and its ray meets the sheet at 95% of its
+    // test::SheetOverFloor: a floor point under the sheet at horizontal distance L is seen
+    // at tan(theta) = L from the floor's normal, and its ray meets the sheet at 95% of its
     // distance: within a slope-scaled bias (tan(theta) texel widths, 8-12% of the distance
     // at R = 128 for L = 2.5-3.7, which saw such points 94%, and 86% for L = 5-9), but in
     // front of the floor's plane by more than kDepthBias along the texels nearer than the
-    // point. The texels
-    // beyond it are held to the point's own distance, which the sheet lies beyond (a
-    // receiver's plane may end at the point: a table's edge), so they still see it: up to
-    // half of the filter's weight at these angles.
-    Scene scene = test::makeBoxScene({{Vec3(-20, -0.1f, -1), Vec3(20, 0, 30)},
-                                      {Vec3(-2, 0.04f, 1.5f), Vec3(2, 0.05f, 30)}},
-                                     Vec3(0, 1, -1), Vec3(0, 0, 5));
-    EmbreeScene accel(scene);
-    CacheConfig config;
-    config.capacity = 1;
-    config.mapResolution = 128;
-    VisibilityCache cache(config);
-    const Vec3 origin(0, 1, 0), up(0, 1, 0);
-    const uint32_t r = cache.addRecord(origin, Vec3(0, 0, 1));
-    MapRenderer(accel, cache).render(r);
+    // point. The texels beyond it are held to the point's own distance, which the sheet lies
+    // beyond (a receiver's plane may end at the point: a table's edge), so they still see
+    // it: up to half of the filter's weight at these angles.
+    const test::SheetOverFloor sheet;
+    const EmbreeScene& accel = sheet.accel;
+    const VisibilityCache& cache = sheet.cache;
+    const Vec3 origin = sheet.origin, up(0, 1, 0);
+    const uint32_t r = sheet.record;
     const Record& record = cache.record(r);
     Rng rng(5);
     // The mean answer, scalar and in lanes, for floor points with zNear < z < zFar, under

@@ -98,13 +98,16 @@ TEST(InstantRadiosity, CacheUtilityIsEachRecordsNormalisedWeightOverLitPairs) {
     // the direction (SPEC 5). The expected sums come from the public queries, pair by pair:
     // the VPL's records from a grid of our own over the same cache (the integrator builds
     // one alike before its first frame), their weights from assignedVisibility, the pixel's
-    // point from a camera ray of our own (the Cornell box's walls are Lambertian).
+    // point from a camera ray of our own (the Cornell box's walls are Lambertian). A VPL
+    // that none of its records sees is answered by the pixel's own record instead, where
+    // that captures it: then that record earns 1 (InstantRadiositySettings::pixelEnd).
     test::CornellBoxCache c(24, 64, 32, 1);
     InstantRadiosity ir(c.accel, c.camera, settings(50, 3, VplVisibility::kCache, 32), &c.cache, 7);
     ir.beginPass(0);
     c.cache.decayUtility(0.0f);
     const RecordGrid grid(c.cache);
     std::vector<double> expected(c.cache.capacity(), 0.0);
+    int fromPixels = 0;  // pairs answered by the pixel's record
     const std::pair<float, float> pixels[] = {{12.5f, 12.5f}, {3.5f, 20.5f}, {20.5f, 6.5f}};
     for (auto [px, py] : pixels) {
         SurfaceHit hit;
@@ -118,6 +121,15 @@ TEST(InstantRadiosity, CacheUtilityIsEachRecordsNormalisedWeightOverLitPairs) {
                   dot(vpl.ng, d) < 0))
                 continue;
             AssignedRecords records = assignRecords(c.cache, &grid, vpl.p, vpl.ng);
+            bool seen = records.count == 0;
+            for (int i = 0; i < records.count; ++i)
+                seen |= recordSees(c.cache, records.slot[i], vpl.p, vpl.ng) >= 0.5f;
+            const AssignedRecords own = assignRecords(c.cache, &grid, hit.p, ng);
+            if (!seen && own.count > 0 && recordSees(c.cache, own.slot[0], vpl.p, vpl.ng) >= 0) {
+                expected[own.slot[0]] += 1.0;
+                ++fromPixels;
+                continue;
+            }
             float normalized[kAssignedRecords];
             assignedVisibility(c.cache, records, hit.p, ng, normalized);
             for (int i = 0; i < records.count; ++i) expected[records.slot[i]] += normalized[i];
@@ -135,6 +147,7 @@ TEST(InstantRadiosity, CacheUtilityIsEachRecordsNormalisedWeightOverLitPairs) {
     }
     EXPECT_GT(total, 10.0);
     EXPECT_GT(credited, 3);
+    EXPECT_GT(fromPixels, 0);
 }
 
 TEST(InstantRadiosity, TilesWithNothingToShadeStayBlack) {

@@ -132,6 +132,8 @@ void InstantRadiosity::beginPass(int pass) {
         tbb::parallel_for(size_t(0), m_vpls.size(), [&](size_t i) {
             m_records[i] = assignRecords(*m_cache, &m_refinement->grid(), m_vpls[i].p, m_vpls[i].ng);
         });
+        if (m_settings.pixelEnd) m_unseen.find(*m_cache, m_vpls, m_records);
+        else m_unseen = UnseenVpls{};
         // VPLs that share records shade one after another, so that a tile's answers from a
         // record are still held when the next VPL asks it (see RecordAnswers): in Morton
         // order of cells about the cache's scale (neighbouring VPLs share records), and by

@@ -15,6 +15,7 @@
 #include "viscache/render/film.h"
 #include "viscache/render/frame_refinement.h"
 #include "viscache/render/integrator.h"
+#include "viscache/render/pixel_end_answers.h"
 #include "viscache/render/vpl.h"
 #include "viscache/scene/sampler.h"
 #include "viscache/scene/camera.h"
@@ -60,6 +61,10 @@ struct InstantRadiositySettings {
     /// Cache mode: a tile keeps records' answers for the VPLs that ask them next (the
     /// answers are the same; false asks every record anew, for tests and measurements).
     bool reuseRecordAnswers = true;
+    /// Cache mode: a VPL that none of its records sees takes its visibility from each
+    /// pixel's own record instead (the one with the highest w), where that record captures
+    /// the VPL's direction (render/pixel_end_answers.h).
+    bool pixelEnd = true;
 };
 
 /// Wall time of a frame's phases in seconds (summed over frames by the integrator).
@@ -163,6 +168,14 @@ private:
     void shadowMapVisibility(uint32_t v, Tile& tile) const;
     /// ... or with every VPL taken as visible (InstantRadiositySettings::assumeVisible).
     void allVisible(Tile& tile) const;
+    /// cacheVisibility's answers from the pixels' own records for unseen VPL `unseen`
+    /// (m_unseen), into tile.fromPixels (-1 where a pixel's record does not capture it);
+    /// true if some lit pixel is left without an answer: then tile.litLeft holds the G of
+    /// those pixels (0 elsewhere) and tile.litChunks the chunks that hold them, for the
+    /// VPL's own records.
+    bool answerFromPixels(Tile& tile, int unseen) const;
+    /// tile.visibility from tile.fromPixels where that has an answer.
+    void mergePixelAnswers(Tile& tile) const;
     /// VPL v's light, weighted by tile.GV, added to the tile's sums (Lambertian pixels in
     /// lanes; glossy pixels and glossy VPLs through their BSDFs).
     void addVplLight(uint32_t v, const ShadingPoint* points, int count, Tile& tile) const;
@@ -183,6 +196,7 @@ private:
     std::vector<TexelDistance> m_maps;  // shadow-map mode: one map per VPL, reused per frame
     std::vector<Frame> m_mapFrames;
     std::vector<AssignedRecords> m_records;  // cache mode: per VPL
+    UnseenVpls m_unseen;                     // cache mode: the VPLs their records do not see
     std::vector<Color> m_vplColor;  // Lambertian VPLs: power * albedo / pi
 
     std::vector<Vpl> m_vpls;

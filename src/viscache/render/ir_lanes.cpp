@@ -116,6 +116,22 @@ void VisibleGeometry(const float* G, const float* V, int count, float* GV) {
     }
 }
 
+int PixelEndVisibility(const int32_t* record, const float* answers, const float* G, int count,
+                       float* visibility) {
+    const hn::ScalableTag<float> d;
+    const hn::RebindToSigned<decltype(d)> di;
+    const auto zero = hn::Zero(d), minusOne = hn::Set(d, -1.0f);
+    auto lost = hn::Zero(di);
+    for (size_t i = 0; i < size_t(count); i += hn::Lanes(d)) {
+        const auto a = hn::GatherIndex(d, answers, hn::LoadU(di, record + i));
+        const auto missed = hn::Lt(a, zero);
+        hn::StoreU(hn::IfThenElse(missed, minusOne, a), d, visibility + i);
+        const auto lit = hn::Gt(hn::LoadU(d, G + i), zero);
+        lost = hn::Sub(lost, hn::VecFromMask(di, hn::RebindMask(di, hn::And(missed, lit))));
+    }
+    return int(hn::GetLane(hn::SumOfLanes(di, lost)));
+}
+
 void AccumulateWeighted(const float* GV, const float* weight, Color colour, int count, float* r,
                         float* g, float* b) {
     const hn::ScalableTag<float> d;
@@ -141,6 +157,7 @@ HWY_EXPORT(ToLocal);
 HWY_EXPORT(LitAmong);
 HWY_EXPORT(VisibleGeometry);
 HWY_EXPORT(AccumulateWeighted);
+HWY_EXPORT(PixelEndVisibility);
 
 bool geometryTerms(const TileGeometry& tile, const VplGeometry& vpl, float minDistanceSquared,
                    float* G, uint8_t* lit) {
@@ -163,6 +180,11 @@ int litAmong(const float* GV, const int32_t* pixels, int count, int32_t* which, 
 
 void visibleGeometry(const float* G, const float* V, int count, float* GV) {
     HWY_DYNAMIC_DISPATCH(VisibleGeometry)(G, V, count, GV);
+}
+
+int pixelEndVisibility(const int32_t* record, const float* answers, const float* G, int count,
+                       float* visibility) {
+    return HWY_DYNAMIC_DISPATCH(PixelEndVisibility)(record, answers, G, count, visibility);
 }
 
 void accumulateWeighted(const float* GV, const float* weight, Color colour, int count, float* r,

@@ -52,6 +52,12 @@ int litAmong(const float* GV, const int32_t* pixels, int count, int32_t* which, 
 /// visibility, for `count` pixels (a multiple of kIrChunk).
 void visibleGeometry(const float* G, const float* V, int count, float* GV);
 
+/// One VPL's visibility from the pixels' end: visibility[i] = answers[record[i]] for `count`
+/// pixels (a multiple of kIrChunk), -1 where that is negative (not captured). Returns how
+/// many pixels with G[i] > 0 got -1.
+int pixelEndVisibility(const int32_t* record, const float* answers, const float* G, int count,
+                       float* visibility);
+
 /// Adds colour * GV[i] * weight[i] to (r, g, b)[i]: a Lambertian VPL's light on Lambertian
 /// pixels (weight 1 for them, 0 for the others), `count` a multiple of kIrChunk.
 void accumulateWeighted(const float* GV, const float* weight, Color colour, int count, float* r,

@@ -39,6 +39,9 @@ struct InstantRadiosity::Tile {
     std::vector<LobeMixStorage> lobeStorage;  // per glossy pixel
     std::vector<const LobeMix*> lobes;        // per pixel: its BSDF's lobes, null if none
     RecordAnswers answers;                    // cache mode: records' answers for the tile
+    PixelEndAnswers pixelEnd;                 // cache mode: the pixels' own records' answers
+    std::vector<float> fromPixels;            // cache mode: one VPL's answers from pixelEnd
+    std::vector<float> litLeft;               // and G where they have none, else 0
     int count = 0;                            // pixels
     int padded = 0;                           // pixels rounded up to whole chunks
 
@@ -59,7 +62,7 @@ struct InstantRadiosity::Tile {
         count = n;
         padded = (n + kIrChunk - 1) / kIrChunk * kIrChunk;
         for (auto* v : {&px, &py, &pz, &nx, &ny, &nz, &gx, &gy, &gz, &G, &GV, &visibility, &dr, &dg,
-                        &db, &lambertian})
+                        &db, &lambertian, &fromPixels, &litLeft})
             v->assign(size_t(padded), 0.0f);
         glossy.assign(size_t(padded), Color());
         active.resize(size_t(padded));
@@ -164,6 +167,10 @@ void InstantRadiosity::shade(const ShadingPoint* points, int count, Color* out) 
     const bool cacheMode =
         m_settings.visibility == VplVisibility::kCache && !m_settings.assumeVisible;
     if (cacheMode) tile.answers.reset(tile.padded);
+    if (cacheMode && m_unseen.count() > 0)
+        tile.pixelEnd.compute(*m_cache, m_refinement->grid(), m_unseen, tile.px.data(),
+                              tile.py.data(), tile.pz.data(), tile.gx.data(), tile.gy.data(),
+                              tile.gz.data(), count, tile.padded);
     const TileGeometry geometry = tile.geometry();
     uint64_t uncaptured = 0;
     for (const uint32_t v : m_vplOrder) {
@@ -191,12 +198,20 @@ void InstantRadiosity::shade(const ShadingPoint* points, int count, Color* out) 
     }
     for (size_t g = 0; g < tile.glossyPixels.size(); ++g) tile.flushPairs(points, int(g));
     if (uncaptured) m_uncaptured.fetch_add(uncaptured, std::memory_order_relaxed);
+    if (cacheMode && m_unseen.count() > 0) tile.pixelEnd.creditUtility(*m_cache);
     for (int i = 0; i < count; ++i)
         out[i] = points[i].diffuse * Color(tile.dr[i], tile.dg[i], tile.db[i]) +
                  points[i].beta * tile.glossy[i];
 }
 
 uint64_t InstantRadiosity::cacheVisibility(uint32_t v, Tile& tile) const {
+    // None of the VPL's records sees it: the pixels' own records answer, and the VPL's
+    // records only for the lit pixels whose record does not capture the VPL's direction.
+    const int32_t unseen = m_unseen.index.empty() ? -1 : m_unseen.index[v];
+    if (unseen >= 0 && !answerFromPixels(tile, unseen)) {
+        visibleGeometry(tile.G.data(), tile.fromPixels.data(), tile.padded, tile.GV.data());
+        return 0;
+    }
     // The records' answers for the lit chunks, combined over the tile.
     if (!m_settings.reuseRecordAnswers) tile.answers.forget();
     const AssignedRecords& records = m_records[v];
@@ -206,15 +221,44 @@ uint64_t InstantRadiosity::cacheVisibility(uint32_t v, Tile& tile) const {
     for (int r = 0; r < records.count; ++r)
         rows[r] =
             tile.answers.answersFor(*m_cache, records.slot[r], targets, tile.litChunks.data());
-    // Unlit pixels (G = 0) read answers of chunks not computed: finite, and unused.
+    // Unlit pixels (G = 0) read answers of chunks not computed: finite, and unused. Where
+    // the pixels' records answered, these pixels count as unlit.
     float utility[kAssignedRecords] = {};
-    const int lost = combineAssignedAnswers(records, rows, tile.G.data(), tile.padded,
-                                            tile.visibility.data(), utility);
+    const int lost =
+        combineAssignedAnswers(records, rows, unseen >= 0 ? tile.litLeft.data() : tile.G.data(),
+                               tile.padded, tile.visibility.data(), utility);
+    if (unseen >= 0) mergePixelAnswers(tile);
     visibleGeometry(tile.G.data(), tile.visibility.data(), tile.padded, tile.GV.data());
     // Utility: the normalised weights with which each record answered (SPEC 5).
     for (int r = 0; r < records.count; ++r)
         if (utility[r] > 0.0f) m_cache->addUtility(records.slot[r], utility[r]);
     return uint64_t(lost);
+}
+
+bool InstantRadiosity::answerFromPixels(Tile& tile, int unseen) const {
+    PixelEndAnswers& pixelEnd = tile.pixelEnd;
+    const int missed = pixelEndVisibility(pixelEnd.record.data(), pixelEnd.answersFor(unseen),
+                                          tile.G.data(), tile.padded, tile.fromPixels.data());
+    for (size_t i = 0; i < size_t(tile.padded); ++i)
+        if (tile.G[i] > 0.0f && tile.fromPixels[i] >= 0.0f)
+            pixelEnd.credit[size_t(pixelEnd.record[i])] += 1.0f;
+    if (missed == 0) return false;
+    // The VPL's own records answer only those pixels, and the chunks that hold them.
+    for (int c = 0; c < tile.padded / kIrChunk; ++c) {
+        bool left = false;
+        for (int i = c * kIrChunk; i < (c + 1) * kIrChunk; ++i) {
+            const float g = tile.fromPixels[size_t(i)] < 0.0f ? tile.G[size_t(i)] : 0.0f;
+            tile.litLeft[size_t(i)] = g;
+            left |= g > 0.0f;
+        }
+        tile.litChunks[size_t(c)] = left;
+    }
+    return true;
+}
+
+void InstantRadiosity::mergePixelAnswers(Tile& tile) const {
+    for (size_t i = 0; i < size_t(tile.padded); ++i)
+        if (tile.fromPixels[i] >= 0.0f) tile.visibility[i] = tile.fromPixels[i];
 }
 
 namespace {

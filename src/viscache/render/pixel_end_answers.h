@@ -1,0 +1,58 @@
+#pragma once
+// Instant radiosity's visibility from the pixels' end (`ir --vpl-visibility cache`), for the
+// VPLs that none of their own records sees: such a record sees the room from the far side of
+// whatever hides the VPL from it, and its answers for the pixels let light through.
+
+#include <cstdint>
+#include <vector>
+
+#include "viscache/cache/query.h"
+#include "viscache/render/vpl.h"
+
+namespace viscache {
+
+class RecordGrid;
+
+/// The frame's VPLs that none of their assigned records sees (recordSees below 0.5 from
+/// each), as structure of arrays: the targets of the pixels' records.
+struct UnseenVpls {
+    std::vector<float> x, y, z, nx, ny, nz;  ///< positions and geometric normals
+    std::vector<int32_t> index;              ///< per VPL: its index here, -1 if seen
+    int count() const { return int(x.size()); }
+
+    /// Finds them among the frame's VPLs (VPL i was assigned records[i]).
+    void find(const VisibilityCache& cache, const std::vector<Vpl>& vpls,
+              const std::vector<AssignedRecords>& records);
+};
+
+/// One tile's answers from its pixels' end: each pixel's own record (the highest w,
+/// assignRecords for the pixel) and every such record's answer towards every unseen VPL
+/// (mapSeesBatch with the VPLs as targets; the tile's pixels share their records).
+struct PixelEndAnswers {
+    /// Per pixel (padded): its record's index in `slots`, slots.size() for none (whose
+    /// answer is -1).
+    std::vector<int32_t> record;
+    std::vector<uint32_t> slots;  ///< the distinct records, ascending
+    /// Per unseen VPL, the answers of `slots` and a -1 after them.
+    std::vector<float> answers;
+    /// Per slot (and one for none): the lit pixel-VPL pairs it answered, its utility (SPEC
+    /// 5: weight 1, the only record asked).
+    std::vector<float> credit;
+
+    /// The tile's `count` pixels at (px, py, pz)[i] with geometric normals (gx, gy, gz)[i];
+    /// `record` is padded to `padded` entries without records.
+    void compute(const VisibilityCache& cache, const RecordGrid& grid, const UnseenVpls& unseen,
+                 const float* px, const float* py, const float* pz, const float* gx,
+                 const float* gy, const float* gz, int count, int padded);
+
+    /// Unseen VPL u's answers, indexed by `record` (pixelEndVisibility's `answers`).
+    const float* answersFor(int u) const { return &answers[size_t(u) * (slots.size() + 1)]; }
+    /// Adds each record's credit to its utility.
+    void creditUtility(VisibilityCache& cache) const;
+
+private:
+    std::vector<uint32_t> m_pixelSlot;
+    std::vector<float> m_bySlot;  // slots x unseen VPLs, as mapSeesBatch writes them
+};
+
+}  // namespace viscache
