@@ -146,6 +146,7 @@ int runBenchIr(const BenchIrOptions& o) {
         {"vpl_paths_per_frame", o.ir.vpls},
         {"vpls_per_frame", vplsPerFrame},
         {"clamp", o.ir.clamp},
+        {"pixel_end", !o.ir.noPixelEnd},
         {"max_depth", maxDepth},
         {"frames", o.frames},
         {"reference",

@@ -13,6 +13,9 @@ void addIrOptions(CLI::App& cmd, IrOptions& o, bool withVisibility) {
                    "radius (0: no clamping)")
         ->check(CLI::Range(0.0f, 1.0f))
         ->capture_default_str();
+    cmd.add_flag("--no-pixel-end", o.noPixelEnd,
+                 "ir with cache visibility: a VPL that none of its records sees keeps their "
+                 "answers (the paper's), not each pixel's own record's");
     if (withVisibility)
         cmd.add_option("--vpl-visibility", o.visibility,
                        "ir: visibility of VPLs from exact rays, one shadow map per VPL, or the cache")
@@ -25,7 +28,8 @@ InstantRadiositySettings irSettings(const IrOptions& o, const PathTracerSettings
                                     int refineSteps) {
     auto v = parseVplVisibility(o.visibility);
     if (!v) throw Error("--vpl-visibility " + o.visibility + ": expected exact, shadowmap or cache");
-    return irSettingsFor({o.vpls, o.clamp, *v}, path, sampler, mapResolution, refineSteps);
+    return irSettingsFor({o.vpls, o.clamp, *v, !o.noPixelEnd}, path, sampler, mapResolution,
+                         refineSteps);
 }
 
 }  // namespace viscache::cli

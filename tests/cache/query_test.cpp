@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <memory>
 
@@ -12,6 +13,7 @@
 #include "viscache/accel/embree_scene.h"
 #include "viscache/cache/map_renderer.h"
 #include "viscache/cache/neighbours.h"
+#include "viscache/cache/paraboloid.h"
 #include "viscache/cache/record_grid.h"
 #include "viscache/cache/refinement.h"
 #include "viscache/scene/default_scenes.h"
@@ -50,6 +52,32 @@ TEST(CacheQuery, RecordSeesWhatAnExactRayFromItSees) {
     }
     // Only targets whose ray passes within a texel of the box's silhouette may differ.
     EXPECT_GT(double(agree) / n, 0.98);
+}
+
+TEST(CacheQuery, AGrazingTexelCountsNoNearerThanTheLargestSlopeAllows) {
+    // The map at the origin looks along z; its centre texel's ray meets a steep plane through
+    // a target 10 away at half the target's distance. A stored distance between that meet
+    // and ReceiverPlane::nearest (the slope-scaled bias at kMaxSlope) does not see the
+    // target, whatever the plane says; one at `nearest` does.
+    const int R = 128;
+    const Vec2 c = paraboloid::texelCentre(R / 2, R / 2, R);
+    const Vec3 d = paraboloid::toDirection(c);
+    const float alpha = 0.05f, dist = 10.0f;
+    const Vec3 target = dist * Vec3(std::sin(alpha), 0.0f, std::cos(alpha));
+    // n = (-1, 0, k) normalised with n . (s d - target) = 0 at s = dist / 2.
+    const float s = 0.5f * dist;
+    const Vec3 n = normalize(Vec3(-1.0f, 0.0f, (target.x - s * d.x) / (target.z - s * d.z)));
+    const float meet = dot(n, target) / dot(n, d);  // where the texel's ray meets the plane
+    ASSERT_NEAR(meet, s, 0.01f * dist);
+    const Vec2 uv = paraboloid::fromDirection(normalize(target));
+    const float r2 = uv.x * uv.x + uv.y * uv.y;
+    const detail::ReceiverPlane plane{n, dot(target, n), dist,
+                                      detail::nearestPlaneReach(dist, r2, R), R};
+    ASSERT_LT(meet, 0.95f * plane.nearest);
+    auto sees = [&](float stored) { return plane(R / 2, R / 2, Imath::half(stored).bits()); };
+    EXPECT_FALSE(sees(0.5f * (meet + plane.nearest)));
+    EXPECT_TRUE(sees(plane.nearest * 1.002f));
+    EXPECT_TRUE(sees(dist));
 }
 
 TEST(CacheQuery, ASheetJustAboveAGrazingReceiverHidesIt) {

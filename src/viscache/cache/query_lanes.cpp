@@ -113,7 +113,8 @@ HWY_INLINE LanePlanes<D> TargetPlanes(D d, const Frame& frame, const TargetBatch
     return p;
 }
 
-/// A texel's distance from its half bits (sign clear, never NaN) in three operations where
+/// A texel's distance from its half bits (sign clear, never NaN; the empty entries'
+/// kNoDistanceBits give a meaningless value, which FilterPair drops) in three operations where
 /// DistanceValue takes a dozen: shifted into a float's place, the half's exponent bias is
 /// off by 2^112 for normal and subnormal halves alike (the latter float denormals, read as
 /// 0 where denormals are zero: under 6e-5, nearer than any occluder the maps resolve), and

@@ -19,6 +19,7 @@ InstantRadiositySettings irSettingsFor(const VplChoices& choices, const PathTrac
     s.vplPaths = choices.paths;
     s.clamp = choices.clamp;
     s.visibility = choices.visibility;
+    s.pixelEnd = choices.pixelEnd;
     s.sampler = sampler;
     s.maxDepth = path.maxDepth;
     s.sampleSpacing = path.sampleSpacing;

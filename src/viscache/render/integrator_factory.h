@@ -45,6 +45,7 @@ struct VplChoices {
     int paths = 500;  ///< light paths per frame
     float clamp = kDefaultVplClamp;
     VplVisibility visibility = VplVisibility::kExact;
+    bool pixelEnd = true;  ///< cache mode: InstantRadiositySettings::pixelEnd
 };
 
 /// ir's settings for `choices`, for camera paths as deep as `path`'s with its ray

@@ -1,19 +1,26 @@
 #include "viscache/render/pixel_end_answers.h"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 
 namespace viscache {
 
 void UnseenVpls::find(const VisibilityCache& cache, const std::vector<Vpl>& vpls,
                       const std::vector<AssignedRecords>& records) {
+    // Whether each is seen, in parallel (three lookups a VPL), then the unseen in order.
+    std::vector<uint8_t> seen(vpls.size());
+    tbb::parallel_for(size_t(0), vpls.size(), [&](size_t i) {
+        bool any = false;  // a VPL without records is unseen: the pixels' may capture it
+        for (int r = 0; r < records[i].count && !any; ++r)
+            any = recordSees(cache, records[i].slot[r], vpls[i].p, vpls[i].ng) >= 0.5f;
+        seen[i] = any;
+    });
     for (auto* v : {&x, &y, &z, &nx, &ny, &nz}) v->clear();
     index.assign(vpls.size(), -1);
     for (size_t i = 0; i < vpls.size(); ++i) {
+        if (seen[i]) continue;
         const Vec3 p = vpls[i].p, n = vpls[i].ng;
-        bool seen = records[i].count == 0;  // no records: the pixels' would not do better
-        for (int r = 0; r < records[i].count && !seen; ++r)
-            seen = recordSees(cache, records[i].slot[r], p, n) >= 0.5f;
-        if (seen) continue;
         index[i] = int32_t(x.size());
         x.push_back(p.x), y.push_back(p.y), z.push_back(p.z);
         nx.push_back(n.x), ny.push_back(n.y), nz.push_back(n.z);

@@ -14,11 +14,11 @@ namespace viscache {
 class RecordGrid;
 
 /// The frame's VPLs that none of their assigned records sees (recordSees below 0.5 from
-/// each), as structure of arrays: the targets of the pixels' records.
+/// each, or no records), as structure of arrays: the targets of the pixels' records.
 struct UnseenVpls {
     std::vector<float> x, y, z, nx, ny, nz;  ///< positions and geometric normals
     std::vector<int32_t> index;              ///< per VPL: its index here, -1 if seen
-    int count() const { return int(x.size()); }
+    int count() const { return int(x.size()); }  ///< how many
 
     /// Finds them among the frame's VPLs (VPL i was assigned records[i]).
     void find(const VisibilityCache& cache, const std::vector<Vpl>& vpls,
