@@ -69,10 +69,8 @@ TEST(CacheQuery, AGrazingTexelCountsNoNearerThanTheLargestSlopeAllows) {
     const Vec3 n = normalize(Vec3(-1.0f, 0.0f, (target.x - s * d.x) / (target.z - s * d.z)));
     const float meet = dot(n, target) / dot(n, d);  // where the texel's ray meets the plane
     ASSERT_NEAR(meet, s, 0.01f * dist);
-    const Vec2 uv = paraboloid::fromDirection(normalize(target));
-    const float r2 = uv.x * uv.x + uv.y * uv.y;
     const detail::ReceiverPlane plane{n, dot(target, n), dist,
-                                      detail::nearestPlaneReach(dist, r2, R), R};
+                                      detail::nearestPlaneReach(dist, normalize(target).z, R), R};
     ASSERT_LT(meet, 0.95f * plane.nearest);
     auto sees = [&](float stored) { return plane(R / 2, R / 2, Imath::half(stored).bits()); };
     EXPECT_FALSE(sees(0.5f * (meet + plane.nearest)));

@@ -1,6 +1,6 @@
 // The half-float distances of cache maps in Highway lanes: the scalar conversions of
-// cache/texel.h (halfBitsAtMost, Imath::half's rounding, distanceValue) for int32 lanes that
-// hold 16-bit halves.
+// cache/texel.h (halfBitsAtMost, Imath::half's rounding, distanceValue, and a cheaper form of
+// the last for halves that are never NaN) for int32 lanes that hold 16-bit halves.
 // Per-target code: include it after hwy/foreach_target.h and hwy/highway.h, as Highway's
 // -inl.h headers are (the guard toggles once per target).
 #if defined(VISCACHE_CACHE_HALF_LANES_INL_H_) == defined(HWY_TARGET_TOGGLE)
@@ -70,6 +70,19 @@ HWY_INLINE hn::Vec<D> DistanceValue(D d, DI di, hn::Vec<DI> h) {
     const auto isInf = hn::RebindMask(d, hn::Eq(h, hn::Set(di, 0x7c00)));
     value = hn::IfThenElse(allOnes, hn::IfThenElse(isInf, infinite, nan), value);
     return value;
+}
+
+/// DistanceValue for halves that are never NaN (sign clear; a padded map's empty entries,
+/// kNoDistanceBits, come out meaningless: the caller drops them) in three operations where
+/// DistanceValue takes a dozen: shifted into a float's place, the half's exponent bias is
+/// off by 2^112 for normal and subnormal halves alike (the latter float denormals, read as
+/// 0 where denormals are zero: under 6e-5, nearer than any occluder the maps resolve), and
+/// infinity is selected apart.
+template <class D, class DI>
+HWY_INLINE hn::Vec<D> StoredDistance(D d, DI di, hn::Vec<DI> bits) {
+    const auto value = hn::Mul(hn::BitCast(d, hn::ShiftLeft<13>(bits)), hn::Set(d, 0x1p112f));
+    return hn::IfThenElse(hn::RebindMask(d, hn::Eq(bits, hn::Set(di, 0x7c00))),
+                          hn::Set(d, HUGE_VALF), value);
 }
 
 }  // namespace HWY_NAMESPACE

@@ -22,7 +22,7 @@ AssignedRecords assignRecords(const VisibilityCache& cache, const RecordGrid* gr
     // Current candidates, highest w first, and whether p lies in front of each one's plane.
     size_t current = 0;
     bool inFront[kCandidates];
-    const float behindSlope = 4.0f / float(cache.layout().resolution());
+    const float behindSlope = detail::texelAngle(0.0f, cache.layout().resolution());
     for (size_t i = 0; i < found; ++i) {
         // A grid list may name a slot reused farther away since it was filled.
         if (grid && !RecordGrid::candidateIsCurrent(cache, slots[i], serials[i])) continue;

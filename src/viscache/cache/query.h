@@ -101,10 +101,11 @@ struct ReceiverPlane {
 /// |d omega / du dv| = 4 / (1 + r^2)^2, so a texel of side 2/R spans 4 / (R (1 + r^2)).
 inline float texelAngle(float r2, int R) { return 4.0f / (float(R) * (1.0f + r2)); }
 
-/// ReceiverPlane::nearest for a target at `dist` in the direction of map coordinates with
-/// u^2 + v^2 = r2.
-inline float nearestPlaneReach(float dist, float r2, int R) {
-    return dist * (1.0f - kMaxSlope * texelAngle(r2, R));
+/// ReceiverPlane::nearest for a target at `dist` whose direction has z = lz >= 0 in the
+/// map's frame: there 1 + r^2 = 2 / (1 + lz), so texelAngle is 2 (1 + lz) / R, without a
+/// division (the lanes compute it alike).
+inline float nearestPlaneReach(float dist, float lz, int R) {
+    return dist * (1.0f - kMaxSlope * (2.0f / float(R)) * (1.0f + lz));
 }
 
 /// Half bits a texel must reach to see a target of unknown orientation at `dist`, whose
@@ -148,7 +149,7 @@ inline float mapSees(const MapLayout& layout, DistanceMap map, Vec3 origin, cons
     const float r2 = uv.x * uv.x + uv.y * uv.y;
     if (lengthSquared(targetN) > 0.0f)
         return answer(detail::ReceiverPlane{frame.toLocal(targetN), dot(offset, targetN), dist,
-                                            detail::nearestPlaneReach(dist, r2, R), R});
+                                            detail::nearestPlaneReach(dist, local.z, R), R});
     // A texel sees the target when its distance is at least the threshold (rounded down to a
     // half: a tolerance of under 0.1% more).
     const uint16_t threshold = detail::unorientedThresholdBits(dist, r2, R);

@@ -22,7 +22,7 @@ inline constexpr float kRimLane = -2.0f;
 inline float mapSeesOne(const MapLayout& layout, DistanceMap map, Vec3 origin, const Frame& frame,
                         const TargetBatch& targets, int k) {
     const int R = layout.resolution();
-    const float halfR = 0.5f * float(R), invR4 = 4.0f / float(R);
+    const float halfR = 0.5f * float(R);
     auto maxf = [](float a, float b) { return a > b ? a : b; };
     auto minf = [](float a, float b) { return a < b ? a : b; };
     const float ox = targets.x[k] - origin.x, oy = targets.y[k] - origin.y,
@@ -42,7 +42,7 @@ inline float mapSeesOne(const MapLayout& layout, DistanceMap map, Vec3 origin, c
     const Vec3 normal(targets.nx[k], targets.ny[k], targets.nz[k]);
     const ReceiverPlane plane{frame.toLocal(normal),
                               normal.x * ox + normal.y * oy + normal.z * oz, dist,
-                              dist * (1.0f - kMaxSlope * (invR4 / (1.0f + (u * u + v * v)))), R};
+                              nearestPlaneReach(dist, lz, R), R};
     float visible = 0.0f, total = 0.0f;
     filterTexels(map, x0, y0, fx - float(x0), fy - float(y0), plane, &visible, &total);
     if (total > 0.0f) return visible / total;
@@ -106,24 +106,10 @@ HWY_INLINE LanePlanes<D> TargetPlanes(D d, const Frame& frame, const TargetBatch
     p.nx = dotNormal(frame.t), p.ny = dotNormal(frame.b), p.nz = dotNormal(frame.n);
     p.height = hn::Add(hn::Add(hn::Mul(t.ox, nx), hn::Mul(t.oy, ny)), hn::Mul(t.oz, nz));
     p.dist = t.dist;
-    // detail::nearestPlaneReach, from one texel's angle towards the target, 4 / (R (1 + r2)),
-    // without a division: 1 + r2 = 2 / (1 + lz) on the paraboloid.
+    // detail::nearestPlaneReach
     const auto texelAngle = hn::Mul(hn::Set(d, 2.0f / float(R)), hn::Add(one, t.lz));
     p.nearest = hn::Mul(t.dist, hn::Sub(one, hn::Mul(hn::Set(d, kMaxSlope), texelAngle)));
     return p;
-}
-
-/// A texel's distance from its half bits (sign clear, never NaN; the empty entries'
-/// kNoDistanceBits give a meaningless value, which FilterPair drops) in three operations where
-/// DistanceValue takes a dozen: shifted into a float's place, the half's exponent bias is
-/// off by 2^112 for normal and subnormal halves alike (the latter float denormals, read as
-/// 0 where denormals are zero: under 6e-5, nearer than any occluder the maps resolve), and
-/// infinity is selected apart.
-template <class D, class DI>
-HWY_INLINE hn::Vec<D> StoredDistance(D d, DI di, hn::Vec<DI> bits) {
-    const auto value = hn::Mul(hn::BitCast(d, hn::ShiftLeft<13>(bits)), hn::Set(d, 0x1p112f));
-    return hn::IfThenElse(hn::RebindMask(d, hn::Eq(bits, hn::Set(di, 0x7c00))),
-                          hn::Set(d, HUGE_VALF), value);
 }
 
 /// detail::ReceiverPlane in lanes for the texels whose centres are at map coordinates
