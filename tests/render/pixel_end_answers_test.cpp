@@ -69,14 +69,9 @@ TEST(PixelEndAnswers, EachPixelTakesItsOwnRecordsAnswer) {
         if (surfacePoint(rng.nextFloat() * size, rng.nextFloat() * size, &p, &ng))
             vpls.push_back(vplAt(p + ng * 1e-3f, ng));
     }
-    UnseenVpls unseen;  // all of them, as find would list them
+    UnseenVpls unseen;  // all of them
     unseen.index.resize(vpls.size());
-    for (size_t u = 0; u < vpls.size(); ++u) {
-        unseen.index[u] = int32_t(u);
-        const Vpl& v = vpls[u];
-        unseen.x.push_back(v.p.x), unseen.y.push_back(v.p.y), unseen.z.push_back(v.p.z);
-        unseen.nx.push_back(v.ng.x), unseen.ny.push_back(v.ng.y), unseen.nz.push_back(v.ng.z);
-    }
+    for (size_t u = 0; u < vpls.size(); ++u) unseen.add(u, vpls[u].p, vpls[u].ng);
     const int padded = 2 * kIrChunk, count = padded - 5;
     std::vector<float> px, py, pz, gx, gy, gz, G(size_t(padded), 0.0f);
     std::vector<Vec3> pixels, normals;
@@ -95,9 +90,9 @@ TEST(PixelEndAnswers, EachPixelTakesItsOwnRecordsAnswer) {
     int captured = 0;
     for (int u = 0; u < unseen.count(); ++u) {
         const float* row = answers.answersFor(u);
-        std::vector<float> visibility(static_cast<size_t>(padded));
-        const int missed =
-            pixelEndVisibility(answers.record.data(), row, G.data(), padded, visibility.data());
+        std::vector<float> visibility(static_cast<size_t>(padded)), litLeft(visibility.size());
+        const int missed = pixelEndVisibility(answers.record.data(), row, G.data(), padded,
+                                              visibility.data(), litLeft.data());
         int expectedMissed = 0;
         for (int i = 0; i < padded; ++i) {
             float expected = -1.0f;
@@ -110,6 +105,7 @@ TEST(PixelEndAnswers, EachPixelTakesItsOwnRecordsAnswer) {
             const float answer = row[answers.record[i]];
             EXPECT_NEAR(answer, expected, 1e-5f) << "pixel " << i << " VPL " << u;
             EXPECT_EQ(visibility[i], answer < 0.0f ? -1.0f : answer);
+            EXPECT_EQ(litLeft[i], answer < 0.0f ? G[i] : 0.0f);
             expectedMissed += expected < 0.0f && G[i] > 0.0f;
             captured += expected >= 0.0f;
         }

@@ -117,7 +117,7 @@ void VisibleGeometry(const float* G, const float* V, int count, float* GV) {
 }
 
 int PixelEndVisibility(const int32_t* record, const float* answers, const float* G, int count,
-                       float* visibility) {
+                       float* visibility, float* litLeft) {
     const hn::ScalableTag<float> d;
     const hn::RebindToSigned<decltype(d)> di;
     const auto zero = hn::Zero(d), minusOne = hn::Set(d, -1.0f);
@@ -126,8 +126,10 @@ int PixelEndVisibility(const int32_t* record, const float* answers, const float*
         const auto a = hn::GatherIndex(d, answers, hn::LoadU(di, record + i));
         const auto missed = hn::Lt(a, zero);
         hn::StoreU(hn::IfThenElse(missed, minusOne, a), d, visibility + i);
-        const auto lit = hn::Gt(hn::LoadU(d, G + i), zero);
-        lost = hn::Sub(lost, hn::VecFromMask(di, hn::RebindMask(di, hn::And(missed, lit))));
+        const auto g = hn::LoadU(d, G + i);
+        const auto left = hn::And(missed, hn::Gt(g, zero));
+        hn::StoreU(hn::IfThenElseZero(left, g), d, litLeft + i);
+        lost = hn::Sub(lost, hn::VecFromMask(di, hn::RebindMask(di, left)));
     }
     return int(hn::GetLane(hn::SumOfLanes(di, lost)));
 }
@@ -183,8 +185,9 @@ void visibleGeometry(const float* G, const float* V, int count, float* GV) {
 }
 
 int pixelEndVisibility(const int32_t* record, const float* answers, const float* G, int count,
-                       float* visibility) {
-    return HWY_DYNAMIC_DISPATCH(PixelEndVisibility)(record, answers, G, count, visibility);
+                       float* visibility, float* litLeft) {
+    return HWY_DYNAMIC_DISPATCH(PixelEndVisibility)(record, answers, G, count, visibility,
+                                                    litLeft);
 }
 
 void accumulateWeighted(const float* GV, const float* weight, Color colour, int count, float* r,

@@ -53,10 +53,11 @@ int litAmong(const float* GV, const int32_t* pixels, int count, int32_t* which, 
 void visibleGeometry(const float* G, const float* V, int count, float* GV);
 
 /// One VPL's visibility from the pixels' end: visibility[i] = answers[record[i]] for `count`
-/// pixels (a multiple of kIrChunk), -1 where that is negative (not captured). Returns how
-/// many pixels with G[i] > 0 got -1.
+/// pixels (a multiple of kIrChunk), -1 where that is negative (not captured), and
+/// litLeft[i] = G[i] there, else 0 (the lit pixels left to the VPL's own records). Returns
+/// how many pixels with G[i] > 0 got -1.
 int pixelEndVisibility(const int32_t* record, const float* answers, const float* G, int count,
-                       float* visibility);
+                       float* visibility, float* litLeft);
 
 /// Adds colour * GV[i] * weight[i] to (r, g, b)[i]: a Lambertian VPL's light on Lambertian
 /// pixels (weight 1 for them, 0 for the others), `count` a multiple of kIrChunk.

@@ -18,13 +18,8 @@ void UnseenVpls::find(const VisibilityCache& cache, const std::vector<Vpl>& vpls
     });
     for (auto* v : {&x, &y, &z, &nx, &ny, &nz}) v->clear();
     index.assign(vpls.size(), -1);
-    for (size_t i = 0; i < vpls.size(); ++i) {
-        if (seen[i]) continue;
-        const Vec3 p = vpls[i].p, n = vpls[i].ng;
-        index[i] = int32_t(x.size());
-        x.push_back(p.x), y.push_back(p.y), z.push_back(p.z);
-        nx.push_back(n.x), ny.push_back(n.y), nz.push_back(n.z);
-    }
+    for (size_t i = 0; i < vpls.size(); ++i)
+        if (!seen[i]) add(i, vpls[i].p, vpls[i].ng);
 }
 
 void PixelEndAnswers::compute(const VisibilityCache& cache, const RecordGrid& grid,

@@ -20,6 +20,13 @@ struct UnseenVpls {
     std::vector<int32_t> index;              ///< per VPL: its index here, -1 if seen
     int count() const { return int(x.size()); }  ///< how many
 
+    /// Lists VPL i (at p, geometric normal n) as unseen.
+    void add(size_t i, Vec3 p, Vec3 n) {
+        index[i] = int32_t(x.size());
+        x.push_back(p.x), y.push_back(p.y), z.push_back(p.z);
+        nx.push_back(n.x), ny.push_back(n.y), nz.push_back(n.z);
+    }
+
     /// Finds them among the frame's VPLs (VPL i was assigned records[i]).
     void find(const VisibilityCache& cache, const std::vector<Vpl>& vpls,
               const std::vector<AssignedRecords>& records);
