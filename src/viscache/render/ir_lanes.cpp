@@ -117,19 +117,28 @@ void VisibleGeometry(const float* G, const float* V, int count, float* GV) {
 }
 
 int PixelEndVisibility(const int32_t* record, const float* answers, const float* G, int count,
-                       float* visibility, float* litLeft) {
+                       float* visibility, float* litLeft, float* answered, uint8_t* leftChunks) {
     const hn::ScalableTag<float> d;
     const hn::RebindToSigned<decltype(d)> di;
-    const auto zero = hn::Zero(d), minusOne = hn::Set(d, -1.0f);
+    const size_t N = hn::Lanes(d);
+    const auto zero = hn::Zero(d), one = hn::Set(d, 1.0f), minusOne = hn::Set(d, -1.0f);
     auto lost = hn::Zero(di);
-    for (size_t i = 0; i < size_t(count); i += hn::Lanes(d)) {
-        const auto a = hn::GatherIndex(d, answers, hn::LoadU(di, record + i));
-        const auto missed = hn::Lt(a, zero);
-        hn::StoreU(hn::IfThenElse(missed, minusOne, a), d, visibility + i);
-        const auto g = hn::LoadU(d, G + i);
-        const auto left = hn::And(missed, hn::Gt(g, zero));
-        hn::StoreU(hn::IfThenElseZero(left, g), d, litLeft + i);
-        lost = hn::Sub(lost, hn::VecFromMask(di, hn::RebindMask(di, left)));
+    for (int c = 0; c * kIrChunk < count; ++c) {
+        auto chunkLeft = hn::Lt(zero, zero);  // all false
+        for (size_t i = size_t(c) * kIrChunk; i < size_t(c + 1) * kIrChunk; i += N) {
+            const auto a = hn::GatherIndex(d, answers, hn::LoadU(di, record + i));
+            const auto missed = hn::Lt(a, zero);
+            hn::StoreU(hn::IfThenElse(missed, minusOne, a), d, visibility + i);
+            const auto g = hn::LoadU(d, G + i);
+            const auto lit = hn::Gt(g, zero);
+            const auto left = hn::And(missed, lit);
+            hn::StoreU(hn::IfThenElseZero(left, g), d, litLeft + i);
+            hn::StoreU(hn::Add(hn::LoadU(d, answered + i), hn::IfThenElseZero(hn::AndNot(missed, lit), one)),
+                       d, answered + i);
+            chunkLeft = hn::Or(chunkLeft, left);
+            lost = hn::Sub(lost, hn::VecFromMask(di, hn::RebindMask(di, left)));
+        }
+        leftChunks[c] = !hn::AllFalse(d, chunkLeft);
     }
     return int(hn::GetLane(hn::SumOfLanes(di, lost)));
 }
@@ -185,9 +194,9 @@ void visibleGeometry(const float* G, const float* V, int count, float* GV) {
 }
 
 int pixelEndVisibility(const int32_t* record, const float* answers, const float* G, int count,
-                       float* visibility, float* litLeft) {
+                       float* visibility, float* litLeft, float* answered, uint8_t* leftChunks) {
     return HWY_DYNAMIC_DISPATCH(PixelEndVisibility)(record, answers, G, count, visibility,
-                                                    litLeft);
+                                                    litLeft, answered, leftChunks);
 }
 
 void accumulateWeighted(const float* GV, const float* weight, Color colour, int count, float* r,

@@ -54,10 +54,11 @@ void visibleGeometry(const float* G, const float* V, int count, float* GV);
 
 /// One VPL's visibility from the pixels' end: visibility[i] = answers[record[i]] for `count`
 /// pixels (a multiple of kIrChunk), -1 where that is negative (not captured), and
-/// litLeft[i] = G[i] there, else 0 (the lit pixels left to the VPL's own records). Returns
-/// how many pixels with G[i] > 0 got -1.
+/// litLeft[i] = G[i] there, else 0 (the lit pixels left to the VPL's own records).
+/// answered[i] grows by 1 where a lit pixel (G[i] > 0) got an answer; leftChunks[c] tells
+/// whether chunk c holds a pixel left. Returns how many pixels are left.
 int pixelEndVisibility(const int32_t* record, const float* answers, const float* G, int count,
-                       float* visibility, float* litLeft);
+                       float* visibility, float* litLeft, float* answered, uint8_t* leftChunks);
 
 /// Adds colour * GV[i] * weight[i] to (r, g, b)[i]: a Lambertian VPL's light on Lambertian
 /// pixels (weight 1 for them, 0 for the others), `count` a multiple of kIrChunk.

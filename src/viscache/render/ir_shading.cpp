@@ -236,21 +236,11 @@ uint64_t InstantRadiosity::cacheVisibility(uint32_t v, Tile& tile) const {
 }
 
 bool InstantRadiosity::answerFromPixels(Tile& tile, int unseen) const {
+    // Where some pixel is left, the VPL's own records answer only the chunks that hold one.
     PixelEndAnswers& pixelEnd = tile.pixelEnd;
-    const int missed =
-        pixelEndVisibility(pixelEnd.record.data(), pixelEnd.answersFor(unseen), tile.G.data(),
-                           tile.padded, tile.fromPixels.data(), tile.litLeft.data());
-    for (size_t i = 0; i < size_t(tile.padded); ++i)
-        if (tile.G[i] > 0.0f && tile.fromPixels[i] >= 0.0f)
-            pixelEnd.credit[size_t(pixelEnd.record[i])] += 1.0f;
-    if (missed == 0) return false;
-    // The VPL's own records answer only the chunks that hold such a pixel.
-    for (int c = 0; c < tile.padded / kIrChunk; ++c)
-        tile.litChunks[size_t(c)] =
-            std::any_of(&tile.litLeft[size_t(c * kIrChunk)],
-                        &tile.litLeft[size_t(c * kIrChunk)] + kIrChunk,
-                        [](float g) { return g > 0.0f; });
-    return true;
+    return pixelEndVisibility(pixelEnd.record.data(), pixelEnd.answersFor(unseen), tile.G.data(),
+                              tile.padded, tile.fromPixels.data(), tile.litLeft.data(),
+                              pixelEnd.answered.data(), tile.litChunks.data()) > 0;
 }
 
 void InstantRadiosity::mergePixelAnswers(Tile& tile) const {

@@ -26,6 +26,16 @@ void PixelEndAnswers::compute(const VisibilityCache& cache, const RecordGrid& gr
                               const UnseenVpls& unseen, const float* px, const float* py,
                               const float* pz, const float* gx, const float* gy, const float* gz,
                               int count, int padded) {
+    assignPixels(cache, grid, px, py, pz, gx, gy, gz, count, padded);
+    answered.assign(size_t(padded), 0.0f);
+    answers.assign((slots.size() + 1) * size_t(unseen.count()), -1.0f);
+    for (size_t s = 0; s < slots.size(); ++s) answerSlot(cache, unseen, s);
+}
+
+void PixelEndAnswers::assignPixels(const VisibilityCache& cache, const RecordGrid& grid,
+                                   const float* px, const float* py, const float* pz,
+                                   const float* gx, const float* gy, const float* gz, int count,
+                                   int padded) {
     m_pixelSlot.assign(size_t(padded), kInvalidId);
     slots.clear();
     for (int i = 0; i < count; ++i) {
@@ -38,40 +48,59 @@ void PixelEndAnswers::compute(const VisibilityCache& cache, const RecordGrid& gr
     std::sort(slots.begin(), slots.end());
     slots.erase(std::unique(slots.begin(), slots.end()), slots.end());
     record.resize(size_t(padded));
+    m_reach.assign(slots.size(), 0.0f);
     for (int i = 0; i < padded; ++i) {
         const uint32_t slot = m_pixelSlot[size_t(i)];
-        record[size_t(i)] =
-            int32_t(slot == kInvalidId ? slots.size()
-                                       : size_t(std::lower_bound(slots.begin(), slots.end(), slot) -
-                                                slots.begin()));
-    }
-    const int n = unseen.count();
-    m_bySlot.resize(slots.size() * size_t(n));
-    for (size_t s = 0; s < slots.size(); ++s) {
-        const Record& r = cache.record(slots[s]);
-        const DistanceMap map = cache.distanceMap(slots[s]);
-        for (int b = 0; b < n; b += kMaxBatch) {
-            const size_t o = size_t(b);
-            const TargetBatch targets{&unseen.x[o],  &unseen.y[o],  &unseen.z[o],
-                                      &unseen.nx[o], &unseen.ny[o], &unseen.nz[o],
-                                      std::min(kMaxBatch, n - b)};
-            mapSeesBatch(cache.layout(), map, r.p, r.frame, targets, &m_bySlot[s * size_t(n) + o]);
+        if (slot == kInvalidId) {
+            record[size_t(i)] = int32_t(slots.size());
+            continue;
         }
-    }
-    credit.assign(slots.size() + 1, 0.0f);
-    // Per VPL, so that the gathers of one VPL's answers read one short row.
-    const size_t row = slots.size() + 1;
-    answers.resize(row * size_t(n));
-    for (int u = 0; u < n; ++u) {
-        float* out = &answers[size_t(u) * row];
-        for (size_t s = 0; s < slots.size(); ++s) out[s] = m_bySlot[s * size_t(n) + size_t(u)];
-        out[slots.size()] = -1.0f;
+        const size_t s = size_t(std::lower_bound(slots.begin(), slots.end(), slot) - slots.begin());
+        record[size_t(i)] = int32_t(s);
+        m_reach[s] = std::max(m_reach[s], length(Vec3(px[i], py[i], pz[i]) - cache.record(slot).p));
     }
 }
 
-void PixelEndAnswers::creditUtility(VisibilityCache& cache) const {
+void PixelEndAnswers::answerSlot(const VisibilityCache& cache, const UnseenVpls& unseen,
+                                 size_t s) {
+    const Record& r = cache.record(slots[s]);
+    const float reach = m_reach[s];
+    m_asked.clear();
+    for (int u = 0; u < unseen.count(); ++u) {
+        const Vec3 o(unseen.x[u] - r.p.x, unseen.y[u] - r.p.y, unseen.z[u] - r.p.z);
+        const float dist = length(o);
+        // Clearly behind the record's plane: mapSeesBatch would answer -1 (its lz < 0).
+        if (dot(o, r.frame.n) < -1e-3f * dist) continue;
+        // Every pixel of the record lies behind the VPL's surface, by more than rounding:
+        // ng . (pixel - VPL) <= ng . (record - VPL) + reach, so G is 0 for all of them.
+        if (reach - (unseen.nx[u] * o.x + unseen.ny[u] * o.y + unseen.nz[u] * o.z) <
+            -1e-4f * dist)
+            continue;
+        m_asked.push_back(u);
+    }
+    const size_t n = m_asked.size();
+    for (auto* v : {&m_x, &m_y, &m_z, &m_nx, &m_ny, &m_nz, &m_out}) v->resize(n);
+    for (size_t k = 0; k < n; ++k) {
+        const size_t u = size_t(m_asked[k]);
+        m_x[k] = unseen.x[u], m_y[k] = unseen.y[u], m_z[k] = unseen.z[u];
+        m_nx[k] = unseen.nx[u], m_ny[k] = unseen.ny[u], m_nz[k] = unseen.nz[u];
+    }
+    const DistanceMap map = cache.distanceMap(slots[s]);
+    for (size_t b = 0; b < n; b += size_t(kMaxBatch)) {
+        const TargetBatch targets{&m_x[b],  &m_y[b],  &m_z[b], &m_nx[b],
+                                  &m_ny[b], &m_nz[b], int(std::min(size_t(kMaxBatch), n - b))};
+        mapSeesBatch(cache.layout(), map, r.p, r.frame, targets, &m_out[b]);
+    }
+    // Per VPL rows, so that the gathers of one VPL's answers read one short row.
+    const size_t row = slots.size() + 1;
+    for (size_t k = 0; k < n; ++k) answers[size_t(m_asked[k]) * row + s] = m_out[k];
+}
+
+void PixelEndAnswers::creditUtility(VisibilityCache& cache) {
+    m_credit.assign(slots.size() + 1, 0.0f);
+    for (size_t i = 0; i < answered.size(); ++i) m_credit[size_t(record[i])] += answered[i];
     for (size_t s = 0; s < slots.size(); ++s)
-        if (credit[s] > 0.0f) cache.addUtility(slots[s], credit[s]);
+        if (m_credit[s] > 0.0f) cache.addUtility(slots[s], m_credit[s]);
 }
 
 }  // namespace viscache

@@ -34,32 +34,46 @@ struct UnseenVpls {
 
 /// One tile's answers from its pixels' end: each pixel's own record (the highest w,
 /// assignRecords for the pixel) and every such record's answer towards every unseen VPL
-/// (mapSeesBatch with the VPLs as targets; the tile's pixels share their records).
+/// (mapSeesBatch with the VPLs as targets; the tile's pixels share their records). Only
+/// the VPLs that may light some pixel of the record are looked up: behind the record's
+/// plane the map answers -1 anyway, and where all its pixels lie behind the VPL's surface
+/// (their G is 0) any answer does.
 struct PixelEndAnswers {
     /// Per pixel (padded): its record's index in `slots`, slots.size() for none (whose
     /// answer is -1).
     std::vector<int32_t> record;
     std::vector<uint32_t> slots;  ///< the distinct records, ascending
-    /// Per unseen VPL, the answers of `slots` and a -1 after them.
+    /// Per unseen VPL, the answers of `slots` and a -1 after them; -1 also where none of
+    /// the record's pixels can be lit by the VPL.
     std::vector<float> answers;
-    /// Per slot (and one for none): the lit pixel-VPL pairs it answered, its utility (SPEC
-    /// 5: weight 1, the only record asked).
-    std::vector<float> credit;
+    /// Per pixel: the lit pairs its record answered (pixelEndVisibility counts them), the
+    /// record's utility (SPEC 5: weight 1, the only record asked).
+    std::vector<float> answered;
 
     /// The tile's `count` pixels at (px, py, pz)[i] with geometric normals (gx, gy, gz)[i];
-    /// `record` is padded to `padded` entries without records.
+    /// `record` and `answered` are padded to `padded` entries without records.
     void compute(const VisibilityCache& cache, const RecordGrid& grid, const UnseenVpls& unseen,
                  const float* px, const float* py, const float* pz, const float* gx,
                  const float* gy, const float* gz, int count, int padded);
 
     /// Unseen VPL u's answers, indexed by `record` (pixelEndVisibility's `answers`).
     const float* answersFor(int u) const { return &answers[size_t(u) * (slots.size() + 1)]; }
-    /// Adds each record's credit to its utility.
-    void creditUtility(VisibilityCache& cache) const;
+    /// Adds each record's answered pairs to its utility.
+    void creditUtility(VisibilityCache& cache);
 
 private:
+    /// The pixels' own records: record, slots, and how far each slot's pixels lie from it.
+    void assignPixels(const VisibilityCache& cache, const RecordGrid& grid, const float* px,
+                      const float* py, const float* pz, const float* gx, const float* gy,
+                      const float* gz, int count, int padded);
+    /// Slot s's answers towards the unseen VPLs that may light its pixels.
+    void answerSlot(const VisibilityCache& cache, const UnseenVpls& unseen, size_t s);
+
     std::vector<uint32_t> m_pixelSlot;
-    std::vector<float> m_bySlot;  // slots x unseen VPLs, as mapSeesBatch writes them
+    std::vector<float> m_reach;  // per slot: the farthest of its pixels from the record
+    std::vector<int32_t> m_asked;  // one slot's VPLs to look up, and their targets
+    std::vector<float> m_x, m_y, m_z, m_nx, m_ny, m_nz, m_out;
+    std::vector<float> m_credit;
 };
 
 }  // namespace viscache
