@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "support/cornell_cache.h"
 #include "support/film_helpers.h"
 #include "viscache/accel/embree_scene.h"
@@ -208,6 +210,31 @@ TEST(InstantRadiosity, VisibilityModesAgreeWithExactOnTheCornellBox) {
         for (int k = 0; k < 3; ++k)
             EXPECT_NEAR(e.meanImage[k], e.meanReference[k], 0.05 * e.meanReference[k]);
     }
+}
+
+TEST(InstantRadiosity, ThePixelEndBringsTheCacheCloserToExactRays) {
+    // A VPL that none of its records sees takes each pixel's own record's answer
+    // (InstantRadiositySettings::pixelEnd). A record that does not see its VPL answers from
+    // the far side of whatever hides the VPL from it; on the Cornell box with a coarse cache
+    // such answers darken the image (by 1-2.5% over eight cache seeds, where the pixel end
+    // leaves 0.2-1%). Against exact rays with the same VPLs the pixel end's image is closer,
+    // block by block and in the mean (4-25x lower relMSE in seven of those seeds, 1.3x in
+    // the eighth).
+    const int size = 32;
+    test::CornellBoxCache c(size, 64, 64, 1);
+    std::vector<Image> images;
+    for (int mode = 0; mode < 3; ++mode) {
+        InstantRadiositySettings s = settings(100, 2, mode == 0 ? VplVisibility::kExact
+                                                                : VplVisibility::kCache, 64);
+        s.pixelEnd = mode == 2;
+        InstantRadiosity ir(c.accel, c.camera, s, &c.cache, 6);
+        images.push_back(render(ir, size, 4, 3));
+    }
+    const ImageErrors off = compareImages(blockMeans(images[1], 4), blockMeans(images[0], 4));
+    const ImageErrors on = compareImages(blockMeans(images[2], 4), blockMeans(images[0], 4));
+    EXPECT_LT(on.relMse, 0.5 * off.relMse);
+    const float exact = off.meanReference.average();
+    EXPECT_LT(std::abs(on.meanImage.average() - exact), std::abs(off.meanImage.average() - exact));
 }
 
 /// ir with exact visibility against `path`, both with direct light plus one bounce

@@ -37,7 +37,7 @@ PathExtender::PathExtender(const EmbreeScene& accel, const VisibilityCache& cach
     m_mapOffset = MapRenderer::originOffsetFor(accel);
     m_epsilon = accel.epsilon();
     // The angle one texel spans at the map's centre (the widest: 4 / R radians).
-    m_texelAngle = 4.0f / float(cache.layout().resolution());
+    m_texelAngle = detail::texelAngle(0.0f, cache.layout().resolution());
 }
 
 void PathExtender::fromTexel(uint32_t record, int32_t texel, Vec3 p, CachedHit* hit) const {
