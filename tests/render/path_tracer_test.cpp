@@ -4,11 +4,15 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "support/film_helpers.h"
 #include "support/scene_factories.h"
 #include "viscache/render/progressive.h"
+#include "viscache/render/visibility.h"
 #include "viscache/scene/default_scenes.h"
+#include "viscache/scene/load_context.h"
+#include "viscache/scene/material_factory.h"
 
 namespace viscache {
 namespace {
@@ -149,6 +153,73 @@ TEST(PathTracer, AutomaticallySplitPathsConvergeToTheUnsplitImage) {
     double d256 = rmseBetween(renderSplit(scene, accel, 1, 256, 3, 32),
                               renderSplit(scene, accel, automatic, 256, 4, 32));
     EXPECT_LT(d256, 0.4 * d16);
+}
+
+/// Exact rays that note the queries a path tracer asks, call by call: each nextVertices and
+/// lightVisibilities call of a batch is one round of its paths.
+class RecordingVisibility : public ExactVisibility {
+public:
+    using ExactVisibility::ExactVisibility;
+    void nextVertices(const ExtensionQuery* queries, size_t count, SurfaceHit* hits,
+                      bool* found) const override {
+        extensions.emplace_back(queries, queries + count);
+        ExactVisibility::nextVertices(queries, count, hits, found);
+    }
+    void lightVisibilities(const ShadowQuery* queries, size_t count,
+                           float* visibility) const override {
+        shadows.emplace_back(queries, queries + count);
+        ExactVisibility::lightVisibilities(queries, count, visibility);
+    }
+    mutable std::vector<std::vector<ExtensionQuery>> extensions;
+    mutable std::vector<std::vector<ShadowQuery>> shadows;
+};
+
+TEST(PathTracer, QueriesCountNoBounceOffAMirror) {
+    // A backend learns from ExtensionQuery::bounce and ShadowQuery::bounce where a path
+    // stands (the cache: which bounces it answers, and which it checks); a surface seen in a
+    // mirror stands where one seen from the camera does. The Cornell box with its tall block
+    // a mirror, one batch of camera samples.
+    Scene scene = makeCornellBox();
+    ParamSet params;
+    params.add(Param{"rgb", "Kr", {0.9, 0.9, 0.9}, {}, {}, {}, false});
+    scene.materials.push_back(makeMaterial("mirror", params, NamedTextures{}, LoadContext{}));
+    scene.meshes[4].materialId = uint32_t(scene.materials.size() - 1);
+    ASSERT_EQ(scene.meshes[4].name, "cornell:tall block");
+    EmbreeScene accel(scene);
+    const int size = 32;
+    PerspectiveCamera camera(scene.camera, size, size);
+    PathTracerSettings settings;
+    settings.maxDepth = 4;
+    RecordingVisibility backend(accel);
+    PathTracer pt(accel, camera, settings, &backend);
+    std::vector<Vec2> raster;
+    std::vector<Rng> rngs;
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) {
+            raster.emplace_back(x + 0.5f, y + 0.5f);
+            rngs.emplace_back(hashSeed(5, uint64_t(raster.size())));
+        }
+    std::vector<Color> out(raster.size());
+    pt.sampleBatch(raster.data(), raster.size(), rngs.data(), out.data());
+    ASSERT_GE(backend.extensions.size(), 3u);
+    ASSERT_GE(backend.shadows.size(), 2u);
+    for (const ExtensionQuery& q : backend.extensions[0]) EXPECT_EQ(q.bounce, 0);
+    // From the camera's hits: the mirror's reflections are a camera's rays again.
+    int reflected = 0;
+    for (const ExtensionQuery& q : backend.extensions[1]) {
+        EXPECT_EQ(q.bounce, q.specular ? 0 : 1);
+        reflected += q.specular;
+    }
+    EXPECT_GT(reflected, 0);
+    // Past them, what the mirror showed goes on as a camera's hit: a first bounce, and light
+    // samples as at a camera hit.
+    int fromReflections = 0;
+    for (const ExtensionQuery& q : backend.extensions[2]) fromReflections += !q.specular && q.bounce == 1;
+    EXPECT_GT(fromReflections, 0);
+    for (const ShadowQuery& q : backend.shadows[0]) EXPECT_EQ(q.bounce, 0);
+    int litInTheMirror = 0;
+    for (const ShadowQuery& q : backend.shadows[1]) litInTheMirror += q.bounce == 0;
+    EXPECT_GT(litInTheMirror, 0);
 }
 
 TEST(PathTracer, BuiltInCornellBoxHasTheRedWallOnTheLeft) {

@@ -71,6 +71,9 @@ struct PathState {
     uint32_t sample = 0;  // the camera sample (batch index) whose radiance this path adds to
     uint32_t rng = 0;     // its random stream: rngs[rng] below the batch size, else a split's
     int depth = 0;
+    // Of those bounces, the specular ones: the cache counts only the others (cacheBounce),
+    // so that a surface seen in a mirror is shaded as one seen from the camera.
+    int specularBounces = 0;
     int surfacePasses = 0;
     // The camera sample's raster position: the first hit's ray differentials come from its
     // neighbours, made only where a material filters an image over the footprint.
@@ -191,7 +194,7 @@ std::optional<PendingLight> sampleLight(const Scene& scene, const LightSampler& 
     if (f.isBlack()) return std::nullopt;
     float w = 1.0f;
     if (!ls->delta && useMis) w = powerHeuristic(1, ls->pdf * lightPmf, 1, shading.pdf(wiLocal));
-    return PendingLight{{hit.p, shading.ng(), ls->wi, s.depth, ls->distance, rng.independentFloat(),
+    return PendingLight{{hit.p, shading.ng(), ls->wi, s.depth - s.specularBounces, ls->distance, rng.independentFloat(),
                          uint32_t(lightIndex), arrivalAt(hit)},
                         s.beta * f * ls->Li * (w / (ls->pdf * lightPmf))};
 }
@@ -208,6 +211,7 @@ bool continuePath(PathState& p, const VertexShading& shading, const SurfaceHit& 
     if (!shading.transmissive() && dot(wi, shading.ng()) <= 0) return false;  // shading-normal leak
     p.beta *= bs->f * (std::abs(bs->wi.z) / bs->pdf);
     p.specularBounce = bs->specular;
+    if (bs->specular) ++p.specularBounces;
     p.bsdfPdf = bs->pdf;
     if (bs->eta != 1.0f) p.etaScale *= sqr(bs->eta);
     p.prevP = hit.p;
@@ -399,7 +403,7 @@ void PathTracer::radianceBatch(const Ray* startRays, const Vec2* raster, size_t 
             extensions[k] = {s.prevP,
                              s.prevNg,
                              s.dir,
-                             s.depth,
+                             s.depth - s.specularBounces,
                              s.specularBounce && s.depth > 0,
                              rngOf(s).independentFloat(),
                              s.arrival};

@@ -30,7 +30,7 @@ void ExactVisibility::nextVertices(const ExtensionQuery* queries, size_t count, 
         for (size_t i = 0; i < n; ++i) {
             const ExtensionQuery& q = queries[begin + i];
             rays[i] = Ray{m_accel.offsetOrigin(q.p, q.ng, q.dir), q.dir};
-            cameraRays &= q.bounce == 0;
+            cameraRays &= q.bounce == 0 && !q.specular;  // not a mirror's reflections
         }
         m_accel.intersectStream(rays, n, hits + begin, found + begin, cameraRays);
     }

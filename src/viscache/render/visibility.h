@@ -10,8 +10,10 @@ namespace viscache {
 
 /// One path extension: from point p (geometric normal ng facing the side the path leaves
 /// on; zero for the camera) along unit `dir`, after `bounce` bounces (0: the camera ray).
-/// `specular`: the direction was sampled from a delta lobe. `u` in [0,1) drives any random
-/// choice of the backend.
+/// Specular bounces do not count: a surface seen in a mirror is where one seen from the
+/// camera is (a cache answers and checks its bounces by this count; the image in a mirror
+/// is the camera's view too). `specular`: the direction was sampled from a delta lobe. `u`
+/// in [0,1) drives any random choice of the backend.
 struct ExtensionQuery {
     Vec3 p, ng, dir;
     int bounce;
@@ -24,7 +26,8 @@ struct ExtensionQuery {
 };
 
 /// One light sample's visibility test: from p (geometric normal ng on the side the light
-/// is sampled from) towards the light in unit direction wi, after `bounce` bounces.
+/// is sampled from) towards the light in unit direction wi, after `bounce` bounces (not
+/// counting specular ones, as ExtensionQuery::bounce).
 struct ShadowQuery {
     Vec3 p, ng, wi;
     int bounce;
