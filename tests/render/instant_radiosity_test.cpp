@@ -14,10 +14,10 @@
 #include "viscache/render/path_tracer.h"
 #include "viscache/render/progressive.h"
 #include "viscache/scene/default_scenes.h"
-#include "viscache/scene/load_context.h"
-#include "viscache/scene/material_factory.h"
 #include "viscache/scene/lights/point_light.h"
 #include "viscache/scene/lights/spot_light.h"
+#include "viscache/scene/load_context.h"
+#include "viscache/scene/material_factory.h"
 
 namespace viscache {
 namespace {
@@ -224,8 +224,8 @@ TEST(InstantRadiosity, ThePixelEndBringsTheCacheCloserToExactRays) {
     test::CornellBoxCache c(size, 64, 64, 1);
     std::vector<Image> images;
     for (int mode = 0; mode < 3; ++mode) {
-        InstantRadiositySettings s = settings(100, 2, mode == 0 ? VplVisibility::kExact
-                                                                : VplVisibility::kCache, 64);
+        InstantRadiositySettings s =
+            settings(100, 2, mode == 0 ? VplVisibility::kExact : VplVisibility::kCache, 64);
         s.pixelEnd = mode == 2;
         InstantRadiosity ir(c.accel, c.camera, s, &c.cache, 6);
         images.push_back(render(ir, size, 4, 3));

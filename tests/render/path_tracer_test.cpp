@@ -214,7 +214,8 @@ TEST(PathTracer, QueriesCountNoBounceOffAMirror) {
     // Past them, what the mirror showed goes on as a camera's hit: a first bounce, and light
     // samples as at a camera hit.
     int fromReflections = 0;
-    for (const ExtensionQuery& q : backend.extensions[2]) fromReflections += !q.specular && q.bounce == 1;
+    for (const ExtensionQuery& q : backend.extensions[2])
+        fromReflections += !q.specular && q.bounce == 1;
     EXPECT_GT(fromReflections, 0);
     for (const ShadowQuery& q : backend.shadows[0]) EXPECT_EQ(q.bounce, 0);
     int litInTheMirror = 0;

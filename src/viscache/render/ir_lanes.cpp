@@ -133,8 +133,8 @@ int PixelEndVisibility(const int32_t* record, const float* answers, const float*
             const auto lit = hn::Gt(g, zero);
             const auto left = hn::And(missed, lit);
             hn::StoreU(hn::IfThenElseZero(left, g), d, litLeft + i);
-            hn::StoreU(hn::Add(hn::LoadU(d, answered + i), hn::IfThenElseZero(hn::AndNot(missed, lit), one)),
-                       d, answered + i);
+            const auto gotAnswer = hn::IfThenElseZero(hn::AndNot(missed, lit), one);
+            hn::StoreU(hn::Add(hn::LoadU(d, answered + i), gotAnswer), d, answered + i);
             chunkLeft = hn::Or(chunkLeft, left);
             lost = hn::Sub(lost, hn::VecFromMask(di, hn::RebindMask(di, left)));
         }
@@ -195,8 +195,8 @@ void visibleGeometry(const float* G, const float* V, int count, float* GV) {
 
 int pixelEndVisibility(const int32_t* record, const float* answers, const float* G, int count,
                        float* visibility, float* litLeft, float* answered, uint8_t* leftChunks) {
-    return HWY_DYNAMIC_DISPATCH(PixelEndVisibility)(record, answers, G, count, visibility,
-                                                    litLeft, answered, leftChunks);
+    return HWY_DYNAMIC_DISPATCH(PixelEndVisibility)(record, answers, G, count, visibility, litLeft,
+                                                    answered, leftChunks);
 }
 
 void accumulateWeighted(const float* GV, const float* weight, Color colour, int count, float* r,

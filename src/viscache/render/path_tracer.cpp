@@ -71,13 +71,15 @@ struct PathState {
     uint32_t sample = 0;  // the camera sample (batch index) whose radiance this path adds to
     uint32_t rng = 0;     // its random stream: rngs[rng] below the batch size, else a split's
     int depth = 0;
-    // Of those bounces, the specular ones: the cache counts only the others (cacheBounce),
-    // so that a surface seen in a mirror is shaded as one seen from the camera.
-    int specularBounces = 0;
+    int specularBounces = 0;  // of those, the ones off delta lobes
     int surfacePasses = 0;
     // The camera sample's raster position: the first hit's ray differentials come from its
     // neighbours, made only where a material filters an image over the footprint.
     Vec2 raster;
+
+    /// The bounce a backend is told (ExtensionQuery::bounce): specular ones do not count, so
+    /// that a surface seen in a mirror is shaded as one seen from the camera.
+    int cacheBounce() const { return depth - specularBounces; }
 };
 
 /// The arrays a batch of paths advances in, kept per thread from batch to batch: the batch
@@ -194,8 +196,8 @@ std::optional<PendingLight> sampleLight(const Scene& scene, const LightSampler& 
     if (f.isBlack()) return std::nullopt;
     float w = 1.0f;
     if (!ls->delta && useMis) w = powerHeuristic(1, ls->pdf * lightPmf, 1, shading.pdf(wiLocal));
-    return PendingLight{{hit.p, shading.ng(), ls->wi, s.depth - s.specularBounces, ls->distance, rng.independentFloat(),
-                         uint32_t(lightIndex), arrivalAt(hit)},
+    return PendingLight{{hit.p, shading.ng(), ls->wi, s.cacheBounce(), ls->distance,
+                         rng.independentFloat(), uint32_t(lightIndex), arrivalAt(hit)},
                         s.beta * f * ls->Li * (w / (ls->pdf * lightPmf))};
 }
 
@@ -403,7 +405,7 @@ void PathTracer::radianceBatch(const Ray* startRays, const Vec2* raster, size_t 
             extensions[k] = {s.prevP,
                              s.prevNg,
                              s.dir,
-                             s.depth - s.specularBounces,
+                             s.cacheBounce(),
                              s.specularBounce && s.depth > 0,
                              rngOf(s).independentFloat(),
                              s.arrival};

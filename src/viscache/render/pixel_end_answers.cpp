@@ -61,8 +61,7 @@ void PixelEndAnswers::assignPixels(const VisibilityCache& cache, const RecordGri
     }
 }
 
-void PixelEndAnswers::answerSlot(const VisibilityCache& cache, const UnseenVpls& unseen,
-                                 size_t s) {
+void PixelEndAnswers::answerSlot(const VisibilityCache& cache, const UnseenVpls& unseen, size_t s) {
     const Record& r = cache.record(slots[s]);
     const float reach = m_reach[s];
     m_asked.clear();
@@ -73,8 +72,7 @@ void PixelEndAnswers::answerSlot(const VisibilityCache& cache, const UnseenVpls&
         if (dot(o, r.frame.n) < -1e-3f * dist) continue;
         // Every pixel of the record lies behind the VPL's surface, by more than rounding:
         // ng . (pixel - VPL) <= ng . (record - VPL) + reach, so G is 0 for all of them.
-        if (reach - (unseen.nx[u] * o.x + unseen.ny[u] * o.y + unseen.nz[u] * o.z) <
-            -1e-4f * dist)
+        if (reach - (unseen.nx[u] * o.x + unseen.ny[u] * o.y + unseen.nz[u] * o.z) < -1e-4f * dist)
             continue;
         m_asked.push_back(u);
     }
@@ -87,8 +85,13 @@ void PixelEndAnswers::answerSlot(const VisibilityCache& cache, const UnseenVpls&
     }
     const DistanceMap map = cache.distanceMap(slots[s]);
     for (size_t b = 0; b < n; b += size_t(kMaxBatch)) {
-        const TargetBatch targets{&m_x[b],  &m_y[b],  &m_z[b], &m_nx[b],
-                                  &m_ny[b], &m_nz[b], int(std::min(size_t(kMaxBatch), n - b))};
+        const TargetBatch targets{&m_x[b],
+                                  &m_y[b],
+                                  &m_z[b],
+                                  &m_nx[b],
+                                  &m_ny[b],
+                                  &m_nz[b],
+                                  int(std::min(size_t(kMaxBatch), n - b))};
         mapSeesBatch(cache.layout(), map, r.p, r.frame, targets, &m_out[b]);
     }
     // Per VPL rows, so that the gathers of one VPL's answers read one short row.

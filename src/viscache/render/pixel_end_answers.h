@@ -16,8 +16,8 @@ class RecordGrid;
 /// The frame's VPLs that none of their assigned records sees (recordSees below 0.5 from
 /// each, or no records), as structure of arrays: the targets of the pixels' records.
 struct UnseenVpls {
-    std::vector<float> x, y, z, nx, ny, nz;  ///< positions and geometric normals
-    std::vector<int32_t> index;              ///< per VPL: its index here, -1 if seen
+    std::vector<float> x, y, z, nx, ny, nz;      ///< positions and geometric normals
+    std::vector<int32_t> index;                  ///< per VPL: its index here, -1 if seen
     int count() const { return int(x.size()); }  ///< how many
 
     /// Lists VPL i (at p, geometric normal n) as unseen.
@@ -70,7 +70,7 @@ private:
     void answerSlot(const VisibilityCache& cache, const UnseenVpls& unseen, size_t s);
 
     std::vector<uint32_t> m_pixelSlot;
-    std::vector<float> m_reach;  // per slot: the farthest of its pixels from the record
+    std::vector<float> m_reach;    // per slot: the farthest of its pixels from the record
     std::vector<int32_t> m_asked;  // one slot's VPLs to look up, and their targets
     std::vector<float> m_x, m_y, m_z, m_nx, m_ny, m_nz, m_out;
     std::vector<float> m_credit;
