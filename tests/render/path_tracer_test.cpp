@@ -174,24 +174,19 @@ public:
     mutable std::vector<std::vector<ShadowQuery>> shadows;
 };
 
-TEST(PathTracer, QueriesCountNoBounceOffAMirror) {
-    // A backend learns from ExtensionQuery::bounce and ShadowQuery::bounce where a path
-    // stands (the cache: which bounces it answers, and which it checks); a surface seen in a
-    // mirror stands where one seen from the camera does. The Cornell box with its tall block
-    // a mirror, one batch of camera samples.
+/// The Cornell box with its tall block a mirror.
+Scene cornellBoxWithAMirror() {
     Scene scene = makeCornellBox();
     ParamSet params;
     params.add(Param{"rgb", "Kr", {0.9, 0.9, 0.9}, {}, {}, {}, false});
     scene.materials.push_back(makeMaterial("mirror", params, NamedTextures{}, LoadContext{}));
+    EXPECT_EQ(scene.meshes[4].name, "cornell:tall block");
     scene.meshes[4].materialId = uint32_t(scene.materials.size() - 1);
-    ASSERT_EQ(scene.meshes[4].name, "cornell:tall block");
-    EmbreeScene accel(scene);
-    const int size = 32;
-    PerspectiveCamera camera(scene.camera, size, size);
-    PathTracerSettings settings;
-    settings.maxDepth = 4;
-    RecordingVisibility backend(accel);
-    PathTracer pt(accel, camera, settings, &backend);
+    return scene;
+}
+
+/// One batch of camera samples, a pixel's centre each, through `pt`; their number.
+size_t traceOneBatch(const PathTracer& pt, int size) {
     std::vector<Vec2> raster;
     std::vector<Rng> rngs;
     for (int y = 0; y < size; ++y)
@@ -201,6 +196,23 @@ TEST(PathTracer, QueriesCountNoBounceOffAMirror) {
         }
     std::vector<Color> out(raster.size());
     pt.sampleBatch(raster.data(), raster.size(), rngs.data(), out.data());
+    return raster.size();
+}
+
+TEST(PathTracer, QueriesCountNoBounceOffAMirror) {
+    // A backend learns from ExtensionQuery::bounce and ShadowQuery::bounce where a path
+    // stands (the cache: which bounces it answers, and which it checks); a surface seen in a
+    // mirror stands where one seen from the camera does. The Cornell box with its tall block
+    // a mirror, one batch of camera samples.
+    Scene scene = cornellBoxWithAMirror();
+    EmbreeScene accel(scene);
+    const int size = 32;
+    PerspectiveCamera camera(scene.camera, size, size);
+    PathTracerSettings settings;
+    settings.maxDepth = 4;
+    RecordingVisibility backend(accel);
+    PathTracer pt(accel, camera, settings, &backend);
+    traceOneBatch(pt, size);
     ASSERT_GE(backend.extensions.size(), 3u);
     ASSERT_GE(backend.shadows.size(), 2u);
     for (const ExtensionQuery& q : backend.extensions[0]) EXPECT_EQ(q.bounce, 0);
@@ -221,6 +233,44 @@ TEST(PathTracer, QueriesCountNoBounceOffAMirror) {
     int litInTheMirror = 0;
     for (const ShadowQuery& q : backend.shadows[1]) litInTheMirror += q.bounce == 0;
     EXPECT_GT(litInTheMirror, 0);
+}
+
+// A path splits where its next ray is the bounce the backend is told is splitBounce (the
+// cache's first unchecked one), also where a mirror came first, and only once.
+TEST(PathTracer, PathsSplitOncePastAMirrorWhereTheBackendSeesTheSplitBounce) {
+    Scene scene = cornellBoxWithAMirror();
+    EmbreeScene accel(scene);
+    const int size = 32;
+    PerspectiveCamera camera(scene.camera, size, size);
+    struct Counts {
+        size_t reflected = 0, firstBounces = 0, splitBounces = 0;
+    };
+    auto countQueries = [&](int splitCount) {
+        PathTracerSettings settings;
+        settings.maxDepth = 6;
+        settings.splitCount = splitCount;
+        settings.splitBounce = 2;
+        RecordingVisibility backend(accel);
+        PathTracer pt(accel, camera, settings, &backend);
+        traceOneBatch(pt, size);
+        Counts c;
+        for (const auto& round : backend.extensions)
+            for (const ExtensionQuery& q : round) {
+                c.reflected += q.specular && q.bounce == 0;
+                if (q.specular) continue;
+                c.firstBounces += q.bounce == 1;
+                c.splitBounces += q.bounce == 2;
+            }
+        return c;
+    };
+    const Counts unsplit = countQueries(1), split = countQueries(2);
+    EXPECT_GT(split.reflected, 0u);
+    // The same first bounces (the first continuation draws the path's own samples):
+    // splitting at the true depth 2 doubled those of what the mirror shows.
+    EXPECT_EQ(split.firstBounces, unsplit.firstBounces);
+    // Then two continuations from most of them, and never more than two.
+    EXPECT_GT(split.splitBounces, unsplit.splitBounces * 13 / 10);
+    EXPECT_LE(split.splitBounces, 2 * split.firstBounces);
 }
 
 TEST(PathTracer, BuiltInCornellBoxHasTheRedWallOnTheLeft) {

@@ -460,8 +460,11 @@ void PathTracer::radianceBatch(const Ray* startRays, const Vec2* raster, size_t 
             const VertexShading shading(*material, uv, hit, wo);
 
             // Where the path splits, this vertex's light sample adds to its camera sample's
-            // prefix, not to a continuation.
-            const bool splits = s.depth + 1 == m_settings.splitBounce && splitting();
+            // prefix, not to a continuation. It splits once, where its next ray would be the
+            // bounce that the backend is told is splitBounce: not at a mirror, whose
+            // continuations would all leave alike, and past one at its first other vertex.
+            const bool splits = splitting() && s.cacheBounce() + 1 == m_settings.splitBounce &&
+                                material->hasSmoothLobes() && scratch.splitCounts[s.sample] == 0;
             if (useLightSampling && material->hasSmoothLobes() && m_lightSampler.size() > 0) {
                 if (auto pending =
                         sampleLight(m_scene, m_lightSampler, s, hit, shading, useMis, rng)) {

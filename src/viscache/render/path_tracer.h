@@ -30,7 +30,8 @@ struct PathTracerSettings {
     /// textures at the camera's hits (pbrt-v3 uses 1 / sqrt(spp)); 0: no differentials, every
     /// lookup at the finest level.
     float sampleSpacing = 0.0f;
-    /// Path splitting: where a path's next ray would be bounce `splitBounce`, it goes on as
+    /// Path splitting: where a path's next ray would be bounce `splitBounce` (mirrors'
+    /// bounces not counted, as ExtensionQuery::bounce does not count them), it goes on as
     /// `splitCount` independent continuations that share its throughput, so that the
     /// camera ray and the first bounces, traced once, serve several estimates of the light
     /// beyond. The mean is the same; what it buys depends on what the later bounces cost
