@@ -344,7 +344,7 @@ void addCompareCommand(CLI::App& app, int& exitCode) {
     addSplitOption(*cmd, o->split,
                    "Continuations per path for every method (path: from bounce 2, cache-path: "
                    "from its first unchecked cached bounce), or auto: chosen as each renders "
-                   "from its own variances and times (default: 2 for cache-path, 1 for path)");
+                   "from its own variances and times (default: auto for cache-path, 1 for path)");
     cmd->add_option("--seed", o->seed, "Random seed");
     cmd->add_option("--integrators", o->integrators,
                     "Comma-separated methods: path, cache-path-b1, cache-path-b2 (-paper: the "

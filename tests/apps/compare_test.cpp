@@ -36,8 +36,9 @@ TEST(CompareMethods, EachCachePathMethodTakesItsOwnSettings) {
     EXPECT_EQ(own.at("cache_shadow_rays").get<std::string>(), "on");
     EXPECT_EQ(own.at("cache_from_bounce").get<int>(), 1);
     EXPECT_EQ(own.at("lookup").get<std::string>(), "snap");
-    // Only the settings it names change: its split count is cache-path's default.
-    EXPECT_EQ(own.at("split").get<int>(), CachePathTracer::kDefaultSplitCount);
+    // Only the settings it names change: its split count is cache-path's default (automatic).
+    ASSERT_EQ(CachePathTracer::kDefaultSplitCount, PathTracerSettings::kAutoSplit);
+    EXPECT_EQ(own.at("split").get<std::string>(), "auto");
 
     const CacheBackendSettings defaults;
     const nlohmann::json& split = results.at("cache-path-b1@3");

@@ -154,8 +154,8 @@ struct RenderOptions {
     /// path and cache-path: each path goes on as this many independent continuations from
     /// the first bounce cache-path answers unchecked (`path`: bounce 2), 1 to 64; kAutoSplit:
     /// a count chosen between passes from the render's own variances and times (not
-    /// repeated bit for bit by the same seed); 0: each integrator's default (cache-path 2,
-    /// path 1). docs/design.md has what it buys.
+    /// repeated bit for bit by the same seed); 0: each integrator's default (cache-path
+    /// kAutoSplit, path 1). docs/design.md has what it buys.
     int split = 0;
     static constexpr int kAutoSplit = -1;
     /// cache-path: refinement steps between passes; negative: a tenth of the time for the

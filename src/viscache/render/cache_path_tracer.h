@@ -29,9 +29,11 @@ struct CachePathSettings {
 /// serve several of them.
 class CachePathTracer : public Integrator {
 public:
-    /// Continuations per path where path.splitCount leaves it to the integrator (0). Not the
-    /// automatic count (kAutoSplit): at equal time it did not beat 2 (docs/design.md).
-    static constexpr int kDefaultSplitCount = 2;
+    /// Continuations per path where path.splitCount leaves it to the integrator (0): the
+    /// automatic count (kAutoSplit), since the best fixed count differs by scene (bedroom 3-4,
+    /// classroom 2) and the automatic one finds it (docs/design.md). A fixed count renders the
+    /// same image for the same seed; the automatic one depends on the machine's timing.
+    static constexpr int kDefaultSplitCount = PathTracerSettings::kAutoSplit;
 
     /// `cache` is used and refined in place; it, `accel` and `camera` must outlive this.
     CachePathTracer(const EmbreeScene& accel, const PerspectiveCamera& camera,

@@ -38,7 +38,7 @@ struct PathTracerSettings {
     /// (cache-path answers them from the cache, and splits where its bounces get cheap:
     /// CachePathTracer). 1: no splitting, pbrt-v3's estimator; kAutoSplit: chosen between
     /// passes from the render's own variances and times (SplitTuner); 0: the integrator's
-    /// default (`path` 1, cache-path CachePathTracer::kDefaultSplitCount).
+    /// default (`path` 1, cache-path CachePathTracer::kDefaultSplitCount: automatic).
     int splitCount = 0;
     int splitBounce = 2;
     static constexpr int kAutoSplit = -1;
