@@ -276,6 +276,6 @@ PYBIND11_MODULE(_viscache, m) {
         "Render an image as a (height, width, 3) float32 array of linear RGB. scene=None: the "
         "built-in Cornell box. resolution=(width, height): None for the scene's. spp=0: the "
         "scene's; time: seconds instead. split: continuations per path, or \"auto\" (chosen as "
-        "it renders; 0: cache-path 2, path 1). progress(passes, total, seconds) is called "
+        "it renders; 0: cache-path \"auto\", path 1). progress(passes, total, seconds) is called "
         "after each pass.");
 }

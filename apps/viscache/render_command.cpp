@@ -449,7 +449,7 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
     addSplitOption(*cmd, o->split,
                    "path and cache-path: each path goes on as N independent continuations from "
                    "the first bounce cache-path answers unchecked (path: bounce 2), or auto: N "
-                   "chosen as it renders from its own variances and times (default: 2 for "
+                   "chosen as it renders from its own variances and times (default: auto for "
                    "cache-path, 1 for path)");
     cmd->add_option("--refine-steps", o->refineSteps,
                     "cache-path: refinement steps between passes (default: a tenth of the time for "
