@@ -463,9 +463,10 @@ void PathTracer::radianceBatch(const Ray* startRays, const Vec2* raster, size_t 
             // prefix, not to a continuation. It splits once, where its next ray would be the
             // bounce that the backend is told is splitBounce: not at a mirror, whose
             // continuations would all leave alike, and past one at its first other vertex.
+            const bool smooth = material->hasSmoothLobes();
             const bool splits = splitting() && s.cacheBounce() + 1 == m_settings.splitBounce &&
-                                material->hasSmoothLobes() && scratch.splitCounts[s.sample] == 0;
-            if (useLightSampling && material->hasSmoothLobes() && m_lightSampler.size() > 0) {
+                                smooth && scratch.splitCounts[s.sample] == 0;
+            if (useLightSampling && smooth && m_lightSampler.size() > 0) {
                 if (auto pending =
                         sampleLight(m_scene, m_lightSampler, s, hit, shading, useMis, rng)) {
                     shadows[shadowCount] = pending->query;
