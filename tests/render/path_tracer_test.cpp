@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "support/film_helpers.h"
+#include "support/params.h"
 #include "support/scene_factories.h"
 #include "viscache/render/progressive.h"
 #include "viscache/render/visibility.h"
@@ -178,7 +179,7 @@ public:
 Scene cornellBoxWithAMirror() {
     Scene scene = makeCornellBox();
     ParamSet params;
-    params.add(Param{"rgb", "Kr", {0.9, 0.9, 0.9}, {}, {}, {}, false});
+    params.add(test::numberParam("rgb", "Kr", {0.9, 0.9, 0.9}));
     scene.materials.push_back(makeMaterial("mirror", params, NamedTextures{}, LoadContext{}));
     EXPECT_EQ(scene.meshes[4].name, "cornell:tall block");
     scene.meshes[4].materialId = uint32_t(scene.materials.size() - 1);
