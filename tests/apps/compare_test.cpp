@@ -19,12 +19,12 @@ namespace fs = std::filesystem;
 
 TEST(CompareMethods, EachCachePathMethodTakesItsOwnSettings) {
     const fs::path dir = freshTempDirForCurrentTest();
-    ProcessResult r = runProcess(
-        {viscacheBinary(), "compare", "--integrators",
-         "cache-path-b1@gap=0@checked=0@shadows=on,cache-path-b1@3", "--records", "64",
-         "--time", "0.5", "--res", "16x16", "--threads", "1", "--quiet", "--out-dir",
-         (dir / "cmp").string(), "--json", (dir / "cmp.json").string()},
-        dir / "stderr.txt");
+    ProcessResult r =
+        runProcess({viscacheBinary(), "compare", "--integrators",
+                    "cache-path-b1@gap=0@checked=0@shadows=on,cache-path-b1@3", "--records", "64",
+                    "--time", "0.5", "--res", "16x16", "--threads", "1", "--quiet", "--out-dir",
+                    (dir / "cmp").string(), "--json", (dir / "cmp.json").string()},
+                   dir / "stderr.txt");
     ASSERT_FALSE(r.timedOut);
     ASSERT_EQ(r.exitCode, 0) << r.stderrText;
     std::ifstream in(dir / "cmp.json");
@@ -36,9 +36,11 @@ TEST(CompareMethods, EachCachePathMethodTakesItsOwnSettings) {
     EXPECT_EQ(own.at("cache_shadow_rays").get<std::string>(), "on");
     EXPECT_EQ(own.at("cache_from_bounce").get<int>(), 1);
     EXPECT_EQ(own.at("lookup").get<std::string>(), "snap");
-    // Only the settings it names change: its split count is cache-path's default (automatic).
-    ASSERT_EQ(CachePathTracer::kDefaultSplitCount, PathTracerSettings::kAutoSplit);
-    EXPECT_EQ(own.at("split").get<std::string>(), "auto");
+    // Only the settings it names change: its split count is cache-path's default.
+    constexpr int kDefault = CachePathTracer::kDefaultSplitCount;
+    EXPECT_EQ(own.at("split"), kDefault == PathTracerSettings::kAutoSplit
+                                   ? nlohmann::json("auto")
+                                   : nlohmann::json(kDefault));
 
     const CacheBackendSettings defaults;
     const nlohmann::json& split = results.at("cache-path-b1@3");
