@@ -30,6 +30,7 @@ add_executable(viscache_tests
     scene/image_test.cpp
     scene/texture_test.cpp
     scene/microfacet_test.cpp
+    scene/mix_lanes_test.cpp
     scene/material_test.cpp
     scene/material_factory_test.cpp
     # scene: lights

@@ -35,6 +35,7 @@ add_library(viscache_lib
     scene/lobe_mix.cpp
     scene/bxdf.cpp
     scene/bxdf_lanes.cpp
+    scene/mix_lanes.cpp
     scene/diffuse_bxdf.cpp
     scene/microfacet_bxdf.cpp
     scene/specular_bxdf.cpp
@@ -81,6 +82,7 @@ add_library(viscache_lib
     render/progressive.cpp
     render/render_metadata.cpp
     render/path_tracer.cpp
+    render/vertex_shading.cpp
     render/split_tuner.cpp
     render/uv_footprint.cpp
     render/visibility.cpp
@@ -144,4 +146,9 @@ set_source_files_properties(cache/path_extension.cpp cache/point_check_lanes.cpp
     PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 # And for the texels' encodings: the map renderer's lanes must give encodeOctahedral's bits.
 set_source_files_properties(cache/texel_encoding_lanes.cpp
+    PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# A path tracer's round evaluates its shading points' BSDFs in lanes (mix_lanes.cpp) and must
+# get the bits of the lobes' scalar eval and pdf: no fused multiply-adds in either.
+set_source_files_properties(scene/mix_lanes.cpp scene/lobe_mix.cpp scene/diffuse_bxdf.cpp
+    scene/fresnel_blend_bxdf.cpp scene/microfacet_bxdf.cpp scene/microfacet.cpp
     PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

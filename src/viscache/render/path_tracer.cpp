@@ -7,6 +7,7 @@
 
 #include "viscache/render/shading_side.h"
 #include "viscache/render/uv_footprint.h"
+#include "viscache/render/vertex_shading.h"
 #include "viscache/scene/lobe_mix.h"
 #include "viscache/util/flag_array.h"
 #include "viscache/util/frame.h"
@@ -82,6 +83,34 @@ struct PathState {
     int cacheBounce() const { return depth - specularBounces; }
 };
 
+/// A light sample drawn at a vertex, waiting for the BSDF's value towards it (one batch for
+/// the round, ShadingValues) and then for its visibility test.
+struct LightDraft {
+    LightSample sample;
+    float lightPmf = 0.0f;
+    uint32_t lightIndex = 0;
+    Vec3 wiLocal;
+    Color f;  // the BSDF's value and density at wiLocal, once ShadingValues ran
+    float pdf = 0.0f;
+};
+
+/// What a round knows of one of its vertices between the phases of its shading.
+struct VertexWork {
+    enum class Next : uint8_t {
+        kEnds,             // the path ends here
+        kGoesOn,           // the path goes on from here (kept for the next round)
+        kShaded,           // a vertex with a BSDF: its light sample and next direction are drawn
+        kAwaitsDirection,  // its BSDF sample waits for its direction (SampledDirections)
+        kAwaitsValue,      // and then for the mix's value there (ShadingValues)
+    };
+    Next next = Next::kEnds;
+    bool splits = false;      // the path splits here (splitAtVertex)
+    bool lightDrawn = false;  // `light` holds a light sample
+    LightDraft light;
+    BsdfSample bsdf;     // kAwaitsValue: the direction drawn, f and pdf to come
+    bool drawn = false;  // kAwaitsDirection: whether the lobe gave a direction
+};
+
 /// The arrays a batch of paths advances in, kept per thread from batch to batch: the batch
 /// loop runs once per tile, and allocating them there cost a dozen allocations per tile.
 struct BatchScratch {
@@ -103,6 +132,11 @@ struct BatchScratch {
     std::vector<Color> shadowContribution;
     std::vector<uint32_t> shadowOwner;
     std::vector<float> visibility;
+    // Per path of a round: its vertex's shading and what its phases pass on (PathTracer::Round).
+    std::unique_ptr<std::optional<VertexShading>[]> shadings;
+    std::vector<VertexWork> work;
+    ShadingValues values;
+    SampledDirections directions;
 
     void resize(size_t count) {
         paths.assign(count, PathState{});
@@ -121,6 +155,8 @@ struct BatchScratch {
         shadowContribution.resize(count);
         shadowOwner.resize(count);
         visibility.resize(count);
+        shadings = std::make_unique<std::optional<VertexShading>[]>(count);
+        work.resize(count);
     }
 };
 
@@ -133,41 +169,23 @@ BatchScratch& batchScratch() {
 /// says nothing about the gap it is in.
 float arrivalAt(const SurfaceHit& hit) { return hit.approximate ? kInfinity : hit.t; }
 
-/// A vertex's material as the path tracer shades it: the side it is seen from and its BSDF,
-/// built once. A material made of lobes evaluates its textures (a filtered lookup each at
-/// the camera's hits) here, not in every eval, pdf and sample. The same numbers:
-/// LobeMaterial builds this mix for each.
-class VertexShading {
-public:
-    VertexShading(const Material& material, const TexCoord& uv, const SurfaceHit& hit, Vec3 wo)
-        : m_material(material),
-          m_uv(uv),
-          m_side(shadingSide(material, hit.ng, hit.ns, wo)),
-          m_wo(m_side.frame.toLocal(wo)),
-          m_mix(!material.isTransmissive()),
-          m_built(material.lobes(uv, m_wo, &m_mix)) {}
-
-    const Frame& frame() const { return m_side.frame; }
-    Vec3 ng() const { return m_side.ng; }  ///< on the side the path arrived from (opaque)
-    bool transmissive() const { return m_material.isTransmissive(); }
-    Color eval(Vec3 wiLocal) const {
-        return m_built ? m_mix.eval(m_wo, wiLocal) : m_material.eval(m_uv, m_wo, wiLocal);
-    }
-    float pdf(Vec3 wiLocal) const {
-        return m_built ? m_mix.pdf(m_wo, wiLocal) : m_material.pdf(m_uv, m_wo, wiLocal);
-    }
-    std::optional<BsdfSample> sample(float uLobe, Vec2 u) const {
-        return m_built ? m_mix.sample(m_wo, uLobe, u) : m_material.sample(m_uv, m_wo, uLobe, u);
-    }
-
-private:
-    const Material& m_material;
-    TexCoord m_uv;
-    ShadingSide m_side;
-    Vec3 m_wo;
-    LobeMix m_mix;
-    bool m_built;
-};
+/// Next-event estimation at the vertex `hit`, the first half: a light chosen by `lights` and
+/// a point on it. False where it adds nothing whatever the BSDF and the visibility; a
+/// direction on the other side of the geometric surface than the shading normal suggests
+/// would leak light through it.
+bool drawLight(const Scene& scene, const LightSampler& lights, const SurfaceHit& hit,
+               const VertexShading& shading, Rng& rng, LightDraft* draft) {
+    const size_t lightIndex = lights.sampleIndex(rng.nextFloat(), &draft->lightPmf);
+    const Light* light = draft->lightPmf > 0 ? scene.lights[lightIndex].get() : nullptr;
+    Vec2 u = rng.next2D();
+    if (!light || !(draft->lightPmf > 0)) return false;
+    auto ls = light->sampleLi(hit.p, u);
+    if (!ls || !(ls->pdf > 0) || ls->Li.isBlack()) return false;
+    draft->sample = *ls;
+    draft->lightIndex = uint32_t(lightIndex);
+    draft->wiLocal = shading.frame().toLocal(ls->wi);
+    return shading.transmissive() || (dot(ls->wi, shading.ng()) > 0) == (draft->wiLocal.z > 0);
+}
 
 /// A light sample waiting for its visibility test: what it adds where the light is visible.
 struct PendingLight {
@@ -175,39 +193,25 @@ struct PendingLight {
     Color contribution;
 };
 
-/// Next-event estimation at the vertex `hit` of path s: a light chosen by `lights`, a point
-/// on it, weighted against BSDF sampling by the power heuristic where `useMis`. Nullopt where
-/// it adds nothing whatever the visibility.
-std::optional<PendingLight> sampleLight(const Scene& scene, const LightSampler& lights,
-                                        const PathState& s, const SurfaceHit& hit,
-                                        const VertexShading& shading, bool useMis, Rng& rng) {
-    float lightPmf = 0.0f;
-    const size_t lightIndex = lights.sampleIndex(rng.nextFloat(), &lightPmf);
-    const Light* light = lightPmf > 0 ? scene.lights[lightIndex].get() : nullptr;
-    Vec2 u = rng.next2D();
-    if (!light || !(lightPmf > 0)) return std::nullopt;
-    auto ls = light->sampleLi(hit.p, u);
-    if (!ls || !(ls->pdf > 0) || ls->Li.isBlack()) return std::nullopt;
-    Vec3 wiLocal = shading.frame().toLocal(ls->wi);
-    // A direction on the other side of the geometric surface than the shading normal
-    // suggests would leak light through it.
-    bool consistent = shading.transmissive() || (dot(ls->wi, shading.ng()) > 0) == (wiLocal.z > 0);
-    Color f = consistent ? shading.eval(wiLocal) * std::abs(wiLocal.z) : Color();
+/// The second half, with the BSDF's value and density in `draft`: weighted against BSDF
+/// sampling by the power heuristic where `useMis`. Nullopt where it adds nothing.
+std::optional<PendingLight> finishLight(const PathState& s, const SurfaceHit& hit,
+                                        const VertexShading& shading, const LightDraft& draft,
+                                        bool useMis, Rng& rng) {
+    const LightSample& ls = draft.sample;
+    Color f = draft.f * std::abs(draft.wiLocal.z);
     if (f.isBlack()) return std::nullopt;
     float w = 1.0f;
-    if (!ls->delta && useMis) w = powerHeuristic(1, ls->pdf * lightPmf, 1, shading.pdf(wiLocal));
-    return PendingLight{{hit.p, shading.ng(), ls->wi, s.cacheBounce(), ls->distance,
-                         rng.independentFloat(), uint32_t(lightIndex), arrivalAt(hit)},
-                        s.beta * f * ls->Li * (w / (ls->pdf * lightPmf))};
+    if (!ls.delta && useMis) w = powerHeuristic(1, ls.pdf * draft.lightPmf, 1, draft.pdf);
+    return PendingLight{{hit.p, shading.ng(), ls.wi, s.cacheBounce(), ls.distance,
+                         rng.independentFloat(), draft.lightIndex, arrivalAt(hit)},
+                        s.beta * f * ls.Li * (w / (ls.pdf * draft.lightPmf))};
 }
 
-/// Samples path p's next direction from the BSDF of the vertex `hit`, and plays Russian
-/// roulette past rrDepth bounces: false ends the path.
-bool continuePath(PathState& p, const VertexShading& shading, const SurfaceHit& hit, int rrDepth,
-                  Rng& rng) {
-    float uLobe = rng.nextFloat();
-    Vec2 u = rng.next2D();
-    auto bs = shading.sample(uLobe, u);
+/// Path p goes on along the BSDF sample `bs` of the vertex `hit`, and plays Russian roulette
+/// past rrDepth bounces: false ends the path.
+bool continueWith(PathState& p, const VertexShading& shading, const SurfaceHit& hit,
+                  const std::optional<BsdfSample>& bs, int rrDepth, Rng& rng) {
     if (!bs || bs->pdf <= 0 || bs->f.isBlack()) return false;
     Vec3 wi = shading.frame().toWorld(bs->wi);
     if (!shading.transmissive() && dot(wi, shading.ng()) <= 0) return false;  // shading-normal leak
@@ -230,6 +234,15 @@ bool continuePath(PathState& p, const VertexShading& shading, const SurfaceHit& 
         p.beta *= 1.0f / (1.0f - q);
     }
     return !p.beta.isBlack();
+}
+
+/// Samples path p's next direction from the BSDF of the vertex `hit` and goes on
+/// (continueWith): false ends the path.
+bool continuePath(PathState& p, const VertexShading& shading, const SurfaceHit& hit, int rrDepth,
+                  Rng& rng) {
+    float uLobe = rng.nextFloat();
+    Vec2 u = rng.next2D();
+    return continueWith(p, shading, hit, shading.sample(uLobe, u), rrDepth, rng);
 }
 
 /// Path s goes on from the vertex `hit` as `count` independent continuations, each with its
@@ -356,147 +369,254 @@ void PathTracer::sampleBatch(const Vec2* raster, size_t count, Rng* rngs, Color*
     radianceBatch(rays.data(), raster, count, rngs, out);
 }
 
+/// One round of a batch: every path's next vertex from the backend, then every vertex's
+/// shading in phases (the BSDF values of each phase asked of the whole round at once, in
+/// lanes by kind of material: ShadingValues), then every light sample's visibility. Each
+/// path draws its random numbers in the order that one path at a time would.
+class PathTracer::Round {
+public:
+    Round(const PathTracer& tracer, BatchScratch& scratch, size_t count, Rng* rngs)
+        : m_tracer(tracer),
+          m_scratch(scratch),
+          m_count(count),
+          m_rngs(rngs),
+          m_lightSampling(tracer.m_settings.direct != DirectLighting::kBsdfOnly),
+          m_mis(tracer.m_settings.direct == DirectLighting::kMis) {}
+
+    /// Runs the round over the active paths; the split-off continuations join them.
+    void run(bool collecting, SplitTimer& timer);
+
+private:
+    Rng& rngOf(const PathState& s) const {
+        return s.rng < m_count ? m_rngs[s.rng] : m_scratch.splitRngs[s.rng - m_count];
+    }
+    /// Weight of emission found by BSDF sampling, against light sampling of the same light.
+    float emissionWeight(const PathState& s, const Light* light, float lightPdf) const {
+        if (s.specularBounce || !m_lightSampling) return 1.0f;
+        if (!m_mis) return 0.0f;
+        return powerHeuristic(1, s.bsdfPdf, 1, lightPdf * m_tracer.m_lightSampler.pmf(light));
+    }
+    /// Asks the backend for every active path's next vertex.
+    void findVertices(bool* found);
+    /// Path k's vertex: the emission it sees, whether it ends, its shading, its light sample.
+    void meetVertex(size_t k, bool found);
+    /// Vertex k's light sample finished and its next direction drawn.
+    void drawContinuation(size_t k);
+    /// Vertex k's BSDF sample with its direction drawn: its value asked for, or the path ends.
+    void takeDirection(size_t k);
+    /// Vertex k's BSDF sample finished with the mix's value at its direction.
+    void finishContinuation(size_t k);
+    void addLightSample(const PendingLight& light, uint32_t owner);
+
+    const PathTracer& m_tracer;
+    BatchScratch& m_scratch;
+    size_t m_count;
+    Rng* m_rngs;
+    bool m_lightSampling, m_mis;
+    size_t m_shadowCount = 0;
+};
+
+void PathTracer::Round::findVertices(bool* found) {
+    const std::vector<uint32_t>& active = m_scratch.active;
+    for (size_t k = 0; k < active.size(); ++k) {
+        const PathState& s = m_scratch.paths[active[k]];
+        m_scratch.extensions[k] = {s.prevP,
+                                   s.prevNg,
+                                   s.dir,
+                                   s.cacheBounce(),
+                                   s.specularBounce && s.depth > 0,
+                                   rngOf(s).independentFloat(),
+                                   s.arrival};
+    }
+    m_tracer.m_backend->nextVertices(m_scratch.extensions.data(), active.size(),
+                                     m_scratch.hits.data(), found);
+}
+
+void PathTracer::Round::meetVertex(size_t k, bool found) {
+    const Scene& scene = m_tracer.m_scene;
+    const PathTracerSettings& settings = m_tracer.m_settings;
+    VertexWork& work = m_scratch.work[k];
+    work.next = VertexWork::Next::kEnds;
+    PathState& s = m_scratch.paths[m_scratch.active[k]];
+    const SurfaceHit& hit = m_scratch.hits[k];
+    if (!found) {
+        for (const Light* light : m_tracer.m_infiniteLights) {
+            Color Le = light->Le(s.dir);
+            if (Le.isBlack()) continue;
+            float w = emissionWeight(
+                s, light, s.specularBounce ? 0.0f : light->pdfLi(s.prevP, s.dir, {}, {}));
+            s.L += s.beta * Le * w;
+        }
+        return;
+    }
+    Vec3 wo = -s.dir;
+    if (hit.lightId != kInvalidId) {
+        const Light* light = scene.lights[hit.lightId].get();
+        // Cached vertices do not know their triangle: the light's common orientation.
+        Color Le = hit.primId != kInvalidId ? light->emittedAt(hit.primId, hit.ng, wo)
+                                            : light->emitted(hit.ng, wo);
+        if (!Le.isBlack()) {
+            float lightPdf = s.specularBounce ? 0.0f : light->pdfLi(s.prevP, s.dir, hit.p, hit.ng);
+            s.L += s.beta * Le * emissionWeight(s, light, lightPdf);
+        }
+    }
+    if (s.depth >= settings.maxDepth) return;
+
+    const Material* material = scene.material(hit.materialId);
+    if (!material) {
+        // An interface without a surface ("none"): continue straight on, no bounce.
+        if (++s.surfacePasses > 64) return;
+        s.prevP = hit.p;
+        s.prevNg = faceForward(hit.ng, s.dir);
+        s.arrival = arrivalAt(hit);
+        work.next = VertexWork::Next::kGoesOn;
+        return;
+    }
+
+    const TexCoord uv = textureLookupPoint(scene, m_tracer.m_camera, settings.sampleSpacing, hit,
+                                           *material, s.depth == 0 ? &s.raster : nullptr);
+    const VertexShading& shading = m_scratch.shadings[k].emplace(*material, uv, hit.ng, hit.ns, wo);
+    work.next = VertexWork::Next::kShaded;
+
+    // Where the path splits, this vertex's light sample adds to its camera sample's prefix,
+    // not to a continuation. It splits once, where its next ray would be the bounce that the
+    // backend is told is splitBounce: not at a mirror, whose continuations would all leave
+    // alike, and past one at its first other vertex.
+    const bool smooth = material->hasSmoothLobes();
+    work.splits = m_tracer.splitting() && s.cacheBounce() + 1 == settings.splitBounce && smooth &&
+                  m_scratch.splitCounts[s.sample] == 0;
+    work.lightDrawn =
+        m_lightSampling && smooth && m_tracer.m_lightSampler.size() > 0 &&
+        drawLight(scene, m_tracer.m_lightSampler, hit, shading, rngOf(s), &work.light);
+    if (work.lightDrawn)
+        m_scratch.values.add(shading, work.light.wiLocal, &work.light.f, &work.light.pdf);
+}
+
+void PathTracer::Round::addLightSample(const PendingLight& light, uint32_t owner) {
+    m_scratch.shadows[m_shadowCount] = light.query;
+    m_scratch.shadowContribution[m_shadowCount] = light.contribution;
+    m_scratch.shadowOwner[m_shadowCount++] = owner;
+}
+
+void PathTracer::Round::drawContinuation(size_t k) {
+    VertexWork& work = m_scratch.work[k];
+    const uint32_t index = m_scratch.active[k];
+    PathState& s = m_scratch.paths[index];
+    Rng& rng = rngOf(s);
+    const SurfaceHit& hit = m_scratch.hits[k];
+    const VertexShading& shading = *m_scratch.shadings[k];
+    const int rrDepth = m_tracer.m_settings.rrDepth;
+    if (work.lightDrawn)
+        if (auto pending = finishLight(s, hit, shading, work.light, m_mis, rng))
+            addLightSample(*pending, work.splits ? kPrefixOwner | s.sample : index);
+    work.next = VertexWork::Next::kEnds;
+    if (work.splits) {
+        if (splitAtVertex(s, shading, hit, m_tracer.splitCountNow(), rrDepth, rng, m_scratch))
+            work.next = VertexWork::Next::kGoesOn;
+        return;
+    }
+    float uLobe = rng.nextFloat();
+    Vec2 u = rng.next2D();
+    float alphaX = 0.0f, alphaY = 0.0f;
+    const LaneDirection kind = shading.laneDirection(uLobe, &alphaX, &alphaY);
+    if (kind != LaneDirection::kNone) {
+        work.next = VertexWork::Next::kAwaitsDirection;
+        m_scratch.directions.add(kind, shading.woLocal(), u, alphaX, alphaY, &work.bsdf.wi,
+                                 &work.drawn);
+        return;
+    }
+    bool needsValue = false;
+    std::optional<BsdfSample> bs = shading.sampleDirection(uLobe, u, &needsValue);
+    if (bs && needsValue) {
+        work.bsdf = *bs;
+        work.next = VertexWork::Next::kAwaitsValue;
+        m_scratch.values.add(shading, bs->wi, &work.bsdf.f, &work.bsdf.pdf);
+        return;
+    }
+    if (continueWith(s, shading, hit, bs, rrDepth, rng)) work.next = VertexWork::Next::kGoesOn;
+}
+
+void PathTracer::Round::takeDirection(size_t k) {
+    VertexWork& work = m_scratch.work[k];
+    if (!work.drawn) {
+        work.next = VertexWork::Next::kEnds;
+        return;
+    }
+    work.bsdf.specular = false;
+    work.bsdf.eta = 1.0f;
+    work.next = VertexWork::Next::kAwaitsValue;
+    m_scratch.values.add(*m_scratch.shadings[k], work.bsdf.wi, &work.bsdf.f, &work.bsdf.pdf);
+}
+
+void PathTracer::Round::finishContinuation(size_t k) {
+    VertexWork& work = m_scratch.work[k];
+    PathState& s = m_scratch.paths[m_scratch.active[k]];
+    const std::optional<BsdfSample> bs =
+        LobeMix::finishSample(work.bsdf, work.bsdf.f, work.bsdf.pdf);
+    work.next = continueWith(s, *m_scratch.shadings[k], m_scratch.hits[k], bs,
+                             m_tracer.m_settings.rrDepth, rngOf(s))
+                    ? VertexWork::Next::kGoesOn
+                    : VertexWork::Next::kEnds;
+}
+
+void PathTracer::Round::run(bool collecting, SplitTimer& timer) {
+    std::vector<uint32_t>& active = m_scratch.active;
+    std::vector<PathState>& paths = m_scratch.paths;
+    m_scratch.reserveRound(active.size());
+    bool* found = m_scratch.found.atLeast(active.size());
+    const size_t roundPaths = active.size();
+    size_t tailsInRound = 0;
+    if (collecting) timer.beginRound();
+    for (uint32_t index : active) tailsInRound += m_scratch.splitCounts[paths[index].sample] > 0;
+    findVertices(found);
+
+    for (size_t k = 0; k < active.size(); ++k) meetVertex(k, found[k]);
+    m_scratch.values.run();
+    for (size_t k = 0; k < active.size(); ++k)
+        if (m_scratch.work[k].next == VertexWork::Next::kShaded) drawContinuation(k);
+    m_scratch.directions.run();
+    for (size_t k = 0; k < active.size(); ++k)
+        if (m_scratch.work[k].next == VertexWork::Next::kAwaitsDirection) takeDirection(k);
+    m_scratch.values.run();
+    size_t stillActive = 0;
+    for (size_t k = 0; k < active.size(); ++k) {
+        if (m_scratch.work[k].next == VertexWork::Next::kAwaitsValue) finishContinuation(k);
+        if (m_scratch.work[k].next == VertexWork::Next::kGoesOn) active[stillActive++] = active[k];
+    }
+    active.resize(stillActive);
+    for (size_t i = 0; i < m_scratch.spawned.size(); ++i) {
+        PathState& next = m_scratch.spawned[i];
+        next.rng = uint32_t(m_count + m_scratch.splitRngs.size());
+        m_scratch.splitRngs.push_back(m_scratch.spawnedRngs[i]);
+        active.push_back(uint32_t(paths.size()));
+        paths.push_back(next);
+    }
+    m_scratch.spawned.clear();
+    m_scratch.spawnedRngs.clear();
+
+    m_tracer.m_backend->lightVisibilities(m_scratch.shadows.data(), m_shadowCount,
+                                          m_scratch.visibility.data());
+    addVisibleLight(m_scratch, m_shadowCount);
+    if (collecting) timer.endRound(tailsInRound, roundPaths);
+}
+
 void PathTracer::radianceBatch(const Ray* startRays, const Vec2* raster, size_t count, Rng* rngs,
                                Color* out) const {
-    const bool useLightSampling = m_settings.direct != DirectLighting::kBsdfOnly;
-    const bool useMis = m_settings.direct == DirectLighting::kMis;
     BatchScratch& scratch = batchScratch();
     scratch.resize(count);
-    std::vector<PathState>& paths = scratch.paths;
-    std::vector<uint32_t>& active = scratch.active;
     for (size_t i = 0; i < count; ++i) {
-        paths[i].prevP = startRays[i].origin;
-        paths[i].dir = startRays[i].dir;
-        paths[i].raster = raster[i];
-        paths[i].sample = uint32_t(i);
-        paths[i].rng = uint32_t(i);
-        active[i] = uint32_t(i);
+        PathState& p = scratch.paths[i];
+        p.prevP = startRays[i].origin;
+        p.dir = startRays[i].dir;
+        p.raster = raster[i];
+        p.sample = uint32_t(i);
+        p.rng = uint32_t(i);
+        scratch.active[i] = uint32_t(i);
     }
-    std::vector<ExtensionQuery>& extensions = scratch.extensions;
-    std::vector<SurfaceHit>& hits = scratch.hits;
-    std::vector<ShadowQuery>& shadows = scratch.shadows;
-    std::vector<Color>& shadowContribution = scratch.shadowContribution;
-    std::vector<uint32_t>& shadowOwner = scratch.shadowOwner;
-    std::vector<float>& visibility = scratch.visibility;
-
-    // Weight of emission found by BSDF sampling, against light sampling of the same light.
-    auto emissionWeight = [&](const PathState& s, const Light* light, float lightPdf) {
-        if (s.specularBounce) return 1.0f;
-        if (!useLightSampling) return 1.0f;
-        if (!useMis) return 0.0f;
-        return powerHeuristic(1, s.bsdfPdf, 1, lightPdf * m_lightSampler.pmf(light));
-    };
-
-    // Every path's next vertex, then every path's shading and light sample, then every light
-    // sample's visibility: each step is one batch for the backend, whose lookups overlap.
-    auto rngOf = [&](const PathState& s) -> Rng& {
-        return s.rng < count ? rngs[s.rng] : scratch.splitRngs[s.rng - count];
-    };
     SplitTimer timer;
-    while (!active.empty()) {
-        scratch.reserveRound(active.size());
-        bool* found = scratch.found.atLeast(active.size());
-        const size_t roundPaths = active.size();
-        size_t tailsInRound = 0;
-        if (m_collecting) timer.beginRound();
-        for (size_t k = 0; k < active.size(); ++k) {
-            PathState& s = paths[active[k]];
-            tailsInRound += scratch.splitCounts[s.sample] > 0;  // split in an earlier round
-            extensions[k] = {s.prevP,
-                             s.prevNg,
-                             s.dir,
-                             s.cacheBounce(),
-                             s.specularBounce && s.depth > 0,
-                             rngOf(s).independentFloat(),
-                             s.arrival};
-        }
-        m_backend->nextVertices(extensions.data(), active.size(), hits.data(), found);
-
-        size_t shadowCount = 0, stillActive = 0;
-        for (size_t k = 0; k < active.size(); ++k) {
-            const uint32_t index = active[k];
-            PathState& s = paths[index];
-            Rng& rng = rngOf(s);
-            const SurfaceHit& hit = hits[k];
-            // Continues the path (keeps it for the next round) or ends it.
-            auto keep = [&] { active[stillActive++] = index; };
-            if (!found[k]) {
-                for (const Light* light : m_infiniteLights) {
-                    Color Le = light->Le(s.dir);
-                    if (Le.isBlack()) continue;
-                    float w = emissionWeight(
-                        s, light, s.specularBounce ? 0.0f : light->pdfLi(s.prevP, s.dir, {}, {}));
-                    s.L += s.beta * Le * w;
-                }
-                continue;
-            }
-            Vec3 wo = -s.dir;
-            if (hit.lightId != kInvalidId) {
-                const Light* light = m_scene.lights[hit.lightId].get();
-                // Cached vertices do not know their triangle: the light's common orientation.
-                Color Le = hit.primId != kInvalidId ? light->emittedAt(hit.primId, hit.ng, wo)
-                                                    : light->emitted(hit.ng, wo);
-                if (!Le.isBlack()) {
-                    float lightPdf =
-                        s.specularBounce ? 0.0f : light->pdfLi(s.prevP, s.dir, hit.p, hit.ng);
-                    s.L += s.beta * Le * emissionWeight(s, light, lightPdf);
-                }
-            }
-            if (s.depth >= m_settings.maxDepth) continue;
-
-            const Material* material = m_scene.material(hit.materialId);
-            if (!material) {
-                // An interface without a surface ("none"): continue straight on, no bounce.
-                if (++s.surfacePasses > 64) continue;
-                s.prevP = hit.p;
-                s.prevNg = faceForward(hit.ng, s.dir);
-                s.arrival = arrivalAt(hit);
-                keep();
-                continue;
-            }
-
-            const TexCoord uv = textureLookupPoint(m_scene, m_camera, m_settings.sampleSpacing, hit,
-                                                   *material, s.depth == 0 ? &s.raster : nullptr);
-            const VertexShading shading(*material, uv, hit, wo);
-
-            // Where the path splits, this vertex's light sample adds to its camera sample's
-            // prefix, not to a continuation. It splits once, where its next ray would be the
-            // bounce that the backend is told is splitBounce: not at a mirror, whose
-            // continuations would all leave alike, and past one at its first other vertex.
-            const bool smooth = material->hasSmoothLobes();
-            const bool splits = splitting() && s.cacheBounce() + 1 == m_settings.splitBounce &&
-                                smooth && scratch.splitCounts[s.sample] == 0;
-            if (useLightSampling && smooth && m_lightSampler.size() > 0) {
-                if (auto pending =
-                        sampleLight(m_scene, m_lightSampler, s, hit, shading, useMis, rng)) {
-                    shadows[shadowCount] = pending->query;
-                    shadowContribution[shadowCount] = pending->contribution;
-                    shadowOwner[shadowCount++] = splits ? kPrefixOwner | s.sample : index;
-                }
-            }
-
-            if (splits ? splitAtVertex(s, shading, hit, splitCountNow(), m_settings.rrDepth, rng,
-                                       scratch)
-                       : continuePath(s, shading, hit, m_settings.rrDepth, rng))
-                keep();
-        }
-        active.resize(stillActive);
-        for (size_t i = 0; i < scratch.spawned.size(); ++i) {
-            PathState& next = scratch.spawned[i];
-            next.rng = uint32_t(count + scratch.splitRngs.size());
-            scratch.splitRngs.push_back(scratch.spawnedRngs[i]);
-            active.push_back(uint32_t(paths.size()));
-            paths.push_back(next);
-        }
-        scratch.spawned.clear();
-        scratch.spawnedRngs.clear();
-
-        m_backend->lightVisibilities(shadows.data(), shadowCount, visibility.data());
-        addVisibleLight(scratch, shadowCount);
-        if (m_collecting) timer.endRound(tailsInRound, roundPaths);
-    }
+    while (!scratch.active.empty()) Round(*this, scratch, count, rngs).run(m_collecting, timer);
     for (size_t i = 0; i < count; ++i) out[i] = scratch.prefixL[i];
-    for (const PathState& p : paths) out[p.sample] += p.L;
+    for (const PathState& p : scratch.paths) out[p.sample] += p.L;
     if (m_collecting) {
         m_tuner->addTime(timer.prefixSeconds(), timer.tailSeconds(), count);
         recordSplitStatistics(*m_tuner, m_camera.width(), m_camera.height(), scratch, raster, count,

@@ -76,6 +76,8 @@ public:
     const SplitTuner* splitTuner() const { return m_tuner.get(); }
 
 private:
+    class Round;  // one round of a batch's paths (path_tracer.cpp)
+
     bool splitting() const { return m_tuner || m_settings.splitCount > 1; }
     /// Camera ray i goes through raster[i]: its hit's ray differentials come from the samples
     /// one sample spacing away in x and y (uv_footprint.h's textureLookupPoint).

@@ -6,6 +6,7 @@
 
 #include "viscache/scene/bxdf_lanes.h"
 #include "viscache/scene/material.h"
+#include "viscache/scene/mix_lanes.h"
 
 namespace viscache {
 
@@ -28,6 +29,24 @@ public:
     /// Adds eval(wo, wi[k]) to out[k] for every direction of the batch: one call per
     /// direction here, lanes in the lobes that instant radiosity meets most (bxdf_lanes.h).
     virtual void evalBatch(Vec3 wo, const DirectionBatch& wi, ColorBatch out) const;
+    /// This lobe's kind code where shading points are evaluated in lanes, one per lane
+    /// (mix_lanes.h): LaneLobe::kNone for a lobe without a kernel there.
+    virtual uint32_t laneKind() const {
+        return uint32_t(isDelta() ? LaneLobe::kDelta : LaneLobe::kNone);
+    }
+    /// How this lobe draws its direction for `uc` where shading points sample in lanes
+    /// (mix_lanes.h), with its GGX alphas for LaneDirection::kVisible; kNone: by `sample`.
+    virtual LaneDirection laneDirection(float uc, float* alphaX, float* alphaY) const {
+        (void)uc;
+        (void)alphaX;
+        (void)alphaY;
+        return LaneDirection::kNone;
+    }
+    /// Writes this lobe's parameters into lane `lane` of `lanes` (kinds with a kernel).
+    virtual void packLane(LobeLanes& lanes, int lane) const {
+        (void)lanes;
+        (void)lane;
+    }
 
 protected:
     Bxdf() = default;

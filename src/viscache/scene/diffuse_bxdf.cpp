@@ -16,6 +16,8 @@ Color LambertBxdf::eval(Vec3 wo, Vec3 wi) const {
     return sameHemisphere(wo, wi) ? m_r * kInvPi : Color();
 }
 
+void LambertBxdf::packLane(LobeLanes& lanes, int lane) const { storeLane(lanes.r, m_r, lane); }
+
 float LambertBxdf::pdf(Vec3 wo, Vec3 wi) const {
     return sameHemisphere(wo, wi) ? cosineHemispherePdf(absCosTheta(wi)) : 0;
 }
@@ -51,6 +53,12 @@ Color OrenNayarBxdf::eval(Vec3 wo, Vec3 wi) const {
         tanBeta = cosO > 0 ? sinO / cosO : 0;
     }
     return m_r * (kInvPi * (m_a + m_b * maxCos * sinAlpha * tanBeta));
+}
+
+void OrenNayarBxdf::packLane(LobeLanes& lanes, int lane) const {
+    storeLane(lanes.r, m_r, lane);
+    lanes.a[lane] = m_a;
+    lanes.b[lane] = m_b;
 }
 
 float OrenNayarBxdf::pdf(Vec3 wo, Vec3 wi) const {

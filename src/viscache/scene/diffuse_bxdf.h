@@ -16,6 +16,11 @@ public:
     float pdf(Vec3 wo, Vec3 wi) const override;
     std::optional<BsdfSample> sample(Vec3 wo, float uc, Vec2 u) const override;
     bool isDelta() const override { return false; }
+    uint32_t laneKind() const override { return uint32_t(LaneLobe::kLambert); }
+    void packLane(LobeLanes& lanes, int lane) const override;
+    LaneDirection laneDirection(float, float*, float*) const override {
+        return LaneDirection::kCosine;
+    }
 
 private:
     Color m_r;
@@ -29,6 +34,11 @@ public:
     float pdf(Vec3 wo, Vec3 wi) const override;
     std::optional<BsdfSample> sample(Vec3 wo, float uc, Vec2 u) const override;
     bool isDelta() const override { return false; }
+    uint32_t laneKind() const override { return uint32_t(LaneLobe::kOrenNayar); }
+    void packLane(LobeLanes& lanes, int lane) const override;
+    LaneDirection laneDirection(float, float*, float*) const override {
+        return LaneDirection::kCosine;
+    }
 
 private:
     Color m_r;

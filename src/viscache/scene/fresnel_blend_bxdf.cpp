@@ -24,6 +24,13 @@ Color FresnelBlendBxdf::eval(Vec3 wo, Vec3 wi) const {
     });
 }
 
+void FresnelBlendBxdf::packLane(LobeLanes& lanes, int lane) const {
+    storeLane(lanes.r, m_rd, lane);
+    storeLane(lanes.s, m_rs, lane);
+    lanes.alphaX[lane] = m_distribution.alphaX();
+    lanes.alphaY[lane] = m_distribution.alphaY();
+}
+
 float FresnelBlendBxdf::pdf(Vec3 wo, Vec3 wi) const {
     if (!sameHemisphere(wo, wi)) return 0;
     return withUpperWo(wo, wi, [&](Vec3 o, Vec3 i) {

@@ -21,6 +21,14 @@ public:
     float pdf(Vec3 wo, Vec3 wi) const override;
     std::optional<BsdfSample> sample(Vec3 wo, float uc, Vec2 u) const override;
     bool isDelta() const override { return false; }
+    uint32_t laneKind() const override { return uint32_t(LaneLobe::kFresnelBlend); }
+    void packLane(LobeLanes& lanes, int lane) const override;
+    LaneDirection laneDirection(float uc, float* alphaX, float* alphaY) const override {
+        if (uc < 0.5f) return LaneDirection::kCosine;
+        *alphaX = m_distribution.alphaX();
+        *alphaY = m_distribution.alphaY();
+        return LaneDirection::kVisible;
+    }
 
 private:
     Color m_rd, m_rs;

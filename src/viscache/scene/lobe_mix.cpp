@@ -33,7 +33,13 @@ float LobeMix::pdf(Vec3 wo, Vec3 wi) const {
 }
 
 std::optional<BsdfSample> LobeMix::sample(Vec3 wo, float uLobe, Vec2 u) const {
-    if (m_count == 0 || (m_opaque && wo.z <= 0)) return std::nullopt;
+    bool needsValue = false;
+    std::optional<BsdfSample> s = sampleDirection(wo, uLobe, u, &needsValue);
+    if (!s || !needsValue) return s;
+    return finishSample(*s, eval(wo, s->wi), pdf(wo, s->wi));
+}
+
+int LobeMix::chooseLobe(float uLobe, float* uc) const {
     // Choose lobe i by inverting the discrete CDF; the position of uLobe inside the chosen
     // interval is uniform again and drives the lobe's own discrete choice (glass R/T).
     float target = uLobe * m_totalWeight;
@@ -46,8 +52,35 @@ std::optional<BsdfSample> LobeMix::sample(Vec3 wo, float uLobe, Vec2 u) const {
         }
         start += m_weights[i];
     }
-    float uc = std::min((target - start) / m_weights[chosen], kOneMinusEpsilon);
-    uc = std::max(uc, 0.0f);
+    *uc = std::max(std::min((target - start) / m_weights[chosen], kOneMinusEpsilon), 0.0f);
+    return chosen;
+}
+
+uint32_t LobeMix::laneSignature() const {
+    if (!m_opaque || m_count == 0) return 0;
+    uint32_t signature = 1u << 31 | uint32_t(m_count);
+    for (int i = 0; i < m_count; ++i) {
+        const uint32_t kind = m_lobes[i]->laneKind();
+        if (kind == uint32_t(LaneLobe::kNone)) return 0;
+        signature |= kind << (3 + 5 * i);
+    }
+    return signature;
+}
+
+void LobeMix::packLane(MixLanes& lanes, int lane) const {
+    lanes.totalWeight[lane] = m_totalWeight;
+    for (int i = 0; i < m_count; ++i) {
+        lanes.weight[i][lane] = m_weights[i];
+        m_lobes[i]->packLane(lanes.lobes[i], lane);
+    }
+}
+
+std::optional<BsdfSample> LobeMix::sampleDirection(Vec3 wo, float uLobe, Vec2 u,
+                                                   bool* needsValue) const {
+    *needsValue = false;
+    if (m_count == 0 || (m_opaque && wo.z <= 0)) return std::nullopt;
+    float uc = 0.0f;
+    const int chosen = chooseLobe(uLobe, &uc);
     std::optional<BsdfSample> s = m_lobes[chosen]->sample(wo, uc, u);
     if (!s || rejects(wo, s->wi)) return std::nullopt;
     if (s->specular) {
@@ -55,10 +88,7 @@ std::optional<BsdfSample> LobeMix::sample(Vec3 wo, float uLobe, Vec2 u) const {
         if (!(s->pdf > 0) || !s->f.isFinite()) return std::nullopt;
         return s;
     }
-    s->f = eval(wo, s->wi);
-    s->pdf = pdf(wo, s->wi);
-    if (!(s->pdf > 0) || !std::isfinite(s->pdf) || !s->f.isFinite() || s->f.isBlack())
-        return std::nullopt;
+    *needsValue = true;
     return s;
 }
 

@@ -3,6 +3,7 @@
 // pdf and sample consistent: eval sums every non-delta lobe, pdf is the selection-weighted
 // mixture of their densities, and a non-delta sample returns exactly that eval and pdf.
 
+#include <cmath>
 #include <cstddef>
 #include <new>
 #include <optional>
@@ -17,6 +18,7 @@ namespace viscache {
 class LobeMix {
 public:
     static constexpr int kMaxLobes = 5;
+    static_assert(kMaxLobes == kMixLanesLobes);
 
     /// `opaque`: wo and wi must both be above the surface (wo.z, wi.z > 0), else zero.
     explicit LobeMix(bool opaque) : m_opaque(opaque) {}
@@ -46,6 +48,30 @@ public:
     /// Picks a lobe with `uLobe` (re-used, rescaled, for the lobe's own discrete choice) and
     /// samples it; delta samples get their pdf multiplied by the selection probability.
     std::optional<BsdfSample> sample(Vec3 wo, float uLobe, Vec2 u) const;
+    /// The first half of `sample`: the lobe picked and its direction drawn. Where
+    /// `*needsValue` comes back true, the sample is finished by finishSample with eval and
+    /// pdf at its direction (a caller may evaluate many such in lanes); otherwise it is whole.
+    std::optional<BsdfSample> sampleDirection(Vec3 wo, float uLobe, Vec2 u, bool* needsValue) const;
+    /// The second half: `s` with the mix's value f and density pdf at s.wi, or none.
+    static std::optional<BsdfSample> finishSample(BsdfSample s, Color f, float pdf) {
+        s.f = f;
+        s.pdf = pdf;
+        if (!(s.pdf > 0) || !std::isfinite(s.pdf) || !s.f.isFinite() || s.f.isBlack())
+            return std::nullopt;
+        return s;
+    }
+
+    /// The lobe that `sample` picks for uLobe, and into *uc the number its own discrete
+    /// choice gets.
+    int chooseLobe(float uLobe, float* uc) const;
+    const Bxdf& lobe(int i) const { return *m_lobes[i]; }
+
+    /// This mix's lobe kinds for evaluation in lanes (mix_lanes.h); 0 where the mix is not
+    /// opaque or one of its lobes has no kernel there.
+    uint32_t laneSignature() const;
+    /// Writes the weights and lobe parameters into lane `lane` of `lanes`, whose signature
+    /// is this mix's.
+    void packLane(MixLanes& lanes, int lane) const;
 
 private:
     static constexpr size_t kSlotBytes = 96;

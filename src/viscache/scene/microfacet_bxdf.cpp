@@ -15,6 +15,15 @@ Color MicrofacetReflectionBxdf::eval(Vec3 wo, Vec3 wi) const {
     });
 }
 
+void MicrofacetReflectionBxdf::packLane(LobeLanes& lanes, int lane) const {
+    storeLane(lanes.r, m_r, lane);
+    lanes.alphaX[lane] = m_distribution.alphaX();
+    lanes.alphaY[lane] = m_distribution.alphaY();
+    lanes.eta[lane] = m_fresnel.eta;
+    storeLane(lanes.s, m_fresnel.etaC, lane);
+    storeLane(lanes.k, m_fresnel.k, lane);
+}
+
 float MicrofacetReflectionBxdf::pdf(Vec3 wo, Vec3 wi) const {
     if (!sameHemisphere(wo, wi)) return 0;
     return withUpperWo(wo, wi, [&](Vec3 o, Vec3 i) {

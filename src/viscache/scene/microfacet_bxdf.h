@@ -21,6 +21,15 @@ public:
     float pdf(Vec3 wo, Vec3 wi) const override;
     std::optional<BsdfSample> sample(Vec3 wo, float uc, Vec2 u) const override;
     bool isDelta() const override { return false; }
+    uint32_t laneKind() const override {
+        return uint32_t(LaneLobe::kMicrofacet) | uint32_t(m_fresnel.kind) << 3;
+    }
+    void packLane(LobeLanes& lanes, int lane) const override;
+    LaneDirection laneDirection(float, float* alphaX, float* alphaY) const override {
+        *alphaX = m_distribution.alphaX();
+        *alphaY = m_distribution.alphaY();
+        return LaneDirection::kVisible;
+    }
 
 private:
     Color m_r;
