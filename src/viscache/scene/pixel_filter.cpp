@@ -79,6 +79,10 @@ void checkFilter(const PixelFilterDesc& desc) {
 
 PixelFilter::PixelFilter(const PixelFilterDesc& desc) : m_desc(desc) {
     checkFilter(desc);
+    for (int axis = 0; axis < 2; ++axis) {
+        const float r = (axis == 0 ? desc.radius.x : desc.radius.y);
+        m_gaussianEdge[axis] = std::exp(-m_desc.alpha * r * r);
+    }
     if (desc.type == FilterType::kBox || desc.type == FilterType::kTriangle) return;
     // The others are sampled from a table of |f| over cells of the axis.
     for (int axis = 0; axis < 2; ++axis) {
@@ -114,8 +118,7 @@ float PixelFilter::evaluate1D(float x, int axis) const {
         case FilterType::kTriangle:
             return r - std::abs(x);
         case FilterType::kGaussian:
-            return std::max(0.0f,
-                            std::exp(-m_desc.alpha * x * x) - std::exp(-m_desc.alpha * r * r));
+            return std::max(0.0f, std::exp(-m_desc.alpha * x * x) - m_gaussianEdge[axis]);
         case FilterType::kMitchell:
             return mitchell1D(x / r, m_desc.b, m_desc.c);
         case FilterType::kSinc:

@@ -45,6 +45,9 @@ public:
 
     /// f(p) for an offset p from the pixel's centre (0 outside the radius).
     float evaluate(Vec2 p) const { return evaluate1D(p.x, 0) * evaluate1D(p.y, 1); }
+    /// f along one axis (0: x, 1: y) at offset x from the centre: evaluate is the product of
+    /// the two, which the film's splatting works out once per sample and column or row.
+    float evaluate1D(float x, int axis) const;
 
     /// A sample offset from the pixel's centre and its weight, from u in [0,1)^2.
     struct Sample {
@@ -63,7 +66,6 @@ public:
     static constexpr int kMostCells = 4096;
 
 private:
-    float evaluate1D(float x, int axis) const;
     /// One axis's offset (weight sign into *sign) from u.
     float sampleAxis(float u, int axis, float* sign) const;
 
@@ -74,6 +76,9 @@ private:
     };
     PixelFilterDesc m_desc;
     Table m_tables[2];
+    // The Gaussian's value at each axis's radius, which it subtracts: the film evaluates the
+    // filter a few dozen times per pixel and pass, and this exponential is half of its cost.
+    float m_gaussianEdge[2] = {0.0f, 0.0f};
 };
 
 }  // namespace viscache
