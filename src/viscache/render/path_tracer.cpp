@@ -400,6 +400,8 @@ private:
     void findVertices(bool* found);
     /// Path k's vertex: the emission it sees, whether it ends, its shading, its light sample.
     void meetVertex(size_t k, bool found);
+    /// What path s sees of the lights at its vertex `hit` (an escape where not found).
+    void addEmission(PathState& s, const SurfaceHit& hit, bool found) const;
     /// Vertex k's light sample finished and its next direction drawn.
     void drawContinuation(size_t k);
     /// Vertex k's BSDF sample with its direction drawn: its value asked for, or the path ends.
@@ -432,13 +434,7 @@ void PathTracer::Round::findVertices(bool* found) {
                                      m_scratch.hits.data(), found);
 }
 
-void PathTracer::Round::meetVertex(size_t k, bool found) {
-    const Scene& scene = m_tracer.m_scene;
-    const PathTracerSettings& settings = m_tracer.m_settings;
-    VertexWork& work = m_scratch.work[k];
-    work.next = VertexWork::Next::kEnds;
-    PathState& s = m_scratch.paths[m_scratch.active[k]];
-    const SurfaceHit& hit = m_scratch.hits[k];
+void PathTracer::Round::addEmission(PathState& s, const SurfaceHit& hit, bool found) const {
     if (!found) {
         for (const Light* light : m_tracer.m_infiniteLights) {
             Color Le = light->Le(s.dir);
@@ -449,18 +445,27 @@ void PathTracer::Round::meetVertex(size_t k, bool found) {
         }
         return;
     }
-    Vec3 wo = -s.dir;
-    if (hit.lightId != kInvalidId) {
-        const Light* light = scene.lights[hit.lightId].get();
-        // Cached vertices do not know their triangle: the light's common orientation.
-        Color Le = hit.primId != kInvalidId ? light->emittedAt(hit.primId, hit.ng, wo)
-                                            : light->emitted(hit.ng, wo);
-        if (!Le.isBlack()) {
-            float lightPdf = s.specularBounce ? 0.0f : light->pdfLi(s.prevP, s.dir, hit.p, hit.ng);
-            s.L += s.beta * Le * emissionWeight(s, light, lightPdf);
-        }
-    }
-    if (s.depth >= settings.maxDepth) return;
+    if (hit.lightId == kInvalidId) return;
+    const Light* light = m_tracer.m_scene.lights[hit.lightId].get();
+    // Cached vertices do not know their triangle: the light's common orientation.
+    const Vec3 wo = -s.dir;
+    Color Le = hit.primId != kInvalidId ? light->emittedAt(hit.primId, hit.ng, wo)
+                                        : light->emitted(hit.ng, wo);
+    if (Le.isBlack()) return;
+    float lightPdf = s.specularBounce ? 0.0f : light->pdfLi(s.prevP, s.dir, hit.p, hit.ng);
+    s.L += s.beta * Le * emissionWeight(s, light, lightPdf);
+}
+
+void PathTracer::Round::meetVertex(size_t k, bool found) {
+    const Scene& scene = m_tracer.m_scene;
+    const PathTracerSettings& settings = m_tracer.m_settings;
+    VertexWork& work = m_scratch.work[k];
+    work.next = VertexWork::Next::kEnds;
+    PathState& s = m_scratch.paths[m_scratch.active[k]];
+    const SurfaceHit& hit = m_scratch.hits[k];
+    addEmission(s, hit, found);
+    if (!found || s.depth >= settings.maxDepth) return;
+    const Vec3 wo = -s.dir;
 
     const Material* material = scene.material(hit.materialId);
     if (!material) {
