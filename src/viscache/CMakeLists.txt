@@ -148,7 +148,11 @@ set_source_files_properties(cache/path_extension.cpp cache/point_check_lanes.cpp
 set_source_files_properties(cache/texel_encoding_lanes.cpp
     PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 # A path tracer's round evaluates its shading points' BSDFs in lanes (mix_lanes.cpp) and must
-# get the bits of the lobes' scalar eval and pdf: no fused multiply-adds in either.
+# get the bits of the lobes' scalar eval and pdf: no fused multiply-adds in either. The
+# files that also compile the lobes' inline math (fresnel.h, microfacet.h) are included,
+# since the linker keeps any one of its copies.
 set_source_files_properties(scene/mix_lanes.cpp scene/lobe_mix.cpp scene/diffuse_bxdf.cpp
     scene/fresnel_blend_bxdf.cpp scene/microfacet_bxdf.cpp scene/microfacet.cpp
+    scene/specular_bxdf.cpp scene/dielectric_bxdf.cpp scene/materials.cpp
+    scene/lobe_material.cpp scene/mix_material.cpp
     PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

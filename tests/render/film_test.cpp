@@ -3,7 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <functional>
+#include <tuple>
+#include <vector>
 
 #include "viscache/util/rng.h"
 
@@ -98,6 +101,47 @@ TEST(Film, ASplattedSampleReachesOnlyPixelsWithinTheFilter) {
     EXPECT_EQ(film.samplesPerPixel(), 16u);
 }
 
+// One pass splatted against the definition, each pixel's filter-weighted mean of the samples
+// it reaches, summed here from PixelFilter::evaluate: for the scenes' tent, whose weights
+// the film works out once per sample and row or column, and for a Gaussian so wide (and a
+// film so wide) that the film evaluates it per pixel and sample instead.
+TEST(Film, ASplattedPassIsEachPixelsFilterWeightedMean) {
+    PixelFilterDesc wide = defaultFilter(FilterType::kGaussian);
+    wide.radius = Vec2(100.0f, 3.0f);  // a band's tables: 22 rows x 1000 x 208 > 2^22 floats
+    for (const auto& [filter, width, height] :
+         {std::tuple{tent(), 37, 29}, std::tuple{PixelFilter(wide), 1000, 12}}) {
+        Film film(width, height, filter, FilterSampling::kSplat);
+        std::vector<Film::SamplePoint> points;
+        std::vector<Color> values;
+        for (int y = 0; y < height; ++y)
+            for (int x = 0; x < width; ++x) {
+                Rng rng(hashSeed(5, uint64_t(y) * width + x, 0));
+                points.push_back(film.samplePoint(x, y, rng.next2D()));
+                values.push_back(Color(rng.nextFloat(), 1.0f, 0.5f));
+                film.addSample(x, y, points.back(), values.back());
+            }
+        film.finishPass();
+        const int reachX = int(std::ceil(filter.desc().radius.x - 0.5f));
+        const int reachY = int(std::ceil(filter.desc().radius.y - 0.5f));
+        for (int y = 0; y < height; ++y)
+            for (int x = 0; x < width; ++x) {
+                double sum = 0, weight = 0;
+                for (int qy = std::max(0, y - reachY); qy <= std::min(height - 1, y + reachY); ++qy)
+                    for (int qx = std::max(0, x - reachX); qx <= std::min(width - 1, x + reachX);
+                         ++qx) {
+                        const size_t q = size_t(qy) * width + qx;
+                        const double w = filter.evaluate(points[q].raster -
+                                                         Vec2(float(x) + 0.5f, float(y) + 0.5f));
+                        sum += w * values[q].r;
+                        weight += w;
+                    }
+                ASSERT_GT(weight, 0.0);
+                ASSERT_NEAR(film.pixel(x, y).r, sum / weight, 1e-5 * sum / weight)
+                    << width << "x" << height << " at " << x << "," << y;
+            }
+    }
+}
+
 }  // namespace
 }  // namespace viscache
 
@@ -121,8 +165,8 @@ void passesInto(Film& film, int first, int stride, int end) {
 
 TEST(Film, FilmsOfInterleavedPassesAddUpToOneFilmBitForBit) {
     const PixelFilter filter(defaultFilter(FilterType::kGaussian));
-    Film all(9, 7, filter), even(9, 7, filter), odd(9, 7, filter), thirds[3] = {
-        Film(9, 7, filter), Film(9, 7, filter), Film(9, 7, filter)};
+    Film all(9, 7, filter), even(9, 7, filter), odd(9, 7, filter),
+        thirds[3] = {Film(9, 7, filter), Film(9, 7, filter), Film(9, 7, filter)};
     passesInto(all, 0, 1, 11);
     passesInto(even, 0, 2, 11);
     passesInto(odd, 1, 2, 11);
@@ -137,7 +181,8 @@ TEST(Film, FilmsOfInterleavedPassesAddUpToOneFilmBitForBit) {
         EXPECT_TRUE(odd.colourSums()[i] == all.colourSums()[i]) << i;
         EXPECT_TRUE(thirds[2].colourSums()[i] == all.colourSums()[i]) << i;
     }
-    for (size_t i = 0; i < all.pixelCount(); ++i) EXPECT_TRUE(odd.weightSums()[i] == all.weightSums()[i]);
+    for (size_t i = 0; i < all.pixelCount(); ++i)
+        EXPECT_TRUE(odd.weightSums()[i] == all.weightSums()[i]);
     for (int y = 0; y < 7; ++y)
         for (int x = 0; x < 9; ++x)
             for (int c = 0; c < 3; ++c) {

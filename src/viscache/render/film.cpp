@@ -60,61 +60,78 @@ Film::Film(int width, int height, const PixelFilter& filter, FilterSampling samp
     if (m_reachX > 0 || m_reachY > 0) m_pending.resize(size_t(width) * height, kNoSample);
 }
 
+// The filter is separable: a sample's weight for pixel (x, y) is its weight for column x
+// times its weight for row y. Each band of rows works those out once per sample it reaches
+// (its own rows and reachY either side), not once per pixel and sample. 16 rows keep the
+// halo's share small for the usual radii (1-2 pixels) and a band's tables in the cache; a
+// filter so wide that they would pass kMostTableFloats per thread is evaluated per pixel
+// and sample instead, the same products.
+namespace {
+constexpr int kBandRows = 16;
+constexpr size_t kMostTableFloats = size_t(1) << 22;
+}  // namespace
+
 void Film::finishPass() {
     if (m_pending.empty()) return;
-    // The filter is separable: a sample's weight for pixel (x, y) is its weight for column x
-    // times its weight for row y. Each band of rows works those out once per sample it
-    // reaches (its own rows and reachY either side), not once per pixel and sample.
-    constexpr int kBandRows = 16;
-    const int spanX = 2 * m_reachX + 1, spanY = 2 * m_reachY + 1;
+    const bool tabulate = size_t(kBandRows + 2 * m_reachY) * size_t(m_width) *
+                              size_t(2 * m_reachX + 2 * m_reachY + 2) <=
+                          kMostTableFloats;
     tbb::parallel_for(0, (m_height + kBandRows - 1) / kBandRows, [&](int band) {
-        const int yBegin = band * kBandRows, yEnd = std::min(m_height, yBegin + kBandRows);
-        const int qBegin = std::max(0, yBegin - m_reachY);
-        const int qEnd = std::min(m_height, yEnd + m_reachY);
-        static thread_local std::vector<float> columnWeights, rowWeights;
-        columnWeights.resize(size_t(qEnd - qBegin) * m_width * spanX);
-        rowWeights.resize(size_t(qEnd - qBegin) * m_width * spanY);
-        for (int qy = qBegin; qy < qEnd; ++qy)
-            for (int qx = 0; qx < m_width; ++qx) {
-                const Vec2 raster = m_pending[size_t(qy) * m_width + qx].raster;
-                const size_t q = size_t(qy - qBegin) * m_width + qx;
-                for (int j = 0; j < spanX; ++j) {
-                    const float centre = float(qx - m_reachX + j) + 0.5f;
-                    columnWeights[q * spanX + j] = m_filter.evaluate1D(raster.x - centre, 0);
-                }
-                for (int j = 0; j < spanY; ++j) {
-                    const float centre = float(qy - m_reachY + j) + 0.5f;
-                    rowWeights[q * spanY + j] = m_filter.evaluate1D(raster.y - centre, 1);
-                }
-            }
-        for (int y = yBegin; y < yEnd; ++y) {
-            const int y0 = std::max(0, y - m_reachY), y1 = std::min(m_height - 1, y + m_reachY);
-            for (int x = 0; x < m_width; ++x) {
-                const int x0 = std::max(0, x - m_reachX), x1 = std::min(m_width - 1, x + m_reachX);
-                double sum[3] = {0, 0, 0}, weight = 0;
-                for (int qy = y0; qy <= y1; ++qy)
-                    for (int qx = x0; qx <= x1; ++qx) {
-                        const size_t q = size_t(qy - qBegin) * m_width + qx;
-                        // Sample q's weight for pixel (x, y), column x - qx + reachX of its
-                        // span and row y - qy + reachY: PixelFilter::evaluate's product.
-                        const double w = columnWeights[q * spanX + size_t(x - qx + m_reachX)] *
-                                         rowWeights[q * spanY + size_t(y - qy + m_reachY)];
-                        if (w == 0.0) continue;
-                        const PendingSample& s = m_pending[size_t(qy) * m_width + qx];
-                        sum[0] += w * s.value.r;
-                        sum[1] += w * s.value.g;
-                        sum[2] += w * s.value.b;
-                        weight += w;
-                    }
-                const size_t i = size_t(y) * m_width + x;
-                for (int c = 0; c < 3; ++c) m_sum[i][c] += toFixed(sum[c]);
-                m_weight[i] += toFixed(weight);
-            }
-        }
+        splatBand(band * kBandRows, std::min(m_height, (band + 1) * kBandRows), tabulate);
     });
     // A pixel left without a sample next pass (its sample was NaN and discarded, say) must
     // not splat this one again.
     std::fill(m_pending.begin(), m_pending.end(), kNoSample);
+}
+
+void Film::splatBand(int yBegin, int yEnd, bool tabulate) {
+    const int spanX = 2 * m_reachX + 1, spanY = 2 * m_reachY + 1;
+    const int qBegin = std::max(0, yBegin - m_reachY);
+    const int qEnd = std::min(m_height, yEnd + m_reachY);
+    static thread_local std::vector<float> columnWeights, rowWeights;
+    columnWeights.resize(tabulate ? size_t(qEnd - qBegin) * m_width * spanX : 0);
+    rowWeights.resize(tabulate ? size_t(qEnd - qBegin) * m_width * spanY : 0);
+    for (int qy = qBegin; tabulate && qy < qEnd; ++qy)
+        for (int qx = 0; qx < m_width; ++qx) {
+            const Vec2 raster = m_pending[size_t(qy) * m_width + qx].raster;
+            const size_t q = size_t(qy - qBegin) * m_width + qx;
+            for (int j = 0; j < spanX; ++j) {
+                const float centre = float(qx - m_reachX + j) + 0.5f;
+                columnWeights[q * spanX + j] = m_filter.evaluate1D(raster.x - centre, 0);
+            }
+            for (int j = 0; j < spanY; ++j) {
+                const float centre = float(qy - m_reachY + j) + 0.5f;
+                rowWeights[q * spanY + j] = m_filter.evaluate1D(raster.y - centre, 1);
+            }
+        }
+    // Sample q (at qx, qy) for pixel (x, y): column x - qx + reachX of its span, row
+    // y - qy + reachY; PixelFilter::evaluate's product.
+    auto weightOf = [&](const PendingSample& s, int qx, int qy, int x, int y) -> float {
+        if (!tabulate) return m_filter.evaluate(s.raster - Vec2(float(x) + 0.5f, float(y) + 0.5f));
+        const size_t q = size_t(qy - qBegin) * m_width + qx;
+        return columnWeights[q * spanX + size_t(x - qx + m_reachX)] *
+               rowWeights[q * spanY + size_t(y - qy + m_reachY)];
+    };
+    for (int y = yBegin; y < yEnd; ++y) {
+        const int y0 = std::max(0, y - m_reachY), y1 = std::min(m_height - 1, y + m_reachY);
+        for (int x = 0; x < m_width; ++x) {
+            const int x0 = std::max(0, x - m_reachX), x1 = std::min(m_width - 1, x + m_reachX);
+            double sum[3] = {0, 0, 0}, weight = 0;
+            for (int qy = y0; qy <= y1; ++qy)
+                for (int qx = x0; qx <= x1; ++qx) {
+                    const PendingSample& s = m_pending[size_t(qy) * m_width + qx];
+                    const double w = weightOf(s, qx, qy, x, y);
+                    if (w == 0.0) continue;
+                    sum[0] += w * s.value.r;
+                    sum[1] += w * s.value.g;
+                    sum[2] += w * s.value.b;
+                    weight += w;
+                }
+            const size_t i = size_t(y) * m_width + x;
+            for (int c = 0; c < 3; ++c) m_sum[i][c] += toFixed(sum[c]);
+            m_weight[i] += toFixed(weight);
+        }
+    }
 }
 
 Color Film::pixel(int x, int y) const {

@@ -133,6 +133,10 @@ public:
     };
 
 private:
+    /// Rows [yBegin, yEnd) gather the pass's samples that their pixels' filters reach
+    /// (finishPass); `tabulate`: from each sample's column and row weights, worked out once.
+    void splatBand(int yBegin, int yEnd, bool tabulate);
+
     int m_width, m_height;
     PixelFilter m_filter;
     FilterSampling m_sampling;

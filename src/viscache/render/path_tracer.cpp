@@ -99,7 +99,7 @@ struct VertexWork {
     enum class Next : uint8_t {
         kEnds,             // the path ends here
         kGoesOn,           // the path goes on from here (kept for the next round)
-        kShaded,           // a vertex with a BSDF: its light sample and next direction are drawn
+        kShaded,           // a vertex with a BSDF, its light drawn: its continuation is next
         kAwaitsDirection,  // its BSDF sample waits for its direction (SampledDirections)
         kAwaitsValue,      // and then for the mix's value there (ShadingValues)
     };
@@ -568,6 +568,8 @@ void PathTracer::Round::run(bool collecting, SplitTimer& timer) {
     std::vector<uint32_t>& active = m_scratch.active;
     std::vector<PathState>& paths = m_scratch.paths;
     m_scratch.reserveRound(active.size());
+    m_scratch.values.clear();
+    m_scratch.directions.clear();
     bool* found = m_scratch.found.atLeast(active.size());
     const size_t roundPaths = active.size();
     size_t tailsInRound = 0;

@@ -29,15 +29,19 @@ public:
           m_built(material.lobes(uv, m_wo, &m_mix)),
           m_signature(m_built ? m_mix.laneSignature() : 0) {}
 
+    /// The shading frame (its normal on the side the path arrived from, opaque materials).
     const Frame& frame() const { return m_side.frame; }
     Vec3 ng() const { return m_side.ng; }  ///< on the side the path arrived from (opaque)
     bool transmissive() const { return m_material.isTransmissive(); }
+    /// The BSDF towards wiLocal (the local frame), the cosine not included.
     Color eval(Vec3 wiLocal) const {
         return m_built ? m_mix.eval(m_wo, wiLocal) : m_material.eval(m_uv, m_wo, wiLocal);
     }
+    /// The solid-angle density with which sample() draws wiLocal.
     float pdf(Vec3 wiLocal) const {
         return m_built ? m_mix.pdf(m_wo, wiLocal) : m_material.pdf(m_uv, m_wo, wiLocal);
     }
+    /// A direction drawn from the BSDF (Material::sample's conventions).
     std::optional<BsdfSample> sample(float uLobe, Vec2 u) const {
         return m_built ? m_mix.sample(m_wo, uLobe, u) : m_material.sample(m_uv, m_wo, uLobe, u);
     }
@@ -56,7 +60,7 @@ public:
         float uc = 0.0f;
         return m_mix.lobe(m_mix.chooseLobe(uLobe, &uc)).laneDirection(uc, alphaX, alphaY);
     }
-    Vec3 woLocal() const { return m_wo; }
+    Vec3 woLocal() const { return m_wo; }  ///< the direction to the viewer, local frame
 
     /// LobeMix::laneSignature of the vertex's mix; 0 where the material evaluates itself.
     uint32_t laneSignature() const { return m_signature; }
@@ -85,6 +89,9 @@ public:
     void add(const VertexShading& shading, Vec3 wiLocal, Color* f, float* pdf);
     /// Answers everything asked for since the last run.
     void run();
+    /// Forgets what was asked for and not answered (a round that an exception cut short
+    /// left pointers into arrays that may since have moved).
+    void clear() { m_used = 0; }
 
 private:
     struct Request {
@@ -115,6 +122,11 @@ public:
              bool* drawn);
     /// Draws everything asked for since the last run.
     void run();
+    /// Forgets what was asked for and not drawn (as ShadingValues::clear).
+    void clear() {
+        m_cosine.clear();
+        m_visible.clear();
+    }
 
 private:
     struct Request {

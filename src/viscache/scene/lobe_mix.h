@@ -64,7 +64,7 @@ public:
     /// The lobe that `sample` picks for uLobe, and into *uc the number its own discrete
     /// choice gets.
     int chooseLobe(float uLobe, float* uc) const;
-    const Bxdf& lobe(int i) const { return *m_lobes[i]; }
+    const Bxdf& lobe(int i) const { return *m_lobes[i]; }  ///< 0 <= i < lobeCount()
 
     /// This mix's lobe kinds for evaluation in lanes (mix_lanes.h); 0 where the mix is not
     /// opaque or one of its lobes has no kernel there.

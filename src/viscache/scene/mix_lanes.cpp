@@ -1,7 +1,9 @@
 // Compiled once per Highway target (foreach_target.h re-includes this file), without fused
 // multiply-adds (CMakeLists.txt), as the scalar lobes are. Only opaque mixes have a
 // signature, so every lane that counts has wo.z > 0 and wi.z > 0: no lobe mirrors its
-// directions (withUpperWo), and the rest are masked to zero as LobeMix::rejects does.
+// directions (withUpperWo), and the rest are masked to zero as LobeMix::rejects does. (The
+// scalar lobes' own sameHemisphere test, wo.z * wi.z > 0, also fails where that product
+// underflows, both below about 1e-19; the lanes then give the lobe's value, not zero.)
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "viscache/scene/mix_lanes.cpp"
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
@@ -9,6 +11,7 @@
 // After highway.h, once per target: sine and cosine in lanes.
 #include <hwy/contrib/math/math-inl.h>
 
+#include "viscache/scene/fresnel.h"
 #include "viscache/scene/mix_lanes.h"
 
 HWY_BEFORE_NAMESPACE();
@@ -16,7 +19,8 @@ namespace viscache {
 namespace HWY_NAMESPACE {
 namespace {
 namespace hn = hwy::HWY_NAMESPACE;
-using D = hn::ScalableTag<float>;
+// At most a batch's width, whatever the target's vectors hold.
+using D = hn::CappedTag<float, kMixLanes>;
 using V = hn::Vec<D>;
 using M = hn::Mask<D>;
 
@@ -63,10 +67,10 @@ HWY_INLINE V GgxLambda(D d, V x, V y, V z, V ax, V ay) {
 
 /// TrowbridgeReitz::visibleD(o, wm) / (4 cosOm) where cosOm > 0, else 0: the density of a
 /// reflection sampled from the visible normals.
-HWY_INLINE V VisibleReflectionPdf(D d, const Directions& w, V D_, V ax, V ay) {
+HWY_INLINE V VisibleReflectionPdf(D d, const Directions& w, V ndf, V ax, V ay) {
     const V one = hn::Set(d, 1.0f), zero = hn::Zero(d);
     const V g1 = hn::Div(one, hn::Add(one, GgxLambda(d, w.ox, w.oy, w.oz, ax, ay)));
-    const V visible = hn::Mul(hn::Mul(hn::Div(g1, w.oz), D_), hn::Max(zero, w.cosOm));
+    const V visible = hn::Mul(hn::Mul(hn::Div(g1, w.oz), ndf), hn::Max(zero, w.cosOm));
     const V value = hn::Div(visible, hn::Mul(hn::Set(d, 4.0f), w.cosOm));
     return hn::IfThenElseZero(hn::And(w.hasHalf, hn::Gt(w.cosOm, zero)), value);
 }
@@ -110,10 +114,10 @@ HWY_INLINE LobeValue FresnelBlend(D d, const LobeLanes& p, const Directions& w, 
     const V fade = hn::Mul(hn::Sub(one, SchlickWeight(d, hn::Mul(half, w.iz))),
                            hn::Sub(one, SchlickWeight(d, hn::Mul(half, w.oz))));
     const V diffuseScale = hn::Mul(hn::Set(d, 28.0f / (23.0f * kPi)), fade);
-    const V D_ = GgxD(d, w, ax, ay);
+    const V ndf = GgxD(d, w, ax, ay);
     const V sw = SchlickWeight(d, w.cosIm);
     const V den = hn::Mul(hn::Mul(hn::Set(d, 4.0f), hn::Abs(w.cosIm)), hn::Max(w.iz, w.oz));
-    const V specularScale = hn::Div(D_, den);
+    const V specularScale = hn::Div(ndf, den);
     LobeValue v;
     for (int c = 0; c < 3; ++c) {
         const V rd = Load(d, p.r[c], k), rs = Load(d, p.s[c], k);
@@ -122,7 +126,7 @@ HWY_INLINE LobeValue FresnelBlend(D d, const LobeLanes& p, const Directions& w, 
         v.f[c] =
             hn::IfThenElse(w.hasHalf, hn::Add(diffuse, hn::Mul(schlick, specularScale)), diffuse);
     }
-    const V specularPdf = VisibleReflectionPdf(d, w, D_, ax, ay);
+    const V specularPdf = VisibleReflectionPdf(d, w, ndf, ax, ay);
     v.pdf = hn::Mul(half, hn::Add(CosinePdf(d, w.iz), specularPdf));
     // Without a half vector the scalar pdf adds nothing to the cosine part: p + 0 is p.
     return v;
@@ -167,10 +171,10 @@ HWY_INLINE LobeValue Microfacet(D d, const LobeLanes& p, Fresnel::Kind fresnel, 
                                 size_t k) {
     const V one = hn::Set(d, 1.0f);
     const V ax = Load(d, p.alphaX, k), ay = Load(d, p.alphaY, k);
-    const V D_ = GgxD(d, w, ax, ay);
+    const V ndf = GgxD(d, w, ax, ay);
     const V g = hn::Div(one, hn::Add(hn::Add(one, GgxLambda(d, w.ox, w.oy, w.oz, ax, ay)),
                                      GgxLambda(d, w.ix, w.iy, w.iz, ax, ay)));
-    const V s = hn::Div(hn::Mul(D_, g), hn::Mul(hn::Mul(hn::Set(d, 4.0f), w.oz), w.iz));
+    const V s = hn::Div(hn::Mul(ndf, g), hn::Mul(hn::Mul(hn::Set(d, 4.0f), w.oz), w.iz));
     LobeValue v;
     V dielectric = one;
     if (fresnel == Fresnel::Kind::Dielectric)
@@ -181,7 +185,7 @@ HWY_INLINE LobeValue Microfacet(D d, const LobeLanes& p, Fresnel::Kind fresnel, 
             f = FrConductor(d, w.cosIm, Load(d, p.s[c], k), Load(d, p.k[c], k));
         v.f[c] = hn::IfThenElseZero(w.hasHalf, hn::Mul(hn::Mul(Load(d, p.r[c], k), f), s));
     }
-    v.pdf = VisibleReflectionPdf(d, w, D_, ax, ay);
+    v.pdf = VisibleReflectionPdf(d, w, ndf, ax, ay);
     return v;
 }
 

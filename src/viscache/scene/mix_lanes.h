@@ -8,7 +8,6 @@
 
 #include <cstdint>
 
-#include "viscache/scene/fresnel.h"
 #include "viscache/util/math.h"
 
 namespace viscache {
