@@ -3,10 +3,12 @@
 // which for one wo per batch is one decision for the whole batch.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "viscache/scene/bxdf_lanes.cpp"
+#include "viscache/scene/bxdf_lanes.h"
+
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 #include <hwy/highway.h>
 
-#include "viscache/scene/bxdf_lanes.h"
+#include "viscache/scene/lobe_lanes-inl.h"
 
 HWY_BEFORE_NAMESPACE();
 namespace viscache {
@@ -15,36 +17,17 @@ namespace hn = hwy::HWY_NAMESPACE;
 using D = hn::ScalableTag<float>;
 using V = hn::Vec<D>;
 
-/// (1 - c)^5 with 1 - c clamped to [0, 1] (schlickWeight).
-HWY_INLINE V SchlickWeight(D d, V c) {
-    const V m = hn::Min(hn::Max(hn::Sub(hn::Set(d, 1.0f), c), hn::Zero(d)), hn::Set(d, 1.0f));
-    const V m2 = hn::Mul(m, m);
-    return hn::Mul(hn::Mul(m2, m2), m);
-}
-
-/// TrowbridgeReitz::d for unit microfacet normals (0 for wm.z <= 0).
-HWY_INLINE V GgxD(D d, V x, V y, V z, float ax, float ay) {
-    const V sx = hn::Div(x, hn::Set(d, ax)), sy = hn::Div(y, hn::Set(d, ay));
-    const V e = hn::Add(hn::Add(hn::Mul(sx, sx), hn::Mul(sy, sy)), hn::Mul(z, z));
-    const V value = hn::Div(hn::Set(d, 1.0f), hn::Mul(hn::Mul(hn::Set(d, kPi * ax * ay), e), e));
-    return hn::IfThenElseZero(hn::Gt(z, hn::Zero(d)), value);
-}
-
-/// TrowbridgeReitz::lambda (infinite for z = 0).
-HWY_INLINE V GgxLambda(D d, V x, V y, V z, float ax, float ay) {
-    const V z2 = hn::Mul(z, z);
-    const V ax_ = hn::Mul(hn::Set(d, ax), x), ay_ = hn::Mul(hn::Set(d, ay), y);
-    const V a2Tan2 = hn::Div(hn::Add(hn::Mul(ax_, ax_), hn::Mul(ay_, ay_)), z2);
-    const V value = hn::Div(hn::Sub(hn::Sqrt(hn::Add(hn::Set(d, 1.0f), a2Tan2)), hn::Set(d, 1.0f)),
-                            hn::Set(d, 2.0f));
-    return hn::IfThenElse(hn::Eq(z2, hn::Zero(d)), hn::Set(d, kInfinity), value);
-}
-
 /// Adds c * s (per channel) to out[k .. k + lanes) where `keep`.
 HWY_INLINE void AddColor(D d, hn::Mask<D> keep, Color c, V s, ColorBatch out, size_t k) {
-    hn::StoreU(hn::Add(hn::LoadU(d, out.r + k), hn::IfThenElseZero(keep, hn::Mul(hn::Set(d, c.r), s))), d, out.r + k);
-    hn::StoreU(hn::Add(hn::LoadU(d, out.g + k), hn::IfThenElseZero(keep, hn::Mul(hn::Set(d, c.g), s))), d, out.g + k);
-    hn::StoreU(hn::Add(hn::LoadU(d, out.b + k), hn::IfThenElseZero(keep, hn::Mul(hn::Set(d, c.b), s))), d, out.b + k);
+    hn::StoreU(
+        hn::Add(hn::LoadU(d, out.r + k), hn::IfThenElseZero(keep, hn::Mul(hn::Set(d, c.r), s))), d,
+        out.r + k);
+    hn::StoreU(
+        hn::Add(hn::LoadU(d, out.g + k), hn::IfThenElseZero(keep, hn::Mul(hn::Set(d, c.g), s))), d,
+        out.g + k);
+    hn::StoreU(
+        hn::Add(hn::LoadU(d, out.b + k), hn::IfThenElseZero(keep, hn::Mul(hn::Set(d, c.b), s))), d,
+        out.b + k);
 }
 
 /// The batch's directions with wo mirrored to its upper side (withUpperWo): z flips with wo.
@@ -67,8 +50,8 @@ void Lambert(Color r, Vec3 wo, const DirectionBatch& wi, ColorBatch out) {
     const Color value = r * kInvPi;
     for (size_t k = 0; k < size_t(wi.count); k += hn::Lanes(d)) {
         const V z = hn::LoadU(d, wi.z + k);
-        AddColor(d, hn::Gt(hn::Mul(hn::Set(d, wo.z), z), hn::Zero(d)), value, hn::Set(d, 1.0f),
-                 out, k);
+        AddColor(d, hn::Gt(hn::Mul(hn::Set(d, wo.z), z), hn::Zero(d)), value, hn::Set(d, 1.0f), out,
+                 k);
     }
 }
 
@@ -95,48 +78,19 @@ void FresnelBlend(Color rd, Color rs, float ax, float ay, Vec3 wo, const Directi
         const V wx = hn::Mul(mx, invLen), wy = hn::Mul(my, invLen), wz = hn::Mul(mz, invLen);
         const V cosIm = hn::Add(hn::Add(hn::Mul(i.x, wx), hn::Mul(i.y, wy)), hn::Mul(i.z, wz));
         const V sw = SchlickWeight(d, cosIm);
-        const V den = hn::Mul(hn::Mul(hn::Set(d, 4.0f), hn::Abs(cosIm)), hn::Max(i.z, hn::Set(d, o.z)));
-        const V spec = hn::IfThenElseZero(hasHalf, hn::Div(GgxD(d, wx, wy, wz, ax, ay), den));
+        const V den =
+            hn::Mul(hn::Mul(hn::Set(d, 4.0f), hn::Abs(cosIm)), hn::Max(i.z, hn::Set(d, o.z)));
+        const V spec = hn::IfThenElseZero(
+            hasHalf, hn::Div(GgxD(d, wx, wy, wz, hn::Set(d, ax), hn::Set(d, ay)), den));
         // schlick = rs + (1 - rs) sw, per channel.
         for (int c = 0; c < 3; ++c) {
             float* dst = c == 0 ? out.r : c == 1 ? out.g : out.b;
             const V s = hn::Add(hn::Set(d, rs[c]), hn::Mul(hn::Set(d, 1.0f - rs[c]), sw));
             const V value = hn::Add(hn::Mul(hn::Set(d, diffuseScale[c]), fade), hn::Mul(s, spec));
-            hn::StoreU(hn::Add(hn::LoadU(d, dst + k), hn::IfThenElseZero(i.same, value)), d, dst + k);
+            hn::StoreU(hn::Add(hn::LoadU(d, dst + k), hn::IfThenElseZero(i.same, value)), d,
+                       dst + k);
         }
     }
-}
-
-/// frConductor for one channel (cosI >= 0, at most 1).
-HWY_INLINE V FrConductor(D d, V cosI, float eta, float k) {
-    const V one = hn::Set(d, 1.0f), zero = hn::Zero(d);
-    const V cos2 = hn::Mul(cosI, cosI), sin2 = hn::Sub(one, cos2);
-    const float eta2 = eta * eta, k2 = k * k;
-    const V t0 = hn::Sub(hn::Set(d, eta2 - k2), sin2);
-    const V a2PlusB2 = hn::Sqrt(hn::Max(zero, hn::Add(hn::Mul(t0, t0), hn::Set(d, 4 * eta2 * k2))));
-    const V t1 = hn::Add(a2PlusB2, cos2);
-    const V a = hn::Sqrt(hn::Max(zero, hn::Mul(hn::Set(d, 0.5f), hn::Add(a2PlusB2, t0))));
-    const V t2 = hn::Mul(hn::Mul(hn::Set(d, 2.0f), cosI), a);
-    const V rs = hn::Div(hn::Sub(t1, t2), hn::Add(t1, t2));
-    const V t3 = hn::Add(hn::Mul(cos2, a2PlusB2), hn::Mul(sin2, sin2));
-    const V t4 = hn::Mul(t2, sin2);
-    const V rp = hn::Div(hn::Mul(rs, hn::Sub(t3, t4)), hn::Add(t3, t4));
-    return hn::Min(hn::Max(hn::Mul(hn::Set(d, 0.5f), hn::Add(rp, rs)), zero), one);
-}
-
-/// frDielectric for cosI in [-1, 1].
-HWY_INLINE V FrDielectric(D d, V cosI, float eta) {
-    const V one = hn::Set(d, 1.0f), zero = hn::Zero(d);
-    cosI = hn::Min(hn::Max(cosI, hn::Neg(one)), one);
-    const auto inside = hn::Lt(cosI, zero);
-    const V e = hn::IfThenElse(inside, hn::Set(d, 1 / eta), hn::Set(d, eta));
-    const V c = hn::Abs(cosI);
-    const V sin2T = hn::Div(hn::Sub(one, hn::Mul(c, c)), hn::Mul(e, e));
-    const V cosT = hn::Sqrt(hn::Max(zero, hn::Sub(one, sin2T)));
-    const V rParallel = hn::Div(hn::Sub(hn::Mul(e, c), cosT), hn::Add(hn::Mul(e, c), cosT));
-    const V rPerp = hn::Div(hn::Sub(c, hn::Mul(e, cosT)), hn::Add(c, hn::Mul(e, cosT)));
-    const V r = hn::Div(hn::Add(hn::Mul(rParallel, rParallel), hn::Mul(rPerp, rPerp)), hn::Set(d, 2.0f));
-    return hn::IfThenElse(hn::Ge(sin2T, one), one, r);
 }
 
 void MicrofacetReflection(Color r, float ax, float ay, const Fresnel& fresnel, Vec3 wo,
@@ -144,7 +98,8 @@ void MicrofacetReflection(Color r, float ax, float ay, const Fresnel& fresnel, V
     const D d;
     const Vec3 o(wo.x, wo.y, std::abs(wo.z));
     const V one = hn::Set(d, 1.0f), zero = hn::Zero(d);
-    const V lambdaO = GgxLambda(d, hn::Set(d, o.x), hn::Set(d, o.y), hn::Set(d, o.z), ax, ay);
+    const V lambdaO = GgxLambda(d, hn::Set(d, o.x), hn::Set(d, o.y), hn::Set(d, o.z),
+                                hn::Set(d, ax), hn::Set(d, ay));
     for (size_t k = 0; k < size_t(wi.count); k += hn::Lanes(d)) {
         const Upper i = LoadUpper(d, wo, wi, k);
         const V mx = hn::Add(hn::Set(d, o.x), i.x), my = hn::Add(hn::Set(d, o.y), i.y),
@@ -154,16 +109,18 @@ void MicrofacetReflection(Color r, float ax, float ay, const Fresnel& fresnel, V
         const V invLen = hn::Div(one, hn::Sqrt(hn::IfThenElse(keep, len2, one)));
         const V wx = hn::Mul(mx, invLen), wy = hn::Mul(my, invLen), wz = hn::Mul(mz, invLen);
         const V cosIm = hn::Add(hn::Add(hn::Mul(i.x, wx), hn::Mul(i.y, wy)), hn::Mul(i.z, wz));
-        const V g = hn::Div(one, hn::Add(hn::Add(one, lambdaO), GgxLambda(d, i.x, i.y, i.z, ax, ay)));
-        const V s = hn::Div(hn::Mul(GgxD(d, wx, wy, wz, ax, ay), g),
+        const V g =
+            hn::Div(one, hn::Add(hn::Add(one, lambdaO),
+                                 GgxLambda(d, i.x, i.y, i.z, hn::Set(d, ax), hn::Set(d, ay))));
+        const V s = hn::Div(hn::Mul(GgxD(d, wx, wy, wz, hn::Set(d, ax), hn::Set(d, ay)), g),
                             hn::Mul(hn::Mul(hn::Set(d, 4.0f), hn::Set(d, o.z)), i.z));
         for (int c = 0; c < 3; ++c) {
             float* dst = c == 0 ? out.r : c == 1 ? out.g : out.b;
             V f = one;
             if (fresnel.kind == Fresnel::Kind::Conductor)
-                f = FrConductor(d, hn::Min(hn::Abs(cosIm), one), fresnel.etaC[c], fresnel.k[c]);
+                f = FrConductor(d, cosIm, hn::Set(d, fresnel.etaC[c]), hn::Set(d, fresnel.k[c]));
             else if (fresnel.kind == Fresnel::Kind::Dielectric)
-                f = FrDielectric(d, cosIm, fresnel.eta);
+                f = FrDielectric(d, cosIm, hn::Set(d, fresnel.eta));
             const V value = hn::Mul(hn::Mul(hn::Set(d, r[c]), f), s);
             hn::StoreU(hn::Add(hn::LoadU(d, dst + k), hn::IfThenElseZero(keep, value)), d, dst + k);
         }
@@ -187,8 +144,8 @@ void lambert(Color r, Vec3 wo, const DirectionBatch& wi, ColorBatch out) {
     HWY_DYNAMIC_DISPATCH(Lambert)(r, wo, wi, out);
 }
 
-void fresnelBlend(Color rd, Color rs, float alphaX, float alphaY, Vec3 wo,
-                  const DirectionBatch& wi, ColorBatch out) {
+void fresnelBlend(Color rd, Color rs, float alphaX, float alphaY, Vec3 wo, const DirectionBatch& wi,
+                  ColorBatch out) {
     HWY_DYNAMIC_DISPATCH(FresnelBlend)(rd, rs, alphaX, alphaY, wo, wi, out);
 }
 

@@ -12,6 +12,7 @@
 #include <hwy/contrib/math/math-inl.h>
 
 #include "viscache/scene/fresnel.h"
+#include "viscache/scene/lobe_lanes-inl.h"
 #include "viscache/scene/mix_lanes.h"
 
 HWY_BEFORE_NAMESPACE();
@@ -39,31 +40,6 @@ struct Directions {
 };
 
 HWY_INLINE V Load(D d, const float* p, size_t k) { return hn::LoadU(d, p + k); }
-
-/// (1 - c)^5 with 1 - c clamped to [0, 1] (schlickWeight).
-HWY_INLINE V SchlickWeight(D d, V c) {
-    const V m = hn::Min(hn::Max(hn::Sub(hn::Set(d, 1.0f), c), hn::Zero(d)), hn::Set(d, 1.0f));
-    const V m2 = hn::Mul(m, m);
-    return hn::Mul(hn::Mul(m2, m2), m);
-}
-
-/// TrowbridgeReitz::d for unit microfacet normals.
-HWY_INLINE V GgxD(D d, const Directions& w, V ax, V ay) {
-    const V sx = hn::Div(w.wx, ax), sy = hn::Div(w.wy, ay);
-    const V e = hn::Add(hn::Add(hn::Mul(sx, sx), hn::Mul(sy, sy)), hn::Mul(w.wz, w.wz));
-    const V den = hn::Mul(hn::Mul(hn::Mul(hn::Mul(hn::Set(d, kPi), ax), ay), e), e);
-    return hn::IfThenElseZero(hn::Gt(w.wz, hn::Zero(d)), hn::Div(hn::Set(d, 1.0f), den));
-}
-
-/// TrowbridgeReitz::lambda.
-HWY_INLINE V GgxLambda(D d, V x, V y, V z, V ax, V ay) {
-    const V z2 = hn::Mul(z, z);
-    const V sx = hn::Mul(ax, x), sy = hn::Mul(ay, y);
-    const V a2Tan2 = hn::Div(hn::Add(hn::Mul(sx, sx), hn::Mul(sy, sy)), z2);
-    const V value = hn::Div(hn::Sub(hn::Sqrt(hn::Add(hn::Set(d, 1.0f), a2Tan2)), hn::Set(d, 1.0f)),
-                            hn::Set(d, 2.0f));
-    return hn::IfThenElse(hn::Eq(z2, hn::Zero(d)), hn::Set(d, kInfinity), value);
-}
 
 /// TrowbridgeReitz::visibleD(o, wm) / (4 cosOm) where cosOm > 0, else 0: the density of a
 /// reflection sampled from the visible normals.
@@ -114,7 +90,7 @@ HWY_INLINE LobeValue FresnelBlend(D d, const LobeLanes& p, const Directions& w, 
     const V fade = hn::Mul(hn::Sub(one, SchlickWeight(d, hn::Mul(half, w.iz))),
                            hn::Sub(one, SchlickWeight(d, hn::Mul(half, w.oz))));
     const V diffuseScale = hn::Mul(hn::Set(d, 28.0f / (23.0f * kPi)), fade);
-    const V ndf = GgxD(d, w, ax, ay);
+    const V ndf = GgxD(d, w.wx, w.wy, w.wz, ax, ay);
     const V sw = SchlickWeight(d, w.cosIm);
     const V den = hn::Mul(hn::Mul(hn::Set(d, 4.0f), hn::Abs(w.cosIm)), hn::Max(w.iz, w.oz));
     const V specularScale = hn::Div(ndf, den);
@@ -132,46 +108,11 @@ HWY_INLINE LobeValue FresnelBlend(D d, const LobeLanes& p, const Directions& w, 
     return v;
 }
 
-/// frDielectric for cosI in [-1, 1] and an index per lane.
-HWY_INLINE V FrDielectric(D d, V cosI, V eta) {
-    const V one = hn::Set(d, 1.0f), zero = hn::Zero(d);
-    cosI = hn::Min(hn::Max(cosI, hn::Neg(one)), one);
-    const M inside = hn::Lt(cosI, zero);
-    const V e = hn::IfThenElse(inside, hn::Div(one, eta), eta);
-    const V c = hn::IfThenElse(inside, hn::Neg(cosI), cosI);
-    const V sin2T = hn::Div(hn::Sub(one, hn::Mul(c, c)), hn::Mul(e, e));
-    const V cosT = hn::Sqrt(hn::Max(zero, hn::Sub(one, sin2T)));
-    const V rParallel = hn::Div(hn::Sub(hn::Mul(e, c), cosT), hn::Add(hn::Mul(e, c), cosT));
-    const V rPerp = hn::Div(hn::Sub(c, hn::Mul(e, cosT)), hn::Add(c, hn::Mul(e, cosT)));
-    const V r =
-        hn::Div(hn::Add(hn::Mul(rParallel, rParallel), hn::Mul(rPerp, rPerp)), hn::Set(d, 2.0f));
-    return hn::IfThenElse(hn::Ge(sin2T, one), one, r);
-}
-
-/// frConductor's channel with index eta + i k per lane.
-HWY_INLINE V FrConductor(D d, V cosI, V eta, V k) {
-    const V one = hn::Set(d, 1.0f), zero = hn::Zero(d);
-    cosI = hn::Min(hn::Abs(cosI), one);
-    const V cos2 = hn::Mul(cosI, cosI), sin2 = hn::Sub(one, cos2);
-    const V eta2 = hn::Mul(eta, eta), k2 = hn::Mul(k, k);
-    const V t0 = hn::Sub(hn::Sub(eta2, k2), sin2);
-    const V a2PlusB2 = hn::Sqrt(
-        hn::Max(zero, hn::Add(hn::Mul(t0, t0), hn::Mul(hn::Mul(hn::Set(d, 4.0f), eta2), k2))));
-    const V t1 = hn::Add(a2PlusB2, cos2);
-    const V a = hn::Sqrt(hn::Max(zero, hn::Mul(hn::Set(d, 0.5f), hn::Add(a2PlusB2, t0))));
-    const V t2 = hn::Mul(hn::Mul(hn::Set(d, 2.0f), cosI), a);
-    const V rs = hn::Div(hn::Sub(t1, t2), hn::Add(t1, t2));
-    const V t3 = hn::Add(hn::Mul(cos2, a2PlusB2), hn::Mul(sin2, sin2));
-    const V t4 = hn::Mul(t2, sin2);
-    const V rp = hn::Div(hn::Mul(rs, hn::Sub(t3, t4)), hn::Add(t3, t4));
-    return hn::Min(hn::Max(hn::Mul(hn::Set(d, 0.5f), hn::Add(rp, rs)), zero), one);
-}
-
 HWY_INLINE LobeValue Microfacet(D d, const LobeLanes& p, Fresnel::Kind fresnel, const Directions& w,
                                 size_t k) {
     const V one = hn::Set(d, 1.0f);
     const V ax = Load(d, p.alphaX, k), ay = Load(d, p.alphaY, k);
-    const V ndf = GgxD(d, w, ax, ay);
+    const V ndf = GgxD(d, w.wx, w.wy, w.wz, ax, ay);
     const V g = hn::Div(one, hn::Add(hn::Add(one, GgxLambda(d, w.ox, w.oy, w.oz, ax, ay)),
                                      GgxLambda(d, w.ix, w.iy, w.iz, ax, ay)));
     const V s = hn::Div(hn::Mul(ndf, g), hn::Mul(hn::Mul(hn::Set(d, 4.0f), w.oz), w.iz));
