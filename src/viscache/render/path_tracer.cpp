@@ -493,8 +493,10 @@ void PathTracer::Round::meetVertex(size_t k, bool found) {
     work.lightDrawn =
         m_lightSampling && smooth && m_tracer.m_lightSampler.size() > 0 &&
         drawLight(scene, m_tracer.m_lightSampler, hit, shading, rngOf(s), &work.light);
+    // The density weighs the light sample against BSDF sampling only (finishLight).
     if (work.lightDrawn)
-        m_scratch.values.add(shading, work.light.wiLocal, &work.light.f, &work.light.pdf);
+        m_scratch.values.add(shading, work.light.wiLocal, &work.light.f,
+                             !work.light.sample.delta && m_mis ? &work.light.pdf : nullptr);
 }
 
 void PathTracer::Round::addLightSample(const PendingLight& light, uint32_t owner) {

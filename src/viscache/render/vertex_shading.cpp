@@ -16,7 +16,7 @@ void ShadingValues::add(const VertexShading& shading, Vec3 wiLocal, Color* f, fl
     const uint32_t signature = shading.laneSignature();
     if (signature == 0) {
         *f = shading.eval(wiLocal);
-        *pdf = shading.pdf(wiLocal);
+        if (pdf) *pdf = shading.pdf(wiLocal);
         return;
     }
     // A round meets a handful of signatures (one per kind of material): a linear search.
@@ -49,7 +49,7 @@ void ShadingValues::runGroup(const Group& group) {
         for (int lane = 0; lane < count; ++lane) {
             const Request& r = group.requests[start + size_t(lane)];
             *r.f = Color(f[0][lane], f[1][lane], f[2][lane]);
-            *r.pdf = pdf[lane];
+            if (r.pdf) *r.pdf = pdf[lane];
         }
     }
 }

@@ -84,8 +84,9 @@ private:
 /// once its lists have grown.
 class ShadingValues {
 public:
-    /// Asks for shading.eval(wiLocal) into *f and shading.pdf(wiLocal) into *pdf, written by
-    /// run() at the latest. `shading`, f and pdf must stay where they are until then.
+    /// Asks for shading.eval(wiLocal) into *f and shading.pdf(wiLocal) into *pdf (null: not
+    /// wanted, which spares a vertex evaluated one at a time the density), written by run()
+    /// at the latest. `shading`, f and pdf must stay where they are until then.
     void add(const VertexShading& shading, Vec3 wiLocal, Color* f, float* pdf);
     /// Answers everything asked for since the last run.
     void run();
